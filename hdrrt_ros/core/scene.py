@@ -1,0 +1,74 @@
+"""Scene interface: validity and the workspace distances of Eqs. (5)–(6) of [1].
+
+A scene answers, for a batch of configurations, whether each one is free of
+collisions and the workspace distances the potential field needs:
+
+* ``arms``: d(L_q, R_q), the minimum distance between the two arms (Eq. 5),
+  or no column for a single-arm robot;
+* ``obstacles``: d(A_q, O_j) for each arm A and obstacle O_j (Eq. 6).
+
+Colliding pairs report distance 0 and the configuration is flagged invalid:
+the field is only defined at free configurations. Batching is the point of the
+interface: one call per batch keeps the per-configuration cost in C/C++ code
+(analytic numpy here, pinocchio + coal for the dual-arm robot).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+__all__ = ['SceneQuery', 'SceneGradient', 'Scene']
+
+
+@dataclass(frozen=True)
+class SceneQuery:
+    """Result of one batched scene query.
+
+    Attributes
+    ----------
+    valid : ndarray of shape (m,), bool
+        Collision-free (the scene's own notion, excluding joint limits).
+    arms : ndarray of shape (m,) or None
+        d(L_q, R_q) [m]; ``None`` when the robot has a single arm.
+    obstacles : ndarray of shape (m, n_arms, n_obstacles)
+        d(A_q, O_j) [m], 0 when in contact.
+    """
+
+    valid: np.ndarray
+    arms: np.ndarray | None
+    obstacles: np.ndarray
+
+
+@dataclass(frozen=True)
+class SceneGradient:
+    """Gradients of the distances of a :class:`SceneQuery` at one configuration.
+
+    Attributes
+    ----------
+    arms : ndarray of shape (n,) or None
+        ∂d(L_q, R_q)/∂q.
+    obstacles : ndarray of shape (n_arms, n_obstacles, n)
+        ∂d(A_q, O_j)/∂q.
+    """
+
+    arms: np.ndarray | None
+    obstacles: np.ndarray
+
+
+@runtime_checkable
+class Scene(Protocol):
+    """What the potential field and the planners need from a scene."""
+
+    n_joints: int
+    n_arms: int
+    n_obstacles: int
+    has_arm_pair: bool
+
+    def query(self, q: np.ndarray) -> SceneQuery:
+        """Validity and distances for configurations of shape (m, n)."""
+
+    def gradient(self, q: np.ndarray) -> SceneGradient:
+        """Distance gradients at one configuration of shape (n,)."""
