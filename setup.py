@@ -1,0 +1,50 @@
+"""Setup script of the hdrrt_ros ament_python package."""
+
+import os
+from glob import glob
+
+from setuptools import find_packages, setup
+
+package_name = 'hdrrt_ros'
+
+
+def tree(folder):
+    """
+    Return data_files entries installing every file under folder.
+
+    Subfolders are kept: ``config/a/b.yaml`` is installed to
+    ``share/hdrrt_ros/config/a/b.yaml``. A missing folder yields nothing.
+    """
+    entries = {}
+    for path in sorted(glob(os.path.join(folder, '**', '*'), recursive=True)):
+        if os.path.isfile(path):
+            destination = os.path.join('share', package_name, os.path.dirname(path))
+            entries.setdefault(destination, []).append(path)
+    return sorted(entries.items())
+
+
+setup(
+    name=package_name,
+    version='0.1.0',
+    packages=find_packages(exclude=['test', 'test.*']),
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+    ] + tree('config') + tree('bags') + tree('launch'),
+    install_requires=['setuptools'],
+    zip_safe=True,
+    maintainer='hdrrt_ros maintainers',
+    maintainer_email='hdrrt-ros@users.noreply.github.com',
+    description=(
+        'Human-like motion planning by demonstration for anthropomorphic dual-arm '
+        'robots: HD-RRT* and the human-likeness index Q_P.'
+    ),
+    license='Apache-2.0',
+    extras_require={'test': ['pytest']},
+    tests_require=['pytest'],
+    entry_points={
+        'console_scripts': [
+            'conceptual = hdrrt_ros.tools.conceptual:main',
+        ],
+    },
+)
