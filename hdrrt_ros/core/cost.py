@@ -23,6 +23,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 import logging
+import math
 
 import numpy as np
 
@@ -147,31 +148,46 @@ class MotionCost:
         q_to = np.atleast_2d(np.asarray(q_to, dtype=float))
         m = q_from.shape[0]
         delta = q_to - q_from
+        if m == 1:
+            return self._single_motion(q_from[0], delta[0])
         length = np.sqrt(np.einsum('ij,ij->i', delta, delta))
         pieces = np.maximum(1, np.ceil(length / self.resolution - 1e-9)).astype(np.intp)
-        # points per motion: pieces + 1, fractions 0, 1/p, …, 1
+        # points of motion i: q_from + (j / p_i) Δq_i, j = 0 … p_i
         counts = pieces + 1
-        offsets = np.r_[0, np.cumsum(counts)[:-1]]
+        ends = np.cumsum(counts)
+        offsets = ends - counts
         owner = np.repeat(np.arange(m), counts)
-        frac = (np.arange(counts.sum()) - offsets[owner]) / pieces[owner]
+        frac = (np.arange(ends[-1]) - offsets[owner]) / pieces[owner]
         points = q_from[owner] + frac[:, None] * delta[owner]
         evaluation = self.field.evaluate(points)
         self.scene_points += points.shape[0]
         ok = evaluation.valid & self.space.contains(points)
         valid = np.logical_and.reduceat(ok, offsets)
         v = evaluation.value
-        dv = np.abs(np.diff(v))
-        vsum = v[:-1] + v[1:]
-        # piece i of a motion joins points i and i+1 of that motion; drop the
-        # differences that straddle two motions (the last point of each).
-        keep = np.ones(v.size - 1, dtype=bool)
-        keep[(offsets + counts - 1)[:-1]] = False
-        piece_owner = owner[:-1][keep]
-        piece_len = (length / pieces)[piece_owner]
-        c_i = np.bincount(piece_owner, weights=0.5 * vsum[keep] * piece_len, minlength=m)
-        c_d = np.bincount(piece_owner, weights=dv[keep], minlength=m)
+        # c_I: trapezoid rule, piece length × (Σ V − ½ (V_first + V_last))
+        c_i = (length / pieces) * (np.add.reduceat(v, offsets)
+                                   - 0.5 * (v[offsets] + v[ends - 1]))
+        # c_D: total variation Σ |V_b − V_a| over the pieces of each motion
+        dv = np.zeros_like(v)
+        dv[:-1] = np.abs(np.diff(v))
+        dv[ends - 1] = 0.0
+        c_d = np.add.reduceat(dv, offsets)
         comp = np.column_stack([length, c_i, c_d])
         return MotionBatch(comp, comp @ self._w, valid)
+
+    def _single_motion(self, q_from: np.ndarray, delta: np.ndarray) -> MotionBatch:
+        """:meth:`motions` for one motion, with fewer numpy calls (the hot path)."""
+        length = math.sqrt(float(delta @ delta))
+        pieces = max(1, math.ceil(length / self.resolution - 1e-9))
+        points = q_from + (np.arange(pieces + 1) / pieces)[:, None] * delta
+        evaluation = self.field.evaluate(points)
+        self.scene_points += pieces + 1
+        v = evaluation.value
+        valid = bool(evaluation.valid.all()) and bool(self.space.contains(points).all())
+        c_i = (length / pieces) * (float(v.sum()) - 0.5 * (v[0] + v[-1]))
+        c_d = float(np.abs(np.diff(v)).sum())
+        comp = np.array([[length, c_i, c_d]])
+        return MotionBatch(comp, comp @ self._w, np.array([valid]))
 
     def path(self, path: np.ndarray) -> PathCost:
         """Cost of a piecewise-linear path given as waypoints (p, n)."""

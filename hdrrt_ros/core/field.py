@@ -25,7 +25,7 @@ from .params import ParamsBase, param
 from .scene import Scene, SceneQuery
 
 __all__ = ['PotentialFieldParams', 'PotentialField', 'FieldEvaluation',
-           'polyline_distances']
+           'Polylines', 'simplify_polyline']
 
 
 @dataclass(frozen=True)
@@ -40,6 +40,9 @@ class PotentialFieldParams(ParamsBase):
     arms_diffusion: float = param(10.0, 0.0, 1e6, 'σ_arms of Eq. (5) [1/m²]')
     obstacle_strength: float = param(0.3, 0.0, 1e6, 'λ_j of Eq. (6), same for every obstacle')
     obstacle_diffusion: float = param(10.0, 0.0, 1e6, 'σ_j of Eq. (6) [1/m²]')
+    path_tolerance: float = param(
+        1e-9, 0.0, 1.0, 'drop demonstration samples within this distance of the segment '
+        'joining their neighbours [rad]; d(q, P_i) changes by at most this much')
 
 
 @dataclass(frozen=True)
@@ -78,53 +81,99 @@ def _check_demonstrations(demonstrations: Sequence[np.ndarray], n: int) -> list[
     return paths
 
 
-def polyline_distances(q: np.ndarray, seg_a: np.ndarray, seg_b: np.ndarray,
-                       owner: np.ndarray, n_paths: int,
-                       return_closest: bool = False):
-    """Minimum Euclidean distance d(q, P_i) from configurations to polylines.
+def simplify_polyline(p: np.ndarray, tolerance: float) -> np.ndarray:
+    """Drop interior samples that lie within ``tolerance`` of the kept polyline.
 
-    Point–segment distance with clamped projection, vectorised over every
-    segment of every path with matrix products (Eq. (4) of [1]).
+    A greedy pass: sample i is dropped when every skipped sample stays within
+    ``tolerance`` of the segment from the last kept sample to sample i + 1.
+    With the default tolerance (1e-9 rad) only collinear samples go, so
+    d(q, P_i) is unchanged; a larger tolerance bounds the change of d by it.
+    """
+    if len(p) <= 2:
+        return p
+    keep = [0]
+    anchor = 0
+    for i in range(1, len(p) - 1):
+        a, b = p[anchor], p[i + 1]
+        ab = b - a
+        inner = p[anchor + 1:i + 1]
+        denom = float(ab @ ab)
+        t = np.clip((inner - a) @ ab / denom, 0.0, 1.0) if denom > 0 else np.zeros(len(inner))
+        err = np.linalg.norm(inner - a - t[:, None] * ab, axis=1)
+        if np.any(err > tolerance):
+            keep.append(i)
+            anchor = i
+    keep.append(len(p) - 1)
+    return p[keep]
+
+
+class Polylines:
+    """Demonstration polylines with the per-segment terms precomputed.
 
     Parameters
     ----------
-    q : ndarray of shape (m, n)
-        Configurations.
-    seg_a, seg_b : ndarray of shape (s, n)
-        Segment end points of all paths, concatenated.
-    owner : ndarray of shape (s,), int
-        Index of the path each segment belongs to (sorted, contiguous).
-    n_paths : int
-        Number of paths |P|.
-    return_closest : bool
-        Also return the closest point on each path, shape (m, n_paths, n).
-
-    Returns
-    -------
-    d : ndarray of shape (m, n_paths)
-        Distances [rad].
+    paths : sequence of ndarray of shape (n_samples, n)
+        The polylines P_i; a single-sample path is a point.
     """
-    d_vec = seg_b - seg_a                                  # (s, n)
-    dd = np.einsum('ij,ij->i', d_vec, d_vec)               # |D|²
-    safe_dd = np.where(dd > 0.0, dd, 1.0)
-    qa = q @ d_vec.T - np.einsum('ij,ij->i', seg_a, d_vec)  # (q − a)·D
-    t = np.clip(qa / safe_dd, 0.0, 1.0) * (dd > 0.0)
-    # |q − a − tD|² = |q|² − 2 q·a + |a|² − 2t (q − a)·D + t²|D|²
-    qq = np.einsum('ij,ij->i', q, q)[:, None]
-    sq = qq - 2.0 * (q @ seg_a.T) + np.einsum('ij,ij->i', seg_a, seg_a) \
-        - 2.0 * t * qa + t * t * dd
-    np.maximum(sq, 0.0, out=sq)
-    starts = np.flatnonzero(np.r_[True, owner[1:] != owner[:-1]])
-    best = np.minimum.reduceat(sq, starts, axis=1)         # (m, n_paths)
-    d = np.sqrt(best)
-    if not return_closest:
-        return d
-    closest = np.empty((q.shape[0], n_paths, q.shape[1]))
-    for i, s0 in enumerate(starts):
-        s1 = starts[i + 1] if i + 1 < len(starts) else sq.shape[1]
-        j = s0 + np.argmin(sq[:, s0:s1], axis=1)
-        closest[:, i, :] = seg_a[j] + t[np.arange(q.shape[0]), j][:, None] * d_vec[j]
-    return d, closest
+
+    def __init__(self, paths: Sequence[np.ndarray]) -> None:
+        seg_a, seg_b, owner = [], [], []
+        for i, p in enumerate(paths):
+            seg_a.append(p[:-1] if len(p) > 1 else p)
+            seg_b.append(p[1:] if len(p) > 1 else p)
+            owner.append(np.full(len(seg_a[-1]), i))
+        self.n_paths = len(paths)
+        self.seg_a = np.concatenate(seg_a)
+        self.seg_b = np.concatenate(seg_b)
+        self.owner = np.concatenate(owner)
+        self.d_vec = self.seg_b - self.seg_a                        # D = b − a
+        self.dd = np.einsum('ij,ij->i', self.d_vec, self.d_vec)      # |D|²
+        self.inv_dd = np.divide(1.0, self.dd, out=np.zeros_like(self.dd),
+                                where=self.dd > 0.0)
+        self.a_d = np.einsum('ij,ij->i', self.seg_a, self.d_vec)     # a·D
+        self.aa = np.einsum('ij,ij->i', self.seg_a, self.seg_a)      # |a|²
+        self.starts = np.flatnonzero(np.r_[True, self.owner[1:] != self.owner[:-1]])
+        self.a_t = np.ascontiguousarray(self.seg_a.T)
+        self.d_t = np.ascontiguousarray(self.d_vec.T)
+
+    def distances(self, q: np.ndarray, return_closest: bool = False):
+        """Minimum Euclidean distance d(q, P_i) from configurations to each polyline.
+
+        Point–segment distance with clamped projection, vectorised over every
+        segment of every path with matrix products (Eq. (4) of [1]):
+        t = clip((q − a)·D / |D|², 0, 1) and
+        |q − a − tD|² = |q|² − 2 q·a + |a|² − t (2 (q − a)·D − t |D|²).
+
+        Parameters
+        ----------
+        q : ndarray of shape (m, n)
+            Configurations.
+        return_closest : bool
+            Also return the closest point on each path, shape (m, n_paths, n).
+
+        Returns
+        -------
+        d : ndarray of shape (m, n_paths)
+            Distances [rad].
+        """
+        qa = q @ self.d_t - self.a_d                                 # (q − a)·D
+        t = np.clip(qa * self.inv_dd, 0.0, 1.0)
+        sq = np.einsum('ij,ij->i', q, q)[:, None] - 2.0 * (q @ self.a_t) + self.aa \
+            - t * (2.0 * qa - t * self.dd)
+        if self.n_paths == 1:
+            best = sq.min(axis=1, keepdims=True)
+        else:
+            best = np.minimum.reduceat(sq, self.starts, axis=1)     # (m, n_paths)
+        d = np.sqrt(np.maximum(best, 0.0))
+        if not return_closest:
+            return d
+        closest = np.empty((q.shape[0], self.n_paths, q.shape[1]))
+        rows = np.arange(q.shape[0])
+        for i, s0 in enumerate(self.starts):
+            s1 = self.starts[i + 1] if i + 1 < len(self.starts) else sq.shape[1]
+            j = s0 + np.argmin(sq[:, s0:s1], axis=1)
+            closest[:, i, :] = self.seg_a[j] + t[rows, j][:, None] * self.d_vec[j]
+        return d, closest
 
 
 class PotentialField:
@@ -154,18 +203,10 @@ class PotentialField:
                 f'q_goal {self.q_goal.tolist()}: expected {n} finite values')
         paths = _check_demonstrations(demonstrations, n)
         self.demonstrations = tuple(paths)
-        seg_a, seg_b, owner = [], [], []
-        for i, p in enumerate(paths):
-            a = p[:-1] if len(p) > 1 else p
-            b = p[1:] if len(p) > 1 else p
-            seg_a.append(a)
-            seg_b.append(b)
-            owner.append(np.full(len(a), i))
-        if paths:
-            self._seg_a = np.concatenate(seg_a)
-            self._seg_b = np.concatenate(seg_b)
-            self._owner = np.concatenate(owner)
         self.n_paths = len(paths)
+        self._polylines = Polylines(
+            [simplify_polyline(p, self.params.path_tolerance) for p in paths]
+        ) if paths else None
 
     # -- the four terms -------------------------------------------------------
     def _goal_and_paths(self, q: np.ndarray) -> np.ndarray:
@@ -174,7 +215,7 @@ class PotentialField:
         # V_goal = λ_goal (1 − exp(−σ_goal ‖q − q_goal‖²)), Eq. (3)
         v = p.goal_strength * (1.0 - np.exp(-p.goal_diffusion * np.einsum('ij,ij->i', diff, diff)))
         if self.n_paths:
-            d = polyline_distances(q, self._seg_a, self._seg_b, self._owner, self.n_paths)
+            d = self._polylines.distances(q)
             # V_paths = Σ_i λ_i/|P| (1 − exp(−σ_i d(q, P_i)²)), Eq. (4)
             v = v + (p.path_strength / self.n_paths) * np.sum(
                 1.0 - np.exp(-p.path_diffusion * d * d), axis=1)
@@ -196,7 +237,8 @@ class PotentialField:
 
     def evaluate(self, q: np.ndarray) -> FieldEvaluation:
         """V and validity for a batch of configurations (m, n), one scene query."""
-        q = np.atleast_2d(np.asarray(q, dtype=float))
+        if q.ndim != 2:
+            q = np.atleast_2d(np.asarray(q, dtype=float))
         sq = self.scene.query(q)
         return FieldEvaluation(self._goal_and_paths(q) + self._repulsive(sq), sq.valid)
 
@@ -221,8 +263,7 @@ class PotentialField:
         g = 2.0 * p.goal_strength * p.goal_diffusion * np.exp(
             -p.goal_diffusion * diff @ diff) * diff
         if self.n_paths:
-            d, closest = polyline_distances(q[None], self._seg_a, self._seg_b, self._owner,
-                                            self.n_paths, return_closest=True)
+            d, closest = self._polylines.distances(q[None], return_closest=True)
             w = np.exp(-p.path_diffusion * d[0] ** 2)              # (n_paths,)
             g += (2.0 * p.path_strength * p.path_diffusion / self.n_paths) * (
                 w[:, None] * (q - closest[0])).sum(axis=0)

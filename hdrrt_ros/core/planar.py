@@ -74,25 +74,40 @@ class PlanarArmScene:
         return np.stack([p0, p1, p2], axis=1)
 
     def _link_distances(self, q: np.ndarray):
-        """Distances (m, 2 links, n_obs) and the closest-point parameters t."""
-        pts = self.joint_positions(q)                       # (m, 3, 2)
-        a = pts[:, :2, None, :]                             # (m, 2, 1, 2)
-        d = (pts[:, 1:, :] - pts[:, :2, :])[:, :, None, :]  # (m, 2, 1, 2)
-        c = self.obstacle_circles[None, None, :, :2]        # (1, 1, o, 2)
-        t = np.clip(np.sum((c - a) * d, axis=-1) / np.sum(d * d, axis=-1), 0.0, 1.0)
-        closest = a + t[..., None] * d                      # (m, 2, o, 2)
-        dist = np.linalg.norm(closest - c, axis=-1) - self.obstacle_circles[:, 2] \
-            - self.link_radius
-        return dist, t, closest, pts
+        """Distances (m, 2 links, n_obs) and the closest points on the links.
+
+        Written per coordinate on (m, n_obs) arrays: the batches are small,
+        and numpy's per-call overhead dominates stacked (…, 2) arrays.
+        """
+        l1, l2 = self.link_lengths
+        a1 = q[:, 0:1]
+        a12 = a1 + q[:, 1:2]
+        bx, by = self.base
+        p1x = bx + l1 * np.cos(a1)
+        p1y = by + l1 * np.sin(a1)
+        d2x = l2 * np.cos(a12)
+        d2y = l2 * np.sin(a12)
+        cx = self.obstacle_circles[:, 0]
+        cy = self.obstacle_circles[:, 1]
+        r = self.obstacle_circles[:, 2] + self.link_radius
+        # link 1 from the base: t = clip(((c − a)·D) / |D|², 0, 1)
+        d1x, d1y = p1x - bx, p1y - by
+        t1 = np.clip(((cx - bx) * d1x + (cy - by) * d1y) / (l1 * l1), 0.0, 1.0)
+        e1x, e1y = bx + t1 * d1x - cx, by + t1 * d1y - cy
+        t2 = np.clip(((cx - p1x) * d2x + (cy - p1y) * d2y) / (l2 * l2), 0.0, 1.0)
+        e2x, e2y = p1x + t2 * d2x - cx, p1y + t2 * d2y - cy
+        dist1 = np.sqrt(e1x * e1x + e1y * e1y) - r
+        dist2 = np.sqrt(e2x * e2x + e2y * e2y) - r
+        return dist1, dist2, (e1x, e1y, e2x, e2y)
 
     def query(self, q: np.ndarray) -> SceneQuery:
         """Validity and arm–obstacle distances for configurations (m, 2)."""
         q = np.atleast_2d(np.asarray(q, dtype=float))
         if self.n_obstacles == 0:
             return SceneQuery(np.ones(q.shape[0], bool), None, np.zeros((q.shape[0], 1, 0)))
-        dist, _, _, _ = self._link_distances(q)
-        per_obstacle = dist.min(axis=1)                     # (m, o): min over links
-        valid = np.all(per_obstacle > 0.0, axis=1)
+        dist1, dist2, _ = self._link_distances(q)
+        per_obstacle = np.minimum(dist1, dist2)             # (m, o): min over links
+        valid = per_obstacle.min(axis=1) > 0.0
         return SceneQuery(valid, None, np.maximum(per_obstacle, 0.0)[:, None, :])
 
     def gradient(self, q: np.ndarray) -> SceneGradient:
@@ -101,20 +116,22 @@ class PlanarArmScene:
         grad = np.zeros((1, self.n_obstacles, 2))
         if self.n_obstacles == 0:
             return SceneGradient(None, grad)
-        dist, _, closest, pts = self._link_distances(q)
-        link = np.argmin(dist[0], axis=0)                   # (o,)
+        dist1, dist2, (e1x, e1y, e2x, e2y) = self._link_distances(q)
+        pts = self.joint_positions(q)[0]                    # base, elbow, tip
+        centres = self.obstacle_circles[:, :2]
         for j in range(self.n_obstacles):
-            i = link[j]
-            p = closest[0, i, j]
-            diff = p - self.obstacle_circles[j, :2]
+            on_second = dist2[0, j] < dist1[0, j]
+            diff = (np.array([e2x[0, j], e2y[0, j]]) if on_second
+                    else np.array([e1x[0, j], e1y[0, j]]))  # p − c
             norm = np.linalg.norm(diff)
             if norm == 0.0:
                 continue
             n = diff / norm
+            p = centres[j] + diff
             # ∂p/∂q1 = perp(p − p0); ∂p/∂q2 = perp(p − p1) on link 2, 0 on link 1
             jac = np.zeros((2, 2))
-            jac[:, 0] = _perp(p - pts[0, 0])
-            if i == 1:
-                jac[:, 1] = _perp(p - pts[0, 1])
+            jac[:, 0] = _perp(p - pts[0])
+            if on_second:
+                jac[:, 1] = _perp(p - pts[1])
             grad[0, j] = n @ jac
         return SceneGradient(None, grad)

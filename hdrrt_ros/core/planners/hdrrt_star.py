@@ -1,0 +1,391 @@
+"""HD-RRT*: RRT* over the demonstration potential field, Sec. IV-B of [1].
+
+RRT* (Karaman & Frazzoli [2]) minimising the path cost of Eq. (1) of [1],
+with the modifications of Akgun & Stilman [3] that the paper adopts and its
+own extension procedure:
+
+* goal bias α before the first solution;
+* after it, solution-biased sampling with probability β (a sample in a ball
+  of radius ``solution_sample_radius``·ε around a node of the best path) and
+  node rejection for uniform samples: x is discarded when
+  c(x_near) + h(x_near, x) + h(x, x_goal) cannot beat the best cost, with the
+  admissible bound h = ω_P‖·‖ (c_I, c_D ≥ 0);
+* CSTEER (Alg. 1 of [1]): with probability 1 − γ the standard step of at most
+  ε toward the sample; with probability γ a step of length ε toward q_goal,
+  along −∇V or along a random unit vector orthogonal to ∇V, chosen with
+  probabilities ω_P : ω_I : ω_D;
+* parent choice and rewiring over the k = ⌈k_RRT ln n⌉ nearest nodes with
+  k_RRT = rewire_factor · e · (1 + 1/d) [2].
+
+Planning happens in the coordinates of a :class:`PlanningSpace`: the whole C
+or the synergy subspace B_k. Cost and validity are always evaluated in C.
+
+References
+----------
+[1] N. García, R. Suárez, J. Rosell, IEEE T-SMC: Systems, 2019.
+[2] S. Karaman, E. Frazzoli, "Sampling-based algorithms for optimal motion
+    planning", IJRR 30(7), 2011.
+[3] B. Akgun, M. Stilman, "Sampling heuristics for optimal motion planning in
+    high dimensions", IROS 2011.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+import logging
+import math
+
+
+import numpy as np
+
+from ..params import ParamsBase, param
+from .base import (PlannerStatus, PlanningProblem, PlanResult, ProgressCallback,
+                   ProgressSample, Termination)
+
+__all__ = ['HdrrtStarParams', 'HdrrtStar']
+
+_LOG = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class HdrrtStarParams(ParamsBase):
+    """Tunable parameters of HD-RRT* (Sec. IV-B of [1]); defaults are the paper's."""
+
+    step_size: float = param(0.2, 1e-4, 100.0, 'ε: maximum extension [rad], task dependent')
+    goal_bias: float = param(0.05, 0.0, 1.0, 'α: probability of sampling q_goal')
+    solution_bias: float = param(0.1, 0.0, 1.0,
+                                 'β: probability of sampling around the best path')
+    csteer_probability: float = param(0.1, 0.0, 1.0, 'γ: probability of a CSTEER step, Alg. 1')
+    solution_sample_radius: float = param(
+        2.0, 0.0, 100.0, 'radius of solution-biased samples, in units of ε')
+    node_rejection: bool = param(True, None, None, 'reject samples that cannot improve')
+    max_rejections: int = param(100, 1, 1_000_000, 'retries of a rejected sample')
+    rewire_factor: float = param(1.1, 1.0, 100.0, 'k_RRT = rewire_factor·e·(1 + 1/d)')
+    progress_period_s: float = param(0.5, 0.01, 3600.0,
+                                     'period of the progress callback [s]')
+
+
+class _Tree:
+    """Growable arrays of nodes, parents, costs-to-come and children lists."""
+
+    def __init__(self, dim: int, capacity: int = 1024) -> None:
+        self.x = np.empty((capacity, dim))
+        self.parent = np.full(capacity, -1, dtype=np.intp)
+        self.cost = np.empty(capacity)
+        self.children: list[list[int]] = []
+        self.size = 0
+
+    def add(self, x: np.ndarray, parent: int, cost: float) -> int:
+        if self.size == self.x.shape[0]:
+            cap = 2 * self.size
+            self.x = np.resize(self.x, (cap, self.x.shape[1]))
+            self.parent = np.resize(self.parent, cap)
+            self.cost = np.resize(self.cost, cap)
+        i = self.size
+        self.x[i] = x
+        self.parent[i] = parent
+        self.cost[i] = cost
+        self.children.append([])
+        if parent >= 0:
+            self.children[parent].append(i)
+        self.size += 1
+        return i
+
+    def sq_distances(self, x: np.ndarray) -> np.ndarray:
+        diff = self.x[:self.size] - x
+        return np.einsum('ij,ij->i', diff, diff)
+
+    def reparent(self, i: int, new_parent: int, new_cost: float) -> None:
+        self.children[self.parent[i]].remove(i)
+        self.children[new_parent].append(i)
+        self.parent[i] = new_parent
+        delta = new_cost - self.cost[i]
+        # propagate the cost change through the subtree of i
+        stack = [i]
+        while stack:
+            u = stack.pop()
+            self.cost[u] += delta
+            stack.extend(self.children[u])
+
+    def branch(self, i: int) -> list[int]:
+        nodes = []
+        while i >= 0:
+            nodes.append(i)
+            i = int(self.parent[i])
+        return nodes[::-1]
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    """UNIT(v) of [1]: v/‖v‖ if ‖v‖ ≠ 0, else v."""
+    n = np.linalg.norm(v)
+    return v / n if n > 0.0 else v
+
+
+def _rand_orth_norm(v: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """RANDORTHNORM(v) of [1]: a random unit vector ⟂ v if ‖v‖ ≠ 0, else v."""
+    n = np.linalg.norm(v)
+    if n == 0.0 or v.size < 2:
+        return np.zeros_like(v) if v.size < 2 else v
+    u = v / n
+    r = rng.standard_normal(v.size)
+    r -= (r @ u) * u
+    rn = np.linalg.norm(r)
+    return r / rn if rn > 0.0 else np.zeros_like(v)
+
+
+class HdrrtStar:
+    """The HD-RRT* planner of [1].
+
+    Parameters
+    ----------
+    params : HdrrtStarParams, optional
+        Planner parameters; the paper's defaults otherwise.
+
+    Notes
+    -----
+    Runs bounded by iterations, or stopped at the first solution, are
+    reproducible: the same seed gives the same path. Timed runs record their
+    seed and iteration count in the :class:`PlanResult`.
+    """
+
+    name = 'HD-RRT*'
+
+    def __init__(self, params: HdrrtStarParams | None = None) -> None:
+        self.params = params or HdrrtStarParams()
+
+    def solve(self, problem: PlanningProblem, termination: Termination, *,
+              seed: int | None = None,
+              progress_callback: ProgressCallback | None = None) -> PlanResult:
+        """Plan from ``problem.q_start`` to ``problem.q_goal``.
+
+        Parameters
+        ----------
+        problem : PlanningProblem
+            Space, cost objective, start and goal.
+        termination : Termination
+            Time/iteration budget, first-solution stop or cancel event.
+        seed : int, optional
+            Seed of the random generator; drawn from entropy and recorded if
+            not given.
+        progress_callback : callable, optional
+            Called about every ``progress_period_s`` with a
+            :class:`ProgressSample` (iterations, best cost, elapsed time).
+
+        Returns
+        -------
+        PlanResult
+            Status, raw tree path in C (no smoothing), costs and statistics.
+        """
+        if seed is None:
+            seed = int(np.random.SeedSequence().entropy % (2 ** 63))
+        run = _Run(self.params, problem, termination, seed, progress_callback)
+        return run.execute()
+
+
+class _Run:
+    """State of one HD-RRT* run (kept out of the planner object: reentrant)."""
+
+    def __init__(self, params: HdrrtStarParams, problem: PlanningProblem,
+                 termination: Termination, seed: int,
+                 progress_callback: ProgressCallback | None) -> None:
+        self.p = params
+        self.problem = problem
+        self.term = termination
+        self.seed = seed
+        self.rng = np.random.default_rng(seed)
+        self.callback = progress_callback
+        self.cost = problem.cost
+        self.x_start, self.x_goal = problem.endpoints()
+        self.space = problem.space.including(np.stack([self.x_start, self.x_goal]))
+        self.dim = self.space.dim
+        self.eps = params.step_size
+        w = self.cost.weights
+        self.w_p, self.w_i, self.w_d = w.path, w.integral, w.variation
+        self.k_rrt = params.rewire_factor * math.e * (1.0 + 1.0 / self.dim)
+        self.tree = _Tree(self.dim)
+        self.goal_node = -1
+        self.best_cost = math.inf
+        self.best_branch: list[int] = []
+        self.attempted = 0
+        self.valid_ext = 0
+        self.progress: list[ProgressSample] = []
+        self.first_solution_s = math.nan
+
+    # -- sampling -------------------------------------------------------------
+    def _sample(self) -> np.ndarray | None:
+        rng = self.rng
+        if self.goal_node < 0:
+            if rng.random() < self.p.goal_bias:
+                return self.x_goal.copy()
+            return self.space.sample_uniform(rng)
+        if rng.random() < self.p.solution_bias and len(self.best_branch) > 1:
+            centre = self.tree.x[self.best_branch[rng.integers(len(self.best_branch))]]
+            radius = self.p.solution_sample_radius * self.eps
+            direction = _unit(rng.standard_normal(self.dim))
+            x = centre + radius * rng.random() ** (1.0 / self.dim) * direction
+            return np.clip(x, self.space.lower, self.space.upper)
+        if not self.p.node_rejection:
+            return self.space.sample_uniform(rng)
+        for _ in range(self.p.max_rejections):
+            x = self.space.sample_uniform(rng)
+            d2 = self.tree.sq_distances(x)
+            near = int(np.argmin(d2))
+            # c(x_near) + h(x_near → x) + h(x → x_goal) with h = ω_P‖·‖ admissible
+            bound = self.tree.cost[near] + self.w_p * (
+                math.sqrt(d2[near]) + float(np.linalg.norm(self.x_goal - x)))
+            if bound < self.best_cost:
+                return x
+        return None
+
+    # -- CSTEER, Alg. 1 of [1] -------------------------------------------------
+    def _csteer(self, x_near: np.ndarray, x_rand: np.ndarray) -> np.ndarray:
+        rng, eps = self.rng, self.eps
+        if rng.random() >= self.p.csteer_probability:
+            d = x_rand - x_near
+            return x_near + min(eps, float(np.linalg.norm(d))) * _unit(d)
+        omega = (self.w_p + self.w_i + self.w_d) * rng.random()
+        if omega < self.w_p:
+            d = self.x_goal - x_near
+            return x_near + min(eps, float(np.linalg.norm(d))) * _unit(d)
+        grad = self.space.project_gradient(
+            self.cost.field.gradient(self.space.lift(x_near)))
+        if omega < self.w_p + self.w_i:
+            x = x_near - eps * _unit(grad)
+        else:
+            x = x_near + eps * _rand_orth_norm(grad, rng)
+        return np.clip(x, self.space.lower, self.space.upper)
+
+    # -- bookkeeping ----------------------------------------------------------
+    def _update_best(self, iteration: int) -> None:
+        if self.goal_node < 0:
+            return
+        c = float(self.tree.cost[self.goal_node])
+        if c < self.best_cost - 1e-12:
+            if not math.isfinite(self.best_cost):
+                self.first_solution_s = self.term.elapsed()
+            self.best_cost = c
+            self.best_branch = self.tree.branch(self.goal_node)
+            self.progress.append(ProgressSample(self.term.elapsed(), iteration, c))
+
+    def _extend(self, x_rand: np.ndarray) -> None:
+        """One extension: CSTEER, choose parent, rewire (lazy, exact).
+
+        The motion x_near → x_new is evaluated first (it decides the tree
+        growing success). Other neighbours are evaluated only when the
+        admissible bound c(x_j) + ω_P‖x_j − x_new‖ could make them a better
+        parent, or c_lb(x_new) + ω_P‖x_j − x_new‖ could rewire them, so the
+        result equals evaluating every neighbour.
+        """
+        tree = self.tree
+        d2 = tree.sq_distances(x_rand)
+        near = int(np.argmin(d2))
+        x_near = tree.x[near]
+        x_new = self._csteer(x_near, x_rand)
+        if float(np.sum((x_new - x_near) ** 2)) < 1e-24:
+            return
+        self.attempted += 1
+        lift = self.space.lift
+        q_new = lift(x_new)
+        first = self.cost.motions(lift(x_near)[None], q_new[None])
+        if not first.valid[0]:
+            return
+        self.valid_ext += 1
+        n = tree.size
+        d_new = np.sqrt(tree.sq_distances(x_new))
+        k = min(n, max(1, math.ceil(self.k_rrt * math.log(n + 1))))
+        nbrs = np.argpartition(d_new, k - 1)[:k] if k < n else np.arange(n)
+        nbrs = nbrs[nbrs != near]
+        parent, new_cost = near, float(tree.cost[near] + first.cost[0])
+        cand = np.empty(0, dtype=np.intp)
+        if nbrs.size:
+            lb_edge = self.w_p * d_new[nbrs]
+            lb_through = tree.cost[nbrs] + lb_edge
+            lb_new = min(new_cost, float(lb_through.min()))
+            mask = (lb_through < new_cost) | (lb_new + lb_edge < tree.cost[nbrs])
+            cand = nbrs[mask]
+        if cand.size:
+            batch = self.cost.motions(lift(tree.x[cand]),
+                                      np.broadcast_to(q_new, (cand.size, q_new.size)))
+            through = np.where(batch.valid, tree.cost[cand] + batch.cost, np.inf)
+            best = int(np.argmin(through))
+            if through[best] < new_cost:
+                parent, new_cost = int(cand[best]), float(through[best])
+        is_goal = float(np.sum((x_new - self.x_goal) ** 2)) < 1e-24
+        if is_goal and self.goal_node >= 0:
+            # the goal is in the tree already: improve its parent if possible
+            if new_cost < tree.cost[self.goal_node] - 1e-12 and parent != self.goal_node:
+                tree.reparent(self.goal_node, parent, new_cost)
+            return
+        i = tree.add(x_new, parent, new_cost)
+        if is_goal:
+            self.goal_node = i
+        if parent != near and new_cost + float(first.cost[0]) < tree.cost[near] - 1e-12:
+            tree.reparent(near, i, new_cost + float(first.cost[0]))
+        if not cand.size:
+            return
+        # rewire: cost(x_new) + c(x_new → x_j) < cost(x_j). Edge costs are > 0,
+        # so an ancestor of x_new never passes the test (no cycles). c is
+        # symmetric (c_P, the trapezoid c_I and the total variation c_D are
+        # invariant under reversal), so the batch above serves both ways.
+        for pos in np.flatnonzero(batch.valid):
+            j = int(cand[pos])
+            if j == parent:
+                continue
+            c = new_cost + float(batch.cost[pos])
+            if c < tree.cost[j] - 1e-12:
+                tree.reparent(j, i, c)
+
+    def execute(self) -> PlanResult:
+        problem = self.problem
+        result = PlanResult(PlannerStatus.TIMEOUT, HdrrtStar.name, problem.space.name,
+                            seed=self.seed)
+        ok_start, ok_goal = problem.connectors_valid()
+        if not ok_start or not ok_goal:
+            result.status = (PlannerStatus.INVALID_START if not ok_start
+                             else PlannerStatus.INVALID_GOAL)
+            result.message = ('the straight motion from q_start to its projection onto '
+                              f'{problem.space.name} is not collision-free' if not ok_start
+                              else 'the straight motion from the projection of q_goal onto '
+                              f'{problem.space.name} to q_goal is not collision-free')
+            result.planning_time_s = self.term.elapsed()
+            return result
+        self.tree.add(self.x_start, -1, 0.0)
+        if float(np.sum((self.x_start - self.x_goal) ** 2)) < 1e-24:
+            self.goal_node = 0
+        iteration = 0
+        self._update_best(iteration)
+        next_report = self.term.elapsed() + self.p.progress_period_s
+        while not self.term.should_stop(iteration, self.goal_node >= 0):
+            iteration += 1
+            x_rand = self._sample()
+            if x_rand is not None:
+                self._extend(x_rand)
+                self._update_best(iteration)
+            if self.callback is not None and self.term.elapsed() >= next_report:
+                next_report += self.p.progress_period_s
+                self.callback(ProgressSample(self.term.elapsed(), iteration, self.best_cost))
+        result.planning_time_s = self.term.elapsed()
+        result.iterations = iteration
+        result.tree_size = self.tree.size
+        result.extensions_attempted = self.attempted
+        result.extensions_valid = self.valid_ext
+        result.progress = self.progress
+        result.time_to_first_solution_s = self.first_solution_s
+        if self.goal_node < 0:
+            cancelled = self.term.cancel is not None and self.term.cancel.is_set()
+            result.status = PlannerStatus.CANCELLED if cancelled else PlannerStatus.TIMEOUT
+            result.message = f'no solution after {iteration} iterations'
+            return result
+        branch = self.tree.branch(self.goal_node)
+        path = problem.to_path(self.tree.x[branch])
+        path_cost = self.cost.path(path)
+        result.status = PlannerStatus.EXACT_SOLUTION
+        result.path = path
+        result.cost = path_cost.cost
+        result.cost_components = path_cost.components
+        result.message = f'solved in {iteration} iterations'
+        _LOG.debug('HD-RRT*: %s, cost %.4f, %d nodes, %.3f s', result.message,
+                   result.cost, self.tree.size, result.planning_time_s)
+        return result
+
+
