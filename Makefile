@@ -109,8 +109,8 @@ test: $(BUILD_STAMP)
 	$(RUN) "$(COLCON)" test $(COLCON_TEST_ARGS) || rc=$$?; \
 	$(RUN) "$(COLCON)" test-result --verbose > build/test-result.txt || { [ $$rc -ne 0 ] || rc=1; }; \
 	cat build/test-result.txt; \
-	if ! grep -Eq '^Summary: [1-9][0-9]* tests' build/test-result.txt; then \
-		echo "error: no test result found" >&2; [ $$rc -ne 0 ] || rc=1; fi; \
+	if ! grep -Eq '^Summary: [1-9][0-9]* tests?,' build/test-result.txt; then \
+		echo "error: no test ran (colcon test-result found none)" >&2; [ $$rc -ne 0 ] || rc=1; fi; \
 	exit $$rc
 
 clean:
