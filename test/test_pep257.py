@@ -27,6 +27,10 @@ EXCLUDED = ('build', 'install', 'log', '.venv')
 @pytest.mark.linter
 @pytest.mark.pep257
 def test_pep257():
-    argv = [str(ROOT), '--exclude'] + [str(ROOT / name) for name in EXCLUDED]
+    # The ament convention, except that our numpy-style docstrings (the style of
+    # numpy, scikit-learn and pinocchio's Python code) start the summary on the
+    # first line (D212, not D213) and end with a numpy section (no D413).
+    argv = [str(ROOT), '--add-ignore', 'D213', 'D413', '--add-select', 'D212',
+            '--exclude'] + [str(ROOT / name) for name in EXCLUDED]
     rc = main(argv=argv)
     assert rc == 0, 'Found code style errors / warnings'

@@ -1,10 +1,10 @@
-"""Motion cost of Eq. (1) of [1], integrated numerically.
+r"""Motion cost of Eq. (1) of [1], integrated numerically.
 
 .. math::
 
-    c(q_i, q_f) = ω_P \\underbrace{‖q_f − q_i‖}_{c_P}
-                + ω_I \\underbrace{∫ V(q)\\,dq}_{c_I}
-                + ω_D \\underbrace{∫ |∂V/∂q|\\,dq}_{c_D}
+    c(q_i, q_f) = ω_P \underbrace{‖q_f − q_i‖}_{c_P}
+                + ω_I \underbrace{∫ V(q)\,dq}_{c_I}
+                + ω_D \underbrace{∫ |∂V/∂q|\,dq}_{c_D}
 
 Each straight motion is split into pieces no longer than the resolution δ;
 V is evaluated at the piece ends (one batched scene query for every motion of
@@ -29,6 +29,7 @@ import numpy as np
 
 from .errors import InvalidParameterError
 from .field import PotentialField
+from .metrics import unit_cost
 from .space import ConfigurationSpace
 
 __all__ = ['MotionCost', 'MotionBatch', 'CostWeights', 'PathCost']
@@ -45,7 +46,7 @@ class CostWeights:
     variation: float
 
     def as_array(self) -> np.ndarray:
-        """The weights as ``[ω_P, ω_I, ω_D]``."""
+        """Return the weights as ``[ω_P, ω_I, ω_D]``."""
         return np.array([self.path, self.integral, self.variation])
 
 
@@ -80,7 +81,7 @@ class PathCost:
     @property
     def unit_cost(self) -> float:
         """ĉ_P = c_P / L (Table I of [1]); NaN for a zero-length path."""
-        return self.cost / self.length if self.length > 0 else float('nan')
+        return unit_cost(self.cost, self.length)
 
 
 class MotionCost:
@@ -200,7 +201,7 @@ class MotionCost:
                         float(comp[0]))
 
     def states_valid(self, q: np.ndarray) -> np.ndarray:
-        """Validity of configurations (m, n): within limits and collision-free."""
+        """Check configurations (m, n): within limits and collision-free."""
         q = np.atleast_2d(np.asarray(q, dtype=float))
         self.scene_points += q.shape[0]
         return self.field.scene.query(q).valid & self.space.contains(q)

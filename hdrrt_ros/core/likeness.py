@@ -1,9 +1,9 @@
-"""Misalignment η (Eqs. 8–12, Alg. 2) and the human-likeness index Q_P (Eqs. 7, 13) of [1].
+r"""Misalignment η (Eqs. 8–12, Alg. 2) and the human-likeness index Q_P (Eqs. 7, 13) of [1].
 
 .. math::
 
-    η = \\frac{1}{π} \\operatorname{acos}\\big((1 − ρ) Φ_μ + ρ Φ_Σ\\big),\\qquad
-    Q_P = 1 − \\frac{1}{L} ∫_P η(q, \\dot q)\\, dq
+    η = \frac{1}{π} \operatorname{acos}\big((1 − ρ) Φ_μ + ρ Φ_Σ\big),\qquad
+    Q_P = 1 − \frac{1}{L} ∫_P η(q, \dot q)\, dq
 
 with ρ = 1 − erf(μ·μ / √(2 μᵀΣμ)) (Eq. 10),
 Φ_μ = sgn(v·μ) exp(−½ (w − μ)ᵀ Σ⁻¹ (w − μ)), w = (μ·μ / v·μ) v (Eq. 11) and
@@ -35,7 +35,6 @@ __all__ = ['misalignment', 'misalignment_batch', 'human_likeness', 'evaluate_lik
 
 #: δ_Q, the step at which paths are resampled before Eq. (13) [rad].
 DEFAULT_STEP = 0.01
-
 
 
 def _prepare(mu: np.ndarray, sigma: np.ndarray):
@@ -107,11 +106,11 @@ def misalignment_batch(v: np.ndarray, mu: np.ndarray, sigma: np.ndarray) -> np.n
 
 
 def misalignment(v: np.ndarray, mu: np.ndarray, sigma: np.ndarray) -> float:
-    """Misalignment η ∈ [0, 1] of a direction v w.r.t. ¹S(μ, Σ), Eq. (8) of [1].
+    r"""Misalignment η ∈ [0, 1] of a direction v w.r.t. ¹S(μ, Σ), Eq. (8) of [1].
 
     .. math::
 
-        η = \\frac{1}{π}\\operatorname{acos}\\big((1 − ρ)Φ_μ + ρΦ_Σ\\big)
+        η = \frac{1}{π}\operatorname{acos}\big((1 − ρ)Φ_μ + ρΦ_Σ\big)
 
     with ρ of Eq. (10), Φ_μ of Eq. (11) and Φ_Σ of Eq. (12).
 
@@ -169,11 +168,11 @@ class LikenessReport:
 
 def evaluate_likeness(path: np.ndarray, cells: SynergyCells, *,
                       step: float | None = DEFAULT_STEP) -> LikenessReport:
-    """Q_P of Eq. (7), evaluated as Eq. (13) of [1], with its breakdown.
+    r"""Q_P of Eq. (7), evaluated as Eq. (13) of [1], with its breakdown.
 
     .. math::
 
-        Q_P ≈ 1 − \\sum_i η(q_i, q_{i+1} − q_i) \\frac{‖q_{i+1} − q_i‖}{L}
+        Q_P ≈ 1 − \sum_i η(q_i, q_{i+1} − q_i) \frac{‖q_{i+1} − q_i‖}{L}
 
     By default the path is first resampled at a fixed step δ_Q
     (``step`` = 0.01 rad) so that a long segment crossing several cells is
@@ -223,7 +222,8 @@ def evaluate_likeness(path: np.ndarray, cells: SynergyCells, *,
     seg_eta = np.full(delta.shape[0], np.nan)
     sums = np.bincount(owner, weights=eta * weight, minlength=delta.shape[0])
     seg_eta[moving] = sums[moving] / seg_len[moving]
-    q_p = 1.0 - float(np.sum(eta * weight)) / length
+    # normalise by Σ weights (= L up to rounding) so an all-outside path is exactly 0
+    q_p = float(np.sum((1.0 - eta) * weight)) / float(weight.sum())
     outside = float(np.sum(weight[cell < 0])) / length
     return LikenessReport(min(1.0, max(0.0, q_p)), seg_eta, outside, length, step)
 

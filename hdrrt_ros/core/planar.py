@@ -64,7 +64,7 @@ class PlanarArmScene:
         self.n_obstacles = obs.shape[0]
 
     def joint_positions(self, q: np.ndarray) -> np.ndarray:
-        """Base, elbow and tip positions, shape (m, 3, 2) for q of shape (m, 2)."""
+        """Return base, elbow and tip positions, shape (m, 3, 2), for q of shape (m, 2)."""
         q = np.atleast_2d(q)
         a1 = q[:, 0]
         a2 = q[:, 0] + q[:, 1]
@@ -101,7 +101,7 @@ class PlanarArmScene:
         return dist1, dist2, (e1x, e1y, e2x, e2y)
 
     def query(self, q: np.ndarray) -> SceneQuery:
-        """Validity and arm–obstacle distances for configurations (m, 2)."""
+        """Check validity and compute arm–obstacle distances for configurations (m, 2)."""
         q = np.atleast_2d(np.asarray(q, dtype=float))
         if self.n_obstacles == 0:
             return SceneQuery(np.ones(q.shape[0], bool), None, np.zeros((q.shape[0], 1, 0)))

@@ -68,7 +68,7 @@ class Scene(Protocol):
     has_arm_pair: bool
 
     def query(self, q: np.ndarray) -> SceneQuery:
-        """Validity and distances for configurations of shape (m, n)."""
+        """Check validity and compute distances for configurations of shape (m, n)."""
 
     def gradient(self, q: np.ndarray) -> SceneGradient:
-        """Distance gradients at one configuration of shape (n,)."""
+        """Compute the distance gradients at one configuration of shape (n,)."""

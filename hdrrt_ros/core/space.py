@@ -61,7 +61,7 @@ class ConfigurationSpace:
 
     @property
     def dim(self) -> int:
-        """Number of joints n."""
+        """Return the number of joints n."""
         return self.lower.size
 
     def contains(self, q: np.ndarray) -> np.ndarray | bool:
@@ -99,7 +99,7 @@ class ConfigurationSpace:
         return q_
 
     def full_space(self) -> 'PlanningSpace':
-        """The identity planning space: plan in the whole of C."""
+        """Return the identity planning space: plan in the whole of C."""
         n = self.dim
         return PlanningSpace(self, origin=np.zeros(n), basis=np.eye(n),
                              lower=self.lower, upper=self.upper, name='C')
@@ -145,7 +145,7 @@ class PlanningSpace:
 
     @property
     def dim(self) -> int:
-        """Dimension k of the planning coordinates."""
+        """Return the dimension k of the planning coordinates."""
         return self.basis.shape[1]
 
     def lift(self, x: np.ndarray) -> np.ndarray:

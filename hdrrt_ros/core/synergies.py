@@ -171,25 +171,25 @@ class ZeroOrderSynergies:
             raise NotFittedError('ZeroOrderSynergies is not fitted: call fit() first')
 
     def transform(self, q: np.ndarray) -> np.ndarray:
-        """⁰S coordinates c = (q − b) U of configurations (…, n)."""
+        """Map configurations (…, n) to ⁰S coordinates c = (q − b) U."""
         self._check_fitted()
         return (np.asarray(q, dtype=float) - self.barycenter_) @ self.axes_
 
     def inverse_transform(self, c: np.ndarray) -> np.ndarray:
-        """Configurations q = b + U c from ⁰S coordinates (…, k ≤ n)."""
+        """Map ⁰S coordinates (…, k ≤ n) back to configurations q = b + U c."""
         self._check_fitted()
         c = np.asarray(c, dtype=float)
         return self.barycenter_ + c @ self.axes_[:, :c.shape[-1]].T
 
     def in_box(self, q: np.ndarray) -> np.ndarray | bool:
-        """Whether configurations lie in B(⁰S_G)."""
+        """Tell whether configurations lie in B(⁰S_G)."""
         c = self.transform(q)
         inside = np.all(np.abs(c) <= self.box_half_widths_ + 1e-12, axis=-1)
         return bool(inside) if np.ndim(inside) == 0 else inside
 
     def subspace(self, configuration_space: ConfigurationSpace,
                  k: int | None = None) -> PlanningSpace:
-        """The planning subspace B_k: q = b + Σ_{j≤k} c_j u_j, c in the box.
+        """Return the planning subspace B_k: q = b + Σ_{j≤k} c_j u_j, c in the box.
 
         Parameters
         ----------
@@ -387,12 +387,12 @@ class SynergyCells:
 
     @property
     def n_joints(self) -> int:
-        """Dimension n of the configurations the cells describe."""
+        """Return the dimension n of the configurations the cells describe."""
         self._check_fitted()
         return self.zero_order_.barycenter_.size
 
     def locate(self, q: np.ndarray) -> np.ndarray:
-        """Cell index of each configuration (m, n), −1 outside B(⁰S_G)."""
+        """Return the cell index of each configuration (m, n), −1 outside B(⁰S_G)."""
         self._check_fitted()
         q = np.atleast_2d(np.asarray(q, dtype=float))
         c = self.zero_order_.transform(q)
@@ -414,7 +414,7 @@ class SynergyCells:
         return out
 
     def basis(self, q: np.ndarray) -> FirstOrderBasis | None:
-        """FOSBASIS(q) of Alg. 2 of [1]: the basis of q's cell, None outside the box."""
+        """Return FOSBASIS(q) of Alg. 2 of [1]: the basis of q's cell, None outside."""
         i = int(self.locate(np.asarray(q, dtype=float)[None])[0])
         return None if i < 0 else self.cells_[i][2]
 

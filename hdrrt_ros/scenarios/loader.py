@@ -171,18 +171,18 @@ class ConceptualScenario:
     cost_resolution: float
 
     def field(self) -> PotentialField:
-        """The potential field V(q) of Eq. (2) for this scenario."""
+        """Build the potential field V(q) of Eq. (2) for this scenario."""
         return PotentialField(self.demonstrations, self.q_goal, self.scene, self.field_params)
 
     def cost(self, field: PotentialField | None = None) -> MotionCost:
-        """The motion cost of Eq. (1) with the paper's straight-motion weights."""
+        """Build the motion cost of Eq. (1) with the paper's straight-motion weights."""
         return MotionCost.with_straight_motion_weights(
             field or self.field(), self.configuration_space, self.q_start, self.q_goal,
             resolution=self.cost_resolution)
 
     def problem(self, space: PlanningSpace | None = None,
                 cost: MotionCost | None = None) -> PlanningProblem:
-        """The planning problem (in C unless another planning space is given)."""
+        """Build the planning problem, in C unless another planning space is given."""
         return PlanningProblem(space or self.configuration_space.full_space(),
                                cost or self.cost(), self.q_start, self.q_goal)
 
@@ -209,7 +209,8 @@ def load_conceptual(path: str | Path | None = None) -> ConceptualScenario:
     if robot_type != 'planar_two_link':
         raise f.error('robot.type', f'expected "planar_two_link", got {robot_type!r}')
     names = f.get('robot.joint_names', ['q1', 'q2'])
-    if not (isinstance(names, list) and len(names) == 2 and all(isinstance(n, str) for n in names)):
+    if not (isinstance(names, list) and len(names) == 2
+            and all(isinstance(n, str) for n in names)):
         raise f.error('robot.joint_names', f'expected two names, got {names!r}')
     try:
         cs = ConfigurationSpace(f.vector('robot.joint_limits.lower', 2),

@@ -36,7 +36,7 @@ class PlannerStatus(enum.Enum):
 
     @property
     def solved(self) -> bool:
-        """True only for an exact solution."""
+        """Tell whether this status is an exact solution."""
         return self is PlannerStatus.EXACT_SOLUTION
 
 
@@ -99,7 +99,7 @@ class PlanningProblem:
 
     @property
     def configuration_space(self):
-        """The joint space C."""
+        """Return the joint space C."""
         return self.space.configuration_space
 
     def endpoints(self) -> tuple[np.ndarray, np.ndarray]:
@@ -213,6 +213,11 @@ class PlanResult:
     progress : list of ProgressSample
         Best cost over time (anytime planners).
     seed : int or None
+    message : str
+    tree_nodes : ndarray of shape (t, n) or None
+        Tree vertices lifted to C (for plots), when the planner exposes them.
+    tree_parents : ndarray of shape (t,) or None
+        Parent index of each vertex (−1 for the root).
     """
 
     status: PlannerStatus
@@ -230,15 +235,17 @@ class PlanResult:
     progress: list[ProgressSample] = field(default_factory=list)
     seed: int | None = None
     message: str = ''
+    tree_nodes: np.ndarray | None = None
+    tree_parents: np.ndarray | None = None
 
     @property
     def solved(self) -> bool:
-        """True when the run returned a collision-free path to the goal."""
+        """Tell whether the run returned a collision-free path to the goal."""
         return self.status.solved and self.path is not None
 
     @property
     def tree_growing_success(self) -> float | None:
-        """Valid extensions / attempted extensions (Table II of [1]); None if n/a."""
+        """Return valid / attempted extensions (Table II of [1]); None if n/a."""
         if self.extensions_attempted is None or self.extensions_valid is None:
             return None
         if self.extensions_attempted == 0:

@@ -34,7 +34,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 import logging
 import math
-
+from typing import Callable
 
 import numpy as np
 
@@ -42,7 +42,7 @@ from ..params import ParamsBase, param
 from .base import (PlannerStatus, PlanningProblem, PlanResult, ProgressCallback,
                    ProgressSample, Termination)
 
-__all__ = ['HdrrtStarParams', 'HdrrtStar']
+__all__ = ['HdrrtStarParams', 'HdrrtStar', 'csteer']
 
 _LOG = logging.getLogger(__name__)
 
@@ -131,6 +131,52 @@ def _rand_orth_norm(v: np.ndarray, rng: np.random.Generator) -> np.ndarray:
     r -= (r @ u) * u
     rn = np.linalg.norm(r)
     return r / rn if rn > 0.0 else np.zeros_like(v)
+
+
+def csteer(x_near: np.ndarray, x_rand: np.ndarray, x_goal: np.ndarray,
+           gradient: Callable[[np.ndarray], np.ndarray], weights: tuple[float, float, float],
+           step_size: float, gamma: float, rng: np.random.Generator) -> np.ndarray:
+    r"""CSTEER of Alg. 1 of [1]: extend x_near toward x_rand or down the cost.
+
+    .. math::
+
+        x_{new} = \begin{cases}
+          x_{near} + \min(ε, ‖x_{rand} − x_{near}‖)\,\mathrm{UNIT}(x_{rand} − x_{near})
+            & \text{with prob. } 1 − γ\\
+          x_{near} + \min(ε, ‖x_{goal} − x_{near}‖)\,\mathrm{UNIT}(x_{goal} − x_{near})
+            & γ\,ω_P / Σω \;(\text{minimises } c_P)\\
+          x_{near} − ε\,\mathrm{UNIT}(∇V(x_{near})) & γ\,ω_I / Σω \;(c_I)\\
+          x_{near} + ε\,\mathrm{RANDORTHNORM}(∇V(x_{near})) & γ\,ω_D / Σω \;(c_D)
+        \end{cases}
+
+    Parameters
+    ----------
+    x_near, x_rand, x_goal : ndarray of shape (d,)
+        Nearest node, random sample and goal, in planning coordinates.
+    gradient : callable
+        x ↦ ∇V at x in planning coordinates, shape (d,); called only for the
+        gradient steps.
+    weights : (float, float, float)
+        ω_P, ω_I, ω_D of Eq. (1).
+    step_size : float
+        ε [rad].
+    gamma : float
+        γ, the probability of a cost-descent step.
+    rng : numpy.random.Generator
+        Source of RAND01() and of the random orthogonal direction.
+    """
+    if rng.random() >= gamma:
+        d = x_rand - x_near
+        return x_near + min(step_size, float(np.linalg.norm(d))) * _unit(d)
+    w_p, w_i, w_d = weights
+    omega = (w_p + w_i + w_d) * rng.random()
+    if omega < w_p:
+        d = x_goal - x_near
+        return x_near + min(step_size, float(np.linalg.norm(d))) * _unit(d)
+    grad = gradient(x_near)
+    if omega < w_p + w_i:
+        return x_near - step_size * _unit(grad)
+    return x_near + step_size * _rand_orth_norm(grad, rng)
 
 
 class HdrrtStar:
@@ -237,23 +283,13 @@ class _Run:
                 return x
         return None
 
-    # -- CSTEER, Alg. 1 of [1] -------------------------------------------------
     def _csteer(self, x_near: np.ndarray, x_rand: np.ndarray) -> np.ndarray:
-        rng, eps = self.rng, self.eps
-        if rng.random() >= self.p.csteer_probability:
-            d = x_rand - x_near
-            return x_near + min(eps, float(np.linalg.norm(d))) * _unit(d)
-        omega = (self.w_p + self.w_i + self.w_d) * rng.random()
-        if omega < self.w_p:
-            d = self.x_goal - x_near
-            return x_near + min(eps, float(np.linalg.norm(d))) * _unit(d)
-        grad = self.space.project_gradient(
-            self.cost.field.gradient(self.space.lift(x_near)))
-        if omega < self.w_p + self.w_i:
-            x = x_near - eps * _unit(grad)
-        else:
-            x = x_near + eps * _rand_orth_norm(grad, rng)
-        return np.clip(x, self.space.lower, self.space.upper)
+        space = self.space
+        x = csteer(x_near, x_rand, self.x_goal,
+                   lambda x: space.project_gradient(self.cost.field.gradient(space.lift(x))),
+                   (self.w_p, self.w_i, self.w_d), self.eps, self.p.csteer_probability,
+                   self.rng)
+        return np.clip(x, space.lower, space.upper)
 
     # -- bookkeeping ----------------------------------------------------------
     def _update_best(self, iteration: int) -> None:
@@ -371,6 +407,8 @@ class _Run:
         result.extensions_valid = self.valid_ext
         result.progress = self.progress
         result.time_to_first_solution_s = self.first_solution_s
+        result.tree_nodes = self.space.lift(self.tree.x[:self.tree.size].copy())
+        result.tree_parents = self.tree.parent[:self.tree.size].copy()
         if self.goal_node < 0:
             cancelled = self.term.cancel is not None and self.term.cancel.is_set()
             result.status = PlannerStatus.CANCELLED if cancelled else PlannerStatus.TIMEOUT
@@ -387,5 +425,3 @@ class _Run:
         _LOG.debug('HD-RRT*: %s, cost %.4f, %d nodes, %.3f s', result.message,
                    result.cost, self.tree.size, result.planning_time_s)
         return result
-
-

@@ -1,0 +1,1 @@
+"""Console tools: benchmarks, tables and figures (ROS-free)."""

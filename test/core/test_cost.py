@@ -1,0 +1,82 @@
+"""Motion cost of Eq. (1) of [1]: numerical integration, weights and laws."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hdrrt_ros.core.cost import CostWeights, MotionCost
+from hdrrt_ros.core.errors import InvalidParameterError
+from hdrrt_ros.core.field import PotentialField
+from hdrrt_ros.core.planar import PlanarArmScene
+from hdrrt_ros.core.space import ConfigurationSpace
+
+
+@pytest.fixture()
+def open_cost():
+    """Build a field with no obstacles: V = V_goal + V_paths only."""
+    scene = PlanarArmScene([1.0, 0.8], [])
+    cs = ConfigurationSpace([-np.pi] * 2, [np.pi] * 2)
+    field = PotentialField([np.array([[-2.0, 0.0], [2.0, 0.0]])], np.array([2.0, 0.0]), scene)
+    return MotionCost(field, cs, resolution=0.01), field
+
+
+def test_straight_motion_weights_normalise_each_component(conceptual):
+    cost = conceptual.cost()
+    batch = cost.motions(conceptual.q_start[None], conceptual.q_goal[None])
+    np.testing.assert_allclose(batch.components[0] * cost.weights.as_array(), 1.0)
+    assert batch.cost[0] == pytest.approx(3.0)
+    assert not batch.valid[0]            # the straight motion collides
+
+
+def test_components_against_closed_forms(open_cost):
+    cost, field = open_cost
+    a, b = np.array([-1.0, 0.0]), np.array([1.0, 0.0])
+    comp = cost.motions(a[None], b[None]).components[0]
+    assert comp[0] == pytest.approx(2.0)
+    # along the demonstration V = V_goal, monotone decreasing toward the goal
+    s = np.linspace(0, 1, 20001)
+    v = field.value(a + s[:, None] * (b - a))
+    assert comp[1] == pytest.approx(np.trapezoid(v, dx=2.0 / 20000), rel=1e-5)
+    assert comp[2] == pytest.approx(abs(v[-1] - v[0]), rel=1e-9)
+
+
+def test_symmetry_additivity_and_identity(open_cost, rng):
+    cost, _ = open_cost
+    for _ in range(10):
+        a, b = rng.uniform(-2, 2, (2, 2))
+        fwd = cost.motions(a[None], b[None]).components[0]
+        back = cost.motions(b[None], a[None]).components[0]
+        np.testing.assert_allclose(fwd, back, rtol=1e-9, atol=1e-12)
+        mid = 0.5 * (a + b)
+        split = cost.motions(np.stack([a, mid]), np.stack([mid, b])).components.sum(axis=0)
+        np.testing.assert_allclose(split[0], fwd[0], rtol=1e-12)
+        np.testing.assert_allclose(split[1], fwd[1], rtol=1e-3)
+        assert split[2] >= fwd[2] - 1e-3 * max(fwd[2], 1e-9)   # total variation
+    assert cost.motions(a[None], a[None]).cost[0] == pytest.approx(0.0)
+
+
+def test_batch_equals_single_motions(conceptual, rng):
+    cost = conceptual.cost()
+    a = rng.uniform(-3, 3, (7, 2))
+    b = a + rng.normal(size=(7, 2)) * 0.3
+    batch = cost.motions(a, b)
+    for i in range(7):
+        one = cost.motions(a[i:i + 1], b[i:i + 1])
+        np.testing.assert_allclose(batch.components[i], one.components[0], rtol=1e-12)
+        assert batch.valid[i] == one.valid[0]
+
+
+def test_path_cost_and_lower_bound(conceptual, rng):
+    cost = conceptual.cost()
+    path = np.array([conceptual.q_start, [-1.0, 2.2], [1.0, 2.2], conceptual.q_goal])
+    pc = cost.path(path)
+    assert pc.length == pytest.approx(np.linalg.norm(np.diff(path, axis=0), axis=1).sum())
+    assert pc.cost >= cost.lower_bound(conceptual.q_start, conceptual.q_goal)
+    assert pc.unit_cost == pytest.approx(pc.cost / pc.length)
+
+
+def test_invalid_resolution():
+    with pytest.raises(InvalidParameterError, match='resolution'):
+        MotionCost(None, None, resolution=0.0)
+    assert CostWeights(1, 2, 3).as_array().tolist() == [1, 2, 3]
