@@ -40,6 +40,7 @@ import os
 import re
 import tempfile
 import time
+import traceback
 from types import ModuleType, TracebackType
 from typing import Any
 
@@ -125,7 +126,7 @@ class _OmplLog:
         return any(text in message for _, message in self.messages)
 
     def problems(self) -> list[str]:
-        """Captured warnings and errors, without their source locations."""
+        """Return the captured warnings and errors, without their source locations."""
         return [re.sub(r' \(at line .*\)$', '', text) for level, text in self.messages
                 if level in ('Warning', 'Error')]
 
@@ -150,8 +151,8 @@ class _Run:
 
 
 def _batched_motion_validator(ob: ModuleType, si: Any, problem: PlanningProblem,
-                              out: _Run) -> Any:
-    """An ``ob.MotionValidator`` checking a motion with one :meth:`MotionCost.motions` call.
+                              errors: list[BaseException]) -> Any:
+    """Build an ``ob.MotionValidator`` that checks a motion in one ``MotionCost.motions`` call.
 
     The validator keeps no Python reference to ``si`` (OMPL holds a raw
     pointer), so ``si`` → validator → Python makes no reference cycle.
@@ -165,14 +166,14 @@ def _batched_motion_validator(ob: ModuleType, si: Any, problem: PlanningProblem,
 
         def checkMotion(self, state_a: Any, state_b: Any) -> bool:  # noqa: N802 (OMPL API)
             """Whether the straight motion between the two states is valid."""
-            if out.error is not None:
+            if errors:
                 return False
             try:
                 q = lift(np.array([[state_a[i] for i in range(k)],
                                    [state_b[i] for i in range(k)]], dtype=float))
                 return bool(motions(q[:1], q[1:]).valid[0])
             except BaseException as err:  # re-raised after solve
-                out.error = err
+                errors.append(err)
                 return False
 
     return _MotionValidator(si)
@@ -236,8 +237,9 @@ class OmplPlanner:
     coordinates, without the connectors of a subspace), not the cost of
     Eq. (1), which is only computed for the returned path (``cost``).
     ``extensions_attempted`` / ``extensions_valid`` are None: OMPL planners
-    have no HD-RRT* extend step. ``planning_time_s`` covers the OMPL set-up,
-    solve and simplification, not the Eq. (1) evaluation.
+    have no HD-RRT* extend step. Times are read from the termination clock
+    (:meth:`Termination.elapsed`, as HD-RRT* does): ``planning_time_s`` ends
+    after the OMPL solve and simplification, before the Eq. (1) evaluation.
 
     *Status.* EXACT_SOLUTION only for an exact OMPL solution. An approximate
     solution (closest approach to the goal) yields TIMEOUT with the message
@@ -326,7 +328,6 @@ class OmplPlanner:
             Whatever the validity checker or ``progress_callback`` raised.
         """
         seed_used = self._check_seed(seed)
-        t0 = time.perf_counter()
         space = problem.space
         result = PlanResult(PlannerStatus.TIMEOUT, planner=self.name, space=space.name,
                             seed=seed_used)
@@ -347,7 +348,7 @@ class OmplPlanner:
                                   'PlanningSpace.including)')
             else:
                 continue
-            result.planning_time_s = time.perf_counter() - t0
+            result.planning_time_s = termination.elapsed()
             _LOG.debug('%s: %s', self.name, result.message)
             return result
         x_start = np.clip(x_start, space.lower, space.upper)
@@ -356,8 +357,8 @@ class OmplPlanner:
         _, _, ou = _import_ompl()
         with _OmplLog(ou) as log:
             ou.RNG.setSeed(seed_used)
-            run = self._run(problem, termination, x_start, x_goal, t0, progress_callback)
-        result.planning_time_s = time.perf_counter() - t0
+            run = self._run(problem, termination, x_start, x_goal, progress_callback)
+        result.planning_time_s = termination.elapsed()
         for level, text in log.messages:
             _LOG.debug('%s: OMPL %s: %s', self.name, level, text)
         if run.error is not None:
@@ -432,129 +433,144 @@ class OmplPlanner:
         return int(seed)
 
     def _run(self, problem: PlanningProblem, termination: Termination,
-             x_start: np.ndarray, x_goal: np.ndarray, t0: float,
+             x_start: np.ndarray, x_goal: np.ndarray,
              progress_callback: ProgressCallback | None) -> _Run:
         """Build the OMPL problem, solve it and copy the outcome into plain Python.
 
-        Every OMPL object is local to this call. The callables handed to OMPL
-        capture no OMPL object that holds them (such a cycle runs through
-        C++ and the garbage collector cannot break it); the termination
-        probe refers to the planner, which does not keep the probe.
+        Every OMPL object is local to this call and released before it
+        returns. The callables handed to OMPL capture no OMPL object that
+        holds them: such a cycle runs through C++, the garbage collector
+        cannot break it, and nanobind reports its objects as leaked at exit.
+        A Python error raised inside a callback is kept, OMPL is stopped, and
+        the error is returned in ``_Run.error``; its traceback reaches this
+        frame (the callbacks' caller), hence the explicit release.
         """
-        ob, og, ou = _import_ompl()
+        ob, og, _ = _import_ompl()
         out = _Run()
+        errors: list[BaseException] = []
         space = problem.space
         k = space.dim
         lift = space.lift
         states_valid = problem.cost.states_valid
+        optimizing = self.optimizing
+        counters = {'checks': 0, 'best': math.inf}
 
         def is_valid(state: Any) -> bool:
-            if out.error is not None:
+            if errors:
                 return False
             try:
                 x = np.fromiter((state[i] for i in range(k)), dtype=float, count=k)
                 return bool(states_valid(lift(x)[None])[0])
             except BaseException as err:  # re-raised after solve
-                out.error = err
+                errors.append(err)
                 return False
 
-        state_space = ob.RealVectorStateSpace(k)
-        bounds = ob.RealVectorBounds(k)
-        for i in range(k):
-            bounds.setLow(i, float(space.lower[i]))
-            bounds.setHigh(i, float(space.upper[i]))
-        state_space.setBounds(bounds)
-        si = ob.SpaceInformation(state_space)
-        si.setStateValidityChecker(is_valid)
-        # OMPL checks a motion at ceil(d / (fraction · maximum extent)) points;
-        # the maximum extent of a box is its diagonal ‖upper − lower‖.
-        extent = float(np.linalg.norm(space.upper - space.lower))
-        fraction = min(problem.cost.resolution / extent, 1.0 - 1e-9)
-        si.setStateValidityCheckingResolution(fraction)
-        if self.batch_motion_checks:
-            si.setMotionValidator(_batched_motion_validator(ob, si, problem, out))
-        si.setup()
-
-        start = state_space.allocState()
-        goal = state_space.allocState()
-        for i in range(k):
-            start[i] = float(x_start[i])
-            goal[i] = float(x_goal[i])
-        pdef = ob.ProblemDefinition(si)
-        pdef.setStartAndGoalStates(start, goal)
-        objective = ob.PathLengthOptimizationObjective(si)
-        if termination.stop_at_first_solution:
-            objective.setCostThreshold(objective.infiniteCost())
-        pdef.setOptimizationObjective(objective)
-
-        if self.planner_id == 'BITstar':
-            planner = og.BITstar(si, 'BITstar')
-        else:
-            planner = getattr(og, self.planner_id)(si)
-        if self.range_ is not None:
-            planner.setRange(self.range_)
-        planner.setProblemDefinition(pdef)
-        planner.setup()
-
-        optimizing = self.optimizing
-        state = {'checks': 0, 'best': math.inf}
-
         def record(iterations: int, cost: float) -> None:
-            now = time.perf_counter() - t0
+            now = termination.elapsed()
             if math.isnan(out.time_to_first_solution_s):
                 out.time_to_first_solution_s = now
-            state['best'] = cost
+            counters['best'] = cost
             sample = ProgressSample(now, iterations, cost)
             out.progress.append(sample)
             if progress_callback is not None:
                 progress_callback(sample)
 
         def stop() -> bool:
-            if out.error is not None:
+            if errors:
                 return True
             try:
-                iterations = planner.numIterations() if optimizing else state['checks']
+                iterations = planner.numIterations() if optimizing else counters['checks']
                 solved = False
                 if optimizing:
                     cost = planner.bestCost().value()
                     solved = math.isfinite(cost)
-                    if solved and cost < state['best']:
+                    if solved and cost < counters['best']:
                         record(iterations, cost)
                 done = termination.should_stop(iterations, solved)
                 if not done:
-                    state['checks'] += 1
+                    counters['checks'] += 1
                 return done
             except BaseException as err:  # re-raised after solve
-                out.error = err
+                errors.append(err)
                 return True
 
-        status = planner.solve(ob.PlannerTerminationCondition(stop))
-        solve_end = time.perf_counter() - t0
-        out.ompl_status = status.asString()
-        out.exact = bool(pdef.hasExactSolution())
-        out.approximate = bool(pdef.hasApproximateSolution())
-        out.iterations = int(planner.numIterations()) if optimizing else state['checks']
-        if out.approximate:
-            out.approximate_gap = float(pdef.getSolutionDifference())
-        if out.exact and out.error is None:
-            path = pdef.getSolutionPath()
-            out.path_length = float(path.length())
-            if optimizing:
-                final = planner.bestCost().value()
-                if math.isfinite(final) and final < state['best']:
-                    record(out.iterations, final)
-            if not out.progress:
-                record(out.iterations, out.path_length)
-            out.time_to_first_solution_s = min(out.time_to_first_solution_s, solve_end)
-            if self.simplify:
-                t_simplify = time.perf_counter()
-                og.PathSimplifier(si, None, objective).simplifyMax(path)
-                out.simplify_time_s = time.perf_counter() - t_simplify
-                out.simplified_length = float(path.length())
-            out.x_path = np.array([[s[i] for i in range(k)] for s in path.getStates()],
-                                  dtype=float).reshape(-1, k)
-        if self.planner_id != 'BITstar':
-            data = ob.PlannerData(si)
-            planner.getPlannerData(data)
-            out.tree_size = int(data.numVertices())
-        return out
+        state_space = bounds = si = start = goal = pdef = objective = None
+        planner = status = path = data = None
+        try:
+            state_space = ob.RealVectorStateSpace(k)
+            bounds = ob.RealVectorBounds(k)
+            for i in range(k):
+                bounds.setLow(i, float(space.lower[i]))
+                bounds.setHigh(i, float(space.upper[i]))
+            state_space.setBounds(bounds)
+            si = ob.SpaceInformation(state_space)
+            si.setStateValidityChecker(is_valid)
+            # OMPL checks a motion at ceil(d / (fraction · maximum extent))
+            # points; the maximum extent of a box is its diagonal ‖upper − lower‖.
+            extent = float(np.linalg.norm(space.upper - space.lower))
+            fraction = min(problem.cost.resolution / extent, 1.0 - 1e-9)
+            si.setStateValidityCheckingResolution(fraction)
+            if self.batch_motion_checks:
+                si.setMotionValidator(_batched_motion_validator(ob, si, problem, errors))
+            si.setup()
+
+            start = state_space.allocState()
+            goal = state_space.allocState()
+            for i in range(k):
+                start[i] = float(x_start[i])
+                goal[i] = float(x_goal[i])
+            pdef = ob.ProblemDefinition(si)
+            pdef.setStartAndGoalStates(start, goal)
+            objective = ob.PathLengthOptimizationObjective(si)
+            if termination.stop_at_first_solution:
+                # isSatisfied(c) is c < threshold: any finite cost ends the run.
+                objective.setCostThreshold(objective.infiniteCost())
+            pdef.setOptimizationObjective(objective)
+
+            if self.planner_id == 'BITstar':
+                planner = og.BITstar(si, 'BITstar')
+            else:
+                planner = getattr(og, self.planner_id)(si)
+            if self.range_ is not None:
+                planner.setRange(self.range_)
+            planner.setProblemDefinition(pdef)
+            planner.setup()
+
+            status = planner.solve(ob.PlannerTerminationCondition(stop))
+            solve_end = termination.elapsed()
+            if errors:
+                out.error = errors[0]
+                errors.clear()
+                traceback.clear_frames(out.error.__traceback__)
+                return out
+            out.ompl_status = status.asString()
+            out.exact = bool(pdef.hasExactSolution())
+            out.approximate = bool(pdef.hasApproximateSolution())
+            out.iterations = int(planner.numIterations()) if optimizing else counters['checks']
+            if out.approximate:
+                out.approximate_gap = float(pdef.getSolutionDifference())
+            if out.exact:
+                path = pdef.getSolutionPath()
+                out.path_length = float(path.length())
+                if optimizing:
+                    final = planner.bestCost().value()
+                    if math.isfinite(final) and final < counters['best']:
+                        record(out.iterations, final)
+                if not out.progress:
+                    record(out.iterations, out.path_length)
+                out.time_to_first_solution_s = min(out.time_to_first_solution_s, solve_end)
+                if self.simplify:
+                    t_simplify = time.perf_counter()
+                    og.PathSimplifier(si, None, objective).simplifyMax(path)
+                    out.simplify_time_s = time.perf_counter() - t_simplify
+                    out.simplified_length = float(path.length())
+                out.x_path = np.array([[s[i] for i in range(k)] for s in path.getStates()],
+                                      dtype=float).reshape(-1, k)
+            if self.planner_id != 'BITstar':
+                data = ob.PlannerData(si)
+                planner.getPlannerData(data)
+                out.tree_size = int(data.numVertices())
+            return out
+        finally:
+            state_space = bounds = si = start = goal = pdef = objective = None
+            planner = status = path = data = None
