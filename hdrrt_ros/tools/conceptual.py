@@ -195,7 +195,8 @@ def _parser() -> argparse.ArgumentParser:
         p.add_argument('--time-limit', type=float, default=time_limit,
                        help='budget per run [s]')
         p.add_argument('--jobs', type=int, default=None, help='parallel processes (all cores)')
-        p.add_argument('--seed0', type=int, default=0, help='seed of run 0 (run i: seed0 + i)')
+        p.add_argument('--seed0', type=int, default=1,
+                       help='seed of run 0 (run i: seed0 + i; OMPL needs seeds >= 1)')
         p.add_argument('--out', default='results/conceptual', help='output folder')
 
     p = sub.add_parser('table', help='reproduce Table I')
@@ -211,7 +212,7 @@ def _parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_bench)
     p = sub.add_parser('figure', help='Fig. 5: field, demonstrations, tree, solution')
     p.add_argument('--scenario', default=None)
-    p.add_argument('--seed', type=int, default=0)
+    p.add_argument('--seed', type=int, default=1)
     p.add_argument('--time-limit', type=float, default=10.0)
     p.add_argument('--out', default='results/conceptual')
     p.set_defaults(func=cmd_figure)

@@ -297,11 +297,12 @@ class _Run:
             return
         c = float(self.tree.cost[self.goal_node])
         if c < self.best_cost - 1e-12:
+            now = self.term.elapsed()
             if not math.isfinite(self.best_cost):
-                self.first_solution_s = self.term.elapsed()
+                self.first_solution_s = now
             self.best_cost = c
             self.best_branch = self.tree.branch(self.goal_node)
-            self.progress.append(ProgressSample(self.term.elapsed(), iteration, c))
+            self.progress.append(ProgressSample(now, iteration, c))
 
     def _extend(self, x_rand: np.ndarray) -> None:
         """One extension: CSTEER, choose parent, rewire (lazy, exact).

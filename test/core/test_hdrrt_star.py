@@ -1,0 +1,167 @@
+"""HD-RRT* (Sec. IV-B of [1]) and CSTEER (Alg. 1) on the conceptual example."""
+
+from __future__ import annotations
+
+import dataclasses
+import threading
+
+import numpy as np
+import pytest
+
+from hdrrt_ros.core.errors import InvalidParameterError, InvalidProblemError
+from hdrrt_ros.core.planners.base import (PlannerStatus, PlanningProblem, ProblemDefect,
+                                          Termination)
+from hdrrt_ros.core.planners.hdrrt_star import HdrrtStar, HdrrtStarParams, csteer
+from hdrrt_ros.core.space import PlanningSpace
+from hdrrt_ros.core.synergies import ZeroOrderSynergies
+
+from conftest import densely_valid
+
+
+def test_csteer_step_lengths_and_orthogonality(rng):
+    x_near = np.array([0.0, 0.0, 0.0])
+    x_goal = np.array([1.0, 0.0, 0.0])
+    grad = np.array([0.3, -0.4, 1.2])
+    eps = 0.2
+    counts = {'rand': 0, 'goal': 0, 'descent': 0, 'orth': 0}
+    for _ in range(4000):
+        x_rand = rng.normal(size=3) * 2
+        x = csteer(x_near, x_rand, x_goal, lambda _: grad, (1.0, 2.0, 3.0), eps, 0.5, rng)
+        step = x - x_near
+        assert np.linalg.norm(step) == pytest.approx(min(eps, np.linalg.norm(x_rand)))
+        if np.allclose(step / np.linalg.norm(step), x_rand / np.linalg.norm(x_rand)):
+            counts['rand'] += 1
+        elif np.allclose(step, eps * x_goal):
+            counts['goal'] += 1
+        elif np.allclose(step, -eps * grad / np.linalg.norm(grad)):
+            counts['descent'] += 1
+        else:
+            assert step @ grad == pytest.approx(0.0, abs=1e-12)       # RANDORTHNORM
+            counts['orth'] += 1
+    # probabilities 1 − γ and γ·ω_Γ/Σω: 0.5, 0.5/6, 1/6, 1/4
+    assert counts['rand'] / 4000 == pytest.approx(0.5, abs=0.03)
+    assert counts['goal'] / 4000 == pytest.approx(0.5 / 6, abs=0.02)
+    assert counts['descent'] / 4000 == pytest.approx(1 / 6, abs=0.025)
+    assert counts['orth'] / 4000 == pytest.approx(0.25, abs=0.03)
+    # a short way to the goal is not overshot; UNIT(0) = 0 leaves x_near unchanged
+    near_goal = x_goal - [0.05, 0, 0]
+    hits = [csteer(near_goal, near_goal, x_goal, lambda _: grad, (1.0, 0, 0), eps, 1.0, rng)
+            for _ in range(5)]
+    np.testing.assert_allclose(hits, [x_goal] * 5)
+    same = csteer(x_near, x_near, x_goal, lambda _: np.zeros(3), (0, 1.0, 0), eps, 1.0, rng)
+    np.testing.assert_array_equal(same, x_near)
+
+
+@pytest.mark.parametrize('seed', [0, 1, 2, 3])
+def test_paths_are_collision_free_and_reach_the_goal(conceptual, seed):
+    problem = conceptual.problem()
+    result = HdrrtStar(conceptual.planner_params).solve(
+        problem, Termination(time_limit_s=10.0, max_iterations=2500), seed=seed)
+    assert result.status is PlannerStatus.EXACT_SOLUTION
+    np.testing.assert_array_equal(result.path[0], conceptual.q_start)
+    np.testing.assert_array_equal(result.path[-1], conceptual.q_goal)
+    assert densely_valid(result.path, problem.cost)
+    assert result.cost == pytest.approx(problem.cost.path(result.path).cost)
+    assert 0.0 < result.tree_growing_success <= 1.0
+    assert result.iterations == 2500 or result.planning_time_s >= 10.0
+    costs = [p.best_cost for p in result.progress]
+    assert costs == sorted(costs, reverse=True)      # anytime: best cost only improves
+    assert result.time_to_first_solution_s == pytest.approx(result.progress[0].time_s)
+
+
+def test_cost_not_worse_than_rrt(conceptual):
+    from hdrrt_ros.core.planners.ompl_baselines import OmplPlanner
+    problem = conceptual.problem()
+    ours = [HdrrtStar(conceptual.planner_params).solve(
+        problem, Termination(max_iterations=2500), seed=s).cost for s in range(3)]
+    rrt = [OmplPlanner('RRT').solve(problem, Termination(time_limit_s=2.0)) for _ in range(3)]
+    assert all(r.solved for r in rrt)
+    assert np.median(ours) <= min(r.cost for r in rrt)
+
+
+def test_same_seed_same_path(conceptual):
+    problem = conceptual.problem()
+    planner = HdrrtStar(conceptual.planner_params)
+    a = planner.solve(problem, Termination(max_iterations=800), seed=42)
+    b = planner.solve(problem, Termination(max_iterations=800), seed=42)
+    c = planner.solve(problem, Termination(stop_at_first_solution=True, time_limit_s=30),
+                      seed=42)
+    d = planner.solve(problem, Termination(stop_at_first_solution=True, time_limit_s=30),
+                      seed=42)
+    np.testing.assert_array_equal(a.path, b.path)
+    np.testing.assert_array_equal(c.path, d.path)
+    assert a.seed == 42 and c.iterations == d.iterations
+    other = planner.solve(problem, Termination(max_iterations=800), seed=43)
+    assert other.path is None or not np.array_equal(other.path, a.path)
+
+
+def test_planning_in_a_synergy_subspace(conceptual):
+    """B_k of demonstrations lying along a line: k = 1 plus the two connectors."""
+    q_s, q_g = np.array([-2.0, 2.4]), np.array([0.6, 2.6])
+    demo = np.linspace(q_s + [0.0, -0.2], q_g + [0.0, -0.2], 60)
+    demo += np.random.default_rng(0).normal(scale=0.01, size=demo.shape)
+    zo = ZeroOrderSynergies().fit(demo)
+    assert zo.n_components_ == 1
+    space = zo.subspace(conceptual.configuration_space)
+    field = type(conceptual.field())([demo], q_g, conceptual.scene)
+    cost = type(conceptual.cost())(field, conceptual.configuration_space, resolution=0.05)
+    problem = PlanningProblem(space, cost, q_s, q_g)
+    result = HdrrtStar(HdrrtStarParams(step_size=0.2)).solve(
+        problem, Termination(max_iterations=400), seed=0)
+    assert result.solved and result.space == 'B_1'
+    assert densely_valid(result.path, cost)
+    inner = result.path[1:-1]
+    # every inner waypoint lies on the affine line b + c u₁
+    np.testing.assert_allclose(space.lift(space.project(inner)), inner, atol=1e-9)
+
+
+def test_cancel_and_budgets(conceptual):
+    problem = conceptual.problem()
+    cancel = threading.Event()
+    cancel.set()
+    r = HdrrtStar().solve(problem, Termination(cancel=cancel), seed=0)
+    assert r.status is PlannerStatus.CANCELLED and r.iterations == 0
+    r = HdrrtStar().solve(problem, Termination(time_limit_s=0.05), seed=0)
+    assert r.status in (PlannerStatus.TIMEOUT, PlannerStatus.EXACT_SOLUTION)
+    assert r.planning_time_s < 1.0
+    with pytest.raises(InvalidProblemError, match='never ends'):
+        Termination()
+    with pytest.raises(InvalidProblemError, match='time_limit_s'):
+        Termination(time_limit_s=-1)
+
+
+def test_invalid_problems_name_the_defect(conceptual):
+    cost = conceptual.cost()
+    space = conceptual.configuration_space.full_space()
+    line = np.linspace(conceptual.q_start, conceptual.q_goal, 200)
+    in_collision = line[np.flatnonzero(~conceptual.scene.query(line).valid)[0]]
+    cases = [([9.0, 0.0], conceptual.q_goal, ProblemDefect.START_INVALID, 'outside its limits'),
+             ([np.nan, 0.0], conceptual.q_goal, ProblemDefect.START_INVALID, 'non-finite'),
+             ([0.0], conceptual.q_goal, ProblemDefect.START_INVALID, 'expected 2'),
+             (in_collision, conceptual.q_goal, ProblemDefect.START_IN_COLLISION, 'collision'),
+             (conceptual.q_start, in_collision, ProblemDefect.GOAL_IN_COLLISION, 'collision')]
+    for q_s, q_g, defect, text in cases:
+        with pytest.raises(InvalidProblemError, match=text) as info:
+            PlanningProblem(space, cost, q_s, q_g)
+        assert info.value.defect is defect
+
+
+def test_parameters_are_validated():
+    with pytest.raises(InvalidParameterError, match='goal_bias'):
+        HdrrtStarParams(goal_bias=1.5)
+    with pytest.raises(InvalidParameterError, match='max_rejections'):
+        HdrrtStarParams(max_rejections=2.5)
+    with pytest.raises(InvalidParameterError, match='unknown parameter'):
+        HdrrtStarParams.from_mapping({'gamma': 0.1})
+    p = dataclasses.replace(HdrrtStarParams(), step_size=0.3)
+    assert p.step_size == 0.3 and p.goal_bias == 0.05 and p.csteer_probability == 0.1
+
+
+def test_start_equals_goal_projection_in_a_subspace(conceptual):
+    space = PlanningSpace(conceptual.configuration_space, origin=conceptual.q_start,
+                          basis=np.array([[1.0], [0.0]]), lower=[-1.0], upper=[1.0],
+                          name='B_1')
+    q_g = conceptual.q_start + np.array([0.0, 0.1])       # same projection as the start
+    problem = PlanningProblem(space, conceptual.cost(), conceptual.q_start, q_g)
+    r = HdrrtStar().solve(problem, Termination(max_iterations=10), seed=0)
+    assert r.solved and r.path.shape[0] == 2
