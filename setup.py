@@ -9,8 +9,7 @@ package_name = 'hdrrt_ros'
 
 
 def tree(folder):
-    """
-    Return data_files entries installing every file under folder.
+    """Return data_files entries installing every file under folder.
 
     Subfolders are kept: ``config/a/b.yaml`` is installed to
     ``share/hdrrt_ros/config/a/b.yaml``. A missing folder yields nothing.
