@@ -13,8 +13,10 @@ robot:
   joint_limits:
     lower: [-3.14159265, -3.14159265]
     upper: [3.14159265, 3.14159265]
+# Only the second link reaches the obstacles: link 1 (1.05 m with its radius)
+# clears each by >= 4 cm, so no contact set spans a whole joint range.
 obstacles:
-  - {name: upper, center: [0.0, 1.3], radius: 0.25}
+  - {name: upper, center: [0.0, 1.4], radius: 0.25}
   - {name: right, center: [1.2, -0.6], radius: 0.25}
   - {name: lower_left, center: [-1.1, -0.9], radius: 0.3}
 demonstrations:

@@ -9,10 +9,17 @@ r"""Motion cost of Eq. (1) of [1], integrated numerically.
 Each straight motion is split into pieces no longer than the resolution δ;
 V is evaluated at the piece ends (one batched scene query for every motion of
 a call) and per piece c_P += length, c_I += ½(V_a + V_b)·length (trapezoid
-rule) and c_D += |V_b − V_a| (total variation). The same points decide
-validity: a motion is valid when every point is inside the joint limits and
-collision-free. Weights follow the paper's rule ω_Γ = 1 / c_Γ(q_start, q_goal)
-of the straight start→goal motion.
+rule) and c_D += |V_b − V_a| (total variation). Weights follow the paper's
+rule ω_Γ = 1 / c_Γ(q_start, q_goal) of the straight start→goal motion.
+
+Validity: a motion is valid when every point is inside the joint limits and
+collision-free, and, when the scene gives clearances c and a displacement
+bound K (‖Δp‖ ≤ K‖Δq‖ for every point of the robot), every piece of length h
+is *certified*: c_a + c_b > K h guarantees that no configuration between its
+ends touches anything (each is within reach of one end's clearance). Pieces
+that cannot be certified are subdivided, in batched scene queries, down to
+δ/64; what is still uncertain then counts as invalid. So a thin C-obstacle
+between two sample points is never skipped, unlike a plain discrete check.
 
 References
 ----------
@@ -99,10 +106,14 @@ class MotionCost:
     weights : CostWeights, optional
         ω_P, ω_I, ω_D. Use :meth:`with_straight_motion_weights` for the
         paper's rule.
+    certify : bool
+        Certify motions with clearances (when the scene offers them);
+        ``False`` gives a plain discrete check at the resolution.
     """
 
     def __init__(self, field: PotentialField, configuration_space: ConfigurationSpace, *,
-                 resolution: float = 0.05, weights: CostWeights | None = None) -> None:
+                 resolution: float = 0.05, weights: CostWeights | None = None,
+                 certify: bool = True) -> None:
         if not (np.isfinite(resolution) and resolution > 0):
             raise InvalidParameterError(f'resolution={resolution!r}: expected > 0 rad')
         self.field = field
@@ -111,6 +122,8 @@ class MotionCost:
         self.weights = weights or CostWeights(1.0, 1.0, 1.0)
         self._w = self.weights.as_array()
         self.scene_points = 0   # number of configurations sent to the scene
+        bound = getattr(field.scene, 'displacement_bound', None) if field is not None else None
+        self._bound = float(bound) if certify and bound is not None else None
 
     @classmethod
     def with_straight_motion_weights(cls, field: PotentialField,
@@ -162,8 +175,15 @@ class MotionCost:
         points = q_from[owner] + frac[:, None] * delta[owner]
         evaluation = self.field.evaluate(points)
         self.scene_points += points.shape[0]
-        ok = evaluation.valid & self.space.contains(points)
+        # the joint-limit box is convex: a motion is inside iff both ends are
+        inside = self.space.contains(q_from) & self.space.contains(q_to)
+        ok = evaluation.valid & inside[owner]
         valid = np.logical_and.reduceat(ok, offsets)
+        if self._bound is not None and evaluation.clearance is not None:
+            a = np.flatnonzero(np.r_[owner[1:] == owner[:-1], False])   # piece starts
+            failed = self._uncertified(points, evaluation.clearance, ok, a,
+                                       (length / pieces)[owner[a]])
+            valid[owner[a[failed]]] = False
         v = evaluation.value
         # c_I: trapezoid rule, piece length × (Σ V − ½ (V_first + V_last))
         c_i = (length / pieces) * (np.add.reduceat(v, offsets)
@@ -184,11 +204,71 @@ class MotionCost:
         evaluation = self.field.evaluate(points)
         self.scene_points += pieces + 1
         v = evaluation.value
-        valid = bool(evaluation.valid.all()) and bool(self.space.contains(points).all())
+        ok = evaluation.valid
+        valid = bool(ok.all()) and self.space.contains(q_from) and \
+            self.space.contains(q_from + delta)
+        if valid and self._bound is not None and evaluation.clearance is not None:
+            a = np.arange(pieces)
+            valid = not self._uncertified(points, evaluation.clearance, ok, a,
+                                          np.full(pieces, length / pieces)).any()
         c_i = (length / pieces) * (float(v.sum()) - 0.5 * (v[0] + v[-1]))
         c_d = float(np.abs(np.diff(v)).sum())
         comp = np.array([[length, c_i, c_d]])
         return MotionBatch(comp, comp @ self._w, np.array([valid]))
+
+    def _uncertified(self, points: np.ndarray, clearance: np.ndarray, ok: np.ndarray,
+                     a: np.ndarray, h: np.ndarray) -> np.ndarray:
+        """Pieces (points[a], points[a + 1]) between free ends that cannot be certified.
+
+        A piece of length h is certified free when c_a + c_b > K h. Others are
+        split, in one batched scene query per round, into sub-pieces short
+        enough to be certified by their ends' clearances
+        (h' ≈ (c_a + c_b) / 2K, at least δ/64), until every sub-piece is
+        certified or found in collision; a sub-piece still uncertain at
+        δ/64 is reported as failed (conservative).
+        """
+        bound = self._bound
+        both = ok[a] & ok[a + 1]
+        unsure = both & (clearance[a] + clearance[a + 1] <= bound * h)
+        failed = np.zeros(a.size, dtype=bool)
+        if not unsure.any():
+            return failed
+        piece = np.flatnonzero(unsure)
+        qa, qb = points[a[piece]], points[a[piece] + 1]
+        ca, cb, hh = clearance[a[piece]], clearance[a[piece] + 1], h[piece]
+        min_h = self.resolution / 64.0
+        while piece.size:
+            # number of sub-pieces: enough for the ends' clearances, at most down to δ/64
+            target = np.maximum(0.5 * (ca + cb) / bound, min_h)
+            n_sub = np.minimum(np.ceil(hh / target), np.ceil(hh / min_h)).astype(np.intp)
+            n_sub = np.maximum(n_sub, 2)
+            owner = np.repeat(np.arange(piece.size), n_sub + 1)
+            first = np.cumsum(n_sub + 1) - (n_sub + 1)
+            frac = (np.arange(owner.size) - first[owner]) / n_sub[owner]
+            pts = qa[owner] + frac[:, None] * (qb - qa)[owner]
+            inner = (frac > 0.0) & (frac < 1.0)
+            sq = self.field.scene.query(pts[inner])
+            self.scene_points += int(inner.sum())
+            ok_p = np.ones(owner.size, dtype=bool)
+            ok_p[inner] = sq.valid                      # inside the limits: convex box
+            clear = np.empty(owner.size)
+            clear[inner] = sq.clearance
+            ends = first + n_sub
+            clear[first], clear[ends] = ca, cb
+            hit = ~np.logical_and.reduceat(ok_p, first)
+            failed[piece[hit]] = True
+            # sub-pieces k → k + 1 of pieces that are still alive
+            sub_a = np.flatnonzero(np.r_[owner[1:] == owner[:-1], False])
+            sub_h = (hh / n_sub)[owner[sub_a]]
+            open_ = ~hit[owner[sub_a]] & (clear[sub_a] + clear[sub_a + 1] <= bound * sub_h)
+            too_fine = open_ & (sub_h <= min_h * (1 + 1e-9))
+            failed[piece[owner[sub_a[too_fine]]]] = True
+            open_ &= ~too_fine & ~failed[piece[owner[sub_a]]]
+            sub = sub_a[open_]
+            piece = piece[owner[sub]]
+            qa, qb = pts[sub], pts[sub + 1]
+            ca, cb, hh = clear[sub], clear[sub + 1], sub_h[open_]
+        return failed
 
     def path(self, path: np.ndarray) -> PathCost:
         """Cost of a piecewise-linear path given as waypoints (p, n)."""

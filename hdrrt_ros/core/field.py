@@ -55,10 +55,13 @@ class FieldEvaluation:
         V(q) of Eq. (2), with colliding pairs taken at distance 0.
     valid : ndarray of shape (m,), bool
         Whether each configuration is collision-free (scene only).
+    clearance : ndarray of shape (m,) or None
+        The scene's minimum distance over its collision pairs [m].
     """
 
     value: np.ndarray
     valid: np.ndarray
+    clearance: np.ndarray | None = None
 
 
 def _check_demonstrations(demonstrations: Sequence[np.ndarray], n: int) -> list[np.ndarray]:
@@ -157,7 +160,7 @@ class Polylines:
             Distances [rad].
         """
         qa = q @ self.d_t - self.a_d                                 # (q − a)·D
-        t = np.clip(qa * self.inv_dd, 0.0, 1.0)
+        t = np.minimum(np.maximum(qa * self.inv_dd, 0.0), 1.0)   # np.clip is slower here
         sq = np.einsum('ij,ij->i', q, q)[:, None] - 2.0 * (q @ self.a_t) + self.aa \
             - t * (2.0 * qa - t * self.dd)
         if self.n_paths == 1:
@@ -213,7 +216,7 @@ class PotentialField:
         p = self.params
         diff = q - self.q_goal
         # V_goal = λ_goal (1 − exp(−σ_goal ‖q − q_goal‖²)), Eq. (3)
-        v = p.goal_strength * (1.0 - np.exp(-p.goal_diffusion * np.einsum('ij,ij->i', diff, diff)))
+        v = p.goal_strength * (1.0 - np.exp(-p.goal_diffusion * (diff * diff).sum(axis=1)))
         if self.n_paths:
             d = self._polylines.distances(q)
             # V_paths = Σ_i λ_i/|P| (1 − exp(−σ_i d(q, P_i)²)), Eq. (4)
@@ -240,7 +243,8 @@ class PotentialField:
         if q.ndim != 2:
             q = np.atleast_2d(np.asarray(q, dtype=float))
         sq = self.scene.query(q)
-        return FieldEvaluation(self._goal_and_paths(q) + self._repulsive(sq), sq.valid)
+        return FieldEvaluation(self._goal_and_paths(q) + self._repulsive(sq), sq.valid,
+                               sq.clearance)
 
     def value(self, q: np.ndarray) -> np.ndarray | float:
         """V(q) for one configuration (n,) → float, or a batch (m, n) → (m,)."""

@@ -62,6 +62,12 @@ class PlanarArmScene:
         self.base = np.asarray(base, dtype=float).reshape(2)
         self.link_radius = float(link_radius)
         self.n_obstacles = obs.shape[0]
+        self._c_rel_base = (obs[:, 0] - self.base[0]) + 1j * (obs[:, 1] - self.base[1])
+        self._inv_l1sq = 1.0 / lengths[0] ** 2
+        self._inv_l2sq = 1.0 / lengths[1] ** 2
+        self._reach_r = obs[:, 2] + float(link_radius)
+        # a point of link 2 moves by ≤ (l1 + l2)|Δq1| + l2|Δq2| ≤ ‖(l1 + l2, l2)‖ ‖Δq‖
+        self.displacement_bound = float(np.hypot(lengths.sum(), lengths[1]))
 
     def joint_positions(self, q: np.ndarray) -> np.ndarray:
         """Return base, elbow and tip positions, shape (m, 3, 2), for q of shape (m, 2)."""
@@ -74,41 +80,34 @@ class PlanarArmScene:
         return np.stack([p0, p1, p2], axis=1)
 
     def _link_distances(self, q: np.ndarray):
-        """Distances (m, 2 links, n_obs) and the closest points on the links.
+        """Distances (m, n_obs) of each link and the witness vectors p − c.
 
-        Written per coordinate on (m, n_obs) arrays: the batches are small,
-        and numpy's per-call overhead dominates stacked (…, 2) arrays.
+        Planar points are complex numbers: a link of length l at absolute
+        angle θ is l·e^{iθ}; the batches are small, so fewer numpy calls
+        matter more than array sizes.
         """
         l1, l2 = self.link_lengths
-        a1 = q[:, 0:1]
-        a12 = a1 + q[:, 1:2]
-        bx, by = self.base
-        p1x = bx + l1 * np.cos(a1)
-        p1y = by + l1 * np.sin(a1)
-        d2x = l2 * np.cos(a12)
-        d2y = l2 * np.sin(a12)
-        cx = self.obstacle_circles[:, 0]
-        cy = self.obstacle_circles[:, 1]
-        r = self.obstacle_circles[:, 2] + self.link_radius
-        # link 1 from the base: t = clip(((c − a)·D) / |D|², 0, 1)
-        d1x, d1y = p1x - bx, p1y - by
-        t1 = np.clip(((cx - bx) * d1x + (cy - by) * d1y) / (l1 * l1), 0.0, 1.0)
-        e1x, e1y = bx + t1 * d1x - cx, by + t1 * d1y - cy
-        t2 = np.clip(((cx - p1x) * d2x + (cy - p1y) * d2y) / (l2 * l2), 0.0, 1.0)
-        e2x, e2y = p1x + t2 * d2x - cx, p1y + t2 * d2y - cy
-        dist1 = np.sqrt(e1x * e1x + e1y * e1y) - r
-        dist2 = np.sqrt(e2x * e2x + e2y * e2y) - r
-        return dist1, dist2, (e1x, e1y, e2x, e2y)
+        z1 = l1 * np.exp(1j * q[:, 0:1])                    # base → elbow, (m, 1)
+        z2 = z1 * (l2 / l1) * np.exp(1j * q[:, 1:2])        # elbow → tip
+        rel0 = self._c_rel_base                             # c − base, (o,)
+        # link 1: t = clip(Re((c − a) conj(D)) / |D|², 0, 1), e = a + tD − c
+        t1 = np.minimum(np.maximum((rel0 * z1.conj()).real * self._inv_l1sq, 0.0), 1.0)
+        e1 = t1 * z1 - rel0
+        rel1 = rel0 - z1                                    # c − elbow, (m, o)
+        t2 = np.minimum(np.maximum((rel1 * z2.conj()).real * self._inv_l2sq, 0.0), 1.0)
+        e2 = t2 * z2 - rel1
+        return np.abs(e1) - self._reach_r, np.abs(e2) - self._reach_r, (e1, e2)
 
     def query(self, q: np.ndarray) -> SceneQuery:
         """Check validity and compute arm–obstacle distances for configurations (m, 2)."""
         q = np.atleast_2d(np.asarray(q, dtype=float))
         if self.n_obstacles == 0:
-            return SceneQuery(np.ones(q.shape[0], bool), None, np.zeros((q.shape[0], 1, 0)))
+            m = q.shape[0]
+            return SceneQuery(np.ones(m, bool), None, np.zeros((m, 1, 0)), np.full(m, np.inf))
         dist1, dist2, _ = self._link_distances(q)
-        per_obstacle = np.minimum(dist1, dist2)             # (m, o): min over links
-        valid = per_obstacle.min(axis=1) > 0.0
-        return SceneQuery(valid, None, np.maximum(per_obstacle, 0.0)[:, None, :])
+        per_obstacle = np.maximum(np.minimum(dist1, dist2), 0.0)   # (m, o): min over links
+        clearance = per_obstacle.min(axis=1)
+        return SceneQuery(clearance > 0.0, None, per_obstacle[:, None, :], clearance)
 
     def gradient(self, q: np.ndarray) -> SceneGradient:
         """∂d(arm, O_j)/∂q at one configuration, shape (1, n_obs, 2)."""
@@ -116,13 +115,13 @@ class PlanarArmScene:
         grad = np.zeros((1, self.n_obstacles, 2))
         if self.n_obstacles == 0:
             return SceneGradient(None, grad)
-        dist1, dist2, (e1x, e1y, e2x, e2y) = self._link_distances(q)
+        dist1, dist2, (e1, e2) = self._link_distances(q)
         pts = self.joint_positions(q)[0]                    # base, elbow, tip
         centres = self.obstacle_circles[:, :2]
         for j in range(self.n_obstacles):
             on_second = dist2[0, j] < dist1[0, j]
-            diff = (np.array([e2x[0, j], e2y[0, j]]) if on_second
-                    else np.array([e1x[0, j], e1y[0, j]]))  # p − c
+            e = e2[0, j] if on_second else e1[0, j]
+            diff = np.array([e.real, e.imag])               # p − c
             norm = np.linalg.norm(diff)
             if norm == 0.0:
                 continue

@@ -35,11 +35,16 @@ class SceneQuery:
         d(L_q, R_q) [m]; ``None`` when the robot has a single arm.
     obstacles : ndarray of shape (m, n_arms, n_obstacles)
         d(A_q, O_j) [m], 0 when in contact.
+    clearance : ndarray of shape (m,) or None
+        Minimum distance over every collision pair checked [m] (0 in
+        contact); with the scene's ``displacement_bound`` it certifies whole
+        motions (see :class:`~hdrrt_ros.core.cost.MotionCost`).
     """
 
     valid: np.ndarray
     arms: np.ndarray | None
     obstacles: np.ndarray
+    clearance: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -66,6 +71,9 @@ class Scene(Protocol):
     n_arms: int
     n_obstacles: int
     has_arm_pair: bool
+    #: Upper bound K [m/rad] of how far any point of the robot's collision
+    #: model moves per unit of C-space motion, ‖Δp‖ ≤ K ‖Δq‖; None if unknown.
+    displacement_bound: float | None
 
     def query(self, q: np.ndarray) -> SceneQuery:
         """Check validity and compute distances for configurations of shape (m, n)."""

@@ -80,3 +80,24 @@ def test_invalid_resolution():
     with pytest.raises(InvalidParameterError, match='resolution'):
         MotionCost(None, None, resolution=0.0)
     assert CostWeights(1, 2, 3).as_array().tolist() == [1, 2, 3]
+
+
+def test_certified_motions_are_sound_and_tight(conceptual, rng):
+    """Certified valid ⇒ free at every point; free with margin ⇒ certified."""
+    cost = conceptual.cost()
+    plain = MotionCost(cost.field, conceptual.configuration_space, resolution=0.05,
+                       certify=False)
+    a = rng.uniform(-3, 3, (1500, 2))
+    b = np.clip(a + rng.normal(size=(1500, 2)) * 0.3, -3.14, 3.14)
+    cert = cost.motions(a, b).valid
+    s = np.linspace(0, 1, 1000)
+    dense, margin = [], []
+    for qa, qb in zip(a, b):
+        sq = conceptual.scene.query(qa + s[:, None] * (qb - qa))
+        dense.append(bool(sq.valid.all()))
+        margin.append(float(sq.clearance.min()))
+    dense, margin = np.array(dense), np.array(margin)
+    assert not np.any(cert & ~dense)
+    assert np.all(cert[dense & (margin > 1e-3)])
+    # the plain discrete check skips thin C-obstacle corners that the dense one finds
+    assert np.sum(plain.motions(a, b).valid & ~dense) >= np.sum(cert & ~dense)

@@ -269,7 +269,7 @@ class _Run:
             radius = self.p.solution_sample_radius * self.eps
             direction = _unit(rng.standard_normal(self.dim))
             x = centre + radius * rng.random() ** (1.0 / self.dim) * direction
-            return np.clip(x, self.space.lower, self.space.upper)
+            return np.minimum(np.maximum(x, self.space.lower), self.space.upper)
         if not self.p.node_rejection:
             return self.space.sample_uniform(rng)
         for _ in range(self.p.max_rejections):
@@ -289,7 +289,7 @@ class _Run:
                    lambda x: space.project_gradient(self.cost.field.gradient(space.lift(x))),
                    (self.w_p, self.w_i, self.w_d), self.eps, self.p.csteer_probability,
                    self.rng)
-        return np.clip(x, space.lower, space.upper)
+        return np.minimum(np.maximum(x, space.lower), space.upper)
 
     # -- bookkeeping ----------------------------------------------------------
     def _update_best(self, iteration: int) -> None:
