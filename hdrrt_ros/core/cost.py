@@ -68,12 +68,23 @@ class MotionBatch:
     cost : ndarray of shape (m,)
         Weighted cost c of Eq. (1).
     valid : ndarray of shape (m,), bool
-        Every interpolated point within limits and collision-free.
+        Every interpolated point within limits and collision-free and, once
+        certified, every piece between them too.
+    certified : bool
+        Whether ``valid`` already includes the certification of the pieces
+        (:meth:`MotionCost.motions` with ``certify=False`` defers it to
+        :meth:`MotionCost.certify`, for motions that turn out to matter).
     """
 
     components: np.ndarray
     cost: np.ndarray
     valid: np.ndarray
+    certified: bool = True
+    points: np.ndarray | None = None          # interpolated points, concatenated
+    clearance: np.ndarray | None = None       # their clearances (None: not certifiable)
+    offsets: np.ndarray | None = None         # first point of each motion
+    step: np.ndarray | None = None            # piece length of each motion
+    pieces: np.ndarray | None = None          # number of pieces of each motion
 
 
 @dataclass(frozen=True)
@@ -150,75 +161,89 @@ class MotionCost:
         return cls(field, configuration_space, resolution=resolution,
                    weights=CostWeights(*(float(x) for x in w)))
 
-    def motions(self, q_from: np.ndarray, q_to: np.ndarray) -> MotionBatch:
+    def motions(self, q_from: np.ndarray, q_to: np.ndarray, *,
+                certify: bool = True) -> MotionBatch:
         """Costs and validity of the straight motions q_from[i] → q_to[i].
 
         Parameters
         ----------
         q_from, q_to : ndarray of shape (m, n)
             Start and end configurations [rad].
+        certify : bool
+            Certify the pieces now. With ``False`` only the interpolated
+            points are checked and :meth:`certify` finishes the check for the
+            motions that are used (lazy collision checking).
         """
         q_from = np.atleast_2d(np.asarray(q_from, dtype=float))
         q_to = np.atleast_2d(np.asarray(q_to, dtype=float))
         m = q_from.shape[0]
         delta = q_to - q_from
         if m == 1:
-            return self._single_motion(q_from[0], delta[0])
-        length = np.sqrt(np.einsum('ij,ij->i', delta, delta))
+            length = np.array([math.sqrt(float(delta[0] @ delta[0]))])
+        else:
+            length = np.sqrt(np.einsum('ij,ij->i', delta, delta))
         pieces = np.maximum(1, np.ceil(length / self.resolution - 1e-9)).astype(np.intp)
         # points of motion i: q_from + (j / p_i) Δq_i, j = 0 … p_i
-        counts = pieces + 1
-        ends = np.cumsum(counts)
-        offsets = ends - counts
-        owner = np.repeat(np.arange(m), counts)
-        frac = (np.arange(ends[-1]) - offsets[owner]) / pieces[owner]
-        points = q_from[owner] + frac[:, None] * delta[owner]
+        if m == 1:
+            p = int(pieces[0])
+            offsets = np.zeros(1, dtype=np.intp)
+            ends = np.array([p + 1])
+            points = q_from + (np.arange(p + 1) / p)[:, None] * delta
+        else:
+            counts = pieces + 1
+            ends = np.cumsum(counts)
+            offsets = ends - counts
+            owner = np.repeat(np.arange(m), counts)
+            frac = (np.arange(ends[-1]) - offsets[owner]) / pieces[owner]
+            points = q_from[owner] + frac[:, None] * delta[owner]
         evaluation = self.field.evaluate(points)
         self.scene_points += points.shape[0]
         # the joint-limit box is convex: a motion is inside iff both ends are
         inside = self.space.contains(q_from) & self.space.contains(q_to)
-        ok = evaluation.valid & inside[owner]
-        valid = np.logical_and.reduceat(ok, offsets)
-        if self._bound is not None and evaluation.clearance is not None:
-            a = np.flatnonzero(np.r_[owner[1:] == owner[:-1], False])   # piece starts
-            failed = self._uncertified(points, evaluation.clearance, ok, a,
-                                       (length / pieces)[owner[a]])
-            valid[owner[a[failed]]] = False
+        valid = np.logical_and.reduceat(evaluation.valid, offsets) & inside
         v = evaluation.value
+        step = length / pieces
         # c_I: trapezoid rule, piece length × (Σ V − ½ (V_first + V_last))
-        c_i = (length / pieces) * (np.add.reduceat(v, offsets)
-                                   - 0.5 * (v[offsets] + v[ends - 1]))
+        c_i = step * (np.add.reduceat(v, offsets) - 0.5 * (v[offsets] + v[ends - 1]))
         # c_D: total variation Σ |V_b − V_a| over the pieces of each motion
         dv = np.zeros_like(v)
         dv[:-1] = np.abs(np.diff(v))
         dv[ends - 1] = 0.0
         c_d = np.add.reduceat(dv, offsets)
         comp = np.column_stack([length, c_i, c_d])
-        return MotionBatch(comp, comp @ self._w, valid)
+        certifiable = self._bound is not None and evaluation.clearance is not None
+        batch = MotionBatch(comp, comp @ self._w, valid, not certifiable, points,
+                            evaluation.clearance if certifiable else None, offsets, step,
+                            pieces)
+        if certifiable and certify:
+            self.certify(batch, np.arange(m))
+            return MotionBatch(comp, batch.cost, valid, True)
+        return batch
 
-    def _single_motion(self, q_from: np.ndarray, delta: np.ndarray) -> MotionBatch:
-        """:meth:`motions` for one motion, with fewer numpy calls (the hot path)."""
-        length = math.sqrt(float(delta @ delta))
-        pieces = max(1, math.ceil(length / self.resolution - 1e-9))
-        points = q_from + (np.arange(pieces + 1) / pieces)[:, None] * delta
-        evaluation = self.field.evaluate(points)
-        self.scene_points += pieces + 1
-        v = evaluation.value
-        ok = evaluation.valid
-        valid = bool(ok.all()) and self.space.contains(q_from) and \
-            self.space.contains(q_from + delta)
-        if valid and self._bound is not None and evaluation.clearance is not None:
-            a = np.arange(pieces)
-            valid = not self._uncertified(points, evaluation.clearance, ok, a,
-                                          np.full(pieces, length / pieces)).any()
-        c_i = (length / pieces) * (float(v.sum()) - 0.5 * (v[0] + v[-1]))
-        c_d = float(np.abs(np.diff(v)).sum())
-        comp = np.array([[length, c_i, c_d]])
-        return MotionBatch(comp, comp @ self._w, np.array([valid]))
+    def certify(self, batch: MotionBatch, which: np.ndarray) -> np.ndarray:
+        """Certify the pieces of the motions ``which`` of a batch; return their validity.
 
-    def _uncertified(self, points: np.ndarray, clearance: np.ndarray, ok: np.ndarray,
-                     a: np.ndarray, h: np.ndarray) -> np.ndarray:
-        """Pieces (points[a], points[a + 1]) between free ends that cannot be certified.
+        Updates ``batch.valid`` in place for those motions. A batch without
+        clearances (scene without a displacement bound) is returned as is.
+        """
+        which = np.asarray(which, dtype=np.intp)
+        if batch.clearance is None or not which.size:
+            return batch.valid[which]
+        todo = which[batch.valid[which]]
+        if todo.size:
+            n_pieces = batch.pieces[todo]
+            first = np.cumsum(n_pieces) - n_pieces
+            motion = np.repeat(np.arange(todo.size), n_pieces)
+            a = batch.offsets[todo][motion] + (np.arange(motion.size) - first[motion])
+            failed = self._uncertified(batch.points, batch.clearance, a,
+                                       batch.step[todo][motion])
+            if failed.any():
+                batch.valid[todo[np.unique(motion[failed])]] = False
+        return batch.valid[which]
+
+    def _uncertified(self, points: np.ndarray, clearance: np.ndarray, a: np.ndarray,
+                     h: np.ndarray) -> np.ndarray:
+        """Pieces (points[a], points[a + 1]) between free points that cannot be certified.
 
         A piece of length h is certified free when c_a + c_b > K h. Others are
         split, in one batched scene query per round, into sub-pieces short
@@ -228,8 +253,7 @@ class MotionCost:
         δ/64 is reported as failed (conservative).
         """
         bound = self._bound
-        both = ok[a] & ok[a + 1]
-        unsure = both & (clearance[a] + clearance[a + 1] <= bound * h)
+        unsure = clearance[a] + clearance[a + 1] <= bound * h
         failed = np.zeros(a.size, dtype=bool)
         if not unsure.any():
             return failed
@@ -258,7 +282,9 @@ class MotionCost:
             hit = ~np.logical_and.reduceat(ok_p, first)
             failed[piece[hit]] = True
             # sub-pieces k → k + 1 of pieces that are still alive
-            sub_a = np.flatnonzero(np.r_[owner[1:] == owner[:-1], False])
+            is_start = np.ones(owner.size, dtype=bool)
+            is_start[ends] = False
+            sub_a = np.flatnonzero(is_start)
             sub_h = (hh / n_sub)[owner[sub_a]]
             open_ = ~hit[owner[sub_a]] & (clear[sub_a] + clear[sub_a + 1] <= bound * sub_h)
             too_fine = open_ & (sub_h <= min_h * (1 + 1e-9))

@@ -57,12 +57,29 @@ def solve_once(case: str, scenario: ConceptualScenario, seed: int,
     return _planner(case, scenario).solve(problem, termination, seed=seed)
 
 
+def _warm_up(scenario: ConceptualScenario) -> None:
+    """Exercise the cost, field and scene code once (no planner, no shared RNG).
+
+    A planner node is a long-lived process: timings should not include the
+    first-call costs of a fresh interpreter. Nothing here touches a planner's
+    random generator, so OMPL can still be seeded afterwards.
+    """
+    problem = scenario.problem()
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        a = rng.uniform(problem.space.lower, problem.space.upper, (8, problem.space.dim))
+        problem.cost.motions(a, a + rng.normal(scale=0.2, size=a.shape))
+        problem.cost.motions(a[:1], a[1:2])
+        problem.cost.field.gradient(a[0])
+
+
 def run_job(job: dict[str, Any]) -> RunRecord:
     """Run one job in a fresh process and return its metrics (the pool worker)."""
     scenario = load_conceptual(job['scenario'])
     term = Termination(time_limit_s=job['time_limit_s'],
                        max_iterations=job.get('max_iterations'),
                        stop_at_first_solution=job.get('stop_at_first_solution', False))
+    _warm_up(scenario)
     result = solve_once(job['case'], scenario, job['seed'], term)
     dense = False
     if result.solved:
@@ -194,7 +211,8 @@ def _parser() -> argparse.ArgumentParser:
         p.add_argument('--runs', type=int, default=runs, help='runs per planner')
         p.add_argument('--time-limit', type=float, default=time_limit,
                        help='budget per run [s]')
-        p.add_argument('--jobs', type=int, default=None, help='parallel processes (all cores)')
+        p.add_argument('--jobs', type=int, default=None,
+                       help='parallel processes (default: all cores; bench: 1)')
         p.add_argument('--seed0', type=int, default=1,
                        help='seed of run 0 (run i: seed0 + i; OMPL needs seeds >= 1)')
         p.add_argument('--out', default='results/conceptual', help='output folder')
@@ -206,6 +224,7 @@ def _parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_table)
     p = sub.add_parser('bench', help='time to first solution and iterations/s vs OMPL')
     common(p, 30, 10.0)
+    p.set_defaults(jobs=1)   # timings: no neighbour process competing for the caches
     p.add_argument('--rate-runs', type=int, default=4, help='fixed-time runs for iterations/s')
     p.add_argument('--rate-time', type=float, default=3.0, help='length of those runs [s]')
     p.add_argument('--quiet', action='store_true', help='no per-run progress lines')

@@ -98,6 +98,7 @@ def test_certified_motions_are_sound_and_tight(conceptual, rng):
         margin.append(float(sq.clearance.min()))
     dense, margin = np.array(dense), np.array(margin)
     assert not np.any(cert & ~dense)
-    assert np.all(cert[dense & (margin > 1e-3)])
+    # tight: anything with a clearance margin above K·δ/64 (the finest piece) passes
+    assert np.all(cert[dense & (margin > cost._bound * cost.resolution / 64)])
     # the plain discrete check skips thin C-obstacle corners that the dense one finds
     assert np.sum(plain.motions(a, b).valid & ~dense) >= np.sum(cert & ~dense)

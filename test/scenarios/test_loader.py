@@ -19,7 +19,7 @@ def test_shipped_scene_is_the_papers_setting(conceptual):
     assert sum(not np.all(scene.query(d).valid) for d in conceptual.demonstrations) >= 2
     assert np.all([cs.contains(d).all() for d in conceptual.demonstrations])
     assert len(conceptual.sha256) == 64
-    assert conceptual.planner_params.step_size == 0.2
+    assert conceptual.planner_params.step_size == 0.3
 
 
 def _write(tmp_path, data):

@@ -341,12 +341,19 @@ class _Run:
             mask = (lb_through < new_cost) | (lb_new + lb_edge < tree.cost[nbrs])
             cand = nbrs[mask]
         if cand.size:
+            # lazy collision checking: costs and point checks for every
+            # candidate, the certification of pieces only for those that win
             batch = self.cost.motions(lift(tree.x[cand]),
-                                      np.broadcast_to(q_new, (cand.size, q_new.size)))
+                                      np.broadcast_to(q_new, (cand.size, q_new.size)),
+                                      certify=False)
             through = np.where(batch.valid, tree.cost[cand] + batch.cost, np.inf)
-            best = int(np.argmin(through))
-            if through[best] < new_cost:
-                parent, new_cost = int(cand[best]), float(through[best])
+            better = np.flatnonzero(through < new_cost)
+            if better.size:
+                ok = self.cost.certify(batch, better)
+                through[better[~ok]] = np.inf
+                best = int(np.argmin(through))
+                if through[best] < new_cost:
+                    parent, new_cost = int(cand[best]), float(through[best])
         is_goal = float(np.sum((x_new - self.x_goal) ** 2)) < 1e-24
         if is_goal and self.goal_node >= 0:
             # the goal is in the tree already: improve its parent if possible
@@ -364,12 +371,14 @@ class _Run:
         # so an ancestor of x_new never passes the test (no cycles). c is
         # symmetric (c_P, the trapezoid c_I and the total variation c_D are
         # invariant under reversal), so the batch above serves both ways.
-        for pos in np.flatnonzero(batch.valid):
+        rewire = np.flatnonzero(batch.valid & (new_cost + batch.cost < tree.cost[cand] - 1e-12)
+                                & (cand != parent))
+        if rewire.size:
+            rewire = rewire[self.cost.certify(batch, rewire)]
+        for pos in rewire:
             j = int(cand[pos])
-            if j == parent:
-                continue
             c = new_cost + float(batch.cost[pos])
-            if c < tree.cost[j] - 1e-12:
+            if c < tree.cost[j] - 1e-12:       # an earlier rewire may have lowered it
                 tree.reparent(j, i, c)
 
     def execute(self) -> PlanResult:

@@ -197,12 +197,13 @@ class OmplPlanner:
         range parameter.
     batch_motion_checks : bool
         Check each motion with one batched :meth:`MotionCost.motions` call
-        (a Python ``ob.MotionValidator``) instead of OMPL's discrete motion
-        validator, which calls the Python state validity checker once per
-        interpolated state. Both test the same points at the same resolution;
-        batching gave the planners 2–4× more iterations per second on
-        the planar arm, where a single-state check costs ~50 µs of Python.
-        Off by default: the plain OMPL set-up.
+        (a Python ``ob.MotionValidator``), the validity check HD-RRT* uses,
+        certified by clearances where the scene offers them. On by default,
+        so that every planner is judged by the same validity checker; with
+        ``False`` OMPL's discrete motion validator calls the state validity
+        checker once per interpolated state at the same resolution (2–4×
+        fewer iterations per second on the planar arm, and it can step over
+        C-obstacle corners thinner than the resolution).
 
     Attributes
     ----------
@@ -268,7 +269,7 @@ class OmplPlanner:
     """
 
     def __init__(self, planner_id: str, *, simplify: bool = False,
-                 range_: float | None = None, batch_motion_checks: bool = False) -> None:
+                 range_: float | None = None, batch_motion_checks: bool = True) -> None:
         if planner_id not in PLANNER_IDS:
             raise InvalidParameterError(
                 f'planner_id={planner_id!r}: unknown OMPL planner; expected one of '
