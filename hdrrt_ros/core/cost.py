@@ -177,25 +177,18 @@ class MotionCost:
         q_from = np.atleast_2d(np.asarray(q_from, dtype=float))
         q_to = np.atleast_2d(np.asarray(q_to, dtype=float))
         m = q_from.shape[0]
-        delta = q_to - q_from
         if m == 1:
-            length = np.array([math.sqrt(float(delta[0] @ delta[0]))])
-        else:
-            length = np.sqrt(np.einsum('ij,ij->i', delta, delta))
+            return self._one_motion(q_from[0], q_to[0], certify)
+        delta = q_to - q_from
+        length = np.sqrt(np.einsum('ij,ij->i', delta, delta))
         pieces = np.maximum(1, np.ceil(length / self.resolution - 1e-9)).astype(np.intp)
         # points of motion i: q_from + (j / p_i) Δq_i, j = 0 … p_i
-        if m == 1:
-            p = int(pieces[0])
-            offsets = np.zeros(1, dtype=np.intp)
-            ends = np.array([p + 1])
-            points = q_from + (np.arange(p + 1) / p)[:, None] * delta
-        else:
-            counts = pieces + 1
-            ends = np.cumsum(counts)
-            offsets = ends - counts
-            owner = np.repeat(np.arange(m), counts)
-            frac = (np.arange(ends[-1]) - offsets[owner]) / pieces[owner]
-            points = q_from[owner] + frac[:, None] * delta[owner]
+        counts = pieces + 1
+        ends = np.cumsum(counts)
+        offsets = ends - counts
+        owner = np.repeat(np.arange(m), counts)
+        frac = (np.arange(ends[-1]) - offsets[owner]) / pieces[owner]
+        points = q_from[owner] + frac[:, None] * delta[owner]
         evaluation = self.field.evaluate(points)
         self.scene_points += points.shape[0]
         # the joint-limit box is convex: a motion is inside iff both ends are
@@ -219,6 +212,32 @@ class MotionCost:
             self.certify(batch, np.arange(m))
             return MotionBatch(comp, batch.cost, valid, True)
         return batch
+
+    def _one_motion(self, q_a: np.ndarray, q_b: np.ndarray, certify: bool) -> MotionBatch:
+        """:meth:`motions` for a single motion with scalar bookkeeping (the hot path)."""
+        delta = q_b - q_a
+        length = math.sqrt(float(delta @ delta))
+        p = max(1, math.ceil(length / self.resolution - 1e-9))
+        points = q_a + (np.arange(p + 1) / p)[:, None] * delta
+        evaluation = self.field.evaluate(points)
+        self.scene_points += p + 1
+        v = evaluation.value
+        valid = bool(evaluation.valid.all()) and bool(self.space.contains(q_a)) \
+            and bool(self.space.contains(q_b))
+        step = length / p
+        c_i = step * (float(v.sum()) - 0.5 * float(v[0] + v[-1]))
+        c_d = float(np.abs(np.diff(v)).sum())
+        comp = np.array([[length, c_i, c_d]])
+        cost = np.array([self._w[0] * length + self._w[1] * c_i + self._w[2] * c_d])
+        certifiable = self._bound is not None and evaluation.clearance is not None
+        if certifiable and certify:
+            if valid:
+                valid = not self._uncertified(points, evaluation.clearance, np.arange(p),
+                                              np.full(p, step)).any()
+            return MotionBatch(comp, cost, np.array([valid]), True)
+        return MotionBatch(comp, cost, np.array([valid]), not certifiable, points,
+                           evaluation.clearance if certifiable else None,
+                           np.zeros(1, dtype=np.intp), np.array([step]), np.array([p]))
 
     def certify(self, batch: MotionBatch, which: np.ndarray) -> np.ndarray:
         """Certify the pieces of the motions ``which`` of a batch; return their validity.

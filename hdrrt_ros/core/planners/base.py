@@ -21,7 +21,7 @@ from ..cost import MotionCost
 from ..errors import InvalidProblemError
 from ..space import PlanningSpace
 
-__all__ = ['PlannerStatus', 'ProblemDefect', 'PlanningProblem', 'Termination',
+__all__ = ['PlannerStatus', 'ProblemDefect', 'ProblemError', 'PlanningProblem', 'Termination',
            'ProgressSample', 'PlanResult', 'Planner']
 
 
