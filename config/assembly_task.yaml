@@ -1,0 +1,42 @@
+# Assembly task of [1] (Sec. IV-D, Figs. 1 and 6): the dual-UR5 robot holds a
+# cylindrical box in one hand and a soda can in the other and moves both to a
+# pre-assembly pose that allows inserting the can into the box. Loaded by
+# hdrrt_ros.core.dual_arm_scene.load_assembly_task. Frozen once the
+# benchmarks use it (they print its SHA-256).
+#
+# Frame: the robot's `torso` frame (x forward, y left, z up, origin on the
+# torso centre line at waist height; the shoulder mounts are 0.55 m above it,
+# see config/robot/dual_ur5.yaml). Units: m, rad.
+format_version: 1
+name: assembly_task
+description: >-
+  Table in front of the robot; a cylindrical box (outer diameter 100 mm,
+  height 120 mm) in the left hand and a soda can (diameter 66 mm, height
+  122 mm, a 355 ml can) in the right hand. Hand roles follow the screwing
+  demonstrations (62_04/05: left holds, right works).
+robot:
+  description: config/robot/dual_ur5.yaml
+  urdf: urdf/dual_ur5.urdf
+# Obstacles O_j of Eq. (6). The table top is at waist height (z = 0), its
+# front edge 0.30 m ahead of the torso centre: the hands hang beside the
+# body below the table top at rest (about 0.72 m below the shoulders with the
+# mapping's scale) and work above it, in front of the chest.
+obstacles:
+  - {name: table, shape: box, size: [0.80, 1.40, 0.04], xyz: [0.70, 0.0, -0.02]}
+# Objects held in the hands, placed in the tool flange frame (tool0: z out of
+# the flange). Each is grasped in the palm just beyond the hand capsule of the
+# robot description (which ends at z = 0.17 m with its radius), its axis
+# along tool0 x. Both are solid cylinders: the box's cavity is not modelled,
+# so the pre-assembly pose keeps the can outside the box's opening.
+held_objects:
+  - {name: cylindrical_box, attached_to: left_tool0, shape: cylinder, radius: 0.05,
+     length: 0.12, xyz: [0.0, 0.0, 0.16], rpy: [0.0, 1.5707963267948966, 0.0]}
+  - {name: soda_can, attached_to: right_tool0, shape: cylinder, radius: 0.033,
+     length: 0.122, xyz: [0.0, 0.0, 0.145], rpy: [0.0, 1.5707963267948966, 0.0]}
+# Start (rest pose, first frame of a demonstration) and goal (working pose at
+# the end of its approach phase), 12 joint values in the order left
+# shoulder_pan ... wrist_3, then right. They come from the mapped
+# demonstrations (issue 3, section 2) and are verified collision-free with the
+# held objects on loading; null until then.
+q_start: null
+q_goal: null
