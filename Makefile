@@ -32,7 +32,7 @@ BUILD_STAMP := build/.hdrrt_ros.stamp
 
 # Build inputs: a change to any of them triggers `colcon build`.
 BUILD_INPUTS := package.xml setup.py setup.cfg resource/hdrrt_ros \
-	$(shell find hdrrt_ros config bags launch -type f \
+	$(shell find hdrrt_ros config bags launch urdf -type f \
 		-not -path '*/__pycache__/*' -not -name '*.pyc' 2>/dev/null)
 
 PIP_INSTALL := "$(VPY)" -m pip install --quiet --progress-bar off

@@ -29,7 +29,7 @@ setup(
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
-    ] + tree('config') + tree('bags') + tree('launch'),
+    ] + tree('config') + tree('bags') + tree('launch') + tree('urdf'),
     install_requires=['setuptools'],
     zip_safe=True,
     maintainer='hdrrt_ros maintainers',
@@ -44,6 +44,7 @@ setup(
     entry_points={
         'console_scripts': [
             'conceptual = hdrrt_ros.tools.conceptual:main',
+            'mocap_report = hdrrt_ros.tools.mocap_report:main',
         ],
     },
 )
