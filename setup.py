@@ -45,6 +45,8 @@ setup(
         'console_scripts': [
             'conceptual = hdrrt_ros.tools.conceptual:main',
             'mocap_report = hdrrt_ros.tools.mocap_report:main',
+            'hdrrt_bag = hdrrt_ros.io.bags:main',
+            'urdf_gen = hdrrt_ros.tools.urdf_gen:main',
         ],
     },
 )

@@ -71,8 +71,10 @@ class Scene(Protocol):
     n_arms: int
     n_obstacles: int
     has_arm_pair: bool
-    #: Upper bound K [m/rad] of how far any point of the robot's collision
-    #: model moves per unit of C-space motion, ‖Δp‖ ≤ K ‖Δq‖; None if unknown.
+    #: Upper bound K [m/rad] of how fast any collision-pair distance (and any
+    #: point of the robot's collision model) changes per unit of C-space
+    #: motion, |Δd| ≤ K ‖Δq‖; for two arms moving together it bounds their
+    #: relative motion. None if unknown.
     displacement_bound: float | None
 
     def query(self, q: np.ndarray) -> SceneQuery:

@@ -21,7 +21,7 @@ os.environ['ROS_DOMAIN_ID'] = str(_domain_id())
 
 @pytest.fixture()
 def ros_context():
-    """An initialised rclpy context, shut down after the test."""
+    """Provide an initialised rclpy context, shut down after the test."""
     import rclpy
     context = rclpy.Context()
     rclpy.init(context=context)
