@@ -46,6 +46,7 @@ setup(
             'conceptual = hdrrt_ros.tools.conceptual:main',
             'mocap_report = hdrrt_ros.tools.mocap_report:main',
             'hdrrt_bag = hdrrt_ros.io.bags:main',
+            'bvh2bag = hdrrt_ros.tools.bvh2bag:main',
             'urdf_gen = hdrrt_ros.tools.urdf_gen:main',
         ],
     },

@@ -1,0 +1,155 @@
+"""Convert CMU BVH trials into raw tracker bags (Sec. III-A of [1]).
+
+Each trial becomes a rosbag2 directory (metadata.yaml + MCAP) holding what
+the paper's magnetic trackers and data gloves would give, in the human thorax
+frame ``thorax`` (REP-103: x forward, y left, z up, origin between the
+shoulders):
+
+* ``/tracker/{left,right}_wrist``: geometry_msgs/PoseStamped, the wrist
+  position and the hand orientation;
+* ``/tracker/{left,right}_elbow``: geometry_msgs/PoseStamped, the elbow
+  position (orientation: identity, not measured);
+* ``/glove/{left,right}``: sensor_msgs/JointState. The CMU data has no finger
+  data, so these messages carry time stamps and no joints (said in the bag's
+  custom data too).
+
+The subject calibration (shoulder positions, arm lengths) and the source
+(file, SHA-256, role, mocap parameters) go into the bag's ``custom_data``.
+Positions are low-passed (zero phase, 6 Hz) before decimation to ``--rate``.
+
+Usage::
+
+    bvh2bag ../shared/data/mocap/*.bvh --out bags/raw --rate 60
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import hashlib
+from pathlib import Path
+import sys
+from typing import Sequence
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+import yaml
+
+from ..core.errors import HdrrtError
+from ..core.mocap import SIDES, ArmMotion, MocapParams, load_arm_motion
+from ..io.bags import BagWriter
+
+__all__ = ['main', 'write_tracker_bag', 'calibration_of', 'TIME_BASE_NS']
+
+#: Bag time of the first sample of every trial (2023-11-14T22:13:20Z): ros2
+#: bag tools show dates, so trials do not start at the 1970 epoch.
+TIME_BASE_NS = 1_700_000_000 * 10 ** 9
+FRAME = 'thorax'
+POSE = 'geometry_msgs/msg/PoseStamped'
+JOINT_STATE = 'sensor_msgs/msg/JointState'
+
+
+def calibration_of(motion: ArmMotion) -> dict:
+    """Return the subject calibration measured on a trial (mean shoulder positions, lengths)."""
+    return {
+        'subject': motion.subject,
+        'frame_id': FRAME,
+        'shoulder_m': {s: np.round(motion.arms[s].shoulder.mean(axis=0), 6).tolist()
+                       for s in SIDES},
+        'upper_arm_m': {s: round(motion.lengths[s].upper_arm_m, 6) for s in SIDES},
+        'forearm_m': {s: round(motion.lengths[s].forearm_m, 6) for s in SIDES},
+        'shoulder_width_m': round(motion.shoulder_width_m, 6),
+    }
+
+
+def _manifest(folder: Path) -> dict[str, dict[str, str]]:
+    path = folder / 'manifest.csv'
+    if not path.is_file():
+        return {}
+    with path.open(newline='') as fh:
+        return {row['file']: row for row in csv.DictReader(fh)}
+
+
+def _empty_joint_state(bag: BagWriter, t_ns: int):
+    """Return a JointState without joints: a glove sample of data that has no fingers."""
+    types = bag.typestore.types
+    stamp = types['builtin_interfaces/msg/Time'](sec=t_ns // 10**9, nanosec=t_ns % 10**9)
+    empty = np.zeros(0, dtype=np.float64)
+    return types[JOINT_STATE](header=types['std_msgs/msg/Header'](stamp=stamp, frame_id=''),
+                              name=[], position=empty, velocity=empty, effort=empty)
+
+
+def write_tracker_bag(bvh: Path, out: Path, rate_hz: float,
+                      params: MocapParams | None = None) -> tuple[Path, int]:
+    """Write one raw tracker bag ``out/<trial>`` for a BVH file; return it and its samples."""
+    motion = load_arm_motion(bvh, params)
+    step = max(1, int(round(1.0 / (rate_hz * motion.frame_time))))
+    idx = np.arange(0, motion.n_samples, step)
+    t_ns = TIME_BASE_NS + np.round(motion.times[idx] * 1e9).astype(np.int64)
+    row = _manifest(bvh.parent).get(bvh.name, {})
+    custom = {
+        'hdrrt_ros/calibration': yaml.safe_dump(calibration_of(motion), sort_keys=False),
+        'hdrrt_ros/source': yaml.safe_dump({
+            'file': bvh.name, 'sha256': hashlib.sha256(bvh.read_bytes()).hexdigest(),
+            'trial': motion.trial, 'role': row.get('role', 'unknown'),
+            'description': row.get('cmu_description', ''),
+            'database': 'CMU Graphics Lab Motion Capture Database (mocap.cs.cmu.edu)',
+            'rate_hz': 1.0 / (step * motion.frame_time), 'source_rate_hz': 1.0 / motion.frame_time,
+            'mocap_params': {k: getattr(motion.params, k) for k in
+                             ('cutoff_hz', 'filter_order', 'filter', 'remove_flips',
+                              'skip_frames', 'unit_m')},
+            'hand_flips_removed': dict(motion.hand_flips),
+        }, sort_keys=False),
+        'hdrrt_ros/gloves': 'the CMU database has no finger data: /glove/* messages carry '
+                            'time stamps and no joints',
+    }
+    path = out / motion.trial
+    with BagWriter(path, metadata=custom) as bag:
+        for side in SIDES:
+            bag.add_topic(f'/tracker/{side}_wrist', POSE)
+            bag.add_topic(f'/tracker/{side}_elbow', POSE)
+            bag.add_topic(f'/glove/{side}', JOINT_STATE)
+        quats = {s: Rotation.from_matrix(motion.arms[s].hand_rotation[idx]).as_quat()
+                 for s in SIDES}
+        identity = np.array([0.0, 0.0, 0.0, 1.0])
+        for k, i in enumerate(idx):
+            t = int(t_ns[k])
+            for side in SIDES:
+                arm = motion.arms[side]
+                bag.write_pose_stamped(f'/tracker/{side}_wrist', t, FRAME, arm.wrist[i],
+                                       quats[side][k])
+                bag.write_pose_stamped(f'/tracker/{side}_elbow', t, FRAME, arm.elbow[i],
+                                       identity)
+                bag.write(f'/glove/{side}', t, _empty_joint_state(bag, t))
+    return path, int(idx.size)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``bvh2bag`` console script."""
+    ap = argparse.ArgumentParser(prog='bvh2bag', description=__doc__.split('\n\n')[0])
+    ap.add_argument('bvh', nargs='+', type=Path, help='BVH files (or folders of them)')
+    ap.add_argument('--out', type=Path, default=Path('bags/raw'), help='output folder')
+    ap.add_argument('--rate', type=float, default=60.0,
+                    help='sample rate of the bags [Hz] (the CMU data is 120 Hz)')
+    ap.add_argument('--cutoff', type=float, default=6.0, help='low-pass cut-off [Hz]')
+    args = ap.parse_args(argv)
+    files = []
+    for p in args.bvh:
+        files.extend(sorted(p.glob('*.bvh')) if p.is_dir() else [p])
+    if not files:
+        print('bvh2bag: no BVH files given', file=sys.stderr)
+        return 2
+    try:
+        params = MocapParams(cutoff_hz=args.cutoff)
+        args.out.mkdir(parents=True, exist_ok=True)
+        for n, f in enumerate(files, start=1):
+            path, samples = write_tracker_bag(f, args.out, args.rate, params)
+            print(f'[{n}/{len(files)}] {f.name} -> {path} ({samples} samples)', flush=True)
+    except (HdrrtError, OSError) as err:
+        print(f'bvh2bag: {err}', file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
