@@ -1,0 +1,508 @@
+"""Recorder node: synchroniser, input checks and end-to-end runs with real rclpy processes.
+
+The end-to-end tests start ``python -m hdrrt_ros.nodes.recorder_node`` as a child
+process (with this test process's ROS_DOMAIN_ID, see conftest.py), publish the
+tracker poses of a real CMU trial (a raw tracker bag written by bvh2bag), call
+the Trigger services and check the published joint states against the offline
+mapping of the same samples and the recorded bag. Every wait has a deadline.
+"""
+
+from __future__ import annotations
+
+from dataclasses import fields
+import math
+import os
+from pathlib import Path
+import signal
+import subprocess
+import time
+
+import numpy as np
+import pytest
+import yaml
+
+from hdrrt_ros.core.errors import InvalidParameterError
+from hdrrt_ros.nodes.recorder_node import (
+    check_output_dir, check_pose, DEMONSTRATION_TOPIC, RecorderError, RecorderParams,
+    REJECTION_REASONS, StampSynchronizer)
+
+DATA = Path(__file__).resolve().parents[3] / 'shared' / 'data' / 'mocap'
+REPO = Path(__file__).resolve().parents[2]
+TRIAL = '79_08'
+SIDES = ('left', 'right')
+MS = 1_000_000
+STARTUP_TIMEOUT_S = 30.0
+EXIT_TIMEOUT_S = 20.0
+
+
+# --------------------------------------------------------------------------------------------
+# Synchroniser and checks (no ROS)
+# --------------------------------------------------------------------------------------------
+
+def _sync(optional=(), **kw):
+    kw = {'tolerance_ns': 2 * MS, 'max_wait_ns': 100 * MS, 'optional_timeout_ns': 500 * MS,
+          **kw}
+    return StampSynchronizer(['l', 'r'], optional, **kw)
+
+
+def test_pairs_by_stamp_within_the_tolerance():
+    sync = _sync()
+    assert sync.add('l', 100 * MS, 'l0', 0) == []
+    out = sync.add('r', 101 * MS, 'r0', 1)
+    assert [(s.stamp_ns, s.items) for s in out] == [(100 * MS, {'l': 'l0', 'r': 'r0'})]
+    # 3 ms apart: no pair; when the right passes the left's stamp, the left is unmatched
+    assert sync.add('l', 200 * MS, 'l1', 2) == []
+    assert sync.add('r', 203 * MS, 'r1', 3) == []
+    assert sync.unmatched == {'l': 1}
+    out = sync.add('l', 204 * MS, 'l2', 4)
+    assert [s.items for s in out] == [{'l': 'l2', 'r': 'r1'}] and sync.n_open == 0
+
+
+def test_emits_in_stamp_order_and_drops_late_items():
+    sync = _sync()
+    sync.add('l', 10 * MS, 'a', 0)
+    sync.add('l', 20 * MS, 'b', 0)          # left runs ahead of right
+    out = sync.add('r', 10 * MS, 'c', 0)
+    assert [s.stamp_ns for s in out] == [10 * MS]
+    out = sync.add('r', 20 * MS, 'd', 0)
+    assert [s.stamp_ns for s in out] == [20 * MS]
+    assert sync.add('r', 5 * MS, 'old', 0) == [] and sync.late == {'r': 1}
+
+
+def test_optional_sources_are_awaited_while_present():
+    sync = _sync(optional=('e',))
+    # never seen: not awaited
+    assert len(sync.add('l', 10 * MS, 1, 0)) == 0
+    assert [s.items for s in sync.add('r', 10 * MS, 2, 0)] == [{'l': 1, 'r': 2}]
+    # seen: the wrist pair waits for its elbow ...
+    sync.add('e', 20 * MS, 'e1', 1 * MS)
+    sync.add('l', 20 * MS, 3, 2 * MS)
+    sync.add('r', 30 * MS, 5, 3 * MS)
+    assert sync.add('r', 20 * MS, 4, 3 * MS) == []  # r is not in order: late for nothing yet
+    # ... a pair whose elbow was skipped is emitted once the elbow passes its stamp
+    sync = _sync(optional=('e',))
+    sync.add('e', 10 * MS, 'e0', 0)
+    sync.add('l', 10 * MS, 1, 0)
+    assert sync.add('r', 10 * MS, 2, 0)[0].items == {'l': 1, 'r': 2, 'e': 'e0'}
+    sync.add('l', 20 * MS, 3, 1 * MS)
+    assert sync.add('r', 20 * MS, 4, 1 * MS) == []        # waits for e at 20 ms
+    out = sync.add('e', 30 * MS, 'e2', 2 * MS)
+    assert [s.items for s in out] == [{'l': 3, 'r': 4}]
+    # ... and after max_wait (wall time) without it
+    sync.add('l', 40 * MS, 5, 3 * MS)
+    sync.add('r', 40 * MS, 6, 3 * MS)
+    assert sync.expire(50 * MS) == []
+    assert [s.items for s in sync.expire(104 * MS)] == [{'l': 5, 'r': 6}]
+    # an optional source silent for longer than its timeout is no longer awaited
+    sync.add('l', 50 * MS, 7, 700 * MS)
+    assert [s.items for s in sync.add('r', 50 * MS, 8, 700 * MS)] == [{'l': 7, 'r': 8}]
+
+
+def test_incomplete_groups_expire_as_unmatched():
+    sync = _sync()
+    sync.add('l', 10 * MS, 1, 0)
+    assert sync.expire(50 * MS) == [] and sync.n_open == 1
+    assert sync.expire(101 * MS) == [] and sync.n_open == 0 and sync.unmatched == {'l': 1}
+    with pytest.raises(InvalidParameterError, match="unknown source 'x'"):
+        sync.add('x', 0, 0, 0)
+
+
+class _Pose:
+    """Minimal stand-in of a geometry_msgs/PoseStamped (attribute access only)."""
+
+    def __init__(self, frame='thorax', p=(0.1, 0.2, 0.3), q=(0.0, 0.0, 0.0, 1.0)):
+        ns = type('NS', (), {})
+        self.header = ns()
+        self.header.frame_id = frame
+        self.pose = ns()
+        self.pose.position = ns()
+        self.pose.orientation = ns()
+        self.pose.position.x, self.pose.position.y, self.pose.position.z = p
+        o = self.pose.orientation
+        o.x, o.y, o.z, o.w = q
+
+
+def test_check_pose_reasons():
+    sample, reason, _ = check_pose(_Pose(), 'thorax')
+    assert reason == '' and np.allclose(sample.position, [0.1, 0.2, 0.3])
+    assert check_pose(_Pose(frame='world'), 'thorax')[1:] == (
+        'frame_id', "frame_id 'world', expected 'thorax'")
+    assert check_pose(_Pose(p=(math.nan, 0, 0)), 'thorax')[1] == 'non_finite'
+    assert check_pose(_Pose(q=(0, 0, 0, math.inf)), 'thorax')[1] == 'non_finite'
+    assert check_pose(_Pose(q=(0, 0, 0, 0.5)), 'thorax')[1] == 'quaternion'
+    assert set(REJECTION_REASONS) >= {'non_finite', 'frame_id', 'quaternion', 'unmatched'}
+
+
+def test_parameter_file_holds_the_defaults():
+    doc = yaml.safe_load((REPO / 'config' / 'recorder.yaml').read_text())
+    values = doc['recorder']['ros__parameters']
+    defaults = RecorderParams()
+    assert set(values) == {f.name for f in fields(RecorderParams)}
+    assert {k: getattr(defaults, k) for k in values} == values
+
+
+def test_parameters_and_output_dir_are_checked(tmp_path):
+    with pytest.raises(InvalidParameterError, match='left_wrist_topic'):
+        RecorderParams(left_wrist_topic='bad topic')
+    with pytest.raises(InvalidParameterError, match='bag_prefix'):
+        RecorderParams(bag_prefix='a/b')
+    with pytest.raises(InvalidParameterError, match='tracker_reliability'):
+        RecorderParams(tracker_reliability='sometimes')
+    assert check_output_dir(str(tmp_path / 'new' / 'dir')).is_dir()
+    blocker = tmp_path / 'file'
+    blocker.write_text('x')
+    with pytest.raises(RecorderError, match=str(blocker / 'sub')):
+        check_output_dir(str(blocker / 'sub'))
+
+
+# --------------------------------------------------------------------------------------------
+# End to end (real processes)
+# --------------------------------------------------------------------------------------------
+
+needs_data = pytest.mark.skipif(not (DATA / f'{TRIAL}.bvh').is_file(),
+                                reason=f'CMU motion capture not found at {DATA}')
+
+
+@pytest.fixture(scope='module')
+def trial(tmp_path_factory):
+    """Write the raw tracker bag of the trial at 120 Hz and load it, with its calibration."""
+    from hdrrt_ros.tools.bvh2bag import write_tracker_bag
+    from hdrrt_ros.tools.recorder_load import load_trial
+    out = tmp_path_factory.mktemp('raw')
+    bag, _ = write_tracker_bag(DATA / f'{TRIAL}.bvh', out, 120.0)
+    tracker = load_trial(bag)
+    calibration = tracker.write_calibration(out / 'calibration.yaml')
+    from hdrrt_ros.io.bags import read_poses
+    stamps = np.round(read_poses(bag, '/tracker/left_wrist').times_s * 1e9).astype(np.int64)
+    return tracker, calibration, stamps
+
+
+def _offline(calibration: Path, last: int) -> np.ndarray:
+    """Map samples 0..last of the trial offline (the whole-trajectory mapping)."""
+    from hdrrt_ros.core.mapping import map_motion
+    from hdrrt_ros.core.mocap import load_arm_motion
+    from hdrrt_ros.nodes.recorder_node import LiveMapper
+    live = LiveMapper(str(calibration))
+    mapped = map_motion(load_arm_motion(DATA / f'{TRIAL}.bvh'), live.robot, live.calibration,
+                        live.params, segment=(0, last))
+    assert all(mapped.report.sides[s].unreachable == 0 for s in SIDES)
+    return np.asarray(mapped.q)
+
+
+class Recorder:
+    """The recorder as a child process, with its console output in files."""
+
+    def __init__(self, tmp: Path, calibration: Path | str, *args: str, name='rec',
+                 params_file: Path | None = None) -> None:
+        from hdrrt_ros.tools.recorder_load import start_recorder
+        env = dict(os.environ)
+        env['ROS_DOMAIN_ID'] = os.environ['ROS_DOMAIN_ID']     # set by conftest.py
+        env['PYTHONPATH'] = os.pathsep.join([str(REPO), env.get('PYTHONPATH', '')])
+        self.out_dir = tmp / 'bags'
+        self.log = tmp / f'{name}.log'
+        self._log = self.log.open('w')
+        self.proc = start_recorder(calibration, self.out_dir, params_file=params_file,
+                                   extra_args=args, env=env, stdout=self._log,
+                                   stderr=subprocess.STDOUT)
+
+    def wait(self, timeout: float = EXIT_TIMEOUT_S) -> int:
+        try:
+            return self.proc.wait(timeout=timeout)
+        finally:
+            self._log.close()
+
+    def stop(self, sig: int = signal.SIGINT) -> int:
+        self.proc.send_signal(sig)
+        return self.wait()
+
+    def kill(self) -> None:
+        if self.proc.poll() is None:
+            self.proc.kill()
+            self.proc.wait(timeout=EXIT_TIMEOUT_S)
+        self._log.close()
+
+    def text(self) -> str:
+        return self.log.read_text()
+
+
+class Client:
+    """Test-side node: tracker publishers, a mapped-state subscriber, the two services."""
+
+    def __init__(self, context) -> None:
+        import rclpy
+        from rclpy.executors import SingleThreadedExecutor
+        from geometry_msgs.msg import PoseStamped
+        from sensor_msgs.msg import JointState
+        from std_srvs.srv import Trigger
+        self.node = rclpy.create_node('recorder_test', context=context)
+        self.pubs = {f'{s}_{p}': self.node.create_publisher(PoseStamped, f'/tracker/{s}_{p}',
+                                                            100)
+                     for s in SIDES for p in ('wrist', 'elbow')}
+        self.gloves = {s: self.node.create_publisher(JointState, f'/glove/{s}', 100)
+                       for s in SIDES}
+        self.received: list = []
+        self.sub = self.node.create_subscription(JointState, DEMONSTRATION_TOPIC,
+                                                 self.received.append, 1000)
+        self.start = self.node.create_client(Trigger, '/recorder/start_recording')
+        self.stop = self.node.create_client(Trigger, '/recorder/stop_recording')
+        self.executor = SingleThreadedExecutor(context=context)
+        self.executor.add_node(self.node)
+
+    def spin_until(self, predicate, timeout: float, what: str) -> None:
+        deadline = time.monotonic() + timeout
+        while not predicate():
+            if time.monotonic() > deadline:
+                raise AssertionError(f'timed out after {timeout:g} s waiting for {what}')
+            self.executor.spin_once(timeout_sec=0.02)
+
+    def wait_for_recorder(self, recorder: Recorder) -> None:
+        def ready():
+            if recorder.proc.poll() is not None:
+                raise AssertionError(f'recorder exited with {recorder.proc.returncode}:\n'
+                                     f'{recorder.text()}')
+            return (self.start.service_is_ready() and self.stop.service_is_ready()
+                    and all(p.get_subscription_count() > 0 for p in self.pubs.values())
+                    and self.sub.get_publisher_count() > 0)
+        self.spin_until(ready, STARTUP_TIMEOUT_S, 'the recorder to come up')
+
+    def call(self, client):
+        from std_srvs.srv import Trigger
+        future = client.call_async(Trigger.Request())
+        self.spin_until(future.done, 10.0, f'{client.srv_name}')
+        return future.result()
+
+    def publish(self, key: str, stamp_ns: int, position, quaternion, frame='thorax') -> None:
+        from hdrrt_ros.tools.recorder_load import pose_message
+        self.pubs[key].publish(pose_message(stamp_ns, frame, position, quaternion))
+
+    def publish_sample(self, tracker, i: int, stamp_ns: int, **override) -> None:
+        """Publish sample i (wrist, elbow and glove per side); override[key] = (p, q, frame)."""
+        from hdrrt_ros.tools.recorder_load import glove_message
+        for side in SIDES:
+            for part in ('wrist', 'elbow'):
+                key = f'{side}_{part}'
+                p, q, frame = override.get(key, (tracker.positions[key][i],
+                                                 tracker.quaternions_xyzw[key][i], 'thorax'))
+                self.publish(key, stamp_ns, p, q, frame)
+            self.gloves[side].publish(glove_message(stamp_ns))
+
+    def play(self, tracker, indices, stamps, rate_hz: float = 120.0) -> None:
+        """Publish samples at rate_hz, spinning in between (received states accumulate)."""
+        t0 = time.monotonic()
+        for k, (i, stamp) in enumerate(zip(indices, stamps)):
+            while time.monotonic() < t0 + k / rate_hz:
+                self.executor.spin_once(timeout_sec=0.001)
+            self.publish_sample(tracker, int(i), int(stamp))
+
+    def close(self) -> None:
+        self.executor.shutdown(timeout_sec=1.0)
+        self.node.destroy_node()
+
+
+def _stamp_ns(msg) -> int:
+    return msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec
+
+
+@needs_data
+def test_maps_publishes_records_and_survives_bad_input(ros_context, trial, tmp_path):
+    from hdrrt_ros.io.bags import bag_topics, read_custom_metadata, read_joint_states
+    from hdrrt_ros.io.demonstrations import load_trial as load_demonstration
+    tracker, calibration, stamps = trial
+    n = 120                                                   # 1 s of the trial
+    dt = int(stamps[1] - stamps[0])
+    recorder = Recorder(tmp_path, calibration)
+    client = Client(ros_context)
+    try:
+        client.wait_for_recorder(recorder)
+        idle = client.call(client.stop)
+        assert not idle.success and 'not recording' in idle.message
+        started = client.call(client.start)
+        assert started.success, started.message
+        bag = Path(started.message.split('recording to ', 1)[1])
+        again = client.call(client.start)
+        assert not again.success and 'already recording' in again.message
+        client.play(tracker, range(n), stamps[:n])
+
+        # bad input, stamped after the good samples: each is a counted rejection
+        t = [int(stamps[n - 1]) + k * dt for k in range(1, 7)]
+        lw = (tracker.positions['left_wrist'][n], tracker.quaternions_xyzw['left_wrist'][n])
+        client.publish_sample(tracker, n, t[0],
+                              left_wrist=((math.nan, 0.0, 0.0), lw[1], 'thorax'))
+        client.publish_sample(tracker, n, t[1], right_wrist=(lw[0], lw[1], 'world'))
+        client.publish_sample(tracker, n, t[2], left_wrist=(lw[0], (0.0, 0.0, 0.0, 2.0),
+                                                            'thorax'))
+        far = ((3.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), 'thorax')
+        client.publish_sample(tracker, n, t[3], left_wrist=far, right_wrist=far)
+        client.publish('left_wrist', int(stamps[0]), *lw)     # stamp goes backwards
+        from sensor_msgs.msg import JointState
+        glove = JointState(name=['index'], position=[math.nan])
+        glove.header.stamp.sec, glove.header.stamp.nanosec = divmod(t[4] - dt // 2, 10**9)
+        client.gloves['left'].publish(glove)
+        client.publish_sample(tracker, n, t[4])               # good again: still alive
+        client.spin_until(lambda: len(client.received) >= n + 1, 20.0,
+                          f'{n + 1} mapped joint states')
+        stopped = client.call(client.stop)
+        assert stopped.success, stopped.message
+        assert str(bag) in stopped.message and f'{n + 1} mapped joint states' in stopped.message
+
+        # published joint states: count, names, stamps, values = offline mapping
+        from hdrrt_ros.core.robot import ARM_JOINTS
+        names = tuple(f'{s}_{j}' for s in SIDES for j in ARM_JOINTS)
+        got = client.received
+        assert len(got) == n + 1
+        assert all(tuple(m.name) == names for m in got)
+        assert [_stamp_ns(m) for m in got] == [int(s) for s in stamps[:n]] + [t[4]]
+        q_live = np.array([m.position for m in got])
+        q_offline = _offline(calibration, n)
+        np.testing.assert_allclose(q_live, q_offline, atol=1e-9)
+
+        # the bag: topics, counts, custom data, same values
+        topics = bag_topics(bag)
+        assert topics[DEMONSTRATION_TOPIC] == ('sensor_msgs/msg/JointState', n + 1)
+        # rejected raw messages are not recorded: left wrist NaN, quaternion, backwards;
+        # right wrist wrong frame; the NaN glove
+        expected = {'/tracker/left_wrist': n + 3, '/tracker/right_wrist': n + 4,
+                    '/tracker/left_elbow': n + 5, '/tracker/right_elbow': n + 5,
+                    '/glove/left': n + 5, '/glove/right': n + 5}
+        assert {k: topics[k][1] for k in expected} == expected
+        series = read_joint_states(bag, DEMONSTRATION_TOPIC)
+        np.testing.assert_array_equal(series.positions, q_live)
+        assert series.names == names
+        custom = read_custom_metadata(bag)
+        assert custom['hdrrt_ros/calibration'] == calibration.read_text()
+        assert yaml.safe_load(custom['hdrrt_ros/mapping'])['scale'] > 1.0
+        rec = yaml.safe_load(custom['hdrrt_ros/recording'])
+        assert rec['counts']['rejected'] == {
+            'non_finite': 2, 'frame_id': 1, 'quaternion': 1, 'stamp': 1, 'unmatched': 3,
+            'unreachable': 1, 'mapping_error': 0}
+        assert rec['counts']['mapped'] == n + 1 and rec['counts']['pairs'] == n + 2
+        assert rec['counts']['elbows_used'] >= n
+        assert 0.0 < rec['elbow_angle_deg']['left']['mean'] < 90.0
+        assert load_demonstration(bag).role == 'demonstration'
+        assert not (bag / 'custom_data.yaml').exists()
+
+        # a second recording, ended by SIGINT: finalised, nothing lost
+        started = client.call(client.start)
+        assert started.success, started.message
+        bag2 = Path(started.message.split('recording to ', 1)[1])
+        m = 30
+        client.play(tracker, range(n + 1, n + 1 + m), stamps[n + 1:n + 1 + m] + 4 * dt)
+        client.spin_until(lambda: len(client.received) >= n + 1 + m, 20.0, 'the second part')
+        assert recorder.stop(signal.SIGINT) == 0
+        assert (bag2 / 'metadata.yaml').is_file() and not (bag2 / 'custom_data.yaml').exists()
+        assert bag_topics(bag2)[DEMONSTRATION_TOPIC][1] == m
+        assert yaml.safe_load(read_custom_metadata(bag2)['hdrrt_ros/recording'])[
+            'counts']['mapped'] == m
+        log = recorder.text()
+        assert 'shutdown:' in log and f'{n + 1 + m} mapped' in log and 'unmatched=3' in log
+    finally:
+        client.close()
+        recorder.kill()
+
+
+@needs_data
+def test_sigterm_finalises_the_bag(ros_context, trial, tmp_path):
+    from hdrrt_ros.io.bags import bag_topics, read_joint_states
+    tracker, calibration, stamps = trial
+    recorder = Recorder(tmp_path, calibration, '-p', 'bag_prefix:=term',
+                        params_file=REPO / 'config' / 'recorder.yaml')
+    client = Client(ros_context)
+    try:
+        client.wait_for_recorder(recorder)
+        started = client.call(client.start)
+        assert started.success, started.message
+        bag = Path(started.message.split('recording to ', 1)[1])
+        assert bag.name.startswith('term_')
+        m = 40
+        client.play(tracker, range(m), stamps[:m])
+        client.spin_until(lambda: len(client.received) >= m, 20.0, f'{m} mapped joint states')
+        assert recorder.stop(signal.SIGTERM) == 0
+        topics = bag_topics(bag)                 # metadata.yaml written, MCAP finalised
+        assert topics[DEMONSTRATION_TOPIC][1] == m and topics['/tracker/right_wrist'][1] == m
+        series = read_joint_states(bag, DEMONSTRATION_TOPIC)
+        np.testing.assert_array_equal(series.positions,
+                                      np.array([msg.position for msg in client.received]))
+        assert 'shutdown:' in recorder.text()
+    finally:
+        client.close()
+        recorder.kill()
+
+
+@pytest.mark.parametrize('case', ['output_dir', 'calibration', 'parameter'])
+def test_bad_configuration_fails_at_start(tmp_path, case):
+    blocker = tmp_path / 'not_a_dir'
+    blocker.write_text('x')
+    calibration = tmp_path / 'calibration.yaml'
+    calibration.write_text(yaml.safe_dump({
+        'format_version': 1,
+        'left': {'shoulder': [0.0, 0.18, 0.0], 'upper_arm_m': 0.3, 'forearm_m': 0.2},
+        'right': {'shoulder': [0.0, -0.18, 0.0], 'upper_arm_m': 0.3, 'forearm_m': 0.2}}))
+    args, expected = {
+        'output_dir': (['-p', f'output_dir:={blocker / "bags"}'], str(blocker / 'bags')),
+        'calibration': ([], str(tmp_path / 'missing.yaml')),
+        'parameter': (['-p', 'sync_tolerance_s:=-1.0'], 'sync_tolerance_s'),
+    }[case]
+    recorder = Recorder(tmp_path, tmp_path / 'missing.yaml' if case == 'calibration'
+                        else calibration, *args)
+    try:
+        code = recorder.wait(STARTUP_TIMEOUT_S)
+    finally:
+        recorder.kill()
+    text = recorder.text()
+    assert code != 0, text
+    assert expected in text and 'Traceback' not in text, text
+
+
+@needs_data
+def test_sigkill_loses_at_most_the_last_second_and_reindex_recovers(ros_context, trial,
+                                                                    tmp_path):
+    from hdrrt_ros.io.bags import bag_topics, read_custom_metadata, reindex
+    tracker, calibration, stamps = trial
+    recorder = Recorder(tmp_path, calibration)
+    client = Client(ros_context)
+    try:
+        client.wait_for_recorder(recorder)
+        started = client.call(client.start)
+        assert started.success, started.message
+        bag = Path(started.message.split('recording to ', 1)[1])
+        m = 300                                                  # 2.5 s at 120 Hz
+        client.play(tracker, range(m), stamps[:m])
+        client.spin_until(lambda: len(client.received) >= m, 20.0, f'{m} mapped joint states')
+        recorder.proc.send_signal(signal.SIGKILL)
+        assert recorder.wait() == -signal.SIGKILL
+        assert not (bag / 'metadata.yaml').exists()
+        report = reindex(bag)                      # python -m hdrrt_ros.io.bags reindex BAG
+        kept = report.message_counts[DEMONSTRATION_TOPIC]
+        assert m - 120 - 12 <= kept <= m            # at most ~1 s (+ the timer's jitter) lost
+        assert bag_topics(bag)['/tracker/left_wrist'][1] >= m - 132
+        assert read_custom_metadata(bag)['hdrrt_ros/calibration'] == calibration.read_text()
+    finally:
+        client.close()
+        recorder.kill()
+
+
+@needs_data
+def test_runtime_parameters_are_validated(ros_context, trial, tmp_path):
+    from rclpy.parameter import Parameter
+    from hdrrt_ros.nodes.recorder_node import RecorderNode
+    _, calibration, _ = trial
+    node = RecorderNode(context=ros_context, parameter_overrides=[
+        Parameter('calibration_file', value=str(calibration)),
+        Parameter('output_dir', value=str(tmp_path / 'bags'))])
+    try:
+        desc = node.describe_parameter('sync_tolerance_s')
+        assert desc.floating_point_range[0].to_value == 1.0 and not desc.read_only
+        assert node.describe_parameter('output_dir').read_only
+        ok = node.set_parameters([Parameter('sync_tolerance_s', value=0.002)])[0]
+        assert ok.successful and node.params.sync_tolerance_s == 0.002
+        assert node._sync.tolerance_ns == 2 * MS
+        assert not node.set_parameters([Parameter('output_dir', value='/')])[0].successful
+        assert not node.set_parameters([Parameter('max_wait_s', value=-1.0)])[0].successful
+        assert node.params.max_wait_s == 0.1
+        with pytest.raises(RecorderError, match='not recording'):
+            node.stop_recording()
+        path = node.start_recording()
+        assert node.bag_path == path and path.parent == tmp_path / 'bags'
+    finally:
+        node.destroy_node()                       # finalises the open bag
+    assert (path / 'metadata.yaml').is_file()
