@@ -15,11 +15,12 @@ shoulders):
 
 The subject calibration (shoulder positions, arm lengths) and the source
 (file, SHA-256, role, mocap parameters) go into the bag's ``custom_data``.
-Positions are low-passed (zero phase, 6 Hz) before decimation to ``--rate``.
+Positions are low-passed (zero phase, 6 Hz) before an optional decimation to
+``--rate`` (default: the native 120 Hz).
 
 Usage::
 
-    bvh2bag ../shared/data/mocap/*.bvh --out bags/raw --rate 60
+    bvh2bag ../shared/data/mocap/*.bvh --out bags/raw
 """
 
 from __future__ import annotations
@@ -54,11 +55,12 @@ def calibration_of(motion: ArmMotion) -> dict:
     return {
         'subject': motion.subject,
         'frame_id': FRAME,
-        'shoulder_m': {s: np.round(motion.arms[s].shoulder.mean(axis=0), 6).tolist()
+        # full precision: the mapping of a bag equals that of its BVH file
+        'shoulder_m': {s: [float(x) for x in motion.raw[s].shoulder.mean(axis=0)]
                        for s in SIDES},
-        'upper_arm_m': {s: round(motion.lengths[s].upper_arm_m, 6) for s in SIDES},
-        'forearm_m': {s: round(motion.lengths[s].forearm_m, 6) for s in SIDES},
-        'shoulder_width_m': round(motion.shoulder_width_m, 6),
+        'upper_arm_m': {s: float(motion.lengths[s].upper_arm_m) for s in SIDES},
+        'forearm_m': {s: float(motion.lengths[s].forearm_m) for s in SIDES},
+        'shoulder_width_m': float(motion.shoulder_width_m),
     }
 
 
@@ -129,8 +131,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog='bvh2bag', description=__doc__.split('\n\n')[0])
     ap.add_argument('bvh', nargs='+', type=Path, help='BVH files (or folders of them)')
     ap.add_argument('--out', type=Path, default=Path('bags/raw'), help='output folder')
-    ap.add_argument('--rate', type=float, default=60.0,
-                    help='sample rate of the bags [Hz] (the CMU data is 120 Hz)')
+    ap.add_argument('--rate', type=float, default=120.0,
+                    help='sample rate of the bags [Hz] (the CMU data is 120 Hz; at 60 Hz the '
+                         'mapping meets the continuity bar of issue 3 on all but one step)')
     ap.add_argument('--cutoff', type=float, default=6.0, help='low-pass cut-off [Hz]')
     args = ap.parse_args(argv)
     files = []

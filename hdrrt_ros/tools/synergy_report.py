@@ -68,7 +68,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--free', type=Path, default=Path('bags/mapped'),
                     help='folder of mapped bags; those with role "free" are used')
     ap.add_argument('--tasks', type=Path, default=Path('bags/mapped'),
-                    help='folder of mapped bags; those with a "task_*" role are scored')
+                    help='folder of mapped bags; those with a task_* or extra_* role are scored')
     ap.add_argument('--out', type=Path, default=Path('results/synergies'))
     ap.add_argument('--cells', type=Path, default=None,
                     help='also save the default cells to this .npz file')
@@ -76,7 +76,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         demos = load_trials(args.demonstrations)
         free = load_trials(args.free, roles=['free'])
-        tasks = load_trials(args.tasks, roles=['task_*'])
+        tasks = load_trials(args.tasks, roles=['task_*', 'extra_*'])
         if not demos or not free:
             raise HdrrtError(f'need demonstrations ({len(demos)} in {args.demonstrations}) '
                              f'and free movements ({len(free)} in {args.free})')
