@@ -112,7 +112,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                   'and split angle varied; everything else default):', '',
                   '| min samples per dim | split angle [deg] | cells | mean Q_P of the task '
                   'trials |', '|---|---|---|---|']
-        for per_dim, angle in ((10**6, 40.0), (80, 40.0), (40, 40.0), (20, 40.0),
+        for per_dim, angle in ((100_000, 40.0), (80, 40.0), (40, 40.0), (20, 40.0),
                                (10, 40.0), (10, 20.0), (5, 20.0)):
             p = dataclasses.replace(cells.params, min_samples_per_dim=per_dim,
                                     split_angle_deg=angle)
