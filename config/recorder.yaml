@@ -50,5 +50,8 @@ recorder:
     # Bag flush timer [s]: a recorder killed with SIGKILL loses at most about this much.
     flush_period_s: 1.0
     fsync: false
+    # events (rclpy's EventsExecutor: ~20 % less CPU, keeps up on a loaded machine) or
+    # single_threaded.
+    executor: "events"
     # At most one log line per rejection reason in this time [s].
     log_throttle_s: 1.0

@@ -405,6 +405,7 @@ def test_sigterm_finalises_the_bag(ros_context, trial, tmp_path):
     from hdrrt_ros.io.bags import bag_topics, read_joint_states
     tracker, calibration, stamps = trial
     recorder = Recorder(tmp_path, calibration, '-p', 'bag_prefix:=term',
+                        '-p', 'executor:=single_threaded',
                         params_file=REPO / 'config' / 'recorder.yaml')
     client = Client(ros_context)
     try:
@@ -422,7 +423,7 @@ def test_sigterm_finalises_the_bag(ros_context, trial, tmp_path):
         series = read_joint_states(bag, DEMONSTRATION_TOPIC)
         np.testing.assert_array_equal(series.positions,
                                       np.array([msg.position for msg in client.received]))
-        assert 'shutdown:' in recorder.text()
+        assert 'shutdown:' in recorder.text() and 'executor single_threaded' in recorder.text()
     finally:
         client.close()
         recorder.kill()
