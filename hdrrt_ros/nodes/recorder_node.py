@@ -20,7 +20,9 @@ the mapped task executions are the demonstrations of [1]. The node
   ``/demonstration/joint_states`` and every accepted raw tracker and glove
   message into a rosbag2 bag (MCAP, :class:`~hdrrt_ros.io.bags.BagWriter`),
   with the subject calibration and the recorder's counts in the bag's custom
-  data. A 1 s timer flushes the bag; SIGINT and SIGTERM finalise it.
+  data (the raw topics and ``hdrrt_ros/calibration`` make it a raw tracker
+  bag as well: ``map_bag`` maps it offline to the same joint values). A 1 s
+  timer flushes the bag; SIGINT and SIGTERM finalise it.
 
 Bad input (NaN, a wrong ``frame_id``, a non-unit quaternion, a stamp that
 goes backwards, a sample without partner, an unreachable pose) is a counted
@@ -96,7 +98,11 @@ SIDES = ('left', 'right')
 DEMONSTRATION_TOPIC = '/demonstration/joint_states'
 """Topic of the mapped joint states in a recorded bag (the demonstration bags' layout)."""
 CALIBRATION_KEY = 'hdrrt_ros/calibration'
-"""Custom-data key of the subject calibration (as in the raw tracker bags of ``bvh2bag``)."""
+"""Custom-data key of the subject calibration in the layout of the raw tracker bags of
+``bvh2bag`` (``shoulder_m``, ``upper_arm_m``, ``forearm_m`` per side), so a recorded
+bag is a raw tracker bag too (``map_bag``, :func:`hdrrt_ros.io.trackers.arm_motion_from_bag`)."""
+CALIBRATION_FILE_KEY = 'hdrrt_ros/calibration_file'
+"""Custom-data key of the text of the ``calibration_file`` parameter's file, verbatim."""
 SOURCE_KEY = 'hdrrt_ros/source'
 """Custom-data key of the recording's role and origin (as in ``bvh2bag``'s bags)."""
 MAPPING_KEY = 'hdrrt_ros/mapping'
@@ -693,6 +699,17 @@ class LiveMapper:
                        for f in fields(p)},
         }, sort_keys=False)
 
+    def raw_bag_calibration(self, frame_id: str) -> str:
+        """Return the calibration in the raw tracker bags' layout (``bvh2bag``) as YAML."""
+        c = self.calibration
+        return yaml.safe_dump({
+            'subject': c.subject, 'frame_id': frame_id,
+            'shoulder_m': {s: [float(v) for v in c.shoulder[s]] for s in SIDES},
+            'upper_arm_m': {s: float(c.upper_arm_m[s]) for s in SIDES},
+            'forearm_m': {s: float(c.forearm_m[s]) for s in SIDES},
+            'shoulder_width_m': float(np.linalg.norm(c.shoulder['left'] - c.shoulder['right'])),
+        }, sort_keys=False)
+
     def map(self, wrists: Mapping[str, TrackerSample],
             elbows: Mapping[str, TrackerSample]) -> MappedSample:
         """Map one synchronised pair; see the class notes.
@@ -777,6 +794,7 @@ class RecorderNode(Node):
         if self._mapper.fallback:
             self.get_logger().warning(self._mapper.fallback)
         self._mapping_text = self._mapper.describe()
+        self._raw_bag_calibration = self._mapper.raw_bag_calibration(p.frame_id)
         self._elbow_stats = _AngleStats()
         self._bag_elbow_stats = _AngleStats()
         self.joint_names: tuple[str, ...] = tuple(self._mapper.joint_names)
@@ -1102,7 +1120,8 @@ class RecorderNode(Node):
                 raise RecorderError('the recorder is shutting down')
             self._bag_started = _utc_now().isoformat(timespec='milliseconds')
             bag = BagWriter(self._new_bag_path(), metadata={
-                CALIBRATION_KEY: self._calibration_text,
+                CALIBRATION_KEY: self._raw_bag_calibration,
+                CALIBRATION_FILE_KEY: self._calibration_text,
                 MAPPING_KEY: self._mapping_text,
                 SOURCE_KEY: yaml.safe_dump({
                     'role': self.params.role, 'recorder': self.get_fully_qualified_name(),

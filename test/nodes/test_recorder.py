@@ -369,7 +369,11 @@ def test_maps_publishes_records_and_survives_bad_input(ros_context, trial, tmp_p
         np.testing.assert_array_equal(series.positions, q_live)
         assert series.names == names
         custom = read_custom_metadata(bag)
-        assert custom['hdrrt_ros/calibration'] == calibration.read_text()
+        assert custom['hdrrt_ros/calibration_file'] == calibration.read_text()
+        raw_cal = yaml.safe_load(custom['hdrrt_ros/calibration'])       # bvh2bag's layout
+        file_cal = yaml.safe_load(calibration.read_text())
+        assert raw_cal['shoulder_m']['left'] == file_cal['left']['shoulder']
+        assert raw_cal['forearm_m']['right'] == file_cal['right']['forearm_m']
         assert yaml.safe_load(custom['hdrrt_ros/mapping'])['scale'] > 1.0
         rec = yaml.safe_load(custom['hdrrt_ros/recording'])
         assert rec['counts']['rejected'] == {
@@ -421,9 +425,16 @@ def test_sigterm_finalises_the_bag(ros_context, trial, tmp_path):
         topics = bag_topics(bag)                 # metadata.yaml written, MCAP finalised
         assert topics[DEMONSTRATION_TOPIC][1] == m and topics['/tracker/right_wrist'][1] == m
         series = read_joint_states(bag, DEMONSTRATION_TOPIC)
-        np.testing.assert_array_equal(series.positions,
-                                      np.array([msg.position for msg in client.received]))
+        q_live = np.array([msg.position for msg in client.received])
+        np.testing.assert_array_equal(series.positions, q_live)
         assert 'shutdown:' in recorder.text() and 'executor single_threaded' in recorder.text()
+        # the recorded bag is a raw tracker bag: mapped offline as map_bag does, same values
+        from hdrrt_ros.core.mapping import Calibration, load_mapping_params, Mapper
+        from hdrrt_ros.core.robot import DualArmRobot
+        from hdrrt_ros.io.trackers import arm_motion_from_bag
+        motion = arm_motion_from_bag(bag)
+        mapper = Mapper(DualArmRobot(), Calibration.from_motion(motion), load_mapping_params())
+        np.testing.assert_allclose(mapper.map_motion(motion).q, q_live, atol=1e-9)
     finally:
         client.close()
         recorder.kill()
@@ -476,7 +487,8 @@ def test_sigkill_loses_at_most_the_last_second_and_reindex_recovers(ros_context,
         kept = report.message_counts[DEMONSTRATION_TOPIC]
         assert m - 120 - 12 <= kept <= m            # at most ~1 s (+ the timer's jitter) lost
         assert bag_topics(bag)['/tracker/left_wrist'][1] >= m - 132
-        assert read_custom_metadata(bag)['hdrrt_ros/calibration'] == calibration.read_text()
+        assert read_custom_metadata(bag)['hdrrt_ros/calibration_file'] == \
+            calibration.read_text()
     finally:
         client.close()
         recorder.kill()
