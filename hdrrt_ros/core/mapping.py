@@ -78,6 +78,24 @@ ranking holds with offsets re-optimised for the other branches (violations
 left; ``shoulder- elbow+ wrist+``: 214 right; against 46 and 69 for the
 default without the wrist-margin constraint of item 3).
 
+Results on the shipped data
+---------------------------
+Every sample of the 18 trials is mapped within 1 mm / 0.5° (residuals below
+1e-12 m and rad), with no unreachable sample and no branch switch. The
+continuity bar holds on all but 2 of the 1 840 steps of the five approach
+phases (both arms), 7 of the 11 166 steps of the whole demonstrations and 88
+of the 12 486 of the free movements: smooth kinematic gains above c = 2, not
+jumps (worst step 2.05 times its bar, against more than 50 for a singular
+crossing). They come from the geometry of any arm with an elbow: a radial
+hand motion at extension x = ρ/L turns the elbow by
+L ρ / (l_1 l_2 sin θ_elbow) times ‖Δw‖ / L, 4.7 for the human arm itself at
+x = 0.9, and a hand moving close to the shoulder-pan axis turns the pan
+joint faster than 2 ‖Δw‖ / L. The mount of ``config/robot/dual_ur5.yaml`` is
+kept: only the pan-axis direction changes the mapping (the mount position
+does not, targets are relative to the shoulder point; ``pan_roll`` only
+offsets θ_1), and none of 58 directions over the sphere nor 16 within 24° of
+the shipped one (offsets re-optimised for each) had fewer violations.
+
 References
 ----------
 [1] N. García, R. Suárez, J. Rosell, "Motion planning by demonstration with
