@@ -58,11 +58,12 @@ def solve_once(case: str, scenario: ConceptualScenario, seed: int,
 
 
 def _warm_up(scenario: ConceptualScenario) -> None:
-    """Exercise the cost, field and scene code once (no planner, no shared RNG).
+    """Run the cost, field and scene code, and 300 HD-RRT* iterations, before timing.
 
     A planner node is a long-lived process: timings should not include the
-    first-call costs of a fresh interpreter. Nothing here touches a planner's
-    random generator, so OMPL can still be seeded afterwards.
+    first-call costs of a fresh interpreter (imports, allocations, and
+    CPython 3.11's specialisation of hot bytecode). Nothing here touches OMPL
+    or its random generator, so OMPL runs can still be seeded afterwards.
     """
     problem = scenario.problem()
     rng = np.random.default_rng(0)
@@ -71,6 +72,7 @@ def _warm_up(scenario: ConceptualScenario) -> None:
         problem.cost.motions(a, a + rng.normal(scale=0.2, size=a.shape))
         problem.cost.motions(a[:1], a[1:2])
         problem.cost.field.gradient(a[0])
+    HdrrtStar(scenario.planner_params).solve(problem, Termination(max_iterations=300), seed=0)
 
 
 def run_job(job: dict[str, Any]) -> RunRecord:
