@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from ..core.planners.base import PlanResult
-from ..scenarios.loader import ConceptualScenario
+from ..scenarios.loader import ConceptualScenario, resample_polyline
 
 __all__ = ['conceptual_figure']
 
@@ -41,7 +41,7 @@ def conceptual_figure(scenario: ConceptualScenario, result: PlanResult, path: Pa
     for x, y, r in scenario.scene.obstacle_circles:
         ax.add_patch(plt.Circle((x, y), r, color='0.3'))
     if result.path is not None:
-        dense = _resample(result.path, 0.25)
+        dense = resample_polyline(result.path, 0.25)
         colours = plt.cm.viridis(np.linspace(0, 1, len(dense)))
         for q, col in zip(dense, colours):
             j = scenario.scene.joint_positions(q[None])[0]
@@ -85,11 +85,3 @@ def conceptual_figure(scenario: ConceptualScenario, result: PlanResult, path: Pa
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
-
-
-def _resample(path: np.ndarray, step: float) -> np.ndarray:
-    out = [path[:1]]
-    for a, b in zip(path[:-1], path[1:]):
-        n = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
-        out.append(a + np.outer(np.arange(1, n + 1) / n, b - a))
-    return np.vstack(out)

@@ -21,6 +21,7 @@ import numpy as np
 
 from ..core.metrics import joint_movement, path_length, unit_cost
 from ..core.planners.base import PlanResult
+from ..scenarios.loader import resample_polyline
 
 __all__ = ['RunRecord', 'record_from_result', 'dense_path_valid', 'run_jobs', 'summarise',
            'write_csv', 'markdown_table', 'fmt_stat']
@@ -80,12 +81,7 @@ def record_from_result(case: str, run: int, result: PlanResult,
 def dense_path_valid(path: np.ndarray, states_valid: Callable[[np.ndarray], np.ndarray],
                      step: float = 0.01) -> bool:
     """Re-check a path for collisions at ``step`` [rad], trusting no planner flag."""
-    path = np.asarray(path, dtype=float)
-    pts = [path[:1]]
-    for a, b in zip(path[:-1], path[1:]):
-        n = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
-        pts.append(a + np.outer(np.arange(1, n + 1) / n, b - a))
-    return bool(np.all(states_valid(np.vstack(pts))))
+    return bool(np.all(states_valid(resample_polyline(np.asarray(path, dtype=float), step))))
 
 
 def run_jobs(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *,
