@@ -58,12 +58,14 @@ def solve_once(case: str, scenario: ConceptualScenario, seed: int,
 
 
 def _warm_up(scenario: ConceptualScenario) -> None:
-    """Run the cost, field and scene code, and 300 HD-RRT* iterations, before timing.
+    """Exercise the cost, field and scene code once before timing (no planner, no OMPL).
 
     A planner node is a long-lived process: timings should not include the
-    first-call costs of a fresh interpreter (imports, allocations, and
-    CPython 3.11's specialisation of hot bytecode). Nothing here touches OMPL
-    or its random generator, so OMPL runs can still be seeded afterwards.
+    first-call costs of a fresh interpreter. Nothing here touches a planner's
+    random generator, so OMPL can still be seeded afterwards. (Warming up with
+    300 HD-RRT* iterations as well was measured to make the following runs of
+    both planners slower, OMPL RRT*'s first solution 0.10 → 0.30 s, so it is
+    not done.)
     """
     problem = scenario.problem()
     rng = np.random.default_rng(0)
@@ -72,7 +74,6 @@ def _warm_up(scenario: ConceptualScenario) -> None:
         problem.cost.motions(a, a + rng.normal(scale=0.2, size=a.shape))
         problem.cost.motions(a[:1], a[1:2])
         problem.cost.field.gradient(a[0])
-    HdrrtStar(scenario.planner_params).solve(problem, Termination(max_iterations=300), seed=0)
 
 
 def run_job(job: dict[str, Any]) -> RunRecord:
