@@ -13,10 +13,14 @@
   samples and their first-order bases differ significantly: the angle
   between the mean velocities μ_a, μ_b exceeds ``split_angle_deg`` (counted
   only when both means stand clear of the origin, ρ of Eq. (10) below
-  ``max_rho``), or the shape distance ‖Σ_a/tr Σ_a − Σ_b/tr Σ_b‖_F of the
-  covariances exceeds ``split_shape``. The defaults split the ray-shaped
-  motion of Fig. 2 into 2 cells and the elliptic one into 8, and are used
-  unchanged on real data.
+  ``max_rho``), or the shape distance √(m/2)·‖Σ_a/tr Σ_a − Σ_b/tr Σ_b‖_F of
+  the covariances exceeds ``split_shape``. (For trace-normalised m×m
+  covariances a given relative change of the eigenvalues moves the Frobenius
+  norm by ∝ 1/√m; the factor √(m/2) makes the threshold mean the same shape
+  change in any dimension, and is 1 for the planar motions of Fig. 2. Without
+  it the 12-D free movements gave one cell: 0.16–0.36 at the root.) The
+  defaults split the ray-shaped motion of Fig. 2 into 2 cells and the
+  elliptic one into 8, and are used unchanged on real data.
 
 References
 ----------
@@ -247,8 +251,8 @@ class CellParams(ParamsBase):
 
     split_angle_deg: float = param(40.0, 0.0, 180.0,
                                    'split when the mean velocities differ by more [deg]')
-    split_shape: float = param(0.5, 0.0, 2.0, 'split when the normalised covariances differ '
-                               'by more (Frobenius norm)')
+    split_shape: float = param(0.5, 0.0, 10.0, 'split when the normalised covariances differ '
+                               'by more (√(m/2)·Frobenius norm)')
     max_rho: float = param(0.5, 0.0, 1.0, 'the mean-direction test needs ρ (Eq. 10) below '
                            'this in both halves')
     min_samples_per_dim: int = param(10, 1, 100_000, 'a cell keeps >= this × m samples')
@@ -332,7 +336,8 @@ class SynergyCells:
             score = angle / p.split_angle_deg if p.split_angle_deg > 0 else np.inf
         ta, tb = np.trace(a.covariance), np.trace(b.covariance)
         if ta > 0 and tb > 0:
-            shape = np.linalg.norm(a.covariance / ta - b.covariance / tb)
+            m = a.covariance.shape[0]
+            shape = math.sqrt(m / 2.0) * np.linalg.norm(a.covariance / ta - b.covariance / tb)
             score = max(score, shape / p.split_shape if p.split_shape > 0 else np.inf)
         return score
 
