@@ -24,7 +24,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 import hashlib
 import math
-import os
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -33,6 +32,7 @@ import numpy as np
 import pinocchio as pin
 import yaml
 
+from . import resources
 from .errors import HdrrtError, InvalidProblemError
 from .space import ConfigurationSpace
 
@@ -77,15 +77,7 @@ def find_share_file(relative: str) -> Path:
     RobotDescriptionError
         If no candidate exists; the message lists the places searched.
     """
-    candidates = [Path(prefix) / 'share' / 'hdrrt_ros' / relative
-                  for prefix in os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep)
-                  if prefix]
-    candidates.append(Path(__file__).resolve().parents[2] / relative)
-    for c in candidates:
-        if c.is_file():
-            return c
-    raise RobotDescriptionError(
-        f'{relative!r} not found in {[str(c) for c in candidates]}')
+    return resources.find_share_file(relative, RobotDescriptionError)
 
 
 def load_yaml_mapping(path: str | Path) -> tuple[dict, str]:

@@ -20,6 +20,7 @@ from ..core.field import PotentialField, PotentialFieldParams
 from ..core.planar import PlanarArmScene
 from ..core.planners.base import PlanningProblem
 from ..core.planners.hdrrt_star import HdrrtStarParams
+from ..core.resources import find_share_file
 from ..core.space import ConfigurationSpace, PlanningSpace
 
 __all__ = ['ScenarioError', 'ConceptualScenario', 'load_conceptual', 'find_config',
@@ -41,17 +42,7 @@ def find_config(name: str) -> Path:
         File name inside ``share/hdrrt_ros/config`` (e.g.
         ``'conceptual_example.yaml'``).
     """
-    candidates = []
-    try:
-        from ament_index_python.packages import get_package_share_directory
-        candidates.append(Path(get_package_share_directory('hdrrt_ros')) / 'config' / name)
-    except Exception:  # noqa: BLE001 - not installed through ament: use the source tree
-        pass
-    candidates.append(Path(__file__).resolve().parents[2] / 'config' / name)
-    for c in candidates:
-        if c.is_file():
-            return c
-    raise ScenarioError(f'config file {name!r} not found in {[str(c) for c in candidates]}')
+    return find_share_file(f'config/{name}', ScenarioError)
 
 
 def _load_yaml(path: Path) -> tuple[dict, str]:
