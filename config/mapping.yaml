@@ -34,3 +34,7 @@ mapping:
   rotation_tolerance_rad: 0.008726646259971648   # 0.5 deg
   continuity_factor: 2.0
   continuity_slack_rad: 0.001
+  # A step is a continuous motion of the arm (no jump caused by the mapping)
+  # when it equals the first-order response J(q_mid)^-1 dx to the target motion
+  # within this fraction of its largest joint step (report: discontinuous_steps).
+  kinematic_step_tolerance: 0.05

@@ -57,12 +57,14 @@ _COLUMNS = [
     ('trial', '{}'), ('role', '{}'), ('side', '{}'), ('samples', '{}'), ('within_pct', '{:.2f}'),
     ('misses', '{}'), ('unreachable', '{}'), ('branch_switches', '{}'),
     ('continuity_violations', '{}'), ('continuity_worst_ratio', '{:.2f}'),
+    ('kinematic_step_error', '{:.1e}'), ('discontinuous_steps', '{}'),
     ('elbow_mean_deg', '{:.1f}'), ('elbow_max_deg', '{:.1f}'),
     ('max_joint_speed_rad_s', '{:.2f}'), ('slowdown', '{:.2f}'),
     ('min_abs_sin_wrist', '{:.2f}'), ('min_abs_sin_elbow', '{:.2f}'),
     ('max_pos_residual_mm', '{:.1e}'), ('realtime_x', '{:.0f}')]
 _HEADERS = ['trial', 'role', 'arm', 'samples', 'within 1 mm/0.5° [%]', 'misses', 'unreachable',
-            'branch switches', 'continuity violations', 'worst ratio', 'elbow mean [°]',
+            'branch switches', 'continuity violations', 'worst ratio',
+            'step vs J⁻¹Δx', 'jumps', 'elbow mean [°]',
             'elbow max [°]', 'max speed [rad/s]', 'slow-down', 'min |sin θ5|', 'min |sin θ3|',
             'max residual [mm]', '× real time']
 
@@ -144,6 +146,8 @@ def _summary(rows: list[dict]) -> list[str]:
         violations = sum(r['continuity_violations'] for r in group)
         steps = sum(r['samples'] - 1 for r in group)
         worst = max(r['continuity_worst_ratio'] for r in group)
+        jumps = sum(r['discontinuous_steps'] for r in group)
+        deviation = max(r['kinematic_step_error'] for r in group)
         accuracy = all(r['within_pct'] >= need for r in group)
         lines.append(
             f'{role}: {len(group) // 2} trials, {samples} arm-samples, '
@@ -151,7 +155,9 @@ def _summary(rows: list[dict]) -> list[str]:
             f'{"met" if accuracy else "NOT met"}; {misses} misses), {switches} branch switches '
             f'({"met" if switches == 0 else "NOT met"}), continuity bar violated on '
             f'{violations} of {steps} steps ({100.0 * violations / max(steps, 1):.2f} %, worst '
-            f'ratio {worst:.2f}: {"met" if violations == 0 else "NOT met"})')
+            f'ratio {worst:.2f}: {"met" if violations == 0 else "NOT met"}); {jumps} '
+            f'discontinuous steps (every step within {100.0 * deviation:.2f} % of the arm\'s '
+            f'first-order response J⁻¹Δx)')
     others = [r for r in rows if r['role'] not in ('demonstration (approach)',
                                                    'demonstration (whole trial)',
                                                    'free movement')]

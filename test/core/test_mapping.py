@@ -359,6 +359,9 @@ def test_a_wrist_singularity_crossing_shows_as_a_continuity_violation(robot):
     assert r.within_fraction == 1.0 and r.branch_switches == 0
     assert r.continuity_violations == 1 and r.continuity_worst_ratio > 50
     assert r.continuity_worst_step == 60
+    # the half-turn is no motion of the arm's kinematics: a discontinuous step
+    assert r.discontinuous_steps == 1 and r.kinematic_step_error > 0.3
+    assert not r.continuous
     assert abs(abs(mapped.q[60, 5] - mapped.q[59, 5]) - math.pi) < 0.05
     assert r.min_abs_sin_wrist < 0.01
     assert mapped.report.sides['right'].continuity_violations == 0
@@ -467,6 +470,11 @@ def test_continuity_on_the_cmu_data(cmu):
     assert violations <= 7 and worst < 1.2
     violations, steps, worst = total(FREE)
     assert violations / steps < 0.008 and worst < 2.1
+    # every step of every trial, those above the bar included, is the arm's first-order
+    # response J(q_mid)⁻¹ Δx to the hand motion within 1 % (0.6 % worst): no jump anywhere
+    for key, report in cmu.items():
+        for side, r in report.sides.items():
+            assert r.continuous and r.kinematic_step_error < 0.01, f'{key} {side}'
 
 
 @needs_data
