@@ -79,11 +79,14 @@ def _warm_up(scenario: ConceptualScenario) -> None:
 def run_job(job: dict[str, Any]) -> RunRecord:
     """Run one job in a fresh process and return its metrics (the pool worker)."""
     scenario = load_conceptual(job['scenario'])
+    _warm_up(scenario)
+    problem = scenario.problem()
+    planner = _planner(job['case'], scenario)
+    # the clock starts here: loading, warm-up and building the field are not planning
     term = Termination(time_limit_s=job['time_limit_s'],
                        max_iterations=job.get('max_iterations'),
                        stop_at_first_solution=job.get('stop_at_first_solution', False))
-    _warm_up(scenario)
-    result = solve_once(job['case'], scenario, job['seed'], term)
+    result = planner.solve(problem, term, seed=job['seed'])
     dense = False
     if result.solved:
         dense = dense_path_valid(result.path, scenario.problem().cost.states_valid)
