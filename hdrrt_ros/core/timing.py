@@ -1,0 +1,655 @@
+"""Time parameterisation of planned paths under joint velocity and acceleration limits.
+
+A planner returns a geometric path: waypoints joined by straight segments,
+each checked for collisions. A robot needs a trajectory: positions,
+velocities and accelerations against time, at rest at both ends and within
+the joint limits. This module makes one with TOPP-RA [2] (the ``toppra``
+package) in three steps:
+
+1. **Geometric path.** Consecutive duplicate waypoints are dropped; the others
+   are interpolated by a cubic spline q(s) (toppra's ``SplineInterpolator``,
+   scipy ``CubicSpline`` with ``bc_type='clamped'``: q'(s) = 0 at both ends),
+   with s the cumulative joint-space chord length [rad]. A two-point path is
+   the straight segment itself.
+2. **Time-optimal parameterisation.** TOPP-RA finds the fastest path velocity
+   ṡ(s) with ṡ = 0 at both ends subject to |q̇_j| = |q'_j ṡ| ≤ v_j and
+   |q̈_j| = |q'_j s̈ + q''_j ṡ²| ≤ a_j at its grid points (toppra's proposed
+   grid plus the waypoints); ``ParametrizeConstAccel`` (s̈ constant between
+   grid points) turns it into t ↦ s.
+3. **Limit check.** The constraints hold at TOPP-RA's grid points only; in
+   between, the accelerations exceed a_j by up to a few per cent (measured:
+   median 1 %, maximum 8 % over random 12-D paths). The trajectory is
+   evaluated on a dense time grid (four points per grid interval) and, when
+   a limit is exceeded, slowed down uniformly,
+   t → k t with k = max(1, max_j |q̇_j|/v_j, √(max_j |q̈_j|/a_j)), which divides
+   the velocities by k and the accelerations by k². The factor is reported
+   as :attr:`TimedTrajectory.time_stretch`. The returned samples are checked
+   again and slowed down further in the rare case one is still above.
+
+The spline leaves the straight segments the planner checked (it rounds, and
+can overshoot, corners). :func:`time_parameterize_checked` samples the
+geometric spline densely (joint step ≤ a resolution) — the trajectory visits
+exactly these configurations, the timing only changes when — and, where a
+sample collides, inserts the midpoints of the geometric segments holding
+the colliding samples (points of the checked segments, so valid) and tries
+again, for a bounded number of rounds.
+
+Scaling factors follow MoveIt: ``max_velocity_scaling_factor`` and
+``max_acceleration_scaling_factor`` in (0, 1] multiply the limits; 0 means
+1.0 (the default).
+
+References
+----------
+[1] N. García, R. Suárez, J. Rosell, "Motion planning by demonstration with
+    human-likeness evaluation for dual-arm robots", IEEE T-SMC: Systems, 2019.
+[2] H. Pham, Q.-C. Pham, "A new approach to time-optimal path
+    parameterization based on reachability analysis", IEEE T-RO 34(3), 2018.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+import logging
+import math
+from pathlib import Path
+from typing import Any, Callable, Sequence, Union
+
+import numpy as np
+import toppra
+import toppra.algorithm
+import toppra.constraint
+from toppra.interpolator import propose_gridpoints
+import yaml
+
+from . import resources
+from .errors import HdrrtError, InvalidParameterError, InvalidProblemError
+from .scene import Scene
+from .space import ConfigurationSpace
+
+__all__ = [
+    'JointLimits', 'JointLimitsError', 'TimedTrajectory', 'TimingError',
+    'TrajectoryRepairError', 'load_joint_limits', 'load_robot_joint_limits',
+    'sample_path_densely', 'scaling_factor', 'time_parameterize',
+    'time_parameterize_checked',
+]
+
+_LOG = logging.getLogger(__name__)
+
+#: Waypoints closer than this (max-norm) [rad] are duplicates.
+DUPLICATE_TOLERANCE = 1e-9
+#: Relative tolerance of the final limit check (floating-point noise only).
+LIMIT_TOLERANCE = 1e-9
+
+#: A validity test of configurations: a Scene (``query(q).valid``) or a
+#: callable mapping (m, n) configurations to (m,) booleans (True = free).
+Validity = Union[Scene, Callable[[np.ndarray], np.ndarray]]
+
+
+class JointLimitsError(HdrrtError, ValueError):
+    """A joint limits file is unreadable, incomplete or inconsistent with the URDF."""
+
+
+class TimingError(HdrrtError, RuntimeError):
+    """TOPP-RA could not time-parameterise a path."""
+
+
+class TrajectoryRepairError(TimingError):
+    """The time-parameterised path still collides after the allowed repair rounds."""
+
+
+# -- joint limits ---------------------------------------------------------------------
+@dataclass(frozen=True)
+class JointLimits:
+    """Velocity and acceleration limits of named joints.
+
+    Attributes
+    ----------
+    joint_names : tuple of str
+        Joint order of the arrays.
+    velocity : ndarray of shape (n,)
+        Maximum joint speed |q̇_j| [rad/s].
+    acceleration : ndarray of shape (n,)
+        Maximum joint acceleration |q̈_j| [rad/s²].
+    source : str
+        Where the numbers come from (file name), quoted in messages.
+    """
+
+    joint_names: tuple[str, ...]
+    velocity: np.ndarray
+    acceleration: np.ndarray
+    source: str = ''
+
+    def __post_init__(self) -> None:
+        n = len(self.joint_names)
+        for what in ('velocity', 'acceleration'):
+            arr = np.array(getattr(self, what), dtype=float)
+            if arr.shape != (n,) or not np.all(np.isfinite(arr)) or np.any(arr <= 0):
+                raise JointLimitsError(
+                    f'{self.source or "JointLimits"}: {what} must be {n} positive finite '
+                    f'numbers (one per joint of {list(self.joint_names)}), got {arr.tolist()}')
+            arr.setflags(write=False)
+            object.__setattr__(self, what, arr)
+        object.__setattr__(self, 'joint_names', tuple(self.joint_names))
+
+    @property
+    def n_joints(self) -> int:
+        """Return the number of joints."""
+        return len(self.joint_names)
+
+    def scaled(self, velocity_scaling: float = 1.0,
+               acceleration_scaling: float = 1.0) -> 'JointLimits':
+        """Return the limits times MoveIt-style scaling factors (see :func:`scaling_factor`)."""
+        kv = scaling_factor(velocity_scaling, 'velocity_scaling')
+        ka = scaling_factor(acceleration_scaling, 'acceleration_scaling')
+        return JointLimits(self.joint_names, self.velocity * kv, self.acceleration * ka,
+                           self.source)
+
+
+def scaling_factor(value: Any, name: str = 'scaling factor') -> float:
+    """Validate a MoveIt scaling factor: a number in (0, 1], 0 meaning 1.0.
+
+    Raises
+    ------
+    InvalidParameterError
+        Naming ``name`` for a non-number, NaN, a negative value or one above 1.
+    """
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
+        raise InvalidParameterError(f'{name}={value!r}: expected a number in (0, 1] '
+                                    '(0 means 1.0, as in MoveIt)')
+    value = float(value)
+    if not math.isfinite(value) or value < 0.0 or value > 1.0:
+        raise InvalidParameterError(f'{name}={value!r}: expected a number in (0, 1] '
+                                    '(0 means 1.0, as in MoveIt)')
+    return 1.0 if value == 0.0 else value
+
+
+def _limit_number(where: str, key: str, raw: Any) -> float:
+    if isinstance(raw, bool) or not isinstance(raw, (int, float)) or not math.isfinite(raw) \
+            or raw <= 0:
+        raise JointLimitsError(f'{where}: {key}: expected a positive finite number, got {raw!r}')
+    return float(raw)
+
+
+def load_joint_limits(path: str | Path, joint_names: Sequence[str],
+                      urdf_velocity: Sequence[float] | None = None) -> JointLimits:
+    """Read velocity and acceleration limits from a MoveIt ``joint_limits.yaml`` file.
+
+    The file holds ``joint_limits: {<joint>: {has_velocity_limits,
+    max_velocity, has_acceleration_limits, max_acceleration, ...}}``. As in
+    MoveIt, the file augments the URDF: a joint without a velocity limit in
+    the file (``has_velocity_limits`` false or absent) keeps the URDF's, and
+    a ``max_velocity`` above the URDF's is rejected. Acceleration limits are
+    required (URDF has none and TOPP-RA needs them). Joints not in
+    ``joint_names`` are ignored (such files often list gripper joints).
+
+    Parameters
+    ----------
+    path : str or Path
+        The YAML file.
+    joint_names : sequence of str
+        Joints to read, in the order of the returned arrays.
+    urdf_velocity : sequence of float, optional
+        The URDF's ``<limit velocity>`` of each joint [rad/s] (e.g.
+        :attr:`DualArmRobot.velocity_limit`); without it no URDF check is made
+        and every joint needs a velocity limit in the file.
+
+    Raises
+    ------
+    JointLimitsError
+        Naming the file and the joint for an unreadable file, a missing
+        joint or key, a non-positive or non-finite number, or a velocity above
+        the URDF's.
+    """
+    path = Path(path)
+    names = tuple(joint_names)
+    try:
+        data = yaml.safe_load(path.read_text())
+    except OSError as err:
+        raise JointLimitsError(f'{path}: cannot read ({err.strerror})') from err
+    except yaml.YAMLError as err:
+        raise JointLimitsError(f'{path}: invalid YAML ({err})') from err
+    table = data.get('joint_limits') if isinstance(data, dict) else None
+    if not isinstance(table, dict):
+        raise JointLimitsError(f'{path}: expected a mapping "joint_limits: {{<joint>: ...}}" '
+                               'at the top level (MoveIt joint_limits.yaml)')
+    if urdf_velocity is not None:
+        urdf_velocity = np.asarray(urdf_velocity, dtype=float)
+        if urdf_velocity.shape != (len(names),):
+            raise JointLimitsError(f'{path}: urdf_velocity has shape {urdf_velocity.shape}; '
+                                   f'expected ({len(names)},), one per joint')
+    velocity, acceleration = [], []
+    for j, name in enumerate(names):
+        entry = table.get(name)
+        if not isinstance(entry, dict):
+            missing = [n for n in names if not isinstance(table.get(n), dict)]
+            raise JointLimitsError(f'{path}: joint_limits.{name}: missing (no mapping for '
+                                   f'joint(s) {missing}); every joint of {list(names)} needs '
+                                   'an entry')
+        where = f'joint_limits.{name}'
+        if entry.get('has_velocity_limits', False) is True:
+            v = _limit_number(str(path), f'{where}.max_velocity', entry.get('max_velocity'))
+            if urdf_velocity is not None and v > urdf_velocity[j] * (1 + 1e-12):
+                raise JointLimitsError(
+                    f'{path}: {where}.max_velocity = {v} rad/s exceeds the URDF velocity '
+                    f'limit {urdf_velocity[j]} rad/s; use a value ≤ the URDF\'s')
+        elif urdf_velocity is not None:
+            v = float(urdf_velocity[j])
+        else:
+            raise JointLimitsError(f'{path}: {where}: has_velocity_limits is not true and no '
+                                   'URDF velocity limit was given')
+        if entry.get('has_acceleration_limits', False) is not True:
+            raise JointLimitsError(f'{path}: {where}: has_acceleration_limits must be true with '
+                                   'a max_acceleration [rad/s^2]; time parameterisation needs '
+                                   'acceleration limits')
+        a = _limit_number(str(path), f'{where}.max_acceleration', entry.get('max_acceleration'))
+        velocity.append(v)
+        acceleration.append(a)
+    return JointLimits(names, np.array(velocity), np.array(acceleration), str(path))
+
+
+def load_robot_joint_limits(robot: Any, path: str | Path | None = None) -> JointLimits:
+    """Load the limits of a robot's joints (``config/joint_limits.yaml`` by default).
+
+    Parameters
+    ----------
+    robot : DualArmRobot
+        Gives ``joint_names`` and the URDF ``velocity_limit`` checked against.
+    path : str or Path, optional
+        A MoveIt joint_limits.yaml file; the package's one by default.
+    """
+    if path is None:
+        path = resources.find_share_file('config/joint_limits.yaml', JointLimitsError)
+    return load_joint_limits(path, robot.joint_names, robot.velocity_limit)
+
+
+# -- trajectories -----------------------------------------------------------------------
+@dataclass(frozen=True)
+class TimedTrajectory:
+    """A time-parameterised path, sampled.
+
+    Attributes
+    ----------
+    joint_names : tuple of str
+    times : ndarray of shape (m,)
+        Time from start [s], strictly increasing from 0.
+    positions, velocities, accelerations : ndarray of shape (m, n)
+        q [rad], q̇ [rad/s], q̈ [rad/s²] at ``times``; q̇ = 0 at both ends.
+    waypoints : ndarray of shape (p, n)
+        Geometric waypoints the spline interpolates (duplicates removed,
+        repair waypoints included).
+    waypoint_times : ndarray of shape (p,)
+        Time at which the trajectory passes each waypoint [s].
+    limits : JointLimits
+        The scaled limits the trajectory respects.
+    time_stretch : float
+        Uniform slow-down k ≥ 1 applied after TOPP-RA to meet the limits
+        between its grid points (1.0: none needed).
+    repair_rounds : int
+        Rounds of waypoint insertion of :func:`time_parameterize_checked`
+        (0: none needed or not checked).
+    added_waypoints : int
+        Waypoints inserted by the repair.
+    """
+
+    joint_names: tuple[str, ...]
+    times: np.ndarray
+    positions: np.ndarray
+    velocities: np.ndarray
+    accelerations: np.ndarray
+    waypoints: np.ndarray
+    waypoint_times: np.ndarray
+    limits: JointLimits
+    time_stretch: float = 1.0
+    repair_rounds: int = 0
+    added_waypoints: int = 0
+
+    @property
+    def duration(self) -> float:
+        """Total time [s]."""
+        return float(self.times[-1])
+
+
+@dataclass(frozen=True)
+class _GeometricPath:
+    """Deduplicated waypoints, their path coordinates s and the spline q(s)."""
+
+    waypoints: np.ndarray
+    s: np.ndarray
+    spline: Any     # toppra.SplineInterpolator (None for a single point)
+
+    @property
+    def length(self) -> float:
+        return float(self.s[-1])
+
+
+def _check_path(path: Any, n_joints: int) -> np.ndarray:
+    try:
+        arr = np.array(path, dtype=float)
+    except (TypeError, ValueError) as err:
+        raise InvalidProblemError(f'path: not numeric ({err})') from err
+    if arr.ndim == 1 and arr.size == n_joints:
+        arr = arr[None]
+    if arr.ndim != 2 or arr.shape[1] != n_joints or arr.shape[0] == 0:
+        raise InvalidProblemError(f'path has shape {arr.shape}; expected (p, {n_joints}) '
+                                  'waypoints with p ≥ 1, in the order of the limits\' joints')
+    bad = np.flatnonzero(~np.all(np.isfinite(arr), axis=1))
+    if bad.size:
+        raise InvalidProblemError(f'path: non-finite values in waypoints {bad[:5].tolist()}')
+    return arr
+
+
+def _dedup(waypoints: np.ndarray) -> np.ndarray:
+    """Drop waypoints equal (max-norm ≤ DUPLICATE_TOLERANCE) to the previous one kept."""
+    keep = [0]
+    for i in range(1, len(waypoints)):
+        if np.max(np.abs(waypoints[i] - waypoints[keep[-1]])) > DUPLICATE_TOLERANCE:
+            keep.append(i)
+    out = waypoints[keep]
+    if len(keep) > 1 and keep[-1] != len(waypoints) - 1:
+        out[-1] = waypoints[-1]      # end exactly at the path's last point
+    return out
+
+
+def _geometric_path(waypoints: np.ndarray) -> _GeometricPath:
+    """Interpolate waypoints by a clamped cubic spline in chord-length s."""
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(waypoints, axis=0), axis=1))])
+    spline = toppra.SplineInterpolator(s, waypoints, bc_type='clamped') \
+        if len(waypoints) > 1 else None
+    return _GeometricPath(waypoints, s, spline)
+
+
+def sample_path_densely(spline: Any, knots: np.ndarray, resolution: float,
+                        max_refinements: int = 12) -> tuple[np.ndarray, np.ndarray]:
+    """Sample a spline q(s) so that consecutive samples differ by ≤ resolution in every joint.
+
+    Parameters
+    ----------
+    spline : callable
+        q(s) for arrays of s, returning (m, n).
+    knots : ndarray of shape (p,)
+        Increasing path coordinates that must be sampled (the waypoints).
+    resolution : float
+        Maximum joint step |Δq_j| between consecutive samples [rad].
+    max_refinements : int
+        Subdivision passes allowed (each one is normally enough).
+
+    Returns
+    -------
+    s : ndarray of shape (m,)
+    q : ndarray of shape (m, n)
+    """
+    length = float(knots[-1] - knots[0])
+    base = np.linspace(knots[0], knots[-1], max(2, math.ceil(length / resolution) + 1))
+    s = np.union1d(knots, base)
+    for _ in range(max_refinements):
+        q = np.asarray(spline(s))
+        step = np.abs(np.diff(q, axis=0)).max(axis=1)
+        bad = np.flatnonzero(step > resolution)
+        if not bad.size:
+            return s, q
+        pieces = np.ceil(step[bad] / resolution).astype(np.intp) + 1
+        owner = np.repeat(bad, pieces - 1)
+        first = np.cumsum(pieces - 1) - (pieces - 1)
+        k = np.arange(owner.size) - np.repeat(first, pieces - 1) + 1
+        frac = k / np.repeat(pieces, pieces - 1)
+        s = np.union1d(s, s[owner] + frac * (s[owner + 1] - s[owner]))
+    raise TimingError(f'dense sampling of the path did not reach joint steps ≤ {resolution} '
+                      f'rad in {max_refinements} refinements')
+
+
+def _toppra_trajectory(geo: _GeometricPath, limits: JointLimits) -> tuple[Any, np.ndarray]:
+    """Run TOPP-RA on the geometric path; return toppra's trajectory and its grid times."""
+    vlim = np.column_stack([-limits.velocity, limits.velocity])
+    alim = np.column_stack([-limits.acceleration, limits.acceleration])
+    try:
+        proposed = propose_gridpoints(geo.spline, max_err_threshold=1e-3, min_nb_points=100)
+    except ValueError as err:
+        raise TimingError(f'toppra could not choose grid points for the path ({err})') from err
+    grid = np.union1d(np.asarray(proposed, dtype=float), geo.s)
+    # keep the waypoints' s exactly; drop proposed points within 1e-9 of another
+    keep = np.concatenate([[True], np.diff(grid) > 1e-9 * max(1.0, geo.length)])
+    grid = grid[keep]
+    grid[-1] = geo.s[-1]
+    instance = toppra.algorithm.TOPPRA(
+        [toppra.constraint.JointVelocityConstraint(vlim),
+         toppra.constraint.JointAccelerationConstraint(alim)],
+        geo.spline, gridpoints=grid, parametrizer='ParametrizeConstAccel')
+    trajectory = instance.compute_trajectory(0.0, 0.0)
+    if trajectory is None:
+        raise TimingError(f'TOPP-RA found no parameterisation of the {len(geo.waypoints)}-'
+                          f'waypoint path (return code {instance.problem_data.return_code})')
+    # grid times of a constant-acceleration profile: Δt_i = 2 Δs_i / (ṡ_i + ṡ_{i+1})
+    sd = np.asarray(instance.problem_data.sd_vec, dtype=float)
+    ss = np.asarray(instance.problem_data.gridpoints, dtype=float)
+    dt = 2.0 * np.diff(ss) / (sd[:-1] + sd[1:])
+    grid_times = np.concatenate([[0.0], np.cumsum(dt)])
+    return trajectory, (ss, grid_times)
+
+
+def _sample_times(duration: float, sample_period: float) -> np.ndarray:
+    """Uniform times from 0 to duration with a period ≤ sample_period (both ends included)."""
+    n = max(1, math.ceil(duration / sample_period - 1e-9))
+    times = np.linspace(0.0, duration, n + 1)
+    return times
+
+
+def _parameterize(geo: _GeometricPath, limits: JointLimits, sample_period: float | None,
+                  repair_rounds: int = 0, added: int = 0) -> TimedTrajectory:
+    n = limits.n_joints
+    if geo.spline is None:
+        zero = np.zeros((1, n))
+        return TimedTrajectory(limits.joint_names, np.zeros(1), geo.waypoints.copy(), zero,
+                               zero.copy(), geo.waypoints.copy(), np.zeros(1), limits)
+    trajectory, (ss, grid_times) = _toppra_trajectory(geo, limits)
+    duration = float(trajectory.duration)
+    if not (math.isfinite(duration) and duration > 0.0):
+        raise TimingError(f'TOPP-RA returned a duration of {duration} s')
+    # dense check: four points per grid interval and the grid points themselves
+    dense = np.union1d(np.linspace(0.0, duration, 4 * len(ss) + 1),
+                       np.clip(grid_times * duration / grid_times[-1], 0.0, duration))
+    v_ratio = float(np.max(np.abs(trajectory(dense, 1)) / limits.velocity))
+    a_ratio = float(np.max(np.abs(trajectory(dense, 2)) / limits.acceleration))
+    # t → k t divides q̇ by k and q̈ by k²
+    stretch = max(1.0, v_ratio, math.sqrt(a_ratio))
+    if stretch > 1.0:
+        stretch *= 1.0 + LIMIT_TOLERANCE
+        _LOG.debug('timing: slowed down by %.4f (max |v|/v_max %.4f, |a|/a_max %.4f)',
+                   stretch, v_ratio, a_ratio)
+    if sample_period is None:
+        tau = grid_times[np.searchsorted(ss, geo.s)]
+        tau[-1] = duration
+    else:
+        tau = None
+    for _ in range(4):
+        total = duration * stretch
+        times = tau * stretch if tau is not None else _sample_times(total, sample_period)
+        times[-1] = total
+        positions, velocities, accelerations = _evaluate(trajectory, times, stretch, duration)
+        # the returned samples themselves: slow down further if one is (rarely) above
+        ratio = max(float(np.max(np.abs(velocities) / limits.velocity)),
+                    math.sqrt(float(np.max(np.abs(accelerations) / limits.acceleration))))
+        if ratio <= 1.0:
+            break
+        stretch *= ratio * (1.0 + LIMIT_TOLERANCE)
+    else:
+        raise TimingError('time parameterisation exceeds the limits after the slow-down '
+                          f'(stretch {stretch:.6f}, ratio {ratio:.6f}); report this path')
+    # exact ends: the path's first and last waypoints, at rest
+    positions[0], positions[-1] = geo.waypoints[0], geo.waypoints[-1]
+    velocities[0] = velocities[-1] = 0.0
+    wp_times = grid_times[np.searchsorted(ss, geo.s)] * stretch
+    wp_times[-1] = total
+    return TimedTrajectory(limits.joint_names, times, positions, velocities, accelerations,
+                           geo.waypoints.copy(), wp_times, limits, stretch, repair_rounds,
+                           added)
+
+
+def _evaluate(trajectory: Any, times: np.ndarray, stretch: float,
+              duration: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Evaluate toppra's trajectory slowed down by ``stretch``: q(t / k), q̇ / k, q̈ / k²."""
+    tau = np.clip(times / stretch, 0.0, duration)
+    return (np.asarray(trajectory(tau), dtype=float),
+            np.asarray(trajectory(tau, 1), dtype=float) / stretch,
+            np.asarray(trajectory(tau, 2), dtype=float) / stretch ** 2)
+
+
+def _check_period(sample_period: float | None) -> float | None:
+    if sample_period is None:
+        return None
+    if isinstance(sample_period, bool) or not isinstance(sample_period, (int, float)) or \
+            not math.isfinite(sample_period) or sample_period <= 0:
+        raise InvalidParameterError(f'sample_period={sample_period!r}: expected a positive '
+                                    'number of seconds, or None to sample at the waypoints')
+    return float(sample_period)
+
+
+def time_parameterize(path: np.ndarray, limits: JointLimits, velocity_scaling: float = 1.0,
+                      acceleration_scaling: float = 1.0,
+                      sample_period: float | None = 0.01) -> TimedTrajectory:
+    """Time-parameterise a geometric path with TOPP-RA under scaled joint limits.
+
+    The waypoints are interpolated by a clamped cubic spline (see the module
+    docstring); the trajectory starts and ends at rest at the path's first and
+    last waypoints and respects |q̇_j| ≤ k_v v_j and |q̈_j| ≤ k_a a_j.
+
+    Parameters
+    ----------
+    path : ndarray of shape (p, n)
+        Waypoints [rad] in the order of ``limits.joint_names``. Consecutive
+        duplicates are dropped. A single point (or all points equal) gives
+        a one-sample trajectory at t = 0 with zero velocity and acceleration.
+    limits : JointLimits
+        Velocity v [rad/s] and acceleration a [rad/s²] limits.
+    velocity_scaling, acceleration_scaling : float
+        MoveIt scaling factors k_v, k_a in (0, 1]; 0 means 1.0.
+    sample_period : float or None
+        Output period [s]: uniform samples from 0 to the duration with a period
+        ≤ this (both ends included); ``None`` samples at the waypoints.
+
+    Returns
+    -------
+    TimedTrajectory
+
+    Raises
+    ------
+    InvalidParameterError
+        For a scaling factor outside [0, 1] or a bad sample period.
+    InvalidProblemError
+        For a path of the wrong shape or with NaN/inf.
+    TimingError
+        If TOPP-RA fails.
+    """
+    scaled = limits.scaled(velocity_scaling, acceleration_scaling)
+    period = _check_period(sample_period)
+    waypoints = _dedup(_check_path(path, limits.n_joints))
+    return _parameterize(_geometric_path(waypoints), scaled, period)
+
+
+def _validity_function(validity: Validity, space: ConfigurationSpace | None
+                       ) -> Callable[[np.ndarray], np.ndarray]:
+    if hasattr(validity, 'query'):
+        def free(q: np.ndarray) -> np.ndarray:
+            return np.asarray(validity.query(q).valid, dtype=bool)
+    elif callable(validity):
+        def free(q: np.ndarray) -> np.ndarray:
+            return np.asarray(validity(q), dtype=bool)
+    else:
+        raise InvalidParameterError(f'validity={validity!r}: expected a Scene (with query) '
+                                    'or a callable (m, n) → (m,) bool')
+
+    def check(q: np.ndarray) -> np.ndarray:
+        ok = free(q)
+        if ok.shape != (len(q),):
+            raise InvalidParameterError(f'validity returned shape {ok.shape} for {len(q)} '
+                                        f'configurations; expected ({len(q)},) booleans')
+        if space is not None:
+            ok = ok & np.asarray(space.contains(q), dtype=bool)
+        return ok
+    return check
+
+
+def time_parameterize_checked(path: np.ndarray, limits: JointLimits, validity: Validity, *,
+                              velocity_scaling: float = 1.0, acceleration_scaling: float = 1.0,
+                              sample_period: float | None = 0.01, resolution: float = 0.01,
+                              max_rounds: int = 8,
+                              space: ConfigurationSpace | None = None) -> TimedTrajectory:
+    """Time-parameterise a path and repair it where the spline leaves free space.
+
+    The geometric spline (the configurations the trajectory visits) is
+    sampled with joint steps ≤ ``resolution`` and each sample is tested.
+    Where samples collide, the midpoint of each straight segment holding a
+    colliding sample is inserted as a waypoint, which pulls the spline
+    towards the segments the planner checked, and the test is repeated, up
+    to ``max_rounds`` rounds. The check is discrete, at the resolution.
+
+    Parameters
+    ----------
+    path : ndarray of shape (p, n)
+        Waypoints [rad] of a collision-free piecewise-linear path.
+    limits : JointLimits
+        Velocity [rad/s] and acceleration [rad/s²] limits before scaling.
+    validity : Scene or callable
+        ``Scene.query(q).valid`` (e.g. :class:`DualArmScene`) or a function
+        (m, n) → (m,) bool, True where collision-free.
+    velocity_scaling, acceleration_scaling, sample_period
+        As in :func:`time_parameterize`.
+    resolution : float
+        Maximum joint step of the dense check [rad].
+    max_rounds : int
+        Repair rounds allowed (0: check only).
+    space : ConfigurationSpace, optional
+        Joint-limit box; samples outside count as invalid.
+
+    Returns
+    -------
+    TimedTrajectory
+        With ``repair_rounds`` and ``added_waypoints`` set.
+
+    Raises
+    ------
+    InvalidProblemError
+        If a waypoint of the input path itself is invalid (no repair can help).
+    TrajectoryRepairError
+        If samples still collide after ``max_rounds`` rounds; the message gives
+        the rounds, the waypoints added and where the collisions are.
+    """
+    scaled = limits.scaled(velocity_scaling, acceleration_scaling)
+    period = _check_period(sample_period)
+    if not (isinstance(resolution, (int, float)) and math.isfinite(resolution)
+            and resolution > 0):
+        raise InvalidParameterError(f'resolution={resolution!r}: expected a positive number '
+                                    'of radians')
+    if isinstance(max_rounds, bool) or not isinstance(max_rounds, int) or max_rounds < 0:
+        raise InvalidParameterError(f'max_rounds={max_rounds!r}: expected an integer ≥ 0')
+    check = _validity_function(validity, space)
+    waypoints = _dedup(_check_path(path, limits.n_joints))
+    bad_wp = np.flatnonzero(~check(waypoints))
+    if bad_wp.size:
+        raise InvalidProblemError(
+            f'path: waypoint(s) {bad_wp[:5].tolist()} (after removing duplicates) are in '
+            'collision or outside the joint limits; the planner\'s path must be valid')
+    n_input = len(waypoints)
+    for round_ in range(max_rounds + 1):
+        geo = _geometric_path(waypoints)
+        if geo.spline is None:
+            break
+        s, q = sample_path_densely(geo.spline, geo.s, resolution)
+        colliding = np.flatnonzero(~check(q))
+        if not colliding.size:
+            break
+        segments = np.unique(np.clip(np.searchsorted(geo.s, s[colliding], side='right') - 1,
+                                     0, len(waypoints) - 2))
+        _LOG.debug('timing: round %d, %d colliding samples on segments %s', round_,
+                   colliding.size, segments.tolist())
+        if round_ == max_rounds:
+            raise TrajectoryRepairError(
+                f'time-parameterised path still collides after {max_rounds} repair rounds '
+                f'({len(waypoints) - n_input} waypoints added to {n_input}): '
+                f'{colliding.size} of {len(s)} dense samples (resolution {resolution} rad) '
+                f'on segments {segments[:10].tolist()} of {len(waypoints) - 1}, path '
+                f'coordinate s ∈ [{s[colliding[0]]:.4f}, {s[colliding[-1]]:.4f}] of '
+                f'{geo.length:.4f} rad; first colliding q = '
+                f'{np.round(q[colliding[0]], 4).tolist()}')
+        mids = 0.5 * (waypoints[segments] + waypoints[segments + 1])
+        waypoints = np.insert(waypoints, segments + 1, mids, axis=0)
+    return _parameterize(geo, scaled, period, round_, len(waypoints) - n_input)
