@@ -17,12 +17,14 @@ description: >-
 robot:
   description: config/robot/dual_ur5.yaml
   urdf: urdf/dual_ur5.urdf
-# Obstacles O_j of Eq. (6). The table top is at waist height (z = 0), its
-# front edge 0.30 m ahead of the torso centre: the hands hang beside the
-# body below the table top at rest (about 0.72 m below the shoulders with the
-# mapping's scale) and work above it, in front of the chest.
+# Obstacles O_j of Eq. (6). The table top is 0.10 m below waist height
+# (z = -0.10), its front edge 0.30 m ahead of the torso centre: the hands hang
+# beside the body below the table top at rest (about 0.72 m below the
+# shoulders with the mapping's scale) and work above it, in front of the
+# chest. (With the top at z = 0 the box held in the left hand would touch the
+# table in the rest pose: it hangs 91 mm above the top at z = -0.10.)
 obstacles:
-  - {name: table, shape: box, size: [0.80, 1.40, 0.04], xyz: [0.70, 0.0, -0.02]}
+  - {name: table, shape: box, size: [0.80, 1.40, 0.04], xyz: [0.70, 0.0, -0.12]}
 # Objects held in the hands, placed in the tool flange frame (tool0: z out of
 # the flange). Each is grasped in the palm just beyond the hand capsule of the
 # robot description (which ends at z = 0.17 m with its radius), its axis
@@ -33,10 +35,16 @@ held_objects:
      length: 0.12, xyz: [0.0, 0.0, 0.16], rpy: [0.0, 1.5707963267948966, 0.0]}
   - {name: soda_can, attached_to: right_tool0, shape: cylinder, radius: 0.033,
      length: 0.122, xyz: [0.0, 0.0, 0.145], rpy: [0.0, 1.5707963267948966, 0.0]}
-# Start (rest pose, first frame of a demonstration) and goal (working pose at
-# the end of its approach phase), 12 joint values in the order left
-# shoulder_pan ... wrist_3, then right. They come from the mapped
-# demonstrations (issue 3, section 2) and are verified collision-free with the
-# held objects on loading; null until then.
-q_start: null
-q_goal: null
+# Start (rest pose) and goal (working pose): the first and the last sample of
+# the approach phase of demonstration 62_04 (bags/demonstrations/
+# 62_04_approach: the screwing trial whose hand roles the held objects
+# follow), 12 joint values [rad] in the order left shoulder_pan ... wrist_3,
+# then right. Verified on loading: within the limits and collision-free with
+# the held objects (clearance 31 mm at the start, 36 mm at the goal: the right
+# shoulder housing to the torso). The straight start -> goal motion is in
+# collision (48 % of it: held box, hands and right wrist through the table).
+start_goal_source: 62_04_approach
+q_start: [0.019964, -2.009478, -1.573670, 0.409560, 0.787010, -1.548914,
+          -2.676905, -1.838631, -0.987003, -2.201993, 1.422789, 1.390319]
+q_goal: [-0.185032, -2.436412, -1.807458, -0.176061, 1.478351, -0.879797,
+         -2.463188, -2.748819, -1.177974, -3.131443, 1.266183, 2.189418]

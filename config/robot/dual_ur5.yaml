@@ -74,8 +74,10 @@ mount:
 # Simplified collision model ([1] uses planes, spheres and capsules): one
 # capsule per UR5 link (segment a-b + radius, in that link's frame, same for
 # both arms), one for the hand (the 16-DOF Allegro hand of [1], holding the
-# objects, as a capsule along tool0 z), and a box (torso) and a sphere (head)
-# in the torso frame. Radii cover the UR5's joint housings (base flange
+# objects, as a capsule along tool0 z), and a box (torso, 0.46 m high, its
+# top 0.09 m below the shoulder mounts, 0.22 m wide so that the shoulder
+# housings clear it by 31-36 mm in the rest and working poses of the
+# assembly task), a capsule (neck) and a sphere (head) in the torso frame. Radii cover the UR5's joint housings (base flange
 # diameter 149 mm, shoulder/elbow housings about 120 mm, tubes about 90 mm,
 # wrist housings about 80 mm); they are conservative, not a CAD fit.
 collision:
@@ -89,7 +91,8 @@ collision:
     - {name: wrist_3, frame: wrist_3_link, shape: capsule, a: [0.0, 0.0, 0.0], b: [0.0, 0.06, 0.0], radius: 0.04}
     - {name: hand, frame: tool0, shape: capsule, a: [0.0, 0.0, 0.04], b: [0.0, 0.0, 0.12], radius: 0.05}
   torso:   # in the torso frame
-    - {name: torso, shape: box, size: [0.24, 0.30, 0.60], xyz: [0.0, 0.0, 0.30]}
+    - {name: torso, shape: box, size: [0.24, 0.22, 0.46], xyz: [0.0, 0.0, 0.23]}
+    - {name: neck, shape: capsule, a: [0.0, 0.0, 0.46], b: [0.0, 0.0, 0.70], radius: 0.05}
     - {name: head, shape: sphere, radius: 0.11, xyz: [0.0, 0.0, 0.80]}
   # Pairs of one arm (or arm x torso) never checked, besides bodies on the same
   # or on adjacent joints (always skipped) and the base x torso (mounted). Each

@@ -501,7 +501,7 @@ def load_scene(path: str | Path, robot: DualArmRobot | None = None
         raise _scene_error(path, 'format_version',
                            f'expected 1, got {data.get("format_version")!r}')
     known = {'format_version', 'name', 'description', 'robot', 'frame', 'obstacles',
-             'held_objects', 'q_start', 'q_goal', 'notes'}
+             'held_objects', 'q_start', 'q_goal', 'start_goal_source', 'notes'}
     unknown = sorted(set(data) - known)
     if unknown:
         raise _scene_error(path, '(top level)', f'unknown key(s) {unknown}; expected some of '

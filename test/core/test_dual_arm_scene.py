@@ -21,6 +21,12 @@ TASK = ROOT / 'config' / 'assembly_task.yaml'
 # puts this at shoulder_pan = 0; the two lift angles differ because a UR5 cannot
 # be mirrored, see mount_rotation).
 HANGING = np.array([0.0, -2.6, 0.0, 0.0, 0.0, 0.0, 0.0, -0.55, 0.0, 0.0, 0.0, 0.0])
+# The start and goal lines of the shipped task file (mutation tests edit them).
+Q_START_TEXT = ('q_start: [0.019964, -2.009478, -1.573670, 0.409560, 0.787010, -1.548914,\n'
+                '          -2.676905, -1.838631, -0.987003, -2.201993, 1.422789, 1.390319]')
+Q_GOAL_TEXT = ('q_goal: [-0.185032, -2.436412, -1.807458, -0.176061, 1.478351, -0.879797,\n'
+               '         -2.463188, -2.748819, -1.177974, -3.131443, 1.266183, 2.189418]')
+DEMONSTRATION = ROOT / 'bags' / 'demonstrations' / '62_04_approach'
 
 
 @pytest.fixture(scope='module')
@@ -52,7 +58,7 @@ def test_implements_the_scene_protocol(scene):
 
 
 def test_task_file(task, scene):
-    assert task.q_start is None and task.q_goal is None
+    assert task.q_start.shape == task.q_goal.shape == (12,)
     assert len(task.sha256) == 64
     assert scene.obstacle_names == ('table',)
     assert scene.held_side == {'cylindrical_box': 'left', 'soda_can': 'right'}
@@ -64,6 +70,23 @@ def test_task_file(task, scene):
                  ('cylindrical_box', 'left_upper_arm'), ('left_hand', 'table')):
         assert frozenset(pair) in names, pair
     assert frozenset(('soda_can', 'right_hand')) not in names      # grasped
+
+
+@pytest.mark.skipif(not DEMONSTRATION.is_dir(), reason=f'{DEMONSTRATION} is missing')
+def test_start_and_goal_are_the_demonstrations_rest_and_working_poses(task, scene):
+    from hdrrt_ros.io.demonstrations import load_trial
+    trial = load_trial(DEMONSTRATION)
+    assert trial.name == '62_04_approach'
+    assert np.allclose(task.q_start, trial.q[0], atol=1e-6)
+    assert np.allclose(task.q_goal, trial.q[-1], atol=1e-6)
+    ends = scene.query(np.stack([task.q_start, task.q_goal]))
+    assert np.all(ends.valid) and np.all(ends.clearance > 0.03)     # 31 and 36 mm
+    # the straight motion between them goes through the table (about half of it)
+    s = np.linspace(0.0, 1.0, 201)[:, None]
+    line = scene.query(task.q_start + s * (task.q_goal - task.q_start))
+    assert 0.3 < np.mean(~line.valid) < 0.7
+    middle = task.q_start + 0.5 * (task.q_goal - task.q_start)
+    assert any('table' in (a, b) for a, b, _ in scene.colliding_pairs(middle))
 
 
 def test_query_equals_brute_force_minimum(scene):
@@ -201,7 +224,9 @@ def test_displacement_bound_holds_on_random_motions(scene, free_q):
                                     for obj, base in pts]))
         step = np.linalg.norm(moved[1] - moved[0], axis=1).max() / np.linalg.norm(dq)
         worst_point = max(worst_point, step)
-        d0, d1 = scene.pair_distances(np.vstack([q, q + dq]))
+        # clearances as the certification uses them: distances clamped at contact (in deep
+        # penetration coal's EPA may even return -DBL_MAX, e.g. for cylinder vs box)
+        d0, d1 = np.maximum(scene.pair_distances(np.vstack([q, q + dq])), 0.0)
         worst_pair = max(worst_pair, np.abs(d1 - d0).max() / np.linalg.norm(dq))
     assert worst_point <= scene.point_displacement_bound
     assert worst_pair <= scene.displacement_bound
@@ -245,13 +270,15 @@ def _scene_file(tmp_path, old, new):
     ('length: 0.12, xyz', 'lenght: 0.12, xyz',
      r"held_objects\[0\]: unknown key\(s\) \['lenght'\]"),
     ('format_version: 1', 'format_version: 2', 'format_version: expected 1'),
-    ('q_start: null', 'q_start: [0, 0, 0]', r'q_start.*shape \(3,\)'),
-    ('q_start: null', 'q_start: [0, -2.6, -1, 0, 0, 0, 0, -0.55, 1, 0, 0, 0]',
+    (Q_START_TEXT, 'q_start: [0, 0, 0]', r'q_start.*shape \(3,\)'),
+    (Q_START_TEXT, 'q_start: [0, -2.6, -1, 0, 0, 0, 0, -0.55, 1, 0, 0, 0]',
      r'q_start: q_start is in collision'),
-    ('xyz: [0.70, 0.0, -0.02]', 'xyz: [0.0, 0.0, 0.3]',
+    (Q_GOAL_TEXT, 'q_goal: [0, -2.6, 0, 0, 0, 0, 0, -0.55, 0, 0, 0, 9]',
+     r'q_goal.*limit'),
+    ('xyz: [0.70, 0.0, -0.12]', 'xyz: [0.0, 0.0, 0.3]',
      r"obstacle 'table' intersects the robot's 'torso'"),
     ('name: table', 'name: torso', "shape name 'torso' is used twice"),
-    ('q_goal: null', 'q_goal: null\nextra: 1', r"unknown key\(s\) \['extra'\]"),
+    ('start_goal_source:', 'extra: 1\nstart_goal_source:', r"unknown key\(s\) \['extra'\]"),
 ])
 def test_scene_file_errors_name_file_and_field(tmp_path, old, new, match):
     path = _scene_file(tmp_path, old, new)
@@ -262,7 +289,7 @@ def test_scene_file_errors_name_file_and_field(tmp_path, old, new, match):
 
 def test_scene_file_start_goal_and_other_shapes(tmp_path, scene):
     hanging = ', '.join(str(v) for v in HANGING)
-    path = _scene_file(tmp_path, 'q_start: null', f'q_start: [{hanging}]')
+    path = _scene_file(tmp_path, Q_START_TEXT, f'q_start: [{hanging}]')
     text = path.read_text().replace(
         'obstacles:\n',
         'obstacles:\n'
