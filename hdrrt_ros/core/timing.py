@@ -15,7 +15,8 @@ package) in three steps:
    ṡ(s) with ṡ = 0 at both ends subject to |q̇_j| = |q'_j ṡ| ≤ v_j and
    |q̈_j| = |q'_j s̈ + q''_j ṡ²| ≤ a_j at its grid points (toppra's proposed
    grid plus the waypoints); ``ParametrizeConstAccel`` (s̈ constant between
-   grid points) turns it into t ↦ s.
+   grid points, the profile of toppra's ``ParametrizeConstAccel``) turns it
+   into t ↦ s.
 3. **Limit check.** The constraints hold at TOPP-RA's grid points only; in
    between, the accelerations exceed a_j by up to a few per cent (measured:
    median 1 %, maximum 8 % over random 12-D paths). The trajectory is
@@ -58,7 +59,6 @@ import numpy as np
 import toppra
 import toppra.algorithm
 import toppra.constraint
-from toppra.interpolator import propose_gridpoints
 import yaml
 
 from . import resources
@@ -397,19 +397,38 @@ def sample_path_densely(spline: Any, knots: np.ndarray, resolution: float,
                       f'rad in {max_refinements} refinements')
 
 
-def _toppra_trajectory(geo: _GeometricPath, limits: JointLimits) -> tuple[Any, np.ndarray]:
-    """Run TOPP-RA on the geometric path; return toppra's trajectory and its grid times."""
+def _gridpoints(geo: _GeometricPath, max_err: float = 1e-3, max_seg_length: float = 0.05,
+                min_points: int = 100, max_iterations: int = 30) -> np.ndarray:
+    """TOPP-RA grid points on the path, including the waypoints.
+
+    toppra's ``propose_gridpoints`` rule (its defaults, as ``TOPPRA`` uses
+    them), vectorised: halve every interval longer than ``max_seg_length``
+    or whose estimated interpolation error ½ max_j |q''_j(s_mid)| Δs² exceeds
+    ``max_err``, then halve all until there are ``min_points``.
+    """
+    grid = np.union1d(np.linspace(geo.s[0], geo.s[-1], 2), geo.s)
+    for _ in range(max_iterations):
+        ds = np.diff(grid)
+        mid = grid[:-1] + 0.5 * ds
+        err = 0.5 * np.abs(np.asarray(geo.spline(mid, 2))).max(axis=1) * ds ** 2
+        split = (ds > max_seg_length) | (err > max_err)
+        if not split.any():
+            break
+        grid = np.union1d(grid, mid[split])
+    else:
+        raise TimingError(f'no TOPP-RA grid met the error bound {max_err} in {max_iterations} '
+                          'halvings (path too curved)')
+    while len(grid) < min_points:
+        grid = np.union1d(grid, grid[:-1] + 0.5 * np.diff(grid))
+    return grid
+
+
+def _toppra_trajectory(geo: _GeometricPath, limits: JointLimits
+                       ) -> '_ConstantAccelerationProfile':
+    """Run TOPP-RA on the geometric path; return its time parameterisation."""
     vlim = np.column_stack([-limits.velocity, limits.velocity])
     alim = np.column_stack([-limits.acceleration, limits.acceleration])
-    try:
-        proposed = propose_gridpoints(geo.spline, max_err_threshold=1e-3, min_nb_points=100)
-    except ValueError as err:
-        raise TimingError(f'toppra could not choose grid points for the path ({err})') from err
-    grid = np.union1d(np.asarray(proposed, dtype=float), geo.s)
-    # keep the waypoints' s exactly; drop proposed points within 1e-9 of another
-    keep = np.concatenate([[True], np.diff(grid) > 1e-9 * max(1.0, geo.length)])
-    grid = grid[keep]
-    grid[-1] = geo.s[-1]
+    grid = _gridpoints(geo)     # holds every waypoint's s exactly
     instance = toppra.algorithm.TOPPRA(
         [toppra.constraint.JointVelocityConstraint(vlim),
          toppra.constraint.JointAccelerationConstraint(alim)],
@@ -418,12 +437,58 @@ def _toppra_trajectory(geo: _GeometricPath, limits: JointLimits) -> tuple[Any, n
     if trajectory is None:
         raise TimingError(f'TOPP-RA found no parameterisation of the {len(geo.waypoints)}-'
                           f'waypoint path (return code {instance.problem_data.return_code})')
-    # grid times of a constant-acceleration profile: Δt_i = 2 Δs_i / (ṡ_i + ṡ_{i+1})
-    sd = np.asarray(instance.problem_data.sd_vec, dtype=float)
-    ss = np.asarray(instance.problem_data.gridpoints, dtype=float)
-    dt = 2.0 * np.diff(ss) / (sd[:-1] + sd[1:])
-    grid_times = np.concatenate([[0.0], np.cumsum(dt)])
-    return trajectory, (ss, grid_times)
+    return _ConstantAccelerationProfile(geo.spline, instance.problem_data.gridpoints,
+                                        instance.problem_data.sd_vec, trajectory)
+
+
+class _ConstantAccelerationProfile:
+    """TOPP-RA's solution ṡ_i at grid points s_i, with s̈ constant in between.
+
+    The same profile as toppra's ``ParametrizeConstAccel``, evaluated with
+    numpy in one pass instead of its per-sample Python loop:
+    u_i = (ṡ_{i+1}² − ṡ_i²) / 2Δs_i, Δt_i = 2Δs_i / (ṡ_i + ṡ_{i+1}), and at
+    τ = t − t_i: s = s_i + ṡ_i τ + ½u_i τ², ṡ = ṡ_i + u_i τ, s̈ = u_i. The
+    joints follow q̇ = q'(s) ṡ and q̈ = q''(s) ṡ² + q'(s) s̈.
+    """
+
+    def __init__(self, spline: Any, gridpoints: np.ndarray, sd: np.ndarray,
+                 reference: Any = None) -> None:
+        self.spline = spline
+        #: toppra's own trajectory object (tests compare it with this one)
+        self.reference = reference
+        self.ss = np.asarray(gridpoints, dtype=float)
+        self.sd = np.asarray(sd, dtype=float)
+        ds = np.diff(self.ss)
+        self.u = 0.5 * (self.sd[1:] ** 2 - self.sd[:-1] ** 2) / ds
+        with np.errstate(divide='ignore'):
+            dt = 2.0 * ds / (self.sd[:-1] + self.sd[1:])
+        if not np.all(np.isfinite(dt)):
+            raise TimingError('TOPP-RA stops the path at an interior point (zero path '
+                              'velocity on both ends of a grid interval)')
+        self.t = np.concatenate([[0.0], np.cumsum(dt)])
+
+    @property
+    def duration(self) -> float:
+        """Return the total time [s]."""
+        return float(self.t[-1])
+
+    def grid_times(self, s: np.ndarray) -> np.ndarray:
+        """Return the times [s] at which the path passes grid points ``s`` (exact members)."""
+        return self.t[np.searchsorted(self.ss, s)]
+
+    def __call__(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Return q, q̇, q̈ of shape (m, n) at ``times`` in [0, duration]."""
+        times = np.clip(np.asarray(times, dtype=float), 0.0, self.duration)
+        i = np.clip(np.searchsorted(self.t, times, side='right') - 1, 0, len(self.u) - 1)
+        tau = times - self.t[i]
+        u = self.u[i]
+        sd = np.maximum(self.sd[i] + u * tau, 0.0)
+        s = np.clip(self.ss[i] + self.sd[i] * tau + 0.5 * u * tau ** 2, self.ss[0], self.ss[-1])
+        d1 = np.asarray(self.spline(s, 1))
+        q = np.asarray(self.spline(s))
+        qd = d1 * sd[:, None]
+        qdd = np.asarray(self.spline(s, 2)) * (sd ** 2)[:, None] + d1 * u[:, None]
+        return q, qd, qdd
 
 
 def _sample_times(duration: float, sample_period: float) -> np.ndarray:
@@ -440,31 +505,33 @@ def _parameterize(geo: _GeometricPath, limits: JointLimits, sample_period: float
         zero = np.zeros((1, n))
         return TimedTrajectory(limits.joint_names, np.zeros(1), geo.waypoints.copy(), zero,
                                zero.copy(), geo.waypoints.copy(), np.zeros(1), limits)
-    trajectory, (ss, grid_times) = _toppra_trajectory(geo, limits)
-    duration = float(trajectory.duration)
+    profile = _toppra_trajectory(geo, limits)
+    duration = profile.duration
     if not (math.isfinite(duration) and duration > 0.0):
         raise TimingError(f'TOPP-RA returned a duration of {duration} s')
-    # dense check: four points per grid interval and the grid points themselves
-    dense = np.union1d(np.linspace(0.0, duration, 4 * len(ss) + 1),
-                       np.clip(grid_times * duration / grid_times[-1], 0.0, duration))
-    v_ratio = float(np.max(np.abs(trajectory(dense, 1)) / limits.velocity))
-    a_ratio = float(np.max(np.abs(trajectory(dense, 2)) / limits.acceleration))
+    # dense check: the grid points and four points inside each grid interval
+    dense = np.union1d(np.linspace(0.0, duration, 4 * len(profile.ss) + 1), profile.t)
+    _, qd, qdd = profile(dense)
+    v_ratio = float(np.max(np.abs(qd) / limits.velocity))
+    a_ratio = float(np.max(np.abs(qdd) / limits.acceleration))
     # t → k t divides q̇ by k and q̈ by k²
     stretch = max(1.0, v_ratio, math.sqrt(a_ratio))
     if stretch > 1.0:
         stretch *= 1.0 + LIMIT_TOLERANCE
         _LOG.debug('timing: slowed down by %.4f (max |v|/v_max %.4f, |a|/a_max %.4f)',
                    stretch, v_ratio, a_ratio)
-    if sample_period is None:
-        tau = grid_times[np.searchsorted(ss, geo.s)]
-        tau[-1] = duration
-    else:
-        tau = None
+    wp_tau = profile.grid_times(geo.s)
+    wp_tau[-1] = duration
     for _ in range(4):
         total = duration * stretch
-        times = tau * stretch if tau is not None else _sample_times(total, sample_period)
+        if sample_period is None:
+            times = wp_tau * stretch
+        else:
+            times = _sample_times(total, sample_period)
         times[-1] = total
-        positions, velocities, accelerations = _evaluate(trajectory, times, stretch, duration)
+        positions, velocities, accelerations = profile(times / stretch)
+        velocities /= stretch
+        accelerations /= stretch ** 2
         # the returned samples themselves: slow down further if one is (rarely) above
         ratio = max(float(np.max(np.abs(velocities) / limits.velocity)),
                     math.sqrt(float(np.max(np.abs(accelerations) / limits.acceleration))))
@@ -477,20 +544,10 @@ def _parameterize(geo: _GeometricPath, limits: JointLimits, sample_period: float
     # exact ends: the path's first and last waypoints, at rest
     positions[0], positions[-1] = geo.waypoints[0], geo.waypoints[-1]
     velocities[0] = velocities[-1] = 0.0
-    wp_times = grid_times[np.searchsorted(ss, geo.s)] * stretch
-    wp_times[-1] = total
+    wp_times = wp_tau * stretch
     return TimedTrajectory(limits.joint_names, times, positions, velocities, accelerations,
                            geo.waypoints.copy(), wp_times, limits, stretch, repair_rounds,
                            added)
-
-
-def _evaluate(trajectory: Any, times: np.ndarray, stretch: float,
-              duration: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Evaluate toppra's trajectory slowed down by ``stretch``: q(t / k), q̇ / k, q̈ / k²."""
-    tau = np.clip(times / stretch, 0.0, duration)
-    return (np.asarray(trajectory(tau), dtype=float),
-            np.asarray(trajectory(tau, 1), dtype=float) / stretch,
-            np.asarray(trajectory(tau, 2), dtype=float) / stretch ** 2)
 
 
 def _check_period(sample_period: float | None) -> float | None:

@@ -112,6 +112,19 @@ def test_random_paths_respect_limits_and_rest_at_ends(limits):
         assert 1.0 <= traj.time_stretch < 1.2
 
 
+def test_profile_equals_toppra_evaluation(limits):
+    from hdrrt_ros.core.timing import _geometric_path, _toppra_trajectory
+    geo = _geometric_path(random_path(np.random.default_rng(12), 7))
+    profile = _toppra_trajectory(geo, limits)
+    ref = profile.reference
+    assert profile.duration == pytest.approx(ref.duration, rel=1e-12)
+    t = np.linspace(0.0, profile.duration, 333)
+    q, qd, qdd = profile(t)
+    np.testing.assert_allclose(q, ref(t), atol=1e-9)
+    np.testing.assert_allclose(qd, ref(t, 1), atol=1e-9)
+    np.testing.assert_allclose(qdd, ref(t, 2), atol=1e-7)
+
+
 def test_sampling_at_waypoints(limits):
     path = random_path(np.random.default_rng(5), 6)
     traj = time_parameterize(path, limits, sample_period=None)
