@@ -3,11 +3,14 @@
 #   make demo    venv + colcon build, then the conceptual example
 #   make test    venv + colcon build, then colcon test (pytest + ament linters)
 #
-# Needs only python3 (with venv and pip), git and make. Everything else comes
-# from PyPI into .venv, which this Makefile treats as a ROS 2 prefix
-# (AMENT_PREFIX_PATH=.venv). Both targets are idempotent and cheap when up to
-# date: the venv and the build are redone only when their inputs change
-# (stamp files .venv/.hdrrt_ros-*.stamp and build/.hdrrt_ros.stamp).
+# Needs python3 (with venv, pip and its C headers), git, make, and cmake with a
+# C/C++ compiler for the interface package interfaces/hdrrt_interfaces.
+# Everything else comes from PyPI into .venv, which this Makefile treats as a
+# ROS 2 prefix (AMENT_PREFIX_PATH=.venv). colcon builds both packages
+# (hdrrt_interfaces first: hdrrt_ros depends on it); it stops crawling at the
+# root package, hence the explicit --base-paths. Both targets are idempotent
+# and cheap when up to date: the venv and the build are redone only when their
+# inputs change (stamp files .venv/.hdrrt_ros-*.stamp and build/.hdrrt_ros.stamp).
 #
 # ROS networking: tests that start ROS nodes pick their own ROS_DOMAIN_ID (one
 # per test process) so that parallel runs never see each other; this Makefile
@@ -32,7 +35,7 @@ BUILD_STAMP := build/.hdrrt_ros.stamp
 
 # Build inputs: a change to any of them triggers `colcon build`.
 BUILD_INPUTS := package.xml setup.py setup.cfg resource/hdrrt_ros \
-	$(shell find hdrrt_ros config bags launch urdf -type f \
+	$(shell find hdrrt_ros config bags launch urdf interfaces -type f \
 		-not -path '*/__pycache__/*' -not -name '*.pyc' 2>/dev/null)
 
 PIP_INSTALL := "$(VPY)" -m pip install --quiet --progress-bar off
@@ -43,8 +46,13 @@ export ROS_AUTOMATIC_DISCOVERY_RANGE ?= LOCALHOST
 RUN := env -u PYTHONPATH -u COLCON_PREFIX_PATH -u CMAKE_PREFIX_PATH \
 	AMENT_PREFIX_PATH="$(VENV_ABS)" PATH="$(VENV_ABS)/bin:$$PATH"
 
-COLCON_BUILD_ARGS := --symlink-install --packages-select hdrrt_ros
-COLCON_TEST_ARGS := --packages-select hdrrt_ros --return-code-on-test-failure \
+# The two packages: the repository root (hdrrt_ros) and the interface package.
+COLCON_BASE_PATHS := --base-paths . interfaces
+COLCON_BUILD_ARGS := $(COLCON_BASE_PATHS) --symlink-install
+# Tests: hdrrt_ros only (the interface package has none of its own); both base
+# paths so that colcon sets up hdrrt_interfaces' environment for them.
+COLCON_TEST_ARGS := $(COLCON_BASE_PATHS) --packages-select hdrrt_ros \
+	--return-code-on-test-failure \
 	--event-handlers console_direct+ --pytest-args ' -q' ' --durations=5'
 
 # Arguments of the console script run by `make demo`.
@@ -54,7 +62,7 @@ DEMO_ARGS ?= demo
 
 venv: $(VENV_STAMP)
 
-$(VENV_STAMP): requirements.txt constraints.txt
+$(VENV_STAMP): requirements.txt constraints.txt tools/fix_wheel_cmake.py
 	@if [ -z "$(PY_VER)" ]; then \
 		echo "error: '$(PYTHON)' does not run; set PYTHON=..." >&2; exit 1; fi
 	@if [ -x "$(VPY)" ]; then \
@@ -68,6 +76,9 @@ $(VENV_STAMP): requirements.txt constraints.txt
 	fi
 	@echo "installing requirements.txt into $(VENV)"
 	$(PIP_INSTALL) -r requirements.txt -c constraints.txt
+	@# The wheels' exported CMake files name their build container's Python
+	@# and numpy include directories: point them at this venv's (idempotent).
+	"$(VPY)" tools/fix_wheel_cmake.py
 	@# Make the venv a colcon prefix: install/setup.bash then chains it
 	@# (PATH, AMENT_PREFIX_PATH) the way it chains /opt/ros/jazzy.
 	@for sh in sh bash zsh; do \
@@ -88,6 +99,10 @@ $(VENV_STAMP): requirements.txt constraints.txt
 build: $(BUILD_STAMP)
 
 $(BUILD_STAMP): $(VENV_STAMP) $(BUILD_INPUTS)
+	@for tool in cmake cc c++; do command -v $$tool >/dev/null || { \
+		echo "error: '$$tool' not found: building interfaces/hdrrt_interfaces needs" \
+			"CMake >= 3.8 and a C/C++ compiler (Debian/Ubuntu: apt-get install cmake g++)" >&2; \
+		exit 1; }; done
 	$(RUN) "$(COLCON)" build $(COLCON_BUILD_ARGS)
 	@touch $@
 

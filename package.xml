@@ -16,6 +16,7 @@
   <buildtool_depend>ament_python</buildtool_depend>
 
   <!-- ROS 2 interfaces, used only by the nodes (the core is ROS-free). -->
+  <depend>hdrrt_interfaces</depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
