@@ -81,6 +81,7 @@ from .params import param, ParamsBase
 __all__ = [
     'BRANCHES',
     'Branch',
+    'BranchIk',
     'DhParams',
     'IkError',
     'IkSolutions',
@@ -1124,6 +1125,187 @@ def solve_trajectory(T_targets: Any, *, branch: Any = None, q_seed: Any = None,
     kin = UrKinematics(dh, lower=lower, upper=upper, params=params)
     return kin.solve_trajectory(T_targets, branch=branch, q_seed=q_seed,
                                 switch_branches=switch_branches, unreachable=unreachable)
+
+
+# --------------------------------------------------------------------------------------------
+# One pose, one branch, plain floats (the live recorder's per-sample path)
+# --------------------------------------------------------------------------------------------
+
+class BranchIk:
+    """Closed-form IK of one branch for one pose near a previous q, in plain Python floats.
+
+    The per-sample step of :meth:`UrKinematics.solve_trajectory` for the
+    common case, without its batch machinery: only the followed branch's
+    closed form is evaluated (the formulas of :func:`ur_ik`, with the signs of
+    ``branch``), the 2π-equivalent nearest ``q_previous`` within the limits is
+    taken (:func:`nearest_equivalent`) and the residual is the pose error of
+    the DH forward kinematics of that q against the target. The
+    numpy batch path costs ~1 ms per pose in array set-up; this one ~30 µs.
+
+    :meth:`solve` returns None whenever the batch path would do more than
+    this: the pose is out of reach of the branch or has no equivalent within
+    the limits (``hold``/``refine`` handling), the wrist is singular (θ6
+    taken from the reference), or an input is not finite. The caller then
+    runs :meth:`UrKinematics.solve_trajectory` on that sample, so the result
+    is the same q in every case (a test asserts it on whole trials).
+
+    Parameters
+    ----------
+    kinematics : UrKinematics
+        The arm (DH lengths, base and tool transforms, joint signs, offsets, limits).
+    branch : Branch, int or (int, int, int)
+        The branch to follow.
+    """
+
+    def __init__(self, kinematics: 'UrKinematics', branch: Any) -> None:
+        kin = kinematics
+        self.kinematics = kin
+        self.branch = Branch.coerce(branch)
+        dh = kin.dh
+        self._dh = (dh.d1, dh.a2, dh.a3, dh.d4, dh.d5, dh.d6)
+        self._d = tuple(float(v) for v in dh.d)
+        self._a = tuple(float(v) for v in dh.a)
+        self._ca = tuple(0.0 if abs(math.cos(v)) < 1e-15 else math.cos(v) for v in _ALPHA)
+        self._sa = tuple(0.0 if abs(math.sin(v)) < 1e-15 else math.sin(v) for v in _ALPHA)
+        self._A_inv = kin._A_inv[:3].tolist()
+        self._B_inv = kin._B_inv[:3].tolist()
+        self._p_B = kin.flange_to_tool[:3, 3].tolist()
+        self._sign = kin.joint_sign.tolist()
+        self._offset = kin.joint_offset.tolist()
+        self._lower = kin.lower.tolist()
+        self._upper = kin.upper.tolist()
+        p = kin.params
+        self._reach_tol = p.reach_tol_m
+        self._wrist_tol = p.wrist_singular_tol
+
+    def solve(self, R_tool: Sequence[Sequence[float]], p_tool: Sequence[float],
+              q_previous: Sequence[float]) -> tuple[list[float], float, float] | None:
+        """Solve one URDF tool pose on the branch, nearest the previous joint values.
+
+        Parameters
+        ----------
+        R_tool : 3 × 3 nested sequence of float
+            Tool orientation in the URDF base frame (rows).
+        p_tool : sequence of 3 float
+            Tool position in the URDF base frame [m].
+        q_previous : sequence of 6 float
+            The previous joint values [rad].
+
+        Returns
+        -------
+        (q, residual_pos_m, residual_rot_rad) or None
+            The joint values (list of 6) [rad] and the pose error of their
+            forward kinematics [m], [rad]; None when the batch path must decide
+            (class notes).
+        """
+        d1, a2, a3, d4, d5, d6 = self._dh
+        tol = self._reach_tol
+        sh, el, wr = self.branch
+        # DH flange pose Tb = A⁻¹ T B⁻¹
+        A, B = self._A_inv, self._B_inv
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R_tool
+        px_, py_, pz_ = p_tool
+        # T B⁻¹: rotation R R_B⁻¹, translation R p_B⁻¹ + p
+        Tr = []
+        for r0, r1, r2, pt in ((r00, r01, r02, px_), (r10, r11, r12, py_),
+                               (r20, r21, r22, pz_)):
+            Tr.append((r0 * B[0][0] + r1 * B[1][0] + r2 * B[2][0],
+                       r0 * B[0][1] + r1 * B[1][1] + r2 * B[2][1],
+                       r0 * B[0][2] + r1 * B[1][2] + r2 * B[2][2],
+                       r0 * B[0][3] + r1 * B[1][3] + r2 * B[2][3] + pt))
+        Tb = [[A[i][0] * Tr[0][j] + A[i][1] * Tr[1][j] + A[i][2] * Tr[2][j] for j in range(4)]
+              for i in range(3)]
+        for i in range(3):
+            Tb[i][3] += A[i][3]
+        if not all(math.isfinite(v) for row in Tb for v in row):
+            return None
+        # o_5 = p_6 − d_6 z_6
+        x5 = Tb[0][3] - d6 * Tb[0][2]
+        y5 = Tb[1][3] - d6 * Tb[1][2]
+        r2 = x5 * x5 + y5 * y5
+        r = math.sqrt(r2)
+        if not r >= abs(d4) - tol or r <= tol:
+            return None                               # shoulder out of reach (or on the axis)
+        # θ_1 = φ + atan2(d_4, ±√(r² − d_4²))
+        h = math.sqrt(max(r2 - d4 * d4, 0.0))
+        t1 = math.atan2(y5, x5) + math.atan2(d4, sh * h)
+        s1, c1 = math.sin(t1), math.cos(t1)
+        # u = R_06ᵀ z_1, z_1 = (sin θ_1, −cos θ_1, 0)
+        u0 = Tb[0][0] * s1 - Tb[1][0] * c1
+        u1 = Tb[0][1] * s1 - Tb[1][1] * c1
+        u2 = Tb[0][2] * s1 - Tb[1][2] * c1
+        t5 = math.atan2(wr * math.hypot(u0, u1), u2)
+        s5, c5 = math.sin(t5), math.cos(t5)
+        if abs(s5) <= self._wrist_tol:
+            return None                               # θ_6 from the reference: batch path
+        t6 = math.atan2(-u1 / s5, u0 / s5)
+        s6, c6 = math.sin(t6), math.cos(t6)
+        # T_16 = T_01⁻¹ Tb (rows 0 and 1), T_14 = T_16 T_46⁻¹ with
+        # R_46 row 0 = (c5 c6, −c5 s6, −s5) and T_46⁻¹ translation (d5 s6, d5 c6, −d6)
+        row0 = [c1 * Tb[0][j] + s1 * Tb[1][j] for j in range(4)]
+        row1 = Tb[2][:3] + [Tb[2][3] - d1]
+        e0, e1, e2 = c5 * c6, -c5 * s6, -s5
+        f0, f1, f2 = d5 * s6, d5 * c6, -d6
+        m00 = row0[0] * e0 + row0[1] * e1 + row0[2] * e2
+        m10 = row1[0] * e0 + row1[1] * e1 + row1[2] * e2
+        px = row0[0] * f0 + row0[1] * f1 + row0[2] * f2 + row0[3]
+        py = row1[0] * f0 + row1[1] * f1 + row1[2] * f2 + row1[3]
+        t234 = math.atan2(m10, m00)
+        # planar 2R: |p|² = a_2² + a_3² + 2 a_2 a_3 cos θ_3
+        rho2 = px * px + py * py
+        rho = math.sqrt(rho2)
+        c3 = (rho2 - a2 * a2 - a3 * a3) / (2.0 * a2 * a3)
+        if not abs(c3) <= 1.0 + tol * (rho + tol) / abs(a2 * a3):
+            return None                               # elbow out of reach
+        c3 = min(1.0, max(-1.0, c3))
+        t3 = math.atan2(el * math.sqrt(1.0 - c3 * c3), c3)
+        t2 = math.atan2(py, px) - math.atan2(a3 * math.sin(t3), a2 + a3 * c3)
+        t4 = t234 - t2 - t3
+        # principal values, URDF joints, nearest 2π-equivalents within the limits
+        q = []
+        for theta, s, o, ref, low, high in zip((t1, t2, t3, t4, t5, t6), self._sign,
+                                               self._offset, q_previous, self._lower,
+                                               self._upper):
+            v = s * ((theta + math.pi) % _TWO_PI - math.pi - o)
+            v += _TWO_PI * round((ref - v) / _TWO_PI)
+            if v > high + 1e-12:
+                v -= _TWO_PI * math.ceil((v - high - 1e-12) / _TWO_PI)
+            if v < low - 1e-12:
+                v += _TWO_PI * math.ceil((low - 1e-12 - v) / _TWO_PI)
+            if not low - 1e-12 <= v <= high + 1e-12:
+                return None                           # no equivalent within the limits
+            q.append(v)
+        pos, rot = self._residual(q, Tb)
+        return q, pos, rot
+
+    def _residual(self, q: list[float], Tb: list[list[float]]) -> tuple[float, float]:
+        """Return the pose error of FK(q) against the DH flange target, as :func:`pose_error`.
+
+        With T = A T_06 B and the target A Tb B: position error
+        ‖(R_06 − R_b) p_B + p_06 − p_b‖, rotation angle of R_bᵀ R_06.
+        """
+        M = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]]
+        for i, (v, s, o) in enumerate(zip(q, self._sign, self._offset)):
+            theta = s * v + o
+            ct, st = math.cos(theta), math.sin(theta)
+            a, d, ca, sa = self._a[i], self._d[i], self._ca[i], self._sa[i]
+            # M ← M R_z(θ) T_z(d) T_x(a) R_x(α), row by row
+            for row in M:
+                x = row[0] * ct + row[1] * st
+                y = row[1] * ct - row[0] * st
+                row[3] += a * x + row[2] * d
+                row[0], row[1], row[2] = x, y * ca + row[2] * sa, row[2] * ca - y * sa
+        pB = self._p_B
+        err = [(M[i][0] - Tb[i][0]) * pB[0] + (M[i][1] - Tb[i][1]) * pB[1]
+               + (M[i][2] - Tb[i][2]) * pB[2] + M[i][3] - Tb[i][3] for i in range(3)]
+        pos = math.sqrt(err[0] * err[0] + err[1] * err[1] + err[2] * err[2])
+        # E = R_bᵀ R_06: angle from its trace and skew part
+        E = [[Tb[0][i] * M[0][j] + Tb[1][i] * M[1][j] + Tb[2][i] * M[2][j] for j in range(3)]
+             for i in range(3)]
+        vx, vy, vz = E[2][1] - E[1][2], E[0][2] - E[2][0], E[1][0] - E[0][1]
+        rot = math.atan2(0.5 * math.sqrt(vx * vx + vy * vy + vz * vz),
+                         0.5 * (E[0][0] + E[1][1] + E[2][2] - 1.0))
+        return pos, rot
 
 
 def _project_on_branch(theta: np.ndarray, branch: np.ndarray, margin: float = 1e-9

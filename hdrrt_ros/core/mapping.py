@@ -120,7 +120,7 @@ import pinocchio as pin
 import yaml
 
 from .errors import HdrrtError, InvalidParameterError
-from .ik import Branch, BRANCHES, IkTrajectory, pose_error, UrKinematics
+from .ik import Branch, BranchIk, BRANCHES, IkTrajectory, pose_error, UrKinematics
 from .mocap import ArmMotion, SIDES
 from .params import param, ParamsBase
 from .robot import ARM_JOINTS, DualArmRobot, find_share_file, rpy_to_matrix
@@ -1050,6 +1050,14 @@ class Mapper:
         sample is flagged and gets the previous q (``'hold'``) or its
         refinement (``'refine'``), exactly as in :meth:`map_motion`.
 
+        With ``q_previous`` the common case (reachable, wrist not singular)
+        goes through :class:`~hdrrt_ros.core.ik.BranchIk`: the followed
+        branch's closed form in plain floats, ~0.1 ms per pair instead of
+        ~2 ms for the batch IK of :meth:`UrKinematics.solve_trajectory` on one
+        sample; every other case (first sample, unreachable, singular wrist,
+        non-finite input) takes the batch path, so q, flags and error
+        messages are those of :meth:`map_motion`.
+
         Parameters
         ----------
         wrist : mapping 'left'/'right' → array-like of shape (3,)
@@ -1069,8 +1077,10 @@ class Mapper:
             if previous.shape != (12,) or not np.all(np.isfinite(previous)):
                 raise MappingError(f'q_previous: expected 12 finite joint values, got shape '
                                    f'{previous.shape}')
+        lean = self._lean_sides()
         q = np.empty(12)
         reachable, res_pos, res_rot = {}, {}, {}
+        q_prev = None if previous is None else previous.tolist()
         for i, side in enumerate(SIDES):
             try:
                 w = np.asarray(wrist[side], dtype=float).reshape(1, 3)
@@ -1078,6 +1088,14 @@ class Mapper:
             except (KeyError, TypeError, ValueError) as err:
                 raise MappingError(f'{side} arm: expected a wrist (3,) and a hand rotation '
                                    f'(3, 3) ({err})') from err
+            solved = None
+            if q_prev is not None:
+                solved = _lean_map_side(lean[side], w[0].tolist(), R[0].tolist(),
+                                        q_prev[6 * i:6 * i + 6])
+            if solved is not None:
+                q[6 * i:6 * i + 6], res_pos[side], res_rot[side] = solved
+                reachable[side] = True
+                continue
             T = self.targets(side, w, R)
             seed = None if previous is None else previous[6 * i:6 * i + 6]
             traj = self.kinematics[side].solve_trajectory(
@@ -1089,6 +1107,43 @@ class Mapper:
         return SampleMapping(q=q, reachable=MappingProxyType(reachable),
                              residual_pos_m=MappingProxyType(res_pos),
                              residual_rot_rad=MappingProxyType(res_rot))
+
+    def _lean_sides(self) -> dict[str, _LeanSide]:
+        """Return (building once) the plain-float constants of :meth:`map_sample`'s fast path."""
+        lean = self.__dict__.get('_lean')
+        if lean is None:
+            lean = {s: _LeanSide(BranchIk(self.kinematics[s], self._branch[s]),
+                                 self._hand_to_tool[s].tolist(),
+                                 [float(v) for v in self.robot_shoulder[s]],
+                                 [float(v) for v in self.calibration.shoulder[s]],
+                                 float(self.scale)) for s in SIDES}
+            self._lean = lean
+        return lean
+
+
+class _LeanSide(NamedTuple):
+    """Constants of one arm for :func:`_lean_map_side` (plain floats)."""
+
+    ik: BranchIk
+    hand_to_tool: list
+    robot_shoulder: list
+    human_shoulder: list
+    scale: float
+
+
+def _lean_map_side(lean: _LeanSide, wrist: list, hand: list, q_previous: list
+                   ) -> tuple[list, float, float] | None:
+    """Map one arm's sample on the fast path; None when the batch path must decide.
+
+    Tool target as in :meth:`Mapper.targets`: p = S^robot + σ (w − S^human),
+    R = R^hand R^off; then :meth:`BranchIk.solve` nearest ``q_previous``.
+    """
+    off = lean.hand_to_tool
+    R = [[h[0] * off[0][j] + h[1] * off[1][j] + h[2] * off[2][j] for j in range(3)]
+         for h in hand]
+    s = lean.scale
+    p = [o + s * (w - c) for o, w, c in zip(lean.robot_shoulder, wrist, lean.human_shoulder)]
+    return lean.ik.solve(R, p, q_previous)
 
 
 def map_motion(motion: ArmMotion, robot: DualArmRobot, calibration: Calibration | None = None,

@@ -10,7 +10,7 @@ import pytest
 from scipy.optimize import brentq
 
 from hdrrt_ros.core.ik import (
-    Branch, BRANCHES, branch_of, IkError, nearest_equivalent, NotUrLikeError, pose_error,
+    Branch, BranchIk, BRANCHES, branch_of, IkError, nearest_equivalent, NotUrLikeError, pose_error,
     solve_trajectory, UR10, UR3, UR5, ur5_fk, ur5_ik, ur_fk, ur_ik, ur_jacobian, UrKinematics)
 
 TWO_PI = 2.0 * math.pi
@@ -457,3 +457,57 @@ def test_bad_input_raises_specific_errors():
     with pytest.raises(IkError, match="'hold' or 'refine'"):
         solve_trajectory(ur5_fk(np.zeros((2, 6))), branch=0, unreachable='skip')
     assert [Branch.coerce(b.index) for b in BRANCHES] == list(BRANCHES)
+
+
+# ------------------------------------------------------------------------------------------
+# One pose, one branch, plain floats (BranchIk)
+# ------------------------------------------------------------------------------------------
+
+def test_branch_ik_gives_the_trajectory_solution_of_every_branch(rng):
+    # signs, offsets, a tilted mount and a hand offset: every term of T = A T_06(s q + o) B
+    rows = [list(r) for r in _UR5_ROWS]
+    rows[2][3], rows[2][5] = '0 0.3 0', '0 -1 0'
+    mount = rpy_with_z_along([-0.68, 0.52, -0.52])
+    model = pin.buildModelFromXML(ur5_urdf(mount_rpy=mount, mount_xyz='0.02 0.19 1.35',
+                                           hand_rpy='0.3 -0.2 1.1', hand_xyz='0.01 -0.02 0.12',
+                                           rows=rows))
+    kin = UrKinematics.from_pinocchio(model, 'torso', 'hand', UR5_JOINTS)
+    data = model.createData()
+    for branch in BRANCHES:
+        q0 = kin.ik(pin_pose(model, data, np.array([0.5, -1.4, 1.7, -0.9, 1.1, -0.6]))).q[
+            branch.index]
+        path = smooth_path(rng, q0, n=60, amplitude=0.3)
+        path[:, 5] += np.linspace(0.0, 7.0, 60)         # θ6 winds past ±π: equivalents matter
+        T = np.array([pin_pose(model, data, qk) for qk in path])
+        traj = kin.solve_trajectory(T, branch=branch, q_seed=path[0])
+        fast = BranchIk(kin, branch)
+        q_prev = path[0]
+        for k in range(len(path)):
+            solved = fast.solve(T[k, :3, :3].tolist(), T[k, :3, 3].tolist(), q_prev.tolist())
+            if not traj.reachable[k] or traj.wrist_singular[k]:
+                assert solved is None, (branch, k)
+                q_prev = traj.q[k]
+                continue
+            q, pos, rot = solved
+            np.testing.assert_allclose(q, traj.q[k], rtol=0, atol=1e-9, err_msg=str(branch))
+            assert pos == pytest.approx(traj.residual_pos_m[k], abs=1e-12)
+            assert rot == pytest.approx(traj.residual_rot_rad[k], abs=1e-9)
+            q_prev = np.array(q)
+
+
+def test_branch_ik_leaves_every_special_case_to_the_batch_path():
+    q = [0.3, -1.2, 1.5, -1.0, 1.2, 0.4]
+    branch = Branch(*branch_of(q))
+    fast = BranchIk(UrKinematics(), branch)
+    T = ur5_fk(q)
+    solved = fast.solve(T[:3, :3].tolist(), T[:3, 3].tolist(), q)
+    assert solved is not None and max(abs(a - b) for a, b in zip(solved[0], q)) < 1e-12
+    assert solved[1] < 1e-12 and solved[2] < 1e-9
+    # out of reach, singular wrist, non-finite: None (solve_trajectory decides: hold, θ6, error)
+    assert fast.solve(T[:3, :3].tolist(), (3.0 * T[:3, 3]).tolist(), q) is None
+    T_sing = ur5_fk([0.3, -1.2, 1.5, -1.0, 0.0, 0.4])
+    assert fast.solve(T_sing[:3, :3].tolist(), T_sing[:3, 3].tolist(), q) is None
+    assert fast.solve(T[:3, :3].tolist(), [math.nan, 0.0, 0.0], q) is None
+    # no 2π-equivalent within narrow limits
+    narrow = BranchIk(UrKinematics(lower=np.full(6, -0.5), upper=np.full(6, 0.5)), branch)
+    assert narrow.solve(T[:3, :3].tolist(), T[:3, 3].tolist(), q) is None

@@ -515,3 +515,48 @@ def test_rows_are_flat_and_csv_ready(robot, tmp_path):
         writer.writerows(rows)
     back = list(csv.DictReader(path.open()))
     assert back[1]['within_pct'] == '100.0' and back[0]['trial'] == '99_01'
+
+
+def _map_live(mapper, motion):
+    """Map a motion sample by sample with :meth:`Mapper.map_sample`, as the recorder does."""
+    q, reachable, previous = [], [], None
+    for k in range(motion.n_samples):
+        sample = mapper.map_sample({s: motion.arms[s].wrist[k] for s in SIDES},
+                                   {s: motion.arms[s].hand_rotation[k] for s in SIDES},
+                                   previous)
+        q.append(sample.q)
+        reachable.append([sample.reachable[s] for s in SIDES])
+        previous = sample.q
+    return np.array(q), np.array(reachable)
+
+
+@needs_data
+def test_live_mapping_of_a_whole_trial_equals_map_motion(robot):
+    motion = load_arm_motion(DATA / '62_01.bvh')
+    mapper = Mapper(robot, Calibration.from_motion(motion))
+    batch = mapper.map_motion(motion)
+    q, reachable = _map_live(mapper, motion)
+    np.testing.assert_allclose(q, batch.q, rtol=0.0, atol=1e-9)
+    assert reachable.all()
+
+
+@pytest.mark.parametrize('policy', ['hold', 'refine'])
+def test_live_mapping_keeps_the_unreachable_semantics(robot, policy):
+    params = MappingParams(unreachable=policy)
+    cal = subject62()
+    q = branch_path(robot, params, n=40, seed=3)
+    motion = robot_made_motion(robot, cal, params, q)
+    far = np.array(motion.arms['right'].wrist)
+    bad = [10, 11, 25]
+    far[bad] = cal.shoulder['right'] + [1.5, 0.0, 0.0]
+    arms = dict(motion.arms)
+    right = motion.arms['right']
+    arms['right'] = _poses(right.shoulder, right.elbow, far, right.hand_rotation)
+    motion = synthetic_motion(arms)
+    mapper = Mapper(robot, cal, params)
+    batch = mapper.map_motion(motion)
+    live, reachable = _map_live(mapper, motion)
+    np.testing.assert_allclose(live, batch.q, rtol=0.0, atol=1e-9)
+    assert np.flatnonzero(~reachable[:, 1]).tolist() == bad and reachable[:, 0].all()
+    if policy == 'hold':
+        assert np.array_equal(live[11, 6:], live[9, 6:])
