@@ -369,14 +369,17 @@ class Replayer:
         An initialised context (default: the global one).
     out : file-like, optional
         Where progress lines go (default ``sys.stdout``).
+    stop_event : threading.Event, optional
+        Setting it ends :meth:`run` (e.g. from a signal handler installed
+        before the node exists); default: a new event, set by :meth:`stop`.
     """
 
     def __init__(self, plan: BagPlan, options: ReplayOptions, *, context: Any = None,
-                 out: Any = None) -> None:
+                 out: Any = None, stop_event: threading.Event | None = None) -> None:
         self.plan = plan
         self.options = options
         self._out = out if out is not None else sys.stdout
-        self._stop = threading.Event()
+        self._stop = stop_event if stop_event is not None else threading.Event()
         self.node: Node = rclpy.create_node('hdrrt_replay', context=context,
                                             start_parameter_services=False)
         self._pubs = {t.name: self.node.create_publisher(t.msg_class, t.name, t.qos)
@@ -532,29 +535,30 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (BagError, ReplayError) as err:
         print(f'hdrrt_replay: error: {err}', file=sys.stderr)
         return EXIT_BAD_INPUT
-    rclpy.init(args=['hdrrt_replay', *argv], signal_handler_options=SignalHandlerOptions.NO)
+    stop = threading.Event()
+    previous = {sig: signal.signal(sig, lambda signum, frame: stop.set())
+                for sig in (signal.SIGINT, signal.SIGTERM)}
     replayer = None
     try:
-        replayer = Replayer(plan, options)
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(sig, lambda signum, frame: replayer.stop())
+        rclpy.init(args=['hdrrt_replay', *argv], signal_handler_options=SignalHandlerOptions.NO)
+        replayer = Replayer(plan, options, stop_event=stop)
         print(f'hdrrt_replay: playing {plan.bag} ({len(plan.topics)} topics, '
               f'{(plan.stop_ns - plan.start_ns) / _NS:.3f} s window, rate {options.rate:g}'
               f'{", loop" if options.loop else ""})', flush=True)
         report = replayer.run()
         print(report.summary(), flush=True)
-    except BagError as err:
+    except BagError as err:                 # e.g. a damaged chunk in the middle of the bag
         print(f'hdrrt_replay: error: {err}', file=sys.stderr)
         return EXIT_BAD_INPUT
-    except HdrrtError as err:
-        print(f'hdrrt_replay: error: {err}', file=sys.stderr)
+    except (HdrrtError, RuntimeError) as err:   # rclpy's RCLError is a RuntimeError
+        print(f'hdrrt_replay: error: {type(err).__name__}: {err}', file=sys.stderr)
         return EXIT_ERROR
     finally:
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(sig, signal.SIG_DFL)
         if replayer is not None:
             replayer.close()
         rclpy.try_shutdown()
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
     return EXIT_OK
 
 
