@@ -86,18 +86,19 @@ continuity bar holds on all but 2 of the 1 840 steps of the five approach
 phases (both arms), 7 of the 11 166 steps of the whole demonstrations and 88
 of the 12 486 of the free movements: smooth kinematic gains above c = 2, not
 jumps (worst step 2.05 times its bar, against more than 50 for a singular
-crossing). Every step of every trial, those above the bar included, equals
-the arm's first-order response J(q̄)⁻¹ Δx to the target motion within 0.6 %
+crossing). Every step of every trial, those above the bar included, equals the
+arm's first-order response J(q̄)⁻¹ Δx to the target motion within 0.6 %
 (``kinematic_step_error``; a singular crossing deviates by 40 %): the mapping
-causes no discontinuity, the misses are the arm's own Jacobian gains. They come from the geometry of any arm with an elbow: a radial
-hand motion at extension x = ρ/L turns the elbow by
-L ρ / (l_1 l_2 sin θ_elbow) times ‖Δw‖ / L, 4.7 for the human arm itself at
-x = 0.9, and a hand moving close to the shoulder-pan axis turns the pan
-joint faster than 2 ‖Δw‖ / L. The mount of ``config/robot/dual_ur5.yaml`` is
-kept: only the pan-axis direction changes the mapping (the mount position
-does not, targets are relative to the shoulder point; ``pan_roll`` only
-offsets θ_1), and none of 58 directions over the sphere nor 16 within 24° of
-the shipped one (offsets re-optimised for each) had fewer violations.
+causes no discontinuity, the misses are the arm's own Jacobian gains. They
+come from the geometry of any arm with an elbow: a radial hand motion at
+extension x = ρ/L turns the elbow by L ρ / (l_1 l_2 sin θ_elbow) times ‖Δw‖ /
+L, 4.7 for the human arm itself at x = 0.9, and a hand moving close to the
+shoulder-pan axis turns the pan joint faster than 2 ‖Δw‖ / L. The mount of
+``config/robot/dual_ur5.yaml`` is kept: only the pan-axis direction changes
+the mapping (the mount position does not, targets are relative to the shoulder
+point; ``pan_roll`` only offsets θ_1), and none of 58 directions over the
+sphere nor 16 within 24° of the shipped one (offsets re-optimised for each)
+had fewer violations.
 
 References
 ----------
@@ -116,11 +117,11 @@ from types import MappingProxyType
 from typing import Any, Mapping, NamedTuple, Sequence
 
 import numpy as np
-import pinocchio as pin
 import yaml
 
 from .errors import HdrrtError, InvalidParameterError
-from .ik import Branch, BranchIk, BRANCHES, IkTrajectory, pose_error, UrKinematics
+from .ik import (Branch, BranchIk, BRANCHES, IkTrajectory, pose_error, ur_jacobian,
+                 UrKinematics)
 from .mocap import ArmMotion, SIDES
 from .params import param, ParamsBase
 from .robot import ARM_JOINTS, DualArmRobot, find_share_file, rpy_to_matrix
@@ -825,10 +826,6 @@ class Mapper:
         self._hand_to_tool = {s: self.params.hand_to_tool(s) for s in SIDES}
         self._branch = {s: self.params.branch(s) for s in SIDES}
         self._data = robot.create_data()
-        model = robot.model
-        self._tool_frame = {s: model.getFrameId(robot.arm_frame(s, 'tool0')) for s in SIDES}
-        self._arm_v = {s: [model.joints[model.getJointId(f'{s}_{j}')].idx_v for j in ARM_JOINTS]
-                       for s in SIDES}
 
     # -- targets -------------------------------------------------------------------------------
     def targets(self, side: str, wrist: np.ndarray, hand_rotation: np.ndarray) -> np.ndarray:
@@ -995,7 +992,7 @@ class Mapper:
 
         For step k (samples k − 1 → k), Δx_k = (p_k − p_{k−1}, R_{k−1} log(R_{k−1}ᵀ R_k))
         is the twist between the tool targets (torso frame) and J(q̄_k) the 6 × 6
-        tool Jacobian of the arm (pinocchio, LOCAL_WORLD_ALIGNED) at the midpoint
+        tool Jacobian of the arm (torso frame, origin at the tool) at the midpoint
         q̄_k = (q_{k−1} + q_k) / 2. A step of a continuous IK solution equals
         J⁻¹ Δx up to second-order terms; a branch flip or a singularity
         crossing does not.
@@ -1018,14 +1015,8 @@ class Mapper:
         n = len(q)
         if n < 2:
             return np.zeros(0)
-        model, data = self.robot.model, self._data
-        frame, cols = self._tool_frame[side], self._arm_v[side]
         arm = slice(6 * SIDES.index(side), 6 * SIDES.index(side) + 6)
-        mid = 0.5 * (q[1:] + q[:-1])
-        jacobians = np.empty((n - 1, 6, 6))
-        for k in range(n - 1):
-            jacobians[k] = pin.computeFrameJacobian(model, data, self.robot.to_pinocchio(mid[k]),
-                                                    frame, pin.LOCAL_WORLD_ALIGNED)[:, cols]
+        jacobians = self._tool_jacobians(side, 0.5 * (q[1:, arm] + q[:-1, arm]))
         rot = targets[:, :3, :3]
         relative = np.einsum('kji,kjl->kil', rot[:-1], rot[1:])
         twist = np.empty((n - 1, 6))
@@ -1039,6 +1030,27 @@ class Mapper:
             predicted = np.linalg.solve(jacobians[regular], twist[regular][..., None])[..., 0]
             error[regular] = np.abs(steps[regular] - predicted).max(axis=1) / scale[regular]
         return error
+
+    def _tool_jacobians(self, side: str, q_arm: np.ndarray) -> np.ndarray:
+        """Return the tool0 Jacobians (m, 6, 6) of one arm in the torso frame (vectorised).
+
+        From the DH model of :class:`~hdrrt_ros.core.ik.UrKinematics`
+        (T = A · T_06(s ⊙ q + o) · B): the flange Jacobian of :func:`ur_jacobian`,
+        moved to the tool origin (v + ω × r) and rotated by A, columns times s.
+        Equal to pinocchio's LOCAL_WORLD_ALIGNED frame Jacobian (test_mapping).
+        """
+        kin = self.kinematics[side]
+        theta = kin.to_dh(q_arm)
+        jac = ur_jacobian(theta, kin.dh)
+        rot = kin.base_from_dh[:3, :3]
+        angular = rot @ jac[:, 3:]
+        # r: flange origin → tool origin in the torso frame, R_tool R_Bᵀ t_B
+        tool = kin.fk(q_arm)
+        r = tool[:, :3, :3] @ (kin.flange_to_tool[:3, :3].T @ kin.flange_to_tool[:3, 3])
+        linear = rot @ jac[:, :3] - np.cross(r[:, None, :],
+                                             np.swapaxes(angular, 1, 2)).swapaxes(1, 2)
+        out = np.concatenate([linear, angular], axis=1)
+        return out * kin.joint_sign
 
     # -- live samples ----------------------------------------------------------------------------
     def map_sample(self, wrist: Mapping[str, Any], hand_rotation: Mapping[str, Any],

@@ -560,3 +560,20 @@ def test_live_mapping_keeps_the_unreachable_semantics(robot, policy):
     assert np.flatnonzero(~reachable[:, 1]).tolist() == bad and reachable[:, 0].all()
     if policy == 'hold':
         assert np.array_equal(live[11, 6:], live[9, 6:])
+
+
+def test_tool_jacobians_equal_pinocchio(robot):
+    import pinocchio as pin
+    mapper = Mapper(robot, subject62())
+    rng = np.random.default_rng(5)
+    q = rng.uniform(-np.pi, np.pi, (5, 12))
+    data = robot.create_data()
+    for side, arm in (('left', slice(0, 6)), ('right', slice(6, 12))):
+        ours = mapper._tool_jacobians(side, q[:, arm])
+        frame = robot.model.getFrameId(robot.arm_frame(side, 'tool0'))
+        cols = [robot.model.joints[robot.model.getJointId(n)].idx_v
+                for n in robot.joint_names[arm]]
+        for k in range(len(q)):
+            ref = pin.computeFrameJacobian(robot.model, data, robot.to_pinocchio(q[k]), frame,
+                                           pin.LOCAL_WORLD_ALIGNED)[:, cols]
+            assert np.allclose(ours[k], ref, atol=1e-9), (side, k)
