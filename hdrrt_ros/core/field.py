@@ -136,8 +136,22 @@ class Polylines:
         self.a_d = np.einsum('ij,ij->i', self.seg_a, self.d_vec)     # a·D
         self.aa = np.einsum('ij,ij->i', self.seg_a, self.seg_a)      # |a|²
         self.starts = np.flatnonzero(np.r_[True, self.owner[1:] != self.owner[:-1]])
-        self.a_t = np.ascontiguousarray(self.seg_a.T)
-        self.d_t = np.ascontiguousarray(self.d_vec.T)
+        # per-segment terms as columns: the distance matrix is laid out
+        # (n_segments, m), so the minimum over each path's segments is a
+        # reduction over contiguous rows
+        self._a_d_col = self.a_d[:, None]
+        self._inv_dd_col = self.inv_dd[:, None]
+        self._dd_col = self.dd[:, None]
+        self._aa_col = self.aa[:, None]
+
+    def _squared(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Squared distances (n_segments, m) from q (m, n) to every segment, and t."""
+        qt = q.T
+        qa = self.d_vec @ qt - self._a_d_col                        # (q − a)·D
+        t = np.minimum(np.maximum(qa * self._inv_dd_col, 0.0), 1.0)   # np.clip is slower
+        sq = (q * q).sum(axis=1) - 2.0 * (self.seg_a @ qt) + self._aa_col \
+            - t * (2.0 * qa - t * self._dd_col)
+        return sq, t
 
     def distances(self, q: np.ndarray, return_closest: bool = False):
         """Minimum Euclidean distance d(q, P_i) from configurations to each polyline.
@@ -159,24 +173,29 @@ class Polylines:
         d : ndarray of shape (m, n_paths)
             Distances [rad].
         """
-        qa = q @ self.d_t - self.a_d                                 # (q − a)·D
-        t = np.minimum(np.maximum(qa * self.inv_dd, 0.0), 1.0)   # np.clip is slower here
-        sq = np.einsum('ij,ij->i', q, q)[:, None] - 2.0 * (q @ self.a_t) + self.aa \
-            - t * (2.0 * qa - t * self.dd)
-        if self.n_paths == 1:
-            best = sq.min(axis=1, keepdims=True)
-        else:
-            best = np.minimum.reduceat(sq, self.starts, axis=1)     # (m, n_paths)
-        d = np.sqrt(np.maximum(best, 0.0))
+        sq, t = self._squared(q)
+        d = self._path_minimum(sq).T
         if not return_closest:
             return d
         closest = np.empty((q.shape[0], self.n_paths, q.shape[1]))
-        rows = np.arange(q.shape[0])
+        cols = np.arange(q.shape[0])
         for i, s0 in enumerate(self.starts):
-            s1 = self.starts[i + 1] if i + 1 < len(self.starts) else sq.shape[1]
-            j = s0 + np.argmin(sq[:, s0:s1], axis=1)
-            closest[:, i, :] = self.seg_a[j] + t[rows, j][:, None] * self.d_vec[j]
+            s1 = self.starts[i + 1] if i + 1 < len(self.starts) else sq.shape[0]
+            j = s0 + np.argmin(sq[s0:s1], axis=0)
+            closest[:, i, :] = self.seg_a[j] + t[j, cols][:, None] * self.d_vec[j]
         return d, closest
+
+    def distances_by_path(self, q: np.ndarray) -> np.ndarray:
+        """Return d(q, P_i) as an array of shape (n_paths, m) (the field's layout)."""
+        return self._path_minimum(self._squared(q)[0])
+
+    def _path_minimum(self, sq: np.ndarray) -> np.ndarray:
+        """Square root of the minimum over each path's segments, (n_paths, m)."""
+        if self.n_paths == 1:
+            best = sq.min(axis=0, keepdims=True)
+        else:
+            best = np.minimum.reduceat(sq, self.starts, axis=0)
+        return np.sqrt(np.maximum(best, 0.0))
 
 
 class PotentialField:
@@ -218,29 +237,34 @@ class PotentialField:
         # V_goal = λ_goal (1 − exp(−σ_goal ‖q − q_goal‖²)), Eq. (3)
         v = p.goal_strength * (1.0 - np.exp(-p.goal_diffusion * (diff * diff).sum(axis=1)))
         if self.n_paths:
-            d = self._polylines.distances(q)
+            d = self._polylines.distances_by_path(q)                 # (n_paths, m)
             # V_paths = Σ_i λ_i/|P| (1 − exp(−σ_i d(q, P_i)²)), Eq. (4)
-            v = v + (p.path_strength / self.n_paths) * np.sum(
-                1.0 - np.exp(-p.path_diffusion * d * d), axis=1)
+            v = v + (p.path_strength / self.n_paths) * (
+                1.0 - np.exp(-p.path_diffusion * d * d)).sum(axis=0)
         return v
 
-    def _repulsive(self, sq: SceneQuery) -> np.ndarray:
+    def _repulsive(self, sq: SceneQuery) -> np.ndarray | float:
+        """V_arms + V_obs (Eqs. 5–6) of a scene query, shape (m,), or 0.0 without terms."""
         p = self.params
-        m = sq.valid.shape[0]
-        v = np.zeros(m)
+        v = 0.0
         if sq.arms is not None:
             # V_arms = λ_arms exp(−σ_arms d(L_q, R_q)²), Eq. (5)
-            v += p.arms_strength * np.exp(-p.arms_diffusion * sq.arms * sq.arms)
-        n_obs = sq.obstacles.shape[2]
+            v = p.arms_strength * np.exp(-p.arms_diffusion * sq.arms * sq.arms)
+        obstacles = sq.obstacles
+        n_obs = obstacles.shape[2]
         if n_obs:
             # V_obs = Σ_j λ_j/|O| Σ_{arms} exp(−σ_j d(A_q, O_j)²), Eq. (6)
-            v += (p.obstacle_strength / n_obs) * np.sum(
-                np.exp(-p.obstacle_diffusion * sq.obstacles ** 2), axis=(1, 2))
+            e = np.exp(-p.obstacle_diffusion * (obstacles * obstacles))
+            v = v + (p.obstacle_strength / n_obs) * (
+                e.sum(axis=(1, 2)) if obstacles.shape[1] > 1 else e.sum(axis=2)[:, 0])
         return v
 
     def evaluate(self, q: np.ndarray) -> FieldEvaluation:
-        """V and validity for a batch of configurations (m, n), one scene query."""
-        if q.ndim != 2:
+        """V and validity for a batch of configurations (m, n), one scene query.
+
+        ``q`` must be a float array of shape (m, n); other inputs are converted.
+        """
+        if type(q) is not np.ndarray or q.ndim != 2 or q.dtype != np.float64:
             q = np.atleast_2d(np.asarray(q, dtype=float))
         sq = self.scene.query(q)
         return FieldEvaluation(self._goal_and_paths(q) + self._repulsive(sq), sq.valid,

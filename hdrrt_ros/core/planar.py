@@ -66,6 +66,8 @@ class PlanarArmScene:
         self._inv_l1sq = 1.0 / lengths[0] ** 2
         self._inv_l2sq = 1.0 / lengths[1] ** 2
         self._reach_r = obs[:, 2] + float(link_radius)
+        self._c_rel_base_col = self._c_rel_base[:, None]
+        self._reach_r_col = self._reach_r[:, None]
         # a point of link 2 moves by ≤ (l1 + l2)|Δq1| + l2|Δq2| ≤ ‖(l1 + l2, l2)‖ ‖Δq‖
         self.displacement_bound = float(np.hypot(lengths.sum(), lengths[1]))
 
@@ -79,35 +81,43 @@ class PlanarArmScene:
         p2 = p1 + self.link_lengths[1] * np.column_stack([np.cos(a2), np.sin(a2)])
         return np.stack([p0, p1, p2], axis=1)
 
-    def _link_distances(self, q: np.ndarray):
-        """Distances (m, n_obs) of each link and the witness vectors p − c.
+    def _witnesses(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Witness vectors p − c, shape (n_obs, m), of each link's closest point p to each centre.
 
         Planar points are complex numbers: a link of length l at absolute
-        angle θ is l·e^{iθ}; the batches are small, so fewer numpy calls
-        matter more than array sizes.
+        angle θ is l·e^{iθ}. The batches are small, so fewer numpy calls
+        matter more than array sizes; obstacles along the first axis make the
+        minimum over obstacles a reduction over contiguous rows.
         """
         l1, l2 = self.link_lengths
-        z1 = l1 * np.exp(1j * q[:, 0:1])                    # base → elbow, (m, 1)
-        z2 = z1 * (l2 / l1) * np.exp(1j * q[:, 1:2])        # elbow → tip
-        rel0 = self._c_rel_base                             # c − base, (o,)
+        z1 = l1 * np.exp(1j * q[:, 0])                      # base → elbow, (m,)
+        z2 = z1 * (l2 / l1) * np.exp(1j * q[:, 1])          # elbow → tip
+        rel0 = self._c_rel_base_col                         # c − base, (o, 1)
         # link 1: t = clip(Re((c − a) conj(D)) / |D|², 0, 1), e = a + tD − c
         t1 = np.minimum(np.maximum((rel0 * z1.conj()).real * self._inv_l1sq, 0.0), 1.0)
         e1 = t1 * z1 - rel0
-        rel1 = rel0 - z1                                    # c − elbow, (m, o)
+        rel1 = rel0 - z1                                    # c − elbow, (o, m)
         t2 = np.minimum(np.maximum((rel1 * z2.conj()).real * self._inv_l2sq, 0.0), 1.0)
         e2 = t2 * z2 - rel1
+        return e1, e2
+
+    def _link_distances(self, q: np.ndarray):
+        """Distances (m, n_obs) of each link to each obstacle and the witness vectors."""
+        e1, e2 = (e.T for e in self._witnesses(q))
         return np.abs(e1) - self._reach_r, np.abs(e2) - self._reach_r, (e1, e2)
 
     def query(self, q: np.ndarray) -> SceneQuery:
         """Check validity and compute arm–obstacle distances for configurations (m, 2)."""
-        q = np.atleast_2d(np.asarray(q, dtype=float))
+        if type(q) is not np.ndarray or q.ndim != 2 or q.dtype != np.float64:
+            q = np.atleast_2d(np.asarray(q, dtype=float))
         if self.n_obstacles == 0:
             m = q.shape[0]
             return SceneQuery(np.ones(m, bool), None, np.zeros((m, 1, 0)), np.full(m, np.inf))
-        dist1, dist2, _ = self._link_distances(q)
-        per_obstacle = np.maximum(np.minimum(dist1, dist2), 0.0)   # (m, o): min over links
-        clearance = per_obstacle.min(axis=1)
-        return SceneQuery(clearance > 0.0, None, per_obstacle[:, None, :], clearance)
+        e1, e2 = self._witnesses(q)
+        # min over the links of |p − c| − (r_j + link radius), 0 in contact: (o, m)
+        per_obstacle = np.maximum(np.minimum(np.abs(e1), np.abs(e2)) - self._reach_r_col, 0.0)
+        clearance = per_obstacle.min(axis=0)
+        return SceneQuery(clearance > 0.0, None, per_obstacle.T[:, None, :], clearance)
 
     def gradient(self, q: np.ndarray) -> SceneGradient:
         """∂d(arm, O_j)/∂q at one configuration, shape (1, n_obs, 2)."""
