@@ -44,10 +44,14 @@ from .errors import InvalidParameterError, InvalidProblemError, NotFittedError
 from .params import ParamsBase, param
 from .space import ConfigurationSpace, PlanningSpace
 
-__all__ = ['ZeroOrderSynergies', 'FirstOrderBasis', 'CellParams', 'SynergyCells',
-           'finite_difference_velocities', 'box_scale', 'fit_cells']
+__all__ = ['CELLS_FORMAT_VERSION', 'ZeroOrderSynergies', 'FirstOrderBasis', 'CellParams',
+           'SynergyCells', 'finite_difference_velocities', 'box_scale', 'fit_cells']
 
 _LOG = logging.getLogger(__name__)
+
+
+#: Version of the cells file written by :meth:`SynergyCells.save`.
+CELLS_FORMAT_VERSION = 1
 
 
 def box_scale(coverage: float, m: int) -> float:
@@ -425,10 +429,22 @@ class SynergyCells:
 
     # -- persistence -----------------------------------------------------------
     def save(self, path: str | Path) -> None:
-        """Store the fitted cells in a ``.npz`` file (no pickle)."""
+        """Store the fitted cells in a ``.npz`` file (no pickle; format version 1).
+
+        Arrays (m = joints, L = cells, N = tree nodes): ``version`` (1),
+        ``barycenter`` (m,), ``axes`` (m, m, columns u_j), ``variances`` (m,)
+        and ``box_coverage`` () of ⁰S_G; the kd-tree ``axis``, ``value``,
+        ``left``, ``right``, ``leaf`` (N,) (split axis in ⁰S coordinates,
+        split value, children, leaf index or −1); per cell ``lower``,
+        ``upper`` (L, m) box bounds in ⁰S coordinates, ``means`` (L, m) and
+        ``covs`` (L, m, m) of the first-order basis (μ, Σ of Eqs. 9–12),
+        ``counts`` (L,) samples; ``params`` the :class:`CellParams` values in
+        the order of ``_PARAM_ORDER``. :meth:`load` refuses other versions.
+        """
         self._check_fitted()
         zo = self.zero_order_
-        np.savez(path, version=np.array(1), barycenter=zo.barycenter_, axes=zo.axes_,
+        np.savez(path, version=np.array(CELLS_FORMAT_VERSION), barycenter=zo.barycenter_,
+                 axes=zo.axes_,
                  variances=zo.variances_, box_coverage=np.array(zo.box_coverage),
                  axis=self._axis_a, value=self._value_a, left=self._left_a,
                  right=self._right_a, leaf=self._leaf_a,
@@ -451,6 +467,11 @@ class SynergyCells:
         missing = [k for k in required if k not in d]
         if missing:
             raise InvalidProblemError(f'{path}: cells file lacks {missing}')
+        version = int(d['version']) if 'version' in d and d['version'].shape == () else None
+        if version != CELLS_FORMAT_VERSION:
+            raise InvalidProblemError(f'{path}: cells file format version {version}; this '
+                                      f'hdrrt_ros reads version {CELLS_FORMAT_VERSION} '
+                                      '(re-create it with synergy_report --cells)')
         pv = d['params']
         if pv.shape != (len(_PARAM_ORDER),):
             raise InvalidProblemError(f'{path}: params has shape {pv.shape}; expected '

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from hdrrt_ros.core.errors import InvalidProblemError, NotFittedError
 from hdrrt_ros.core.space import ConfigurationSpace
-from hdrrt_ros.core.synergies import (SynergyCells, ZeroOrderSynergies, box_scale,
+from hdrrt_ros.core.synergies import (CellParams, SynergyCells, ZeroOrderSynergies, box_scale,
                                       finite_difference_velocities)
 
 
@@ -80,6 +82,24 @@ def test_save_and_load_round_trip(tmp_path):
     (tmp_path / 'bad.npz').write_bytes(b'not a zip')
     with pytest.raises(InvalidProblemError, match='bad.npz'):
         SynergyCells.load(tmp_path / 'bad.npz')
+    with np.load(tmp_path / 'cells.npz') as data:
+        arrays = {k: data[k] for k in data.files}
+    np.savez(tmp_path / 'v2.npz', **{**arrays, 'version': np.array(2)})
+    with pytest.raises(InvalidProblemError, match=r'v2.npz: cells file format version 2'):
+        SynergyCells.load(tmp_path / 'v2.npz')
+
+
+SHIPPED_CELLS = Path(__file__).resolve().parents[2] / 'config' / 'cells' / 'free_movements.npz'
+
+
+def test_shipped_cells_load_and_score_the_demonstrations():
+    cells = SynergyCells.load(SHIPPED_CELLS)
+    assert len(cells.cells_) == 31 and cells.zero_order_.axes_.shape == (12, 12)
+    assert cells.params == CellParams()          # made with the defaults, unchanged
+    from hdrrt_ros.core.likeness import human_likeness
+    from hdrrt_ros.io.demonstrations import load_trial
+    trial = load_trial(SHIPPED_CELLS.parents[2] / 'bags' / 'demonstrations' / '62_04_approach')
+    assert 0.0 <= human_likeness(trial.q, cells) <= 1.0
 
 
 def test_velocities_are_exact_for_quadratics():
