@@ -57,6 +57,7 @@ import math
 import os
 from pathlib import Path
 import signal
+import struct
 import sys
 import tempfile
 import threading
@@ -72,7 +73,7 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.serialization import serialize_message
+from rclpy.serialization import deserialize_message, serialize_message
 from rclpy.signals import SignalHandlerOptions
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
@@ -110,7 +111,7 @@ MAPPING_KEY = 'hdrrt_ros/mapping'
 RECORDING_KEY = 'hdrrt_ros/recording'
 """Custom-data key of the recorder's parameters and counts of one recording."""
 REJECTION_REASONS = ('non_finite', 'frame_id', 'quaternion', 'stamp', 'unmatched',
-                     'unreachable', 'mapping_error')
+                     'unreachable', 'mapping_error', 'malformed')
 """Reasons of a rejected message or sample pair (keys of the rejection counts)."""
 QUATERNION_TOLERANCE = 1e-3
 """Largest accepted deviation of a tracker quaternion's norm from 1 (as the bag readers)."""
@@ -425,18 +426,123 @@ def check_pose(msg: Any, frame_id: str) -> tuple[TrackerSample | None, str, str]
 
     The reason is one of :data:`REJECTION_REASONS` (``''`` when accepted).
     """
-    if msg.header.frame_id != frame_id:
-        return None, 'frame_id', f'frame_id {msg.header.frame_id!r}, expected {frame_id!r}'
     p, o = msg.pose.position, msg.pose.orientation
-    values = (p.x, p.y, p.z, o.x, o.y, o.z, o.w)        # math on 7 floats: 10x numpy's speed
-    if not all(math.isfinite(v) for v in values):
+    return _check_pose_values(msg.header.frame_id, (p.x, p.y, p.z, o.x, o.y, o.z, o.w),
+                              frame_id)
+
+
+def _check_pose_values(frame: str, values: tuple[float, ...], frame_id: str
+                       ) -> tuple[TrackerSample | None, str, str]:
+    """Check frame, finiteness and quaternion norm of (x, y, z, qx, qy, qz, qw)."""
+    if frame != frame_id:
+        return None, 'frame_id', f'frame_id {frame!r}, expected {frame_id!r}'
+    if not all(math.isfinite(v) for v in values):   # math on 7 floats: 10x numpy's speed
         return None, 'non_finite', (f'position {list(values[:3])}, orientation '
                                     f'{list(values[3:])}; expected finite values')
-    norm = math.sqrt(o.x * o.x + o.y * o.y + o.z * o.z + o.w * o.w)
+    x, y, z, w = values[3:]
+    norm = math.sqrt(x * x + y * y + z * z + w * w)
     if abs(norm - 1.0) > QUATERNION_TOLERANCE:
         return None, 'quaternion', (f'orientation norm {norm:.6g}; expected a unit quaternion '
                                     f'within {QUATERNION_TOLERANCE}')
     return TrackerSample(np.array(values[:3]), np.array(values[3:]) / norm), '', ''
+
+
+# The tracker and glove subscriptions take the CDR bytes (raw=True): the bag gets them as
+# they came (no re-serialisation) and the few fields needed are read with struct instead of
+# building rclpy message objects (measured: ~0.1 ms per message).
+_CDR_LE = b'\x00\x01'
+_STAMP = struct.Struct('<iII')        # sec, nanosec, frame_id length (with the NUL)
+_POSE = struct.Struct('<7d')
+_U32 = struct.Struct('<I')
+
+
+class _CdrError(ValueError):
+    """CDR bytes that this reader does not parse (it then uses rclpy's deserialiser)."""
+
+
+def _cdr_header(data: bytes) -> tuple[int, str, int]:
+    """Read a std_msgs/Header at the start of little-endian CDR bytes.
+
+    Returns (stamp_ns, frame_id, offset after the header). Offsets count from
+    the start of ``data``; CDR alignment counts from the end of the 4-byte
+    encapsulation header.
+    """
+    if len(data) < 16 or data[:2] != _CDR_LE:
+        raise _CdrError('not little-endian CDR')
+    sec, nanosec, n = _STAMP.unpack_from(data, 4)
+    end = 16 + n
+    if n == 0 or end > len(data):
+        raise _CdrError('frame_id out of bounds')
+    return sec * _NS + nanosec, data[16:end - 1].decode('utf-8', 'replace'), end
+
+
+def _align(offset: int, size: int) -> int:
+    body = offset - 4
+    return 4 + (body + size - 1) // size * size
+
+
+def parse_pose_cdr(data: bytes, frame_id: str
+                   ) -> tuple[int, TrackerSample | None, str, str]:
+    """Validate a CDR-serialised ``geometry_msgs/PoseStamped`` as :func:`check_pose` does.
+
+    Returns (stamp_ns, sample or None, reason, detail). Bytes this reader does
+    not handle (big-endian CDR) go through rclpy's deserialiser; bytes that
+    cannot be read at all are rejected as ``malformed``.
+    """
+    try:
+        stamp, frame, offset = _cdr_header(data)
+        offset = _align(offset, 8)
+        if offset + _POSE.size > len(data):
+            raise _CdrError('pose out of bounds')
+        values = _POSE.unpack_from(data, offset)
+    except _CdrError:
+        try:
+            msg = deserialize_message(data, PoseStamped)
+        except Exception as err:  # noqa: BLE001 - rclpy's deserialiser errors vary
+            return 0, None, 'malformed', f'cannot read PoseStamped bytes ({err})'
+        return (stamp_to_ns(msg.header.stamp), *check_pose(msg, frame_id))
+    return (stamp, *_check_pose_values(frame, values, frame_id))
+
+
+def parse_joint_state_cdr(data: bytes) -> tuple[int, str]:
+    """Read stamp and check the values of a CDR-serialised ``sensor_msgs/JointState``.
+
+    Returns (stamp_ns, reason): reason ``''`` when every position, velocity
+    and effort is finite, ``'non_finite'`` otherwise, ``'malformed'`` for
+    unreadable bytes (big-endian CDR goes through rclpy's deserialiser).
+    """
+    try:
+        stamp, _, offset = _cdr_header(data)
+        size = len(data)
+        offset = _align(offset, 4)
+        if offset + 4 > size:
+            raise _CdrError('name out of bounds')
+        (count,), offset = _U32.unpack_from(data, offset), offset + 4
+        for _ in range(count):                   # names: length-prefixed strings
+            offset = _align(offset, 4)
+            if offset + 4 > size:
+                raise _CdrError('name out of bounds')
+            offset += 4 + _U32.unpack_from(data, offset)[0]
+        values: list[float] = []
+        for _ in range(3):                       # position, velocity, effort
+            offset = _align(offset, 4)
+            if offset + 4 > size:
+                raise _CdrError('values out of bounds')
+            (count,), offset = _U32.unpack_from(data, offset), offset + 4
+            if count:
+                offset = _align(offset, 8)
+                if offset + 8 * count > size:
+                    raise _CdrError('values out of bounds')
+                values += struct.unpack_from(f'<{count}d', data, offset)
+                offset += 8 * count
+    except _CdrError:
+        try:
+            msg = deserialize_message(data, JointState)
+        except Exception:  # noqa: BLE001 - rclpy's deserialiser errors vary
+            return 0, 'malformed'
+        stamp = stamp_to_ns(msg.header.stamp)
+        values = [*msg.position, *msg.velocity, *msg.effort]
+    return stamp, '' if all(math.isfinite(v) for v in values) else 'non_finite'
 
 
 class _Throttle:
@@ -807,6 +913,12 @@ class RecorderNode(Node):
         self._closed = False
         self._last_stamp: dict[str, int] = {}
         self._last_mapped_ns: int | None = None
+        #: unmatched counts of the synchroniser already reported (see _count_unmatched)
+        self._unmatched_seen: Counter[str] = Counter()
+        self._unmatched_total = 0
+        #: the published joint state, reused (names set once; publish copies it out)
+        self._joint_msg = JointState()
+        self._joint_msg.name = list(self.joint_names)
 
         optional = tuple(f'{s}_elbow' for s in SIDES) if p.use_elbows else ()
         self._sync = StampSynchronizer(
@@ -830,12 +942,13 @@ class RecorderNode(Node):
                 source = f'{side}_{part}'
                 topic = getattr(p, f'{source}_topic')
                 sub = self.create_subscription(
-                    msg_type, topic, self._make_tracker_callback(source), qos)
+                    msg_type, topic, self._make_tracker_callback(source), qos, raw=True)
                 self._add_raw(source, sub.topic_name, POSE_STAMPED, sub)
             if p.use_gloves:
                 source = f'{side}_glove'
                 sub = self.create_subscription(JointState, getattr(p, f'{source}_topic'),
-                                               self._make_glove_callback(source), qos)
+                                               self._make_glove_callback(source), qos,
+                                               raw=True)
                 self._add_raw(source, sub.topic_name, JOINT_STATE, sub)
         self._start_service = self.create_service(Trigger, '~/start_recording',
                                                   self._start_recording_callback)
@@ -911,8 +1024,11 @@ class RecorderNode(Node):
         msg = JointState()
         msg.name = list(self.joint_names)
         msg.position = [0.0] * len(self.joint_names)
-        serialize_message(msg)
-        serialize_message(PoseStamped())
+        parse_joint_state_cdr(serialize_message(msg))
+        pose = PoseStamped()
+        pose.header.frame_id = self.params.frame_id
+        pose.pose.orientation.w = 1.0
+        parse_pose_cdr(serialize_message(pose), self.params.frame_id)
 
     def _add_raw(self, source: str, topic: str, msgtype: str, sub: Any) -> None:
         self._raw_topics[source] = (topic, msgtype)
@@ -929,7 +1045,15 @@ class RecorderNode(Node):
         return rclpy.logging.get_logger(f'{self.get_name()}.shutdown')
 
     def _now_ns(self) -> int:
-        return self.get_clock().now().nanoseconds
+        """Return the node clock's time [ns]; the system clock's unless sim time is active.
+
+        Without a ROS time override the node clock reads the system clock:
+        ``time.time_ns()`` gives the same time without building Time objects.
+        """
+        clock = self.get_clock()
+        if clock.ros_time_is_active:
+            return clock.now().nanoseconds
+        return time.time_ns()
 
     def _reject(self, reason: str, where: str, detail: str) -> None:
         self.counts.rejected[reason] += 1
@@ -949,13 +1073,13 @@ class RecorderNode(Node):
         self._last_stamp[source] = stamp_ns
         return ''
 
-    def _record_raw(self, source: str, msg: Any, now_ns: int) -> None:
+    def _record_raw(self, source: str, data: bytes, now_ns: int) -> None:
         bag = self._bag
         if bag is None:
             return
         topic = self._raw_topics[source][0]
         try:
-            bag.write_serialized(topic, now_ns, serialize_message(msg))
+            bag.write_serialized(topic, now_ns, data)      # the CDR bytes as received
         except HdrrtError as err:
             self._bag_failed(err)
             return
@@ -971,23 +1095,22 @@ class RecorderNode(Node):
 
     # -- subscriptions -----------------------------------------------------------------------
 
-    def _make_tracker_callback(self, source: str) -> Callable[[PoseStamped], None]:
-        def tracker_callback(msg: PoseStamped) -> None:
-            self._tracker_callback(source, msg)
+    def _make_tracker_callback(self, source: str) -> Callable[[bytes], None]:
+        def tracker_callback(data: bytes) -> None:
+            self._tracker_callback(source, data)
         return tracker_callback
 
-    def _make_glove_callback(self, source: str) -> Callable[[JointState], None]:
-        def glove_callback(msg: JointState) -> None:
-            self._glove_callback(source, msg)
+    def _make_glove_callback(self, source: str) -> Callable[[bytes], None]:
+        def glove_callback(data: bytes) -> None:
+            self._glove_callback(source, data)
         return glove_callback
 
-    def _tracker_callback(self, source: str, msg: PoseStamped) -> None:
+    def _tracker_callback(self, source: str, data: bytes) -> None:
         now = self._now_ns()
         with self._lock:
             topic = self._raw_topics[source][0]
             self.counts.received[topic] += 1
-            stamp = stamp_to_ns(msg.header.stamp)
-            sample, reason, detail = check_pose(msg, self.params.frame_id)
+            stamp, sample, reason, detail = parse_pose_cdr(data, self.params.frame_id)
             if sample is None:
                 self._reject(reason, f'{topic} at stamp {stamp} ns', detail)
                 return
@@ -995,37 +1118,42 @@ class RecorderNode(Node):
             if problem:
                 self._reject('stamp', topic, problem)
                 return
-            self._record_raw(source, msg, now)
-            before = Counter(self._sync.unmatched)
+            self._record_raw(source, data, now)
             done = self._sync.add(source, stamp, sample, time.monotonic_ns())
-            self._count_unmatched(before)
+            self._count_unmatched()
             for synced in done:
                 self._map_and_publish(synced)
 
-    def _glove_callback(self, source: str, msg: JointState) -> None:
+    def _glove_callback(self, source: str, data: bytes) -> None:
         now = self._now_ns()
         with self._lock:
             topic = self._raw_topics[source][0]
             self.counts.received[topic] += 1
-            stamp = stamp_to_ns(msg.header.stamp)
-            values = [*msg.position, *msg.velocity, *msg.effort]
-            if not all(math.isfinite(v) for v in values):
-                self._reject('non_finite', f'{topic} at stamp {stamp} ns',
-                             'joint values contain NaN or inf; expected finite values')
+            stamp, reason = parse_joint_state_cdr(data)
+            if reason:
+                self._reject(reason, f'{topic} at stamp {stamp} ns',
+                             'joint values contain NaN or inf; expected finite values'
+                             if reason == 'non_finite' else 'cannot read JointState bytes')
                 return
             problem = self._check_stamp(source, stamp)
             if problem:
                 self._reject('stamp', topic, problem)
                 return
-            self._record_raw(source, msg, now)
+            self._record_raw(source, data, now)
 
-    def _count_unmatched(self, before: Counter) -> None:
-        dropped = self._sync.unmatched - before
-        total = sum(dropped.values())
-        if total > 0:
-            self.counts.rejected['unmatched'] += total - 1
+    def _count_unmatched(self) -> None:
+        """Count and report the samples the synchroniser dropped since the last call."""
+        unmatched = self._sync.unmatched
+        total = sum(unmatched.values())
+        if total == self._unmatched_total:
+            return
+        dropped = unmatched - self._unmatched_seen
+        self._unmatched_seen, self._unmatched_total = Counter(unmatched), total
+        n = sum(dropped.values())
+        if n > 0:
+            self.counts.rejected['unmatched'] += n - 1
             self._reject('unmatched', ' and '.join(sorted(dropped)) + ' sample',
-                         f'{total} sample(s) without a partner within '
+                         f'{n} sample(s) without a partner within '
                          f'{self.params.sync_tolerance_s * 1e3:g} ms of stamp (waited at most '
                          f'{self.params.max_wait_s:g} s)')
 
@@ -1055,18 +1183,18 @@ class RecorderNode(Node):
                 if self._bag is not None:
                     self._bag_elbow_stats.add(side, angle)
         self._last_mapped_ns = stamp
-        msg = JointState()
+        msg = self._joint_msg
         msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(stamp, _NS)
-        msg.name = list(self.joint_names)
         msg.position = result.q.tolist()
+        out: JointState | bytes = msg
         if self._bag is not None:             # recorded first: what subscribers get is in the bag
+            out = serialize_message(msg)      # serialised once, for the bag and the publisher
             try:
-                self._bag.write_serialized(DEMONSTRATION_TOPIC, self._now_ns(),
-                                           serialize_message(msg))
+                self._bag.write_serialized(DEMONSTRATION_TOPIC, self._now_ns(), out)
                 self.counts.recorded[DEMONSTRATION_TOPIC] += 1
             except HdrrtError as err:
                 self._bag_failed(err)
-        self._publisher.publish(msg)
+        self._publisher.publish(out)
         self.counts.published += 1
 
     # -- recording ---------------------------------------------------------------------------
@@ -1206,10 +1334,9 @@ class RecorderNode(Node):
 
     def _flush_callback(self) -> None:
         with self._lock:
-            before = Counter(self._sync.unmatched)
             for synced in self._sync.expire(time.monotonic_ns()):
                 self._map_and_publish(synced)
-            self._count_unmatched(before)
+            self._count_unmatched()
             bag = self._bag
             if bag is None:
                 return

@@ -23,8 +23,8 @@ import yaml
 
 from hdrrt_ros.core.errors import InvalidParameterError
 from hdrrt_ros.nodes.recorder_node import (
-    check_output_dir, check_pose, DEMONSTRATION_TOPIC, RecorderError, RecorderParams,
-    REJECTION_REASONS, StampSynchronizer)
+    check_output_dir, check_pose, DEMONSTRATION_TOPIC, parse_joint_state_cdr, parse_pose_cdr,
+    RecorderError, RecorderParams, REJECTION_REASONS, StampSynchronizer)
 
 DATA = Path(__file__).resolve().parents[3] / 'shared' / 'data' / 'mocap'
 REPO = Path(__file__).resolve().parents[2]
@@ -131,6 +131,44 @@ def test_check_pose_reasons():
     assert check_pose(_Pose(q=(0, 0, 0, math.inf)), 'thorax')[1] == 'non_finite'
     assert check_pose(_Pose(q=(0, 0, 0, 0.5)), 'thorax')[1] == 'quaternion'
     assert set(REJECTION_REASONS) >= {'non_finite', 'frame_id', 'quaternion', 'unmatched'}
+
+
+@pytest.mark.parametrize('frame', ['thorax', 'th', 'a_longer_frame_name', ''])
+def test_cdr_pose_reader_agrees_with_check_pose(frame):
+    from geometry_msgs.msg import PoseStamped
+    from rclpy.serialization import serialize_message
+    msg = PoseStamped()
+    msg.header.stamp.sec, msg.header.stamp.nanosec = 12, 345
+    msg.header.frame_id = frame
+    p, o = msg.pose.position, msg.pose.orientation
+    p.x, p.y, p.z = 0.1, -0.2, 0.3
+    o.x, o.y, o.z, o.w = 0.0, 0.6, 0.0, 0.8
+    for case in ('good', 'nan', 'norm'):
+        if case == 'nan':
+            p.y = math.nan
+        if case == 'norm':
+            p.y, o.w = -0.2, 0.5
+        stamp, sample, reason, detail = parse_pose_cdr(serialize_message(msg), 'thorax')
+        expected = check_pose(msg, 'thorax')
+        assert stamp == 12 * 10**9 + 345
+        assert (reason, detail) == expected[1:]
+        if expected[0] is not None:
+            np.testing.assert_array_equal(sample.position, expected[0].position)
+            np.testing.assert_array_equal(sample.quaternion_xyzw, expected[0].quaternion_xyzw)
+    assert parse_pose_cdr(b'\x00\x01\x00\x00xyz', 'thorax')[2] == 'malformed'
+
+
+def test_cdr_joint_state_reader_checks_every_value():
+    from rclpy.serialization import serialize_message
+    from sensor_msgs.msg import JointState
+    cases = [([], [], [], ''), (['a', 'bcd', 'efghi'], [1.0, 2.0, 3.0], [0.5], ''),
+             (['a'], [math.nan], [], 'non_finite'), (['x' * 7], [], [math.inf], 'non_finite')]
+    for names, position, velocity, reason in cases:
+        msg = JointState()
+        msg.header.stamp.sec = 3
+        msg.name, msg.position, msg.velocity = names, position, velocity
+        assert parse_joint_state_cdr(serialize_message(msg)) == (3 * 10**9, reason), names
+    assert parse_joint_state_cdr(b'\x00\x01\x00\x00')[1] == 'malformed'
 
 
 def test_parameter_file_holds_the_defaults():
@@ -378,7 +416,7 @@ def test_maps_publishes_records_and_survives_bad_input(ros_context, trial, tmp_p
         rec = yaml.safe_load(custom['hdrrt_ros/recording'])
         assert rec['counts']['rejected'] == {
             'non_finite': 2, 'frame_id': 1, 'quaternion': 1, 'stamp': 1, 'unmatched': 3,
-            'unreachable': 1, 'mapping_error': 0}
+            'unreachable': 1, 'mapping_error': 0, 'malformed': 0}
         assert rec['counts']['mapped'] == n + 1 and rec['counts']['pairs'] == n + 2
         assert rec['counts']['elbows_used'] >= n
         assert 0.0 < rec['elbow_angle_deg']['left']['mean'] < 90.0
