@@ -132,6 +132,8 @@ class MotionCost:
         self.resolution = float(resolution)
         self.weights = weights or CostWeights(1.0, 1.0, 1.0)
         self._w = self.weights.as_array()
+        self._w_p, self._w_i, self._w_d = (float(w) for w in self._w)
+        self._fractions: dict[int, np.ndarray] = {}   # p ↦ (j / p), j = 0 … p, as a column
         self.scene_points = 0   # number of configurations sent to the scene
         bound = getattr(field.scene, 'displacement_bound', None) if field is not None else None
         self._bound = float(bound) if certify and bound is not None else None
@@ -174,8 +176,10 @@ class MotionCost:
             points are checked and :meth:`certify` finishes the check for the
             motions that are used (lazy collision checking).
         """
-        q_from = np.atleast_2d(np.asarray(q_from, dtype=float))
-        q_to = np.atleast_2d(np.asarray(q_to, dtype=float))
+        if type(q_from) is not np.ndarray or q_from.ndim != 2 or q_from.dtype != np.float64:
+            q_from = np.atleast_2d(np.asarray(q_from, dtype=float))
+        if type(q_to) is not np.ndarray or q_to.ndim != 2 or q_to.dtype != np.float64:
+            q_to = np.atleast_2d(np.asarray(q_to, dtype=float))
         m = q_from.shape[0]
         if m == 1:
             return self._one_motion(q_from[0], q_to[0], certify)
@@ -192,18 +196,22 @@ class MotionCost:
         evaluation = self.field.evaluate(points)
         self.scene_points += points.shape[0]
         # the joint-limit box is convex: a motion is inside iff both ends are
-        inside = self.space.contains(q_from) & self.space.contains(q_to)
+        lower, upper = self.space.lower, self.space.upper
+        inside = ((q_from >= lower) & (q_from <= upper) & (q_to >= lower)
+                  & (q_to <= upper)).all(axis=1)
         valid = np.logical_and.reduceat(evaluation.valid, offsets) & inside
         v = evaluation.value
         step = length / pieces
+        comp = np.empty((m, 3))
+        comp[:, 0] = length
         # c_I: trapezoid rule, piece length × (Σ V − ½ (V_first + V_last))
-        c_i = step * (np.add.reduceat(v, offsets) - 0.5 * (v[offsets] + v[ends - 1]))
+        comp[:, 1] = step * (np.add.reduceat(v, offsets) - 0.5 * (v[offsets] + v[ends - 1]))
         # c_D: total variation Σ |V_b − V_a| over the pieces of each motion
-        dv = np.zeros_like(v)
-        dv[:-1] = np.abs(np.diff(v))
+        # (the difference across two motions is zeroed)
+        dv = np.empty_like(v)
+        np.abs(v[1:] - v[:-1], out=dv[:-1])
         dv[ends - 1] = 0.0
-        c_d = np.add.reduceat(dv, offsets)
-        comp = np.column_stack([length, c_i, c_d])
+        comp[:, 2] = np.add.reduceat(dv, offsets)
         certifiable = self._bound is not None and evaluation.clearance is not None
         batch = MotionBatch(comp, comp @ self._w, valid, not certifiable, points,
                             evaluation.clearance if certifiable else None, offsets, step,
@@ -218,25 +226,31 @@ class MotionCost:
         delta = q_b - q_a
         length = math.sqrt(float(delta @ delta))
         p = max(1, math.ceil(length / self.resolution - 1e-9))
-        points = q_a + (np.arange(p + 1) / p)[:, None] * delta
+        frac = self._fractions.get(p)
+        if frac is None:
+            frac = self._fractions.setdefault(p, (np.arange(p + 1) / p)[:, None])
+        points = q_a + frac * delta
         evaluation = self.field.evaluate(points)
         self.scene_points += p + 1
         v = evaluation.value
-        valid = bool(evaluation.valid.all()) and bool(self.space.contains(q_a)) \
-            and bool(self.space.contains(q_b))
+        lower, upper = self.space.lower, self.space.upper
+        valid = bool(evaluation.valid.all()) and bool(
+            ((q_a >= lower) & (q_a <= upper) & (q_b >= lower) & (q_b <= upper)).all())
         step = length / p
         c_i = step * (float(v.sum()) - 0.5 * float(v[0] + v[-1]))
-        c_d = float(np.abs(np.diff(v)).sum())
+        c_d = float(np.abs(v[1:] - v[:-1]).sum())
         comp = np.array([[length, c_i, c_d]])
-        cost = np.array([self._w[0] * length + self._w[1] * c_i + self._w[2] * c_d])
-        certifiable = self._bound is not None and evaluation.clearance is not None
+        cost = np.array([self._w_p * length + self._w_i * c_i + self._w_d * c_d])
+        clearance = evaluation.clearance
+        certifiable = self._bound is not None and clearance is not None
         if certifiable and certify:
-            if valid:
-                valid = not self._uncertified(points, evaluation.clearance, np.arange(p),
+            # certified at once when every piece passes c_a + c_b > K h
+            if valid and not (clearance[:-1] + clearance[1:] > self._bound * step).all():
+                valid = not self._uncertified(points, clearance, np.arange(p),
                                               np.full(p, step)).any()
             return MotionBatch(comp, cost, np.array([valid]), True)
         return MotionBatch(comp, cost, np.array([valid]), not certifiable, points,
-                           evaluation.clearance if certifiable else None,
+                           clearance if certifiable else None,
                            np.zeros(1, dtype=np.intp), np.array([step]), np.array([p]))
 
     def certify(self, batch: MotionBatch, which: np.ndarray) -> np.ndarray:

@@ -117,19 +117,19 @@ class _Tree:
 
 def _unit(v: np.ndarray) -> np.ndarray:
     """UNIT(v) of [1]: v/‖v‖ if ‖v‖ ≠ 0, else v."""
-    n = np.linalg.norm(v)
+    n = math.sqrt(float(v @ v))          # = np.linalg.norm(v), without its overhead
     return v / n if n > 0.0 else v
 
 
 def _rand_orth_norm(v: np.ndarray, rng: np.random.Generator) -> np.ndarray:
     """RANDORTHNORM(v) of [1]: a random unit vector ⟂ v if ‖v‖ ≠ 0, else v."""
-    n = np.linalg.norm(v)
+    n = math.sqrt(float(v @ v))
     if n == 0.0 or v.size < 2:
         return np.zeros_like(v) if v.size < 2 else v
     u = v / n
     r = rng.standard_normal(v.size)
     r -= (r @ u) * u
-    rn = np.linalg.norm(r)
+    rn = math.sqrt(float(r @ r))
     return r / rn if rn > 0.0 else np.zeros_like(v)
 
 
@@ -167,12 +167,12 @@ def csteer(x_near: np.ndarray, x_rand: np.ndarray, x_goal: np.ndarray,
     """
     if rng.random() >= gamma:
         d = x_rand - x_near
-        return x_near + min(step_size, float(np.linalg.norm(d))) * _unit(d)
+        return x_near + min(step_size, math.sqrt(float(d @ d))) * _unit(d)
     w_p, w_i, w_d = weights
     omega = (w_p + w_i + w_d) * rng.random()
     if omega < w_p:
         d = x_goal - x_near
-        return x_near + min(step_size, float(np.linalg.norm(d))) * _unit(d)
+        return x_near + min(step_size, math.sqrt(float(d @ d))) * _unit(d)
     grad = gradient(x_near)
     if omega < w_p + w_i:
         return x_near - step_size * _unit(grad)
@@ -318,7 +318,8 @@ class _Run:
         near = int(np.argmin(d2))
         x_near = tree.x[near]
         x_new = self._csteer(x_near, x_rand)
-        if float(np.sum((x_new - x_near) ** 2)) < 1e-24:
+        step = x_new - x_near
+        if float(step @ step) < 1e-24:
             return
         self.attempted += 1
         lift = self.space.lift
@@ -343,8 +344,7 @@ class _Run:
         if cand.size:
             # lazy collision checking: costs and point checks for every
             # candidate, the certification of pieces only for those that win
-            batch = self.cost.motions(lift(tree.x[cand]),
-                                      np.broadcast_to(q_new, (cand.size, q_new.size)),
+            batch = self.cost.motions(lift(tree.x[cand]), q_new[None].repeat(cand.size, axis=0),
                                       certify=False)
             through = np.where(batch.valid, tree.cost[cand] + batch.cost, np.inf)
             better = np.flatnonzero(through < new_cost)
@@ -354,7 +354,8 @@ class _Run:
                 best = int(np.argmin(through))
                 if through[best] < new_cost:
                     parent, new_cost = int(cand[best]), float(through[best])
-        is_goal = float(np.sum((x_new - self.x_goal) ** 2)) < 1e-24
+        to_goal = x_new - self.x_goal
+        is_goal = float(to_goal @ to_goal) < 1e-24
         if is_goal and self.goal_node >= 0:
             # the goal is in the tree already: improve its parent if possible
             if new_cost < tree.cost[self.goal_node] - 1e-12 and parent != self.goal_node:
