@@ -42,7 +42,7 @@ import yaml
 from ..core.errors import HdrrtError
 
 __all__ = ['TrackerTrial', 'LoadResult', 'load_trial', 'pose_message', 'glove_message',
-           'run_load', 'start_recorder', 'main']
+           'process_cpu_s', 'run_load', 'start_recorder', 'main']
 
 SIDES = ('left', 'right')
 PARTS = ('wrist', 'elbow')
@@ -218,6 +218,9 @@ class LoadResult:
         The recorder's stop_recording answer ('' when not recording).
     joint_names : tuple of str
         Names of the received joint states.
+    recorder_cpu_s : float
+        CPU time (user + system, all threads) of the recorder from the first
+        pair to the end of the settle time [s]; NaN without ``recorder_pid``.
     """
 
     sent: int = 0
@@ -227,6 +230,7 @@ class LoadResult:
     publish_lag_s: np.ndarray = field(default_factory=lambda: np.zeros(0))
     recording: str = ''
     joint_names: tuple[str, ...] = ()
+    recorder_cpu_s: float = float('nan')
 
     @property
     def mapped_fraction(self) -> float:
@@ -262,6 +266,9 @@ class LoadResult:
             f'p99 {np.percentile(lag, 99) * 1e3:.2f}, max {lag.max() * 1e3:.2f}'
             if lag.size else 'publisher lag: no samples',
         ]
+        if self.recorder_cpu_s == self.recorder_cpu_s and self.sent:
+            lines.append(f'recorder CPU during the run: {self.recorder_cpu_s:.2f} s, '
+                         f'{1e3 * self.recorder_cpu_s / self.sent:.3f} ms per pair')
         if self.recording:
             lines.append(f'recording: {self.recording}')
         lines.append('PASS' if self.passed else 'FAIL')
@@ -284,7 +291,8 @@ def _call(client: Any, timeout_s: float) -> Any:
 def run_load(trial: TrackerTrial, *, duration_s: float, rate_hz: float = 120.0,
              node_name: str = 'recorder', publish_topic: str = '/demonstration/joint_states',
              record: bool = False, discovery_timeout_s: float = 20.0,
-             settle_s: float = 1.0, context: Any = None) -> LoadResult:
+             settle_s: float = 1.0, context: Any = None,
+             recorder_pid: int | None = None) -> LoadResult:
     """Publish ``duration_s`` of tracker pairs at ``rate_hz`` and measure the recorder.
 
     rclpy must be initialised (``context`` or the default one). The calling
@@ -310,6 +318,9 @@ def run_load(trial: TrackerTrial, *, duration_s: float, rate_hz: float = 120.0,
         Longest wait for the recorder; wait after the last pair [s].
     context : rclpy.Context, optional
         Context of the measuring node.
+    recorder_pid : int, optional
+        Process id of the recorder: its CPU time from the first pair to the end
+        of the settle time is reported (``recorder_cpu_s``).
     """
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
@@ -364,6 +375,7 @@ def run_load(trial: TrackerTrial, *, duration_s: float, rate_hz: float = 120.0,
                                     trial.quaternions_xyzw[key][i])
                        for i in range(trial.n_samples)] for key in pubs}
         glove = glove_message(0)
+        cpu_start = process_cpu_s(recorder_pid) if recorder_pid is not None else float('nan')
         t0 = time.monotonic_ns() + 50_000_000
         for k in range(n):
             due = t0 + k * period_ns
@@ -385,6 +397,8 @@ def run_load(trial: TrackerTrial, *, duration_s: float, rate_hz: float = 120.0,
                 gloves[side].publish(glove)
             sent_stamps[k] = stamp
         time.sleep(settle_s)
+        if recorder_pid is not None:
+            result.recorder_cpu_s = process_cpu_s(recorder_pid) - cpu_start
         if record:
             answer = _call(stop, discovery_timeout_s)
             result.recording = answer.message if answer.success else \
@@ -402,6 +416,15 @@ def run_load(trial: TrackerTrial, *, duration_s: float, rate_hz: float = 120.0,
     finally:
         executor.shutdown(timeout_sec=1.0)
         node.destroy_node()
+
+
+def process_cpu_s(pid: int) -> float:
+    """Return the CPU time (user + system) of a process from /proc [s]; NaN elsewhere."""
+    try:
+        fields = Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
+    except (OSError, IndexError, ValueError):
+        return float('nan')
 
 
 def start_recorder(calibration_file: str | os.PathLike[str],
@@ -462,7 +485,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         try:
             result = run_load(trial, duration_s=args.duration, rate_hz=args.rate,
                               node_name=args.node_name, publish_topic=args.publish_topic,
-                              record=args.record)
+                              record=args.record,
+                              recorder_pid=child.pid if child is not None else None)
         finally:
             rclpy.try_shutdown()
         print(result.report(), flush=True)
