@@ -85,6 +85,7 @@ class MotionBatch:
     offsets: np.ndarray | None = None         # first point of each motion
     step: np.ndarray | None = None            # piece length of each motion
     pieces: np.ndarray | None = None          # number of pieces of each motion
+    easy: np.ndarray | None = None            # every piece certified by its ends already
 
 
 @dataclass(frozen=True)
@@ -212,10 +213,19 @@ class MotionCost:
         np.abs(v[1:] - v[:-1], out=dv[:-1])
         dv[ends - 1] = 0.0
         comp[:, 2] = np.add.reduceat(dv, offsets)
-        certifiable = self._bound is not None and evaluation.clearance is not None
+        clearance = evaluation.clearance
+        certifiable = self._bound is not None and clearance is not None
+        easy = None
+        if certifiable:
+            # motions whose every piece (k, k + 1) passes c_k + c_{k+1} > K h at
+            # once; the pair (ends − 1, ends) straddles two motions and is ignored
+            piece_ok = np.empty(points.shape[0], dtype=bool)
+            np.greater(clearance[:-1] + clearance[1:], self._bound * step[owner[:-1]],
+                       out=piece_ok[:-1])
+            piece_ok[ends - 1] = True
+            easy = np.logical_and.reduceat(piece_ok, offsets)
         batch = MotionBatch(comp, comp @ self._w, valid, not certifiable, points,
-                            evaluation.clearance if certifiable else None, offsets, step,
-                            pieces)
+                            clearance if certifiable else None, offsets, step, pieces, easy)
         if certifiable and certify:
             self.certify(batch, np.arange(m))
             return MotionBatch(comp, batch.cost, valid, True)
@@ -263,6 +273,8 @@ class MotionCost:
         if batch.clearance is None or not which.size:
             return batch.valid[which]
         todo = which[batch.valid[which]]
+        if batch.easy is not None:
+            todo = todo[~batch.easy[todo]]
         if todo.size:
             n_pieces = batch.pieces[todo]
             first = np.cumsum(n_pieces) - n_pieces

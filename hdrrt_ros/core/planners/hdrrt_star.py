@@ -249,6 +249,9 @@ class _Run:
         self.w_p, self.w_i, self.w_d = w.path, w.integral, w.variation
         self.k_rrt = params.rewire_factor * math.e * (1.0 + 1.0 / self.dim)
         self.tree = _Tree(self.dim)
+        # uniform samples as lower + (upper − lower)·U: the arithmetic and the
+        # random stream of Generator.uniform, without its broadcasting overhead
+        self._lower, self._span = self.space.lower, self.space.upper - self.space.lower
         self.goal_node = -1
         self.best_cost = math.inf
         self.best_branch: list[int] = []
@@ -263,7 +266,7 @@ class _Run:
         if self.goal_node < 0:
             if rng.random() < self.p.goal_bias:
                 return self.x_goal.copy()
-            return self.space.sample_uniform(rng)
+            return self._uniform()
         if rng.random() < self.p.solution_bias and len(self.best_branch) > 1:
             centre = self.tree.x[self.best_branch[rng.integers(len(self.best_branch))]]
             radius = self.p.solution_sample_radius * self.eps
@@ -271,9 +274,9 @@ class _Run:
             x = centre + radius * rng.random() ** (1.0 / self.dim) * direction
             return np.minimum(np.maximum(x, self.space.lower), self.space.upper)
         if not self.p.node_rejection:
-            return self.space.sample_uniform(rng)
+            return self._uniform()
         for _ in range(self.p.max_rejections):
-            x = self.space.sample_uniform(rng)
+            x = self._uniform()
             d2 = self.tree.sq_distances(x)
             near = int(np.argmin(d2))
             # c(x_near) + h(x_near → x) + h(x → x_goal) with h = ω_P‖·‖ admissible
@@ -282,6 +285,10 @@ class _Run:
             if bound < self.best_cost:
                 return x
         return None
+
+    def _uniform(self) -> np.ndarray:
+        """Return a uniform sample of the planning box (``space.sample_uniform``)."""
+        return self._lower + self._span * self.rng.random(self.dim)
 
     def _csteer(self, x_near: np.ndarray, x_rand: np.ndarray) -> np.ndarray:
         space = self.space
