@@ -90,6 +90,12 @@ def test_error_codes_are_moveits():
     assert list(MoveItErrorCodes.get_fields_and_field_types()) == ['val']
 
 
+def test_core_error_codes_equal_the_message():
+    """The ROS-free core answers with the same names and values as the message."""
+    from hdrrt_ros.core.error_codes import ErrorCode
+    assert {c.name: int(c) for c in ErrorCode} == MOVEIT_ERROR_CODES
+
+
 def test_plan_path_constants():
     """Planner ids match the OMPL baselines' names; the spaces have distinct names."""
     from hdrrt_ros.core.planners.ompl_baselines import PLANNER_IDS
