@@ -53,6 +53,7 @@ setup(
             'recorder = hdrrt_ros.nodes.recorder_node:main',
             'recorder_load = hdrrt_ros.tools.recorder_load:main',
             'urdf_gen = hdrrt_ros.tools.urdf_gen:main',
+            'hdrrt_replay = hdrrt_ros.tools.replay:main',
         ],
     },
 )
