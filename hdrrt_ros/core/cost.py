@@ -189,9 +189,9 @@ class MotionCost:
         pieces = np.maximum(1, np.ceil(length / self.resolution - 1e-9)).astype(np.intp)
         # points of motion i: q_from + (j / p_i) Δq_i, j = 0 … p_i
         counts = pieces + 1
-        ends = np.cumsum(counts)
+        ends = counts.cumsum()
         offsets = ends - counts
-        owner = np.repeat(np.arange(m), counts)
+        owner = np.arange(m).repeat(counts)
         frac = (np.arange(ends[-1]) - offsets[owner]) / pieces[owner]
         points = q_from[owner] + frac[:, None] * delta[owner]
         evaluation = self.field.evaluate(points)
@@ -277,8 +277,8 @@ class MotionCost:
             todo = todo[~batch.easy[todo]]
         if todo.size:
             n_pieces = batch.pieces[todo]
-            first = np.cumsum(n_pieces) - n_pieces
-            motion = np.repeat(np.arange(todo.size), n_pieces)
+            first = n_pieces.cumsum() - n_pieces
+            motion = np.arange(todo.size).repeat(n_pieces)
             a = batch.offsets[todo][motion] + (np.arange(motion.size) - first[motion])
             failed = self._uncertified(batch.points, batch.clearance, a,
                                        batch.step[todo][motion])
@@ -302,7 +302,7 @@ class MotionCost:
         failed = np.zeros(a.size, dtype=bool)
         if not unsure.any():
             return failed
-        piece = np.flatnonzero(unsure)
+        piece = unsure.nonzero()[0]
         qa, qb = points[a[piece]], points[a[piece] + 1]
         ca, cb, hh = clearance[a[piece]], clearance[a[piece] + 1], h[piece]
         min_h = self.resolution / 64.0
@@ -311,8 +311,8 @@ class MotionCost:
             target = np.maximum(0.5 * (ca + cb) / bound, min_h)
             n_sub = np.minimum(np.ceil(hh / target), np.ceil(hh / min_h)).astype(np.intp)
             n_sub = np.maximum(n_sub, 2)
-            owner = np.repeat(np.arange(piece.size), n_sub + 1)
-            first = np.cumsum(n_sub + 1) - (n_sub + 1)
+            owner = np.arange(piece.size).repeat(n_sub + 1)
+            first = (n_sub + 1).cumsum() - (n_sub + 1)
             frac = (np.arange(owner.size) - first[owner]) / n_sub[owner]
             pts = qa[owner] + frac[:, None] * (qb - qa)[owner]
             inner = (frac > 0.0) & (frac < 1.0)
@@ -329,7 +329,7 @@ class MotionCost:
             # sub-pieces k → k + 1 of pieces that are still alive
             is_start = np.ones(owner.size, dtype=bool)
             is_start[ends] = False
-            sub_a = np.flatnonzero(is_start)
+            sub_a = is_start.nonzero()[0]
             sub_h = (hh / n_sub)[owner[sub_a]]
             open_ = ~hit[owner[sub_a]] & (clear[sub_a] + clear[sub_a + 1] <= bound * sub_h)
             too_fine = open_ & (sub_h <= min_h * (1 + 1e-9))

@@ -278,7 +278,7 @@ class _Run:
         for _ in range(self.p.max_rejections):
             x = self._uniform()
             d2 = self.tree.sq_distances(x)
-            near = int(np.argmin(d2))
+            near = int(d2.argmin())
             # c(x_near) + h(x_near → x) + h(x → x_goal) with h = ω_P‖·‖ admissible
             bound = self.tree.cost[near] + self.w_p * (
                 math.sqrt(d2[near]) + float(np.linalg.norm(self.x_goal - x)))
@@ -322,7 +322,7 @@ class _Run:
         """
         tree = self.tree
         d2 = tree.sq_distances(x_rand)
-        near = int(np.argmin(d2))
+        near = int(d2.argmin())
         x_near = tree.x[near]
         x_new = self._csteer(x_near, x_rand)
         step = x_new - x_near
@@ -338,15 +338,16 @@ class _Run:
         n = tree.size
         d_new = np.sqrt(tree.sq_distances(x_new))
         k = min(n, max(1, math.ceil(self.k_rrt * math.log(n + 1))))
-        nbrs = np.argpartition(d_new, k - 1)[:k] if k < n else np.arange(n)
+        nbrs = d_new.argpartition(k - 1)[:k] if k < n else np.arange(n)
         nbrs = nbrs[nbrs != near]
         parent, new_cost = near, float(tree.cost[near] + first.cost[0])
         cand = np.empty(0, dtype=np.intp)
         if nbrs.size:
+            cost_nbrs = tree.cost[nbrs]
             lb_edge = self.w_p * d_new[nbrs]
-            lb_through = tree.cost[nbrs] + lb_edge
+            lb_through = cost_nbrs + lb_edge
             lb_new = min(new_cost, float(lb_through.min()))
-            mask = (lb_through < new_cost) | (lb_new + lb_edge < tree.cost[nbrs])
+            mask = (lb_through < new_cost) | (lb_new + lb_edge < cost_nbrs)
             cand = nbrs[mask]
         if cand.size:
             # lazy collision checking: costs and point checks for every
@@ -354,11 +355,11 @@ class _Run:
             batch = self.cost.motions(lift(tree.x[cand]), q_new[None].repeat(cand.size, axis=0),
                                       certify=False)
             through = np.where(batch.valid, tree.cost[cand] + batch.cost, np.inf)
-            better = np.flatnonzero(through < new_cost)
+            better = (through < new_cost).nonzero()[0]
             if better.size:
                 ok = self.cost.certify(batch, better)
                 through[better[~ok]] = np.inf
-                best = int(np.argmin(through))
+                best = int(through.argmin())
                 if through[best] < new_cost:
                     parent, new_cost = int(cand[best]), float(through[best])
         to_goal = x_new - self.x_goal
@@ -379,8 +380,8 @@ class _Run:
         # so an ancestor of x_new never passes the test (no cycles). c is
         # symmetric (c_P, the trapezoid c_I and the total variation c_D are
         # invariant under reversal), so the batch above serves both ways.
-        rewire = np.flatnonzero(batch.valid & (new_cost + batch.cost < tree.cost[cand] - 1e-12)
-                                & (cand != parent))
+        rewire = (batch.valid & (new_cost + batch.cost < tree.cost[cand] - 1e-12)
+                  & (cand != parent)).nonzero()[0]
         if rewire.size:
             rewire = rewire[self.cost.certify(batch, rewire)]
         for pos in rewire:
