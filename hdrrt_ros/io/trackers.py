@@ -17,6 +17,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 import yaml
 
+from ..core.mapping import Calibration, CalibrationError
 from ..core.mocap import SIDES, ArmLengths, ArmMotion, ArmPoses, MocapParams
 from .bags import read_custom_metadata, read_poses
 from .errors import BagDataError
@@ -40,14 +41,17 @@ def arm_motion_from_bag(path: str | os.PathLike[str]) -> ArmMotion:
     path = Path(path)
     custom = read_custom_metadata(path)
     try:
-        cal = yaml.safe_load(custom['hdrrt_ros/calibration'])
+        cal = Calibration.from_mapping(yaml.safe_load(custom['hdrrt_ros/calibration']),
+                                       where=f'{path}: custom data "hdrrt_ros/calibration"')
         source = yaml.safe_load(custom.get('hdrrt_ros/source', '') or '{}') or {}
-        shoulders = {s: np.asarray(cal['shoulder_m'][s], dtype=float) for s in SIDES}
-        lengths = {s: ArmLengths(float(cal['upper_arm_m'][s]), float(cal['forearm_m'][s]))
-                   for s in SIDES}
+        shoulders = {s: np.asarray(cal.shoulder[s], dtype=float) for s in SIDES}
+        lengths = {s: ArmLengths(cal.upper_arm_m[s], cal.forearm_m[s]) for s in SIDES}
+    except CalibrationError as err:
+        raise BagDataError(str(err)) from err
     except (KeyError, TypeError, ValueError, yaml.YAMLError) as err:
         raise BagDataError(f'{path}: custom data "hdrrt_ros/calibration" missing or malformed '
-                           f'({err}); expected the YAML written by bvh2bag') from err
+                           f'({err}); expected a calibration (Calibration.to_mapping, as '
+                           'bvh2bag and the recorder write it)') from err
     arms, times = {}, None
     for side in SIDES:
         wrist = read_poses(path, f'/tracker/{side}_wrist', expected_frame_id=TRACKER_FRAME)
@@ -70,7 +74,7 @@ def arm_motion_from_bag(path: str | os.PathLike[str]) -> ArmMotion:
     rel = times - times[0]
     return ArmMotion(
         source=str(path), trial=str(source.get('trial', path.name)),
-        subject=None if cal.get('subject') is None else str(cal.get('subject')),
+        subject=cal.subject,
         times=rel, frame_time=frame_time, first_frame=0, arms=arms, raw=arms,
         flipped={s: np.zeros(n, dtype=bool) for s in SIDES},
         hand_flips={s: 0 for s in SIDES}, lengths=lengths,

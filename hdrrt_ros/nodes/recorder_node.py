@@ -99,9 +99,10 @@ SIDES = ('left', 'right')
 DEMONSTRATION_TOPIC = '/demonstration/joint_states'
 """Topic of the mapped joint states in a recorded bag (the demonstration bags' layout)."""
 CALIBRATION_KEY = 'hdrrt_ros/calibration'
-"""Custom-data key of the subject calibration in the layout of the raw tracker bags of
-``bvh2bag`` (``shoulder_m``, ``upper_arm_m``, ``forearm_m`` per side), so a recorded
-bag is a raw tracker bag too (``map_bag``, :func:`hdrrt_ros.io.trackers.arm_motion_from_bag`)."""
+"""Custom-data key of the subject calibration (the calibration file format,
+:meth:`~hdrrt_ros.core.mapping.Calibration.to_mapping`, as in the raw tracker bags of
+``bvh2bag``), so a recorded bag is a raw tracker bag too (``map_bag``,
+:func:`hdrrt_ros.io.trackers.arm_motion_from_bag`)."""
 CALIBRATION_FILE_KEY = 'hdrrt_ros/calibration_file'
 """Custom-data key of the text of the ``calibration_file`` parameter's file, verbatim."""
 SOURCE_KEY = 'hdrrt_ros/source'
@@ -692,7 +693,8 @@ def read_calibration_text(path: str) -> str:
     """
     if not path:
         raise RecorderError('calibration_file is empty; set it to the subject calibration '
-                            'YAML (shoulder_m, upper_arm_m, forearm_m per side), e.g. '
+                            'YAML (format_version 1; left/right: shoulder, upper_arm_m, '
+                            'forearm_m), e.g. '
                             '-p calibration_file:=subject62.yaml')
     file = Path(os.path.expanduser(path))
     try:
@@ -805,16 +807,9 @@ class LiveMapper:
                        for f in fields(p)},
         }, sort_keys=False)
 
-    def raw_bag_calibration(self, frame_id: str) -> str:
-        """Return the calibration in the raw tracker bags' layout (``bvh2bag``) as YAML."""
-        c = self.calibration
-        return yaml.safe_dump({
-            'subject': c.subject, 'frame_id': frame_id,
-            'shoulder_m': {s: [float(v) for v in c.shoulder[s]] for s in SIDES},
-            'upper_arm_m': {s: float(c.upper_arm_m[s]) for s in SIDES},
-            'forearm_m': {s: float(c.forearm_m[s]) for s in SIDES},
-            'shoulder_width_m': float(np.linalg.norm(c.shoulder['left'] - c.shoulder['right'])),
-        }, sort_keys=False)
+    def raw_bag_calibration(self) -> str:
+        """Return the calibration as the raw tracker bags store it (``bvh2bag``), as YAML."""
+        return yaml.safe_dump(self.calibration.to_mapping(), sort_keys=False)
 
     def map(self, wrists: Mapping[str, TrackerSample],
             elbows: Mapping[str, TrackerSample]) -> MappedSample:
@@ -900,7 +895,7 @@ class RecorderNode(Node):
         if self._mapper.fallback:
             self.get_logger().warning(self._mapper.fallback)
         self._mapping_text = self._mapper.describe()
-        self._raw_bag_calibration = self._mapper.raw_bag_calibration(p.frame_id)
+        self._raw_bag_calibration = self._mapper.raw_bag_calibration()
         self._elbow_stats = _AngleStats()
         self._bag_elbow_stats = _AngleStats()
         self.joint_names: tuple[str, ...] = tuple(self._mapper.joint_names)

@@ -37,6 +37,7 @@ from scipy.spatial.transform import Rotation
 import yaml
 
 from ..core.errors import HdrrtError
+from ..core.mapping import Calibration
 from ..core.mocap import SIDES, ArmMotion, MocapParams, load_arm_motion
 from ..io.bags import BagWriter
 
@@ -51,17 +52,16 @@ JOINT_STATE = 'sensor_msgs/msg/JointState'
 
 
 def calibration_of(motion: ArmMotion) -> dict:
-    """Return the subject calibration measured on a trial (mean shoulder positions, lengths)."""
-    return {
-        'subject': motion.subject,
-        'frame_id': FRAME,
-        # full precision: the mapping of a bag equals that of its BVH file
-        'shoulder_m': {s: [float(x) for x in motion.raw[s].shoulder.mean(axis=0)]
-                       for s in SIDES},
-        'upper_arm_m': {s: float(motion.lengths[s].upper_arm_m) for s in SIDES},
-        'forearm_m': {s: float(motion.lengths[s].forearm_m) for s in SIDES},
-        'shoulder_width_m': float(motion.shoulder_width_m),
-    }
+    """Return the subject calibration measured on a trial, in the calibration file format.
+
+    :meth:`Calibration.from_motion` (mean shoulder positions, segment lengths)
+    as :meth:`Calibration.to_mapping` writes it, the one layout of calibration
+    files, raw tracker bags and recorded bags; full float precision, so the
+    mapping of a bag equals that of its BVH file.
+    """
+    data = Calibration.from_motion(motion).to_mapping()
+    data['source'] = f'{Path(str(motion.source)).name} (bvh2bag: mean shoulders, lengths)'
+    return data
 
 
 def _manifest(folder: Path) -> dict[str, dict[str, str]]:

@@ -65,7 +65,7 @@ class TrackerTrial:
     quaternions_xyzw : dict of str to ndarray of shape (n_samples, 4)
         Orientations (unit, scalar last) of the same keys.
     calibration : dict
-        Subject calibration (shoulder_m, upper_arm_m, forearm_m per side).
+        Subject calibration (:meth:`Calibration.to_mapping` layout).
     frame_id : str
         Frame of the poses (``thorax``).
     """
@@ -92,24 +92,13 @@ class TrackerTrial:
     def write_calibration(self, path: str | os.PathLike[str]) -> Path:
         """Write the calibration file of the recorder (``calibration_file``); return it.
 
-        The bag's calibration (``bvh2bag`` layout: ``shoulder_m``, ``upper_arm_m``,
-        ``forearm_m`` keyed by side) is converted to the
-        :class:`~hdrrt_ros.core.mapping.Calibration` file format.
+        The bag stores the calibration in the calibration file format
+        (:meth:`~hdrrt_ros.core.mapping.Calibration.to_mapping`); it is
+        validated and written as is.
         """
         from ..core.mapping import Calibration
-        data = self.calibration
-        if 'format_version' in data:
-            calibration = Calibration.from_mapping(data, where=f'{self.name} calibration')
-        else:
-            try:
-                calibration = Calibration(
-                    shoulder=data['shoulder_m'], upper_arm_m=data['upper_arm_m'],
-                    forearm_m=data['forearm_m'],
-                    subject=None if data.get('subject') is None else str(data['subject']),
-                    source=f'{self.name} (hdrrt_ros/calibration)')
-            except (KeyError, TypeError) as err:
-                raise HdrrtError(f'{self.name}: calibration lacks {err}; expected shoulder_m, '
-                                 f'upper_arm_m and forearm_m per side') from err
+        calibration = Calibration.from_mapping(self.calibration,
+                                               where=f'{self.name} calibration')
         out = Path(path)
         calibration.to_yaml(out)
         return out

@@ -408,10 +408,11 @@ def test_maps_publishes_records_and_survives_bad_input(ros_context, trial, tmp_p
         assert series.names == names
         custom = read_custom_metadata(bag)
         assert custom['hdrrt_ros/calibration_file'] == calibration.read_text()
-        raw_cal = yaml.safe_load(custom['hdrrt_ros/calibration'])       # bvh2bag's layout
+        raw_cal = yaml.safe_load(custom['hdrrt_ros/calibration'])       # as bvh2bag's
         file_cal = yaml.safe_load(calibration.read_text())
-        assert raw_cal['shoulder_m']['left'] == file_cal['left']['shoulder']
-        assert raw_cal['forearm_m']['right'] == file_cal['right']['forearm_m']
+        assert raw_cal['format_version'] == 1
+        assert raw_cal['left']['shoulder'] == file_cal['left']['shoulder']
+        assert raw_cal['right']['forearm_m'] == file_cal['right']['forearm_m']
         assert yaml.safe_load(custom['hdrrt_ros/mapping'])['scale'] > 1.0
         rec = yaml.safe_load(custom['hdrrt_ros/recording'])
         assert rec['counts']['rejected'] == {

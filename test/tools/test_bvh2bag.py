@@ -9,6 +9,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 import yaml
 
+from hdrrt_ros.core.mapping import Calibration
 from hdrrt_ros.core.mocap import load_arm_motion
 from hdrrt_ros.io.bags import bag_topics, read_custom_metadata, read_poses
 from hdrrt_ros.tools.bvh2bag import TIME_BASE_NS, main
@@ -37,8 +38,10 @@ def test_raw_tracker_bag_round_trip(tmp_path):
     assert round(wrist.times_s[0] * 1e9) == TIME_BASE_NS
     custom = read_custom_metadata(bag)
     cal = yaml.safe_load(custom['hdrrt_ros/calibration'])
-    assert cal['subject'] == '79' and cal['shoulder_m']['left'][1] > 0.15
-    assert cal['upper_arm_m']['left'] == pytest.approx(0.270, abs=1e-3)
+    assert cal['format_version'] == 1
+    assert cal['subject'] == '79' and cal['left']['shoulder'][1] > 0.15
+    assert cal['left']['upper_arm_m'] == pytest.approx(0.270, abs=1e-3)
+    assert Calibration.from_mapping(cal).subject == '79'      # the calibration file format
     assert 'no finger data' in custom['hdrrt_ros/gloves']
     assert yaml.safe_load(custom['hdrrt_ros/source'])['role'] == 'free'
 

@@ -2,10 +2,12 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "subject: '62'\nframe_id: thorax\nshoulder_m:\n  left:\n\
-      \  - 0.012035\n  - 0.183543\n  - -0.003763\n  right:\n  - -0.012035\n  - -0.183543\n\
-      \  - 0.003763\nupper_arm_m:\n  left: 0.297998\n  right: 0.296353\nforearm_m:\n\
-      \  left: 0.199533\n  right: 0.20257\nshoulder_width_m: 0.367951\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_02.bvh (bvh2bag:\
+      \ mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;\
+      \ origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n\
+      \  - 0.012035\n  - 0.183543\n  - -0.003763\n  upper_arm_m: 0.297998\n  forearm_m:\
+      \ 0.199533\nright:\n  shoulder:\n  - -0.012035\n  - -0.183543\n  - 0.003763\n\
+      \  upper_arm_m: 0.296353\n  forearm_m: 0.20257\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
     hdrrt_ros/mapping_report: "trial: '62_02'\nsegment:\n- 84\n- 315\nsamples: 232\n\
@@ -13,27 +15,27 @@ rosbag2_bagfile_information:
       arms:\n- trial: '62_02'\n  segment: 84-315\n  side: left\n  samples: 232\n \
       \ duration_s: 1.933304\n  scale: 1.450142\n  within_pct: 100.0\n  misses: 0\n\
       \  unreachable: 0\n  max_pos_residual_mm: 0.0\n  max_rot_residual_deg: 0.0\n\
-      \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:
-      0\n  continuity_worst_ratio: 0.650307\n  elbow_mean_deg: 28.49393\n  elbow_max_deg:
-      32.600505\n  max_joint_speed_rad_s: 6.430099\n  max_speed_joint: left_wrist_3_joint\n\
+      \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:\
+      \ 0\n  continuity_worst_ratio: 0.650307\n  elbow_mean_deg: 28.49393\n  elbow_max_deg:\
+      \ 32.600505\n  max_joint_speed_rad_s: 6.430099\n  max_speed_joint: left_wrist_3_joint\n\
       \  slowdown: 2.041301\n  min_abs_sin_wrist: 0.712811\n  min_abs_sin_elbow: 0.883121\n\
-      \  elapsed_ms: 25.216607\n  realtime_x: 76.667881\n- trial: '62_02'\n  segment:
-      84-315\n  side: right\n  samples: 232\n  duration_s: 1.933304\n  scale: 1.450142\n\
-      \  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:
-      0.0\n  max_rot_residual_deg: 0.0\n  branch: shoulder+ elbow- wrist+\n  branch_switches:
-      0\n  continuity_violations: 0\n  continuity_worst_ratio: 0.799178\n  elbow_mean_deg:
-      16.831964\n  elbow_max_deg: 29.457884\n  max_joint_speed_rad_s: 4.360602\n \
-      \ max_speed_joint: right_wrist_1_joint\n  slowdown: 1.384318\n  min_abs_sin_wrist:
-      0.861088\n  min_abs_sin_elbow: 0.798546\n  elapsed_ms: 25.216607\n  realtime_x:
-      76.667881\n"
+      \  elapsed_ms: 25.216607\n  realtime_x: 76.667881\n- trial: '62_02'\n  segment:\
+      \ 84-315\n  side: right\n  samples: 232\n  duration_s: 1.933304\n  scale: 1.450142\n\
+      \  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:\
+      \ 0.0\n  max_rot_residual_deg: 0.0\n  branch: shoulder+ elbow- wrist+\n  branch_switches:\
+      \ 0\n  continuity_violations: 0\n  continuity_worst_ratio: 0.799178\n  elbow_mean_deg:\
+      \ 16.831964\n  elbow_max_deg: 29.457884\n  max_joint_speed_rad_s: 4.360602\n\
+      \  max_speed_joint: right_wrist_1_joint\n  slowdown: 1.384318\n  min_abs_sin_wrist:\
+      \ 0.861088\n  min_abs_sin_elbow: 0.798546\n  elapsed_ms: 25.216607\n  realtime_x:\
+      \ 76.667881\n"
     hdrrt_ros/raw_bag: '62_02'
     hdrrt_ros/source: "file: 62_02.bvh\nsha256: d45a6b0891a93bba7c45cb357fb8789bf65f7572b545b356f36484ef299c34dc\n\
       trial: '62_02'\nrole: demonstration\ndescription: bolt tightening, wrench\n\
-      database: CMU Graphics Lab Motion Capture Database (mocap.cs.cmu.edu)\nrate_hz:
-      120.00048000192001\nsource_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz:
-      6.0\n  filter_order: 2\n  filter: true\n  remove_flips: true\n  skip_frames:
-      1\n  unit_m: 0.05644444444444444\nhand_flips_removed:\n  left: 0\n  right: 0\n\
-      task: assembly (approach phase of a bimanual bolt/screwing trial)\nsegment_samples:\n\
+      database: CMU Graphics Lab Motion Capture Database (mocap.cs.cmu.edu)\nrate_hz:\
+      \ 120.00048000192001\nsource_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz:\
+      \ 6.0\n  filter_order: 2\n  filter: true\n  remove_flips: true\n  skip_frames:\
+      \ 1\n  unit_m: 0.05644444444444444\nhand_flips_removed:\n  left: 0\n  right:\
+      \ 0\ntask: assembly (approach phase of a bimanual bolt/screwing trial)\nsegment_samples:\n\
       - 84\n- 315\n"
   duration:
     nanoseconds: 1924992323
@@ -73,6 +75,5 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: sensor_msgs/msg/JointState
-      type_description_hash: 
-        RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
   version: 9

@@ -2,36 +2,39 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "subject: '62'\nframe_id: thorax\nshoulder_m:\n  left:\n\
-      \  - 0.012035\n  - 0.183543\n  - -0.003763\n  right:\n  - -0.012035\n  - -0.183543\n\
-      \  - 0.003763\nupper_arm_m:\n  left: 0.297998\n  right: 0.296353\nforearm_m:\n\
-      \  left: 0.199533\n  right: 0.20257\nshoulder_width_m: 0.367951\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_02.bvh (bvh2bag:\
+      \ mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;\
+      \ origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n\
+      \  - 0.012035\n  - 0.183543\n  - -0.003763\n  upper_arm_m: 0.297998\n  forearm_m:\
+      \ 0.199533\nright:\n  shoulder:\n  - -0.012035\n  - -0.183543\n  - 0.003763\n\
+      \  upper_arm_m: 0.296353\n  forearm_m: 0.20257\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
-    hdrrt_ros/mapping_report: "trial: '62_02'\nsegment: null\nsamples: 1040\nduration_s:
-      8.6665\nscale: 1.450142\nmeets_bars: false\nslowdown_factor: 2.0932\narms:\n\
-      - trial: '62_02'\n  segment: ''\n  side: left\n  samples: 1040\n  duration_s:
-      8.666534\n  scale: 1.450142\n  within_pct: 100.0\n  misses: 0\n  unreachable:
-      0\n  max_pos_residual_mm: 0.0\n  max_rot_residual_deg: 0.0\n  branch: shoulder+
-      elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 2\n  continuity_worst_ratio:
-      1.173335\n  elbow_mean_deg: 32.566524\n  elbow_max_deg: 38.044189\n  max_joint_speed_rad_s:
-      6.430099\n  max_speed_joint: left_wrist_3_joint\n  slowdown: 2.041301\n  min_abs_sin_wrist:
-      0.519649\n  min_abs_sin_elbow: 0.883121\n  elapsed_ms: 150.916097\n  realtime_x:
-      57.426177\n- trial: '62_02'\n  segment: ''\n  side: right\n  samples: 1040\n\
+    hdrrt_ros/mapping_report: "trial: '62_02'\nsegment: null\nsamples: 1040\nduration_s:\
+      \ 8.6665\nscale: 1.450142\nmeets_bars: false\nslowdown_factor: 2.0932\narms:\n\
+      - trial: '62_02'\n  segment: ''\n  side: left\n  samples: 1040\n  duration_s:\
+      \ 8.666534\n  scale: 1.450142\n  within_pct: 100.0\n  misses: 0\n  unreachable:\
+      \ 0\n  max_pos_residual_mm: 0.0\n  max_rot_residual_deg: 0.0\n  branch: shoulder+\
+      \ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 2\n  continuity_worst_ratio:\
+      \ 1.173335\n  elbow_mean_deg: 32.566524\n  elbow_max_deg: 38.044189\n  max_joint_speed_rad_s:\
+      \ 6.430099\n  max_speed_joint: left_wrist_3_joint\n  slowdown: 2.041301\n  min_abs_sin_wrist:\
+      \ 0.519649\n  min_abs_sin_elbow: 0.883121\n  elapsed_ms: 150.916097\n  realtime_x:\
+      \ 57.426177\n- trial: '62_02'\n  segment: ''\n  side: right\n  samples: 1040\n\
       \  duration_s: 8.666534\n  scale: 1.450142\n  within_pct: 100.0\n  misses: 0\n\
       \  unreachable: 0\n  max_pos_residual_mm: 0.0\n  max_rot_residual_deg: 0.0\n\
-      \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:
-      1\n  continuity_worst_ratio: 1.031338\n  elbow_mean_deg: 17.752431\n  elbow_max_deg:
-      34.935757\n  max_joint_speed_rad_s: 6.593697\n  max_speed_joint: right_wrist_1_joint\n\
+      \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:\
+      \ 1\n  continuity_worst_ratio: 1.031338\n  elbow_mean_deg: 17.752431\n  elbow_max_deg:\
+      \ 34.935757\n  max_joint_speed_rad_s: 6.593697\n  max_speed_joint: right_wrist_1_joint\n\
       \  slowdown: 2.093237\n  min_abs_sin_wrist: 0.861088\n  min_abs_sin_elbow: 0.798546\n\
       \  elapsed_ms: 150.916097\n  realtime_x: 57.426177\n"
     hdrrt_ros/raw_bag: '62_02'
     hdrrt_ros/source: "file: 62_02.bvh\nsha256: d45a6b0891a93bba7c45cb357fb8789bf65f7572b545b356f36484ef299c34dc\n\
       trial: '62_02'\nrole: task_bolt_wrench\ndescription: bolt tightening, wrench\n\
-      database: CMU Graphics Lab Motion Capture Database (mocap.cs.cmu.edu)\nrate_hz:
-      120.00048000192001\nsource_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz:
-      6.0\n  filter_order: 2\n  filter: true\n  remove_flips: true\n  skip_frames:
-      1\n  unit_m: 0.05644444444444444\nhand_flips_removed:\n  left: 0\n  right: 0\n"
+      database: CMU Graphics Lab Motion Capture Database (mocap.cs.cmu.edu)\nrate_hz:\
+      \ 120.00048000192001\nsource_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz:\
+      \ 6.0\n  filter_order: 2\n  filter: true\n  remove_flips: true\n  skip_frames:\
+      \ 1\n  unit_m: 0.05644444444444444\nhand_flips_removed:\n  left: 0\n  right:\
+      \ 0\n"
   duration:
     nanoseconds: 8658298731
   files:
@@ -70,6 +73,5 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: sensor_msgs/msg/JointState
-      type_description_hash: 
-        RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
   version: 9
