@@ -1,0 +1,277 @@
+"""Evaluator node: parameters, refusals, and end-to-end runs with a real evaluator process.
+
+The end-to-end test publishes a real demonstration (``bags/demonstrations``) as
+a ``JointTrajectory`` with its joints in shuffled order *before* the evaluator
+starts (transient local: a late evaluator still gets the last plan), starts
+``python -m hdrrt_ros.nodes.evaluator_node`` as a child process (with this test
+process's ROS_DOMAIN_ID, see conftest.py) and checks the published
+HumanLikeness and the ``~/evaluate`` answers against
+:func:`hdrrt_ros.core.likeness.evaluate_likeness` of the same path computed
+here. Every wait has a deadline.
+"""
+
+from __future__ import annotations
+
+from dataclasses import fields
+import math
+import os
+from pathlib import Path
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import yaml
+
+try:
+    from hdrrt_interfaces.msg import HumanLikeness, MoveItErrorCodes
+    from hdrrt_interfaces.srv import EvaluatePath
+except ImportError as exc:  # pragma: no cover - depends on the environment
+    if 'COLCON' in os.environ:
+        raise
+    pytest.skip(f'hdrrt_interfaces is not importable ({exc}): it is built into the colcon '
+                f'install space; run these tests with `make test` (colcon test) or after '
+                f'`. install/setup.bash`', allow_module_level=True)
+
+from builtin_interfaces.msg import Time
+from trajectory_msgs.msg import JointTrajectory
+
+from hdrrt_ros.core.error_codes import ErrorCode
+from hdrrt_ros.core.errors import InvalidParameterError
+from hdrrt_ros.core.likeness import evaluate_likeness
+from hdrrt_ros.core.synergies import SynergyCells
+from hdrrt_ros.nodes.evaluator_node import (DEFAULT_JOINT_NAMES, EvaluatorParams, load_cells,
+                                            TrajectoryScorer)
+from hdrrt_ros.nodes.messages import MessageError, trajectory_to_msg
+
+REPO = Path(__file__).resolve().parents[2]
+DEMONSTRATION = REPO / 'bags' / 'demonstrations' / '62_04_approach'
+TOPIC = '/planner/planned_trajectory'
+STARTUP_TIMEOUT_S = 30.0
+EXIT_TIMEOUT_S = 20.0
+
+
+@pytest.fixture(scope='module')
+def cells() -> SynergyCells:
+    return load_cells('', len(DEFAULT_JOINT_NAMES))[0]
+
+
+@pytest.fixture(scope='module')
+def demonstration():
+    from hdrrt_ros.io.demonstrations import load_trial
+    trial = load_trial(DEMONSTRATION, joint_names=DEFAULT_JOINT_NAMES)
+    return trial.times, trial.q
+
+
+def _shuffled_msg(rng, times, q, stamp_sec: int) -> JointTrajectory:
+    """Return the path as a JointTrajectory whose columns are in a random joint order."""
+    perm = rng.permutation(len(DEFAULT_JOINT_NAMES))
+    names = [DEFAULT_JOINT_NAMES[i] for i in perm]
+    assert names != list(DEFAULT_JOINT_NAMES)
+    return trajectory_to_msg(names, times, q[:, perm], stamp=Time(sec=stamp_sec, nanosec=7),
+                             frame_id='world')
+
+
+# --------------------------------------------------------------------------------------------
+# Parameters and scoring (no processes)
+# --------------------------------------------------------------------------------------------
+
+def test_parameter_file_holds_the_defaults():
+    from hdrrt_ros.core.robot import ARM_JOINTS, SIDES
+    doc = yaml.safe_load((REPO / 'config' / 'evaluator.yaml').read_text())
+    values = doc['evaluator']['ros__parameters']
+    defaults = EvaluatorParams()
+    assert set(values) == {f.name for f in fields(EvaluatorParams)}
+    assert EvaluatorParams(**values) == defaults
+    assert DEFAULT_JOINT_NAMES == tuple(f'{s}_{j}' for s in SIDES for j in ARM_JOINTS)
+
+
+def test_parameters_are_checked():
+    with pytest.raises(InvalidParameterError, match='trajectory_topics'):
+        EvaluatorParams(trajectory_topics=['bad topic'])
+    with pytest.raises(InvalidParameterError, match='joint_names'):
+        EvaluatorParams(joint_names=['a', 'a'])
+    with pytest.raises(InvalidParameterError, match='resample_step'):
+        EvaluatorParams(resample_step=0.0)
+    assert EvaluatorParams(raw_vertices=True).step is None
+
+
+def test_scorer_scores_the_path_and_refuses_what_it_cannot(cells, demonstration):
+    rng = np.random.default_rng(7)
+    times, q = demonstration
+    scorer = TrajectoryScorer(cells, DEFAULT_JOINT_NAMES)
+    report, path = scorer.score(_shuffled_msg(rng, times, q, 1))
+    np.testing.assert_array_equal(path, q)
+    expected = evaluate_likeness(q, cells)
+    assert 0.0 <= report.q_p <= 1.0 and report.q_p == expected.q_p
+    # the timing is not scored: the same path at another speed has the same Q_P
+    assert scorer.score(_shuffled_msg(rng, 3.0 * times, q, 1))[0].q_p == expected.q_p
+    for msg, match in [(_shuffled_msg(rng, times[:1], q[:1], 1), r'1 point\(s\) and path '),
+                       (_shuffled_msg(rng, times[:3], q[[0, 0, 0]], 1), 'path length 0')]:
+        with pytest.raises(MessageError, match=match) as info:
+            scorer.score(msg)
+        assert info.value.code is ErrorCode.INVALID_MOTION_PLAN
+    scorer.max_points = 10
+    with pytest.raises(MessageError, match='at most max_points=10'):
+        scorer.score(_shuffled_msg(rng, times, q, 1))
+
+
+# --------------------------------------------------------------------------------------------
+# Real processes
+# --------------------------------------------------------------------------------------------
+
+def _env() -> dict[str, str]:
+    env = dict(os.environ)                                    # ROS_DOMAIN_ID from conftest.py
+    env['PYTHONPATH'] = os.pathsep.join([str(REPO), env.get('PYTHONPATH', '')])
+    return env
+
+
+def _start(log: Path, *params: str) -> subprocess.Popen:
+    args = [sys.executable, '-m', 'hdrrt_ros.nodes.evaluator_node', '--ros-args',
+            '--params-file', str(REPO / 'config' / 'evaluator.yaml')]
+    for p in params:
+        args += ['-p', p]
+    with log.open('w') as out:
+        return subprocess.Popen(args, cwd=REPO, env=_env(), stdout=out,
+                                stderr=subprocess.STDOUT)
+
+
+def test_unusable_cells_files_stop_the_node_with_exit_code_2(tmp_path):
+    corrupt = tmp_path / 'corrupt.npz'
+    corrupt.write_bytes(b'PK\x03\x04 not a zip file')
+    truncated = tmp_path / 'truncated.npz'
+    data = (REPO / 'config' / 'cells' / 'free_movements.npz').read_bytes()
+    truncated.write_bytes(data[:len(data) // 2])
+    cases = {'truncated': (f'cells_file:={truncated}', 'truncated.npz', 'not a readable'),
+             'missing': (f'cells_file:={tmp_path / "none.npz"}', 'none.npz', 'no such file'),
+             'corrupt': (f'cells_file:={corrupt}', 'corrupt.npz', 'not a readable cells file'),
+             'joints': ("joint_names:=['a','b']", 'free_movements.npz', 'cells of 12 joints')}
+    procs = {k: _start(tmp_path / f'{k}.log', p) for k, (p, _, _) in cases.items()}
+    for key, proc in procs.items():
+        assert proc.wait(timeout=STARTUP_TIMEOUT_S) == 2, key
+        text = (tmp_path / f'{key}.log').read_text()
+        _, name, reason = cases[key]
+        assert 'FATAL' in text and name in text and reason in text, text
+        assert 'Traceback' not in text, text
+
+
+class Client:
+    """Test-side node: a transient-local trajectory publisher, the result topic, the service."""
+
+    def __init__(self, context) -> None:
+        import rclpy
+        from rclpy.executors import SingleThreadedExecutor
+        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+        self.node = rclpy.create_node('evaluator_test', context=context)
+        latched = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.pub = self.node.create_publisher(JointTrajectory, TOPIC, latched)
+        self.received: list = []
+        self.sub = self.node.create_subscription(HumanLikeness, '/evaluator/human_likeness',
+                                                 self.received.append, latched)
+        self.evaluate = self.node.create_client(EvaluatePath, '/evaluator/evaluate')
+        self.executor = SingleThreadedExecutor(context=context)
+        self.executor.add_node(self.node)
+
+    def spin_until(self, predicate, timeout: float, what: str, proc=None, log=None) -> None:
+        deadline = time.monotonic() + timeout
+        while not predicate():
+            if proc is not None and proc.poll() is not None:
+                raise AssertionError(f'evaluator exited with {proc.returncode}:\n'
+                                     f'{log.read_text()}')
+            if time.monotonic() > deadline:
+                raise AssertionError(f'timed out after {timeout:g} s waiting for {what}')
+            self.executor.spin_once(timeout_sec=0.02)
+
+    def call(self, msg: JointTrajectory) -> EvaluatePath.Response:
+        future = self.evaluate.call_async(EvaluatePath.Request(trajectory=msg))
+        self.spin_until(future.done, 10.0, '~/evaluate')
+        return future.result()
+
+    def close(self) -> None:
+        self.executor.shutdown(timeout_sec=1.0)
+        self.node.destroy_node()
+
+
+def _assert_same(got_q_p, got_eta, got_length, got_outside, expected) -> None:
+    assert 0.0 <= got_q_p <= 1.0
+    assert abs(got_q_p - expected.q_p) <= 1e-9
+    assert abs(got_length - expected.length) <= 1e-9
+    assert abs(got_outside - expected.outside_fraction) <= 1e-9
+    np.testing.assert_allclose(np.asarray(got_eta), expected.segment_misalignment,
+                               atol=1e-9, rtol=0)
+
+
+def test_scores_topics_and_requests_and_survives_bad_trajectories(
+        ros_context, tmp_path, cells, demonstration):
+    rng = np.random.default_rng(11)
+    times, q = demonstration
+    expected = evaluate_likeness(q, cells)             # the library's Q_P of the same path
+    good = _shuffled_msg(rng, times, q, 100)
+    client = Client(ros_context)
+    client.pub.publish(good)                           # before the evaluator exists
+    log = tmp_path / 'evaluator.log'
+    proc = _start(log)
+    try:
+        client.spin_until(lambda: client.received and client.evaluate.service_is_ready(),
+                          STARTUP_TIMEOUT_S, 'the HumanLikeness of the latched trajectory',
+                          proc, log)
+        msg = client.received[0]
+        assert msg.source_topic == TOPIC and msg.header.frame_id == 'world'
+        assert (msg.trajectory_stamp.sec, msg.trajectory_stamp.nanosec) == (100, 7)
+        assert abs(msg.header.stamp.sec - time.time()) < 60
+        _assert_same(msg.human_likeness, msg.misalignment, msg.path_length,
+                     msg.outside_fraction, expected)
+
+        res = client.call(good)
+        assert res.error_code.val == MoveItErrorCodes.SUCCESS, res.message
+        _assert_same(res.human_likeness, res.misalignment, res.path_length,
+                     res.outside_fraction, expected)
+        assert 'Q_P = ' in res.message
+
+        # bad trajectories: the code and a message saying what was wrong
+        unknown = _shuffled_msg(rng, times, q, 101)
+        unknown.joint_names[3] = 'left_gripper_joint'
+        nan = _shuffled_msg(rng, times, q, 102)
+        nan.points[5].positions[2] = math.nan
+        backwards = _shuffled_msg(rng, times, q, 103)
+        backwards.points[4].time_from_start = backwards.points[3].time_from_start
+        empty = JointTrajectory(joint_names=list(DEFAULT_JOINT_NAMES))
+        single = _shuffled_msg(rng, times[:1], q[:1], 104)
+        cases = [(unknown, ErrorCode.INVALID_ROBOT_STATE, "unknown joint name(s) "
+                  "['left_gripper_joint']"),
+                 (nan, ErrorCode.INVALID_ROBOT_STATE, 'trajectory point 5: non-finite'),
+                 (backwards, ErrorCode.INVALID_MOTION_PLAN, 'point 4'),
+                 (empty, ErrorCode.INVALID_MOTION_PLAN, 'no points'),
+                 (single, ErrorCode.INVALID_MOTION_PLAN, 'path length 0')]
+        for bad, code, text in cases:
+            res = client.call(bad)
+            assert res.error_code.val == code, res.message
+            assert text in res.message and 'expected' in res.message, res.message
+            assert math.isnan(res.human_likeness) and len(res.misalignment) == 0
+
+        # on the topic: rejected (nothing published), then a good one is still scored
+        for bad, _, _ in cases:
+            client.pub.publish(bad)
+        again = _shuffled_msg(rng, times, q, 105)
+        client.pub.publish(again)
+        client.spin_until(lambda: len(client.received) >= 2, 10.0, 'the next HumanLikeness',
+                          proc, log)
+        assert [m.trajectory_stamp.sec for m in client.received] == [100, 105]
+        _assert_same(client.received[1].human_likeness, client.received[1].misalignment,
+                     client.received[1].path_length, client.received[1].outside_fraction,
+                     expected)
+        assert client.call(good).error_code.val == MoveItErrorCodes.SUCCESS
+    finally:
+        client.close()
+        if proc.poll() is None:
+            proc.send_signal(signal.SIGINT)
+        code = proc.wait(timeout=EXIT_TIMEOUT_S)
+    text = log.read_text()
+    assert code == 0, text
+    assert f'rejected trajectory on {TOPIC}' in text, text     # throttled: one line in 1 s
+    assert text.count('rejected trajectory on') == 1, text
+    assert ("rejected {'INVALID_ROBOT_STATE': 4, 'INVALID_MOTION_PLAN': 6}" in text), text
+    assert 'Traceback' not in text, text
