@@ -44,15 +44,13 @@ from ..core.mapping import (BRANCH_NAMES, Calibration, load_mapping_params, Mapp
                             Mapper, MappingParams, MappingReport, survey_branches)
 from ..core.mocap import ArmMotion, load_arm_motion, segment_approach, SIDES
 from ..core.robot import DualArmRobot
+from .dual_arm_figures import robot_sticks
 
 __all__ = ['DEMONSTRATIONS', 'main', 'map_all', 'plot_demonstration', 'survey_table']
 
 #: The bolt and screwing trials whose approach phases are our 5 demonstrations.
 DEMONSTRATIONS = ('62_01', '62_02', '62_23', '62_04', '62_05')
 DEFAULT_DATA = Path(__file__).resolve().parents[3] / 'shared' / 'data' / 'mocap'
-#: Robot links drawn as a stick figure, base to tool.
-_STICK = ('base_link', 'shoulder_link', 'upper_arm_link', 'forearm_link', 'wrist_1_link',
-          'wrist_2_link', 'wrist_3_link', 'tool0')
 _COLUMNS = [
     ('trial', '{}'), ('role', '{}'), ('side', '{}'), ('samples', '{}'), ('within_pct', '{:.2f}'),
     ('misses', '{}'), ('unreachable', '{}'), ('branch_switches', '{}'),
@@ -199,12 +197,6 @@ def survey_table(mapped: dict, robot: DualArmRobot, params: MappingParams) -> li
     return lines
 
 
-def _robot_sticks(robot: DualArmRobot, q: np.ndarray) -> dict[str, np.ndarray]:
-    frames = [f'{side}_{link}' for side in SIDES for link in _STICK]
-    points = robot.frame_positions(q, frames)
-    return {side: points[i * len(_STICK):(i + 1) * len(_STICK)] for i, side in enumerate(SIDES)}
-
-
 def plot_demonstration(motion: ArmMotion, whole: MappedMotion, approach: MappedMotion | None,
                        robot: DualArmRobot, out: Path, snapshots: int = 4) -> Path:
     """Save the human wrist paths next to the robot's tool paths with stick-figure snapshots.
@@ -248,7 +240,7 @@ def plot_demonstration(motion: ArmMotion, whole: MappedMotion, approach: MappedM
             girdle = np.array([motion.arms['left'].shoulder[i], motion.arms['right'].shoulder[i]])
             human_ax.plot(girdle[:, axis], girdle[:, 2], '-', color=colour, lw=2)
             human_ax.plot([0.0, 0.0], [0.0, -0.45], '-', color='0.6', lw=3)
-            sticks = _robot_sticks(robot, seg.q[k])
+            sticks = robot_sticks(robot, seg.q[k])
             for side in SIDES:
                 robot_ax.plot(sticks[side][:, axis], sticks[side][:, 2], '-o', color=colour,
                               ms=3, lw=2)
