@@ -190,6 +190,17 @@ class Client:
         self.spin_until(future.done, 10.0, '~/evaluate')
         return future.result()
 
+    def set_parameters(self, **values):
+        from rcl_interfaces.srv import SetParameters
+        from rclpy.parameter import Parameter
+        client = self.node.create_client(SetParameters, '/evaluator/set_parameters')
+        self.spin_until(client.service_is_ready, 10.0, 'set_parameters')
+        request = SetParameters.Request(parameters=[
+            Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
+        future = client.call_async(request)
+        self.spin_until(future.done, 10.0, 'set_parameters')
+        return future.result().results
+
     def close(self) -> None:
         self.executor.shutdown(timeout_sec=1.0)
         self.node.destroy_node()
@@ -213,7 +224,7 @@ def test_scores_topics_and_requests_and_survives_bad_trajectories(
     client = Client(ros_context)
     client.pub.publish(good)                           # before the evaluator exists
     log = tmp_path / 'evaluator.log'
-    proc = _start(log)
+    proc = _start(log, 'log_throttle_s:=60.0')           # one rejection line in the test
     try:
         client.spin_until(lambda: client.received and client.evaluate.service_is_ready(),
                           STARTUP_TIMEOUT_S, 'the HumanLikeness of the latched trajectory',
@@ -264,6 +275,21 @@ def test_scores_topics_and_requests_and_survives_bad_trajectories(
                      client.received[1].path_length, client.received[1].outside_fraction,
                      expected)
         assert client.call(good).error_code.val == MoveItErrorCodes.SUCCESS
+
+        # run-time parameters: raw Eq. (13) on the vertices; an invalid step is refused
+        raw = evaluate_likeness(q, cells, step=None)
+        assert raw.q_p != expected.q_p
+        assert client.set_parameters(raw_vertices=True)[0].successful
+        res = client.call(good)
+        _assert_same(res.human_likeness, res.misalignment, res.path_length,
+                     res.outside_fraction, raw)
+        refused = client.set_parameters(resample_step=0.0)[0]
+        assert not refused.successful and 'resample_step' in refused.reason
+        # a volatile publisher cannot reach the transient-local subscription: a warning says so
+        from rclpy.qos import QoSProfile
+        client.node.create_publisher(JointTrajectory, TOPIC, QoSProfile(depth=1))
+        client.spin_until(lambda: 'durability:=volatile' in log.read_text(), 10.0,
+                          'the incompatible-QoS warning', proc, log)
     finally:
         client.close()
         if proc.poll() is None:
@@ -273,5 +299,5 @@ def test_scores_topics_and_requests_and_survives_bad_trajectories(
     assert code == 0, text
     assert f'rejected trajectory on {TOPIC}' in text, text     # throttled: one line in 1 s
     assert text.count('rejected trajectory on') == 1, text
-    assert ("rejected {'INVALID_ROBOT_STATE': 4, 'INVALID_MOTION_PLAN': 6}" in text), text
+    assert "rejected {'INVALID_ROBOT_STATE': 4, 'INVALID_MOTION_PLAN': 6}" in text, text
     assert 'Traceback' not in text, text
