@@ -1,0 +1,255 @@
+"""Tests of the planning pipeline: the validation table, plans on the assembly task, cancel."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import threading
+import time
+
+import numpy as np
+import pytest
+
+from hdrrt_ros.core.error_codes import ErrorCode
+from hdrrt_ros.core.errors import InvalidParameterError
+from hdrrt_ros.core.planning import (PLANNER_HDRRT_STAR, PlanningConfig, PlanningPipeline,
+                                     PlanningSetupError, PlanRequest)
+
+
+@pytest.fixture(scope='module')
+def pipeline() -> PlanningPipeline:
+    return PlanningPipeline()
+
+
+@pytest.fixture(scope='module')
+def colliding(pipeline) -> np.ndarray:
+    """Return a configuration within the limits that collides (most random ones do)."""
+    rng = np.random.default_rng(7)
+    cs = pipeline.configuration_space
+    q = rng.uniform(cs.lower, cs.upper, (50, cs.dim))
+    return q[np.flatnonzero(~pipeline.scene.query(q).valid)[0]]
+
+
+@pytest.fixture(scope='module')
+def easy_goal(pipeline) -> np.ndarray:
+    """Return sample 20 of the 62_04 approach: 0.24 rad from the task start, free."""
+    demo = next(t for t in pipeline.trials if t.name == '62_04_approach')
+    return demo.q[20].copy()
+
+
+def check_trajectory(times, positions, q_start, q_goal, pipeline, velocities=None):
+    """Check a timed path independently of the code that made it."""
+    times = np.asarray(times)
+    positions = np.asarray(positions)
+    assert times[0] == 0.0
+    assert np.all(np.diff(times) > 0), 'times must increase strictly'
+    np.testing.assert_allclose(positions[0], q_start, atol=1e-9)
+    np.testing.assert_allclose(positions[-1], q_goal, atol=1e-9)
+    cs = pipeline.configuration_space
+    assert np.all(positions >= cs.lower) and np.all(positions <= cs.upper)
+    # dense collision check: consecutive samples joined with joint steps <= 0.01 rad
+    steps = np.ceil(np.abs(np.diff(positions, axis=0)).max(axis=1) / 0.01).astype(int)
+    steps = np.maximum(steps, 1)
+    dense = np.vstack([positions[i] + np.linspace(0, 1, s, endpoint=False)[:, None]
+                       * (positions[i + 1] - positions[i]) for i, s in enumerate(steps)]
+                      + [positions[-1:]])
+    valid = pipeline.scene.query(dense).valid
+    assert valid.all(), f'{(~valid).sum()} of {len(dense)} dense samples collide'
+    if velocities is not None:
+        velocities = np.asarray(velocities)
+        np.testing.assert_allclose(velocities[[0, -1]], 0.0, atol=1e-9)
+        assert np.all(np.abs(velocities) <= pipeline.limits.velocity * (1 + 1e-6))
+
+
+def _request(pipeline, **overrides) -> PlanRequest:
+    q_start, q_goal = pipeline.default_query()
+    values = dict(q_start=q_start, q_goal=q_goal, planner_id='RRTConnect', time_limit_s=5.0)
+    values.update(overrides)
+    return PlanRequest(**values)
+
+
+def _bad(q: np.ndarray, joint: int, value: float) -> np.ndarray:
+    q = q.copy()
+    q[joint] = value
+    return q
+
+
+# the table of the module docstring, row by row (input → code)
+TABLE = [
+    ('unknown planner', dict(planner_id='PRM'), ErrorCode.INVALID_GROUP_NAME),
+    ('unknown space', dict(planning_space='B_3'), ErrorCode.INVALID_GROUP_NAME),
+    ('zero budget', dict(time_limit_s=0.0), ErrorCode.INVALID_MOTION_PLAN),
+    ('negative budget', dict(time_limit_s=-1.0), ErrorCode.INVALID_MOTION_PLAN),
+    ('NaN budget', dict(time_limit_s=math.nan), ErrorCode.INVALID_MOTION_PLAN),
+    ('huge budget', dict(time_limit_s=1e9), ErrorCode.INVALID_MOTION_PLAN),
+    ('zero iterations', dict(max_iterations=0), ErrorCode.INVALID_MOTION_PLAN),
+    ('velocity scaling > 1', dict(velocity_scaling=1.5), ErrorCode.INVALID_MOTION_PLAN),
+    ('NaN acceleration scaling', dict(acceleration_scaling=math.nan),
+     ErrorCode.INVALID_MOTION_PLAN),
+    ('OMPL seed 0', dict(seed=0), ErrorCode.INVALID_MOTION_PLAN),
+    ('negative seed', dict(seed=-5, planner_id=''), ErrorCode.INVALID_MOTION_PLAN),
+    ('no start', dict(q_start=None), ErrorCode.START_STATE_INVALID),
+    ('start of 11 joints', dict(q_start=np.zeros(11)), ErrorCode.INVALID_ROBOT_STATE),
+    ('start with NaN', 'start_nan', ErrorCode.INVALID_ROBOT_STATE),
+    ('start outside limits', 'start_outside', ErrorCode.START_STATE_INVALID),
+    ('start in collision', 'start_collision', ErrorCode.START_STATE_IN_COLLISION),
+    ('no goal', dict(q_goal=None), ErrorCode.INVALID_GOAL_CONSTRAINTS),
+    ('goal with inf', 'goal_inf', ErrorCode.INVALID_ROBOT_STATE),
+    ('goal outside limits', 'goal_outside', ErrorCode.GOAL_STATE_INVALID),
+    ('goal in collision', 'goal_collision', ErrorCode.GOAL_IN_COLLISION),
+    ('cancelled before', 'cancelled', ErrorCode.PREEMPTED),
+]
+
+
+@pytest.mark.parametrize('what, change, code', TABLE, ids=[row[0] for row in TABLE])
+def test_validation_table(pipeline, colliding, what, change, code):
+    q_start, q_goal = pipeline.default_query()
+    if isinstance(change, dict):
+        overrides = change
+    else:
+        cancel = threading.Event()
+        cancel.set()
+        overrides = {'start_nan': dict(q_start=_bad(q_start, 3, math.nan)),
+                     'start_outside': dict(q_start=_bad(q_start, 0, 7.0)),
+                     'start_collision': dict(q_start=colliding),
+                     'goal_inf': dict(q_goal=_bad(q_goal, 11, math.inf)),
+                     'goal_outside': dict(q_goal=_bad(q_goal, 5, -6.5)),
+                     'goal_collision': dict(q_goal=colliding),
+                     'cancelled': dict(cancel=cancel)}[change]
+    t0 = time.perf_counter()
+    outcome = pipeline.plan(_request(pipeline, **overrides))
+    assert outcome.code is code, outcome.message
+    assert outcome.trajectory is None and outcome.path is None
+    assert outcome.message
+    assert time.perf_counter() - t0 < 1.0      # refused without planning
+
+
+def test_messages_name_what_was_wrong(pipeline, colliding):
+    q_start, q_goal = pipeline.default_query()
+    out = pipeline.plan(_request(pipeline, q_goal=_bad(q_goal, 5, -6.5)))
+    assert 'left_wrist_3_joint' in out.message and 'limits' in out.message
+    out = pipeline.plan(_request(pipeline, q_start=colliding))
+    assert 'start state is in collision' in out.message
+    out = pipeline.plan(_request(pipeline, time_limit_s=0.0))
+    assert 'allowed planning time' in out.message and '300' in out.message
+    out = pipeline.plan(_request(pipeline, q_start=None,
+                                 start_missing_reason='no /joint_states received yet'))
+    assert 'no /joint_states received yet' in out.message
+
+
+def test_first_violated_row_wins(pipeline, colliding):
+    out = pipeline.plan(_request(pipeline, planner_id='nope', q_goal=colliding,
+                                 time_limit_s=-1.0))
+    assert out.code is ErrorCode.INVALID_GROUP_NAME
+    out = pipeline.plan(_request(pipeline, q_start=colliding, q_goal=colliding))
+    assert out.code is ErrorCode.START_STATE_IN_COLLISION
+
+
+def test_rrtconnect_plans_the_assembly_task(pipeline):
+    q_start, q_goal = pipeline.default_query()
+    out = pipeline.plan(_request(pipeline, seed=3, velocity_scaling=0.5))
+    assert out.code is ErrorCode.SUCCESS, out.message
+    assert out.seed == 3 and out.planner_id == 'RRTConnect' and out.planning_space == 'full'
+    traj = out.trajectory
+    check_trajectory(traj.times, traj.positions, q_start, q_goal, pipeline,
+                     velocities=traj.velocities)
+    assert np.all(np.abs(traj.velocities) <= 0.5 * pipeline.limits.velocity * (1 + 1e-6))
+    m = out.metrics
+    assert m.path_length == pytest.approx(np.linalg.norm(np.diff(out.path, axis=0),
+                                                         axis=1).sum())
+    assert m.path_length >= np.linalg.norm(q_goal - q_start) - 1e-9
+    assert m.unit_cost == pytest.approx(m.path_cost / m.path_length)
+    assert 0.0 <= m.human_likeness <= 1.0
+    assert m.iterations > 0 and m.tree_size > 0 and m.planning_time_s > 0
+    assert math.isnan(m.tree_growing_success)          # OMPL: no extend step
+
+
+def test_rrtconnect_in_the_synergy_subspace(pipeline):
+    q_start, q_goal = pipeline.default_query()
+    out = pipeline.plan(_request(pipeline, seed=5, planning_space='synergy'))
+    assert out.planning_space == 'synergy'
+    assert out.result.space == f'B_{pipeline.subspace.dim}'
+    if out.code is ErrorCode.SUCCESS:
+        check_trajectory(out.trajectory.times, out.trajectory.positions, q_start, q_goal,
+                         pipeline)
+    else:       # a valid answer too: documented codes only
+        assert out.code in (ErrorCode.TIMED_OUT, ErrorCode.PLANNING_FAILED), out.message
+
+
+def test_hdrrt_star_easy_query(pipeline, easy_goal):
+    q_start, _ = pipeline.default_query()
+    progress = []
+    out = pipeline.plan(PlanRequest(q_goal=easy_goal, q_start=q_start, time_limit_s=20.0,
+                                    stop_at_first_solution=True, seed=1,
+                                    progress_callback=progress.append))
+    assert out.code is ErrorCode.SUCCESS, out.message
+    assert out.planner_id == PLANNER_HDRRT_STAR and out.seed == 1
+    traj = out.trajectory
+    check_trajectory(traj.times, traj.positions, q_start, easy_goal, pipeline,
+                     velocities=traj.velocities)
+    assert 0.0 < out.metrics.tree_growing_success <= 1.0
+    assert out.metrics.time_to_first_solution_s <= out.metrics.planning_time_s
+    assert progress and progress[-1].tree_size == out.metrics.tree_size
+    assert progress[-1].best_cost == pytest.approx(out.metrics.path_cost)
+
+
+def test_field_is_built_toward_the_requested_goal(pipeline, easy_goal):
+    _, q_goal = pipeline.default_query()
+    a = pipeline.potential_field(q_goal)
+    assert pipeline.potential_field(q_goal.copy()) is a
+    b = pipeline.potential_field(easy_goal)
+    assert b is not a
+    np.testing.assert_array_equal(b.q_goal, easy_goal)
+    assert b.value(easy_goal) < b.value(q_goal)       # V_goal of Eq. (3) is 0 at q_goal
+
+
+def test_budgets_map_to_timed_out_and_planning_failed(pipeline):
+    out = pipeline.plan(_request(pipeline, planner_id='', max_iterations=2, seed=2))
+    assert out.code is ErrorCode.PLANNING_FAILED, out.message
+    assert out.metrics.iterations == 2
+    out = pipeline.plan(_request(pipeline, planner_id='', time_limit_s=0.2, seed=2))
+    assert out.code is ErrorCode.TIMED_OUT, out.message
+    assert 0.2 <= out.metrics.planning_time_s < 0.6
+
+
+def test_cancel_stops_hdrrt_star_within_a_second(pipeline):
+    cancel = threading.Event()
+    progress = []
+    timer = threading.Timer(0.8, cancel.set)
+    timer.start()
+    t0 = time.perf_counter()
+    out = pipeline.plan(_request(pipeline, planner_id='', time_limit_s=60.0, seed=4,
+                                 cancel=cancel, progress_callback=progress.append))
+    stopped = time.perf_counter() - t0
+    timer.cancel()
+    assert out.code is ErrorCode.PREEMPTED, out.message
+    assert stopped < 0.8 + 1.0
+    assert progress[0].elapsed_s == pytest.approx(0.5, abs=0.3)   # the periodic report
+    assert all(b.iterations >= a.iterations for a, b in zip(progress, progress[1:]))
+
+
+def test_parameter_changes_and_reload(pipeline, easy_goal):
+    a = pipeline.potential_field(easy_goal)
+    params = dataclasses.replace(pipeline.field_params, goal_strength=0.2)
+    old = pipeline.field_params
+    try:
+        pipeline.set_field_params(params)
+        b = pipeline.potential_field(easy_goal)
+        assert b is not a and b.params.goal_strength == 0.2
+    finally:
+        pipeline.set_field_params(old)
+    summary = pipeline.reload_demonstrations()
+    assert len(summary.trials) == 5 and summary.synergy_dimension == pipeline.subspace.dim
+    assert summary.explained_variance >= 0.95
+    assert pipeline.potential_field(easy_goal) is not a
+
+
+def test_config_errors_name_the_field(tmp_path):
+    with pytest.raises(InvalidParameterError, match='max_time_limit_s'):
+        PlanningConfig(default_time_limit_s=100.0, max_time_limit_s=10.0)
+    with pytest.raises(InvalidParameterError, match='default_space'):
+        PlanningConfig(default_space='B_k')
+    with pytest.raises(PlanningSetupError, match='scene_file'):
+        PlanningPipeline(PlanningConfig(scene_file=str(tmp_path / 'missing.yaml')))
+    with pytest.raises(PlanningSetupError, match='demonstrations'):
+        PlanningPipeline(PlanningConfig(demonstrations=(str(tmp_path),)))
