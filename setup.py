@@ -54,6 +54,7 @@ setup(
             'recorder_load = hdrrt_ros.tools.recorder_load:main',
             'urdf_gen = hdrrt_ros.tools.urdf_gen:main',
             'hdrrt_replay = hdrrt_ros.tools.replay:main',
+            'evaluator = hdrrt_ros.nodes.evaluator_node:main',
         ],
     },
 )

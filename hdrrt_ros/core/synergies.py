@@ -37,6 +37,7 @@ import math
 from pathlib import Path
 from statistics import NormalDist
 from typing import Sequence
+import zipfile
 
 import numpy as np
 
@@ -460,7 +461,7 @@ class SynergyCells:
         try:
             with np.load(path, allow_pickle=False) as data:
                 d = {k: data[k] for k in data.files}
-        except (OSError, ValueError) as err:
+        except (OSError, ValueError, zipfile.BadZipFile, EOFError) as err:
             raise InvalidProblemError(f'{path}: not a readable cells file ({err})') from err
         required = ('barycenter', 'axes', 'variances', 'box_coverage', 'axis', 'value', 'left',
                     'right', 'leaf', 'lower', 'upper', 'means', 'covs', 'counts', 'params')

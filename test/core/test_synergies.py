@@ -79,6 +79,9 @@ def test_save_and_load_round_trip(tmp_path):
     q = np.random.default_rng(1).uniform(-3, 3, (200, 2))
     np.testing.assert_array_equal(loaded.locate(q), cells.locate(q))
     assert loaded.params == cells.params
+    (tmp_path / 'truncated.npz').write_bytes((tmp_path / 'cells.npz').read_bytes()[:200])
+    with pytest.raises(InvalidProblemError, match='truncated.npz'):
+        SynergyCells.load(tmp_path / 'truncated.npz')
     (tmp_path / 'bad.npz').write_bytes(b'not a zip')
     with pytest.raises(InvalidProblemError, match='bad.npz'):
         SynergyCells.load(tmp_path / 'bad.npz')

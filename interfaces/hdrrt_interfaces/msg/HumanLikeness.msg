@@ -10,7 +10,8 @@ string source_topic
 builtin_interfaces/Time trajectory_stamp
 # Human-likeness Q_P of the geometric path, Eq. (13) of [1], in [0, 1]; NaN when not computable.
 float64 human_likeness
-# Misalignment eta of each segment of the resampled path, Eqs. (8)-(12) of [1], in [0, 1].
+# Misalignment eta of each trajectory segment (p-1 values: length-weighted mean over its
+# resampled pieces), Eqs. (8)-(12) of [1], in [0, 1]; NaN for zero-length segments.
 float64[] misalignment
 # Path length L = sum of ||dq||_2 over the geometric path [rad].
 float64 path_length
