@@ -1,0 +1,77 @@
+# Parameters of the planner node (hdrrt_ros.nodes.planner_node.PlannerNode), a ROS 2
+# parameter file:
+#
+#   ros2 run hdrrt_ros planner --ros-args --params-file config/planner.yaml
+#   ros2 launch hdrrt_ros planner.launch.py
+#
+# These are the defaults of PlanningConfig, HdrrtStarParams and PotentialFieldParams (a test
+# checks that they agree); ranges and descriptions: `ros2 param describe /planner <name>`.
+# File paths are absolute or relative to the package share (install space, then the source
+# tree). The planning.*_file parameters are read at start (read-only afterwards); the
+# demonstration list, roles and synergy settings apply at the next ~/reload_demonstrations;
+# everything else applies to the next request.
+planner:
+  ros__parameters:
+    planning:
+      # Task scene (obstacles, held objects, q_start/q_goal of the assembly task of [1]).
+      scene_file: "config/assembly_task.yaml"
+      # Robot URDF and description YAML; "" = the ones the scene file names.
+      urdf_file: ""
+      robot_description_file: ""
+      # MoveIt joint_limits.yaml (acceleration limits); "" = config/joint_limits.yaml.
+      joint_limits_file: ""
+      # Demonstration bags (or folders of bags) feeding the potential field of Eq. (2) and
+      # B_k, and the roles of the trials kept ("task_*" = any role starting with "task_").
+      demonstrations: ["bags/demonstrations"]
+      demonstration_roles: ["demonstration", "task_*"]
+      # First-order synergy cells for Q_P in the metrics; "" = no Q_P (NaN).
+      cells_file: "config/cells/free_movements.npz"
+      # B_k: k from the explained variance (0.95 in [1]) unless synergy_dimension > 0.
+      synergy_variance: 0.95
+      synergy_dimension: 0
+      # delta of Eq. (1): integration and motion-check step [rad].
+      cost_resolution: 0.05
+      # Request defaults: planner id (HDRRTstar, RRT, RRTConnect, RRTstar, InformedRRTstar,
+      # BITstar) and space (full, synergy) of requests that leave them empty; the budget of
+      # requests without one (core API only: the service takes allowed_planning_time as
+      # given) and the largest budget accepted [s].
+      default_planner: "HDRRTstar"
+      default_space: "full"
+      default_time_limit_s: 10.0
+      max_time_limit_s: 300.0
+      # OMPL baselines: range (max extension) [rad] (0 = OMPL's default, 20 % of the space's
+      # extent: RRTConnect then needs seconds instead of ~0.1 s on the assembly task) and
+      # path simplification (off: raw tree paths, as the tables of [1] compare).
+      ompl_range: 1.0
+      ompl_simplify: false
+      # Time parameterisation (TOPP-RA): dense re-check step [rad], sample period [s] and
+      # the waypoint-insertion rounds allowed where the spline collides.
+      timing_resolution: 0.01
+      trajectory_sample_period: 0.02
+      timing_repair_rounds: 8
+      # Potential fields kept in memory (one per requested goal).
+      field_cache_size: 8
+      # Period of the action's feedback [s].
+      progress_period_s: 0.5
+    # HD-RRT* (Sec. IV-B of [1]): epsilon, alpha, beta, gamma, ...
+    hdrrt_star:
+      step_size: 0.2
+      goal_bias: 0.05
+      solution_bias: 0.1
+      csteer_probability: 0.1
+      solution_sample_radius: 2.0
+      node_rejection: true
+      max_rejections: 100
+      rewire_factor: 1.1
+      progress_period_s: 0.5
+    # lambda / sigma of the field terms, Eqs. (3)-(6) of [1].
+    potential_field:
+      goal_strength: 0.1
+      goal_diffusion: 0.1
+      path_strength: 0.1
+      path_diffusion: 7.0
+      arms_strength: 0.3
+      arms_diffusion: 10.0
+      obstacle_strength: 0.3
+      obstacle_diffusion: 10.0
+      path_tolerance: 1.0e-09

@@ -1,0 +1,365 @@
+r"""The planner node: HD-RRT* and the OMPL baselines as a ROS 2 service and action.
+
+Usage::
+
+    ros2 run hdrrt_ros planner --ros-args --params-file config/planner.yaml
+    ros2 service call /planner/plan hdrrt_interfaces/srv/PlanPath "{goal: {name: [...], \
+        position: [...]}, planner_id: RRTConnect, allowed_planning_time: 5.0}"
+
+On start the node builds a :class:`~hdrrt_ros.core.planning.PlanningPipeline`
+from its parameters (robot, scene, demonstration bags, B_k; a configuration
+error ends the process with exit code 1 and the file or field named) and
+offers:
+
+* ``~/plan`` (hdrrt_interfaces/srv/PlanPath) and ``~/plan_path``
+  (hdrrt_interfaces/action/PlanPath, feedback about every 0.5 s: iterations,
+  best cost, elapsed time, time to first solution, tree size — 0 while the
+  planner does not expose it — and cancel, answered PREEMPTED);
+* ``~/reload_demonstrations`` (std_srvs/Trigger): read the bags again;
+* a subscription to ``/joint_states``: the start of requests whose start is
+  empty (none received → START_STATE_INVALID, saying so);
+* ``~/planned_trajectory`` (trajectory_msgs/JointTrajectory, reliable,
+  transient local): every successful plan.
+
+Bad requests are answered with the codes of the table in
+:mod:`hdrrt_ros.core.planning`; malformed joint states (unknown, missing or
+duplicate names, NaN, sizes) are refused first, with INVALID_ROBOT_STATE, by
+:mod:`hdrrt_ros.nodes.messages`. ``allowed_planning_time`` is used as given:
+0 is refused like any budget ≤ 0 (issue 4, "Bad input").
+
+Concurrency: a MultiThreadedExecutor; plan service requests sit in their own
+mutually exclusive callback group (served one at a time), everything else
+(action, reload, joint states) in a reentrant group, parameters in the node's
+default group, so a long plan blocks none of them. Plans of the service and
+the action share the pipeline, which serves them one at a time in arrival
+order. SIGINT/SIGTERM cancel running plans and shut the node down.
+"""
+
+from __future__ import annotations
+
+import signal
+import sys
+import threading
+from typing import Any, Sequence
+
+from hdrrt_interfaces.action import PlanPath as PlanPathAction
+from hdrrt_interfaces.srv import PlanPath
+from rcl_interfaces.msg import SetParametersResult
+import rclpy
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
+from sensor_msgs.msg import JointState
+from std_srvs.srv import Trigger
+from trajectory_msgs.msg import JointTrajectory
+
+from ..core.error_codes import ErrorCode
+from ..core.errors import HdrrtError
+from ..core.field import PotentialFieldParams
+from ..core.planners.hdrrt_star import HdrrtStarParams
+from ..core.planning import (PlanningConfig, PlanningPipeline, PlanOutcome, PlanProgress,
+                             PlanRequest)
+from .messages import MessageError, positions_from_joint_state, trajectory_to_msg
+from .parameters import ParamsBinding
+
+__all__ = ['PlannerNode', 'request_from_msg', 'fill_response', 'main']
+
+#: Parameters read once at start (files): changing them needs a restart.
+_READ_ONLY = ('scene_file', 'urdf_file', 'robot_description_file', 'joint_limits_file',
+              'cells_file')
+_NO_JOINT_STATES = ('the request\'s start is empty and no /joint_states message has been '
+                    'received yet; give a start state or publish /joint_states')
+
+
+def _is_empty(msg: JointState) -> bool:
+    return not msg.name and not msg.position
+
+
+def request_from_msg(request: Any, joint_names: Sequence[str],
+                     last_joint_state: JointState | None) -> PlanRequest:
+    """Build a core :class:`PlanRequest` from a PlanPath request (service or action goal).
+
+    Raises
+    ------
+    MessageError
+        For a malformed start or goal JointState (INVALID_ROBOT_STATE).
+    """
+    q_start = None
+    reason = 'the request has no start state'
+    if not _is_empty(request.start):
+        q_start = positions_from_joint_state(request.start, joint_names, what='start')
+    elif last_joint_state is not None:
+        q_start = positions_from_joint_state(last_joint_state, joint_names,
+                                             what='start (the last /joint_states)')
+    else:
+        reason = _NO_JOINT_STATES
+    q_goal = None
+    if not _is_empty(request.goal):
+        q_goal = positions_from_joint_state(request.goal, joint_names, what='goal')
+    return PlanRequest(
+        q_goal=q_goal, q_start=q_start, planner_id=request.planner_id,
+        planning_space=request.planning_space, time_limit_s=float(request.allowed_planning_time),
+        stop_at_first_solution=bool(request.stop_at_first_solution),
+        velocity_scaling=float(request.max_velocity_scaling_factor),
+        acceleration_scaling=float(request.max_acceleration_scaling_factor),
+        seed=None if request.seed < 0 else int(request.seed), start_missing_reason=reason)
+
+
+def fill_response(response: Any, outcome: PlanOutcome, joint_names: Sequence[str]) -> Any:
+    """Copy a :class:`PlanOutcome` into a PlanPath response (service or action result)."""
+    response.error_code.val = int(outcome.code)
+    response.message = outcome.message
+    response.seed = -1 if outcome.seed is None else int(outcome.seed)
+    traj = outcome.trajectory
+    if outcome.success and traj is not None:
+        response.trajectory = trajectory_to_msg(joint_names, traj.times, traj.positions,
+                                                traj.velocities, traj.accelerations)
+    m, out = outcome.metrics, response.metrics
+    out.planning_time = float(m.planning_time_s)
+    out.time_to_first_solution = float(m.time_to_first_solution_s)
+    out.iterations = max(0, int(m.iterations))
+    out.tree_size = max(0, int(m.tree_size))
+    out.tree_growing_success = float(m.tree_growing_success)
+    out.path_length = float(m.path_length)
+    out.joint_movement = float(m.joint_movement)
+    out.path_cost = float(m.path_cost)
+    out.unit_cost = float(m.unit_cost)
+    out.human_likeness = float(m.human_likeness)
+    return response
+
+
+class PlannerNode(Node):
+    """ROS 2 front end of :class:`PlanningPipeline` (see the module docstring).
+
+    Raises
+    ------
+    HdrrtError
+        At construction: an invalid parameter or a file that cannot be loaded.
+    """
+
+    def __init__(self, node_name: str = 'planner', **kwargs: Any) -> None:
+        super().__init__(node_name, **kwargs)
+        self._config = ParamsBinding(self, 'planning', PlanningConfig(),
+                                     on_change=self._config_changed)
+        self._planner_params = ParamsBinding(self, 'hdrrt_star', HdrrtStarParams(),
+                                             on_change=self._planner_params_changed)
+        self._field_params = ParamsBinding(self, 'potential_field', PotentialFieldParams(),
+                                           on_change=self._field_params_changed)
+        self.add_on_set_parameters_callback(self._refuse_read_only)
+        self.pipeline = PlanningPipeline(self._config.value,
+                                         hdrrt_star=self._planner_params.value,
+                                         field_params=self._field_params.value)
+        self.joint_names = self.pipeline.joint_names
+        self._lock = threading.Lock()
+        self._last_joint_state: JointState | None = None
+        self._cancels: dict[bytes, threading.Event] = {}
+        self._running: set[threading.Event] = set()
+        self._plan_group = MutuallyExclusiveCallbackGroup()
+        self._reentrant = ReentrantCallbackGroup()
+        qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self._trajectory_pub = self.create_publisher(JointTrajectory, '~/planned_trajectory',
+                                                     qos)
+        self._joint_state_sub = self.create_subscription(
+            JointState, '/joint_states', self._joint_state_callback, 10,
+            callback_group=self._reentrant)
+        self._plan_service = self.create_service(PlanPath, '~/plan', self._plan_callback,
+                                                 callback_group=self._plan_group)
+        self._reload_service = self.create_service(Trigger, '~/reload_demonstrations',
+                                                   self._reload_callback,
+                                                   callback_group=self._reentrant)
+        self._action = ActionServer(self, PlanPathAction, '~/plan_path',
+                                    execute_callback=self._execute_callback,
+                                    goal_callback=self._goal_callback,
+                                    cancel_callback=self._cancel_callback,
+                                    callback_group=self._reentrant)
+        p = self.pipeline
+        self.get_logger().info(
+            f'scene {p.task.name!r} ({p.task.path}), {len(p.trials)} demonstrations, '
+            f'B_{p.subspace.dim}; Q_P {"on" if p.cells is not None else "off"}; services '
+            f'{self._plan_service.srv_name}, action ~/plan_path, ~/reload_demonstrations')
+
+    # -- parameters --------------------------------------------------------------------
+    def _refuse_read_only(self, parameters: list[Parameter]) -> SetParametersResult:
+        fixed = [q.name for q in parameters if q.name.startswith('planning.')
+                 and q.name[len('planning.'):] in _READ_ONLY]
+        if fixed:
+            return SetParametersResult(
+                successful=False,
+                reason=f'{fixed} are read when the node starts: restart it to change them')
+        return SetParametersResult(successful=True)
+
+    def _config_changed(self, config: PlanningConfig) -> None:
+        self.pipeline.config = config
+        self.get_logger().info('planning parameters changed (demonstrations, roles and '
+                               'synergies apply at the next ~/reload_demonstrations)')
+
+    def _planner_params_changed(self, params: HdrrtStarParams) -> None:
+        self.pipeline.set_planner_params(params)
+
+    def _field_params_changed(self, params: PotentialFieldParams) -> None:
+        self.pipeline.set_field_params(params)
+
+    # -- callbacks ---------------------------------------------------------------------
+    def _joint_state_callback(self, msg: JointState) -> None:
+        with self._lock:
+            self._last_joint_state = msg
+
+    def _core_request(self, request: Any) -> PlanRequest:
+        with self._lock:
+            last = self._last_joint_state
+        return request_from_msg(request, self.joint_names, last)
+
+    def _run(self, plan_request: PlanRequest) -> PlanOutcome:
+        """Plan with a cancel event that shutdown can set."""
+        if plan_request.cancel is None:
+            plan_request.cancel = threading.Event()
+        with self._lock:
+            self._running.add(plan_request.cancel)
+        try:
+            outcome = self.pipeline.plan(plan_request)
+        finally:
+            with self._lock:
+                self._running.discard(plan_request.cancel)
+        if outcome.success and outcome.trajectory is not None:
+            traj = outcome.trajectory
+            self._trajectory_pub.publish(trajectory_to_msg(
+                self.joint_names, traj.times, traj.positions, traj.velocities,
+                traj.accelerations, stamp=self.get_clock().now().to_msg()))
+        if outcome.success:
+            self.get_logger().info(f'SUCCESS: {outcome.message}')
+        else:
+            self.get_logger().warning(f'{outcome.code.name}: {outcome.message}')
+        return outcome
+
+    def _plan_safely(self, request: Any, cancel: threading.Event | None = None,
+                     feedback: Any = None) -> PlanOutcome:
+        """Convert and plan; refused messages and unexpected errors become coded answers."""
+        try:
+            plan_request = self._core_request(request)
+            plan_request.cancel = cancel
+            plan_request.progress_callback = feedback
+            return self._run(plan_request)
+        except MessageError as err:
+            self.get_logger().warning(f'{err.code.name}: {err}')
+            return PlanOutcome(err.code, str(err))
+        except Exception as err:   # noqa: BLE001 - the node keeps serving
+            self.get_logger().error(f'FAILURE: unexpected {type(err).__name__}: {err}')
+            return PlanOutcome(ErrorCode.FAILURE,
+                               f'internal error {type(err).__name__}: {err}')
+
+    def _plan_callback(self, request: PlanPath.Request,
+                       response: PlanPath.Response) -> PlanPath.Response:
+        return fill_response(response, self._plan_safely(request), self.joint_names)
+
+    def _goal_callback(self, goal_request: Any) -> GoalResponse:
+        return GoalResponse.ACCEPT
+
+    def _cancel_callback(self, goal_handle: Any) -> CancelResponse:
+        with self._lock:
+            event = self._cancels.get(bytes(goal_handle.goal_id.uuid))
+        if event is not None:
+            event.set()
+        return CancelResponse.ACCEPT
+
+    def _execute_callback(self, goal_handle: Any) -> PlanPathAction.Result:
+        key = bytes(goal_handle.goal_id.uuid)
+        cancel = threading.Event()
+        with self._lock:
+            self._cancels[key] = cancel
+        result = PlanPathAction.Result()
+
+        def feedback(progress: PlanProgress) -> None:
+            msg = PlanPathAction.Feedback()
+            msg.iterations = max(0, int(progress.iterations))
+            msg.best_cost = float(progress.best_cost)
+            msg.elapsed_time = float(progress.elapsed_s)
+            msg.time_to_first_solution = float(progress.time_to_first_solution_s)
+            msg.tree_size = max(0, int(progress.tree_size or 0))
+            goal_handle.publish_feedback(msg)
+
+        try:
+            if goal_handle.is_cancel_requested:
+                cancel.set()
+            outcome = self._plan_safely(goal_handle.request, cancel, feedback)
+        finally:
+            with self._lock:
+                self._cancels.pop(key, None)
+        fill_response(result, outcome, self.joint_names)
+        if outcome.code is ErrorCode.PREEMPTED and goal_handle.is_cancel_requested:
+            goal_handle.canceled()
+        elif outcome.success:
+            goal_handle.succeed()
+        else:
+            goal_handle.abort()
+        return result
+
+    def _reload_callback(self, request: Trigger.Request,
+                         response: Trigger.Response) -> Trigger.Response:
+        try:
+            s = self.pipeline.reload_demonstrations()
+        except HdrrtError as err:
+            response.success, response.message = False, f'{err} (kept the previous ones)'
+            self.get_logger().error(response.message)
+            return response
+        response.success = True
+        response.message = (f'{len(s.trials)} demonstrations ({s.samples} samples: '
+                            f'{", ".join(s.trials)}), B_{s.synergy_dimension} '
+                            f'({100 * s.explained_variance:.1f} % of the variance)')
+        self.get_logger().info(f'reloaded {response.message}')
+        return response
+
+    def cancel_all(self) -> None:
+        """Cancel every running or waiting plan (at shutdown)."""
+        with self._lock:
+            events = list(self._running) + list(self._cancels.values())
+        for event in events:
+            event.set()
+
+
+def main(args: Sequence[str] | None = None) -> int:
+    """Run the planner node until SIGINT/SIGTERM; return the exit code.
+
+    As the recorder: SIGINT/SIGTERM set a flag that ends the spin loop (and
+    cancel running plans); a configuration error ends the process with exit
+    code 1 and a message naming the file or field.
+    """
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    stop = threading.Event()
+
+    def request_stop(signum: int, frame: Any) -> None:
+        stop.set()
+
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, request_stop)
+    node = None
+    executor = None
+    code = 0
+    try:
+        node = PlannerNode()
+        executor = MultiThreadedExecutor(num_threads=4)
+        executor.add_node(node)
+        while not stop.is_set() and rclpy.ok():
+            executor.spin_once(timeout_sec=0.1)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except HdrrtError as err:
+        rclpy.logging.get_logger('planner').fatal(str(err))
+        code = 1
+    finally:
+        if node is not None:
+            node.cancel_all()
+        if executor is not None:
+            executor.shutdown(timeout_sec=5.0)
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code
+
+
+if __name__ == '__main__':
+    sys.exit(main())
