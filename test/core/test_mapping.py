@@ -577,3 +577,102 @@ def test_tool_jacobians_equal_pinocchio(robot):
             ref = pin.computeFrameJacobian(robot.model, data, robot.to_pinocchio(q[k]), frame,
                                            pin.LOCAL_WORLD_ALIGNED)[:, cols]
             assert np.allclose(ours[k], ref, atol=1e-9), (side, k)
+
+
+# --------------------------------------------------------------------------------------------
+# Per-subject hand-frame alignment (issue 3, prototype; default off)
+# --------------------------------------------------------------------------------------------
+
+def _rotated_hands(motion, C, subject='79'):
+    """Return the motion with every hand frame turned by C (H' = H C) and another subject id."""
+    arms = {s: _poses(motion.arms[s].shoulder, motion.arms[s].elbow, motion.arms[s].wrist,
+                      motion.arms[s].hand_rotation @ C[s]) for s in SIDES}
+    return synthetic_motion(arms, trial=f'{subject}_01')
+
+
+def test_hand_alignment_is_identity_by_default_and_round_trips(tmp_path):
+    from hdrrt_ros.core.mapping import hand_alignment  # noqa: F401 (public API)
+    cal = subject62()
+    assert not cal.has_hand_alignment
+    assert all(np.array_equal(cal.hand_alignment[s], np.eye(3)) for s in SIDES)
+    assert 'hand_alignment_rpy' not in cal.to_mapping()['left']   # old files unchanged
+    rpy = {'left': (0.3, -0.2, 1.1), 'right': (-0.4, 0.5, -2.0)}
+    aligned = cal.with_hand_alignment({s: rpy_to_matrix(rpy[s]) for s in SIDES})
+    data = aligned.to_mapping()
+    assert data['format_version'] == 1
+    assert np.allclose(data['left']['hand_alignment_rpy'], rpy['left'])
+    path = tmp_path / 'aligned.yaml'
+    aligned.to_yaml(path)
+    back = Calibration.from_yaml(path)
+    for s in SIDES:
+        assert np.allclose(back.hand_alignment[s], rpy_to_matrix(rpy[s]), atol=1e-12)
+    # one side only: the other is the identity
+    one = dict(cal.to_mapping())
+    one['right'] = dict(one['right'], hand_alignment_rpy=[0.0, 0.0, 0.5])
+    partial = Calibration.from_mapping(one)
+    assert np.array_equal(partial.hand_alignment['left'], np.eye(3))
+    assert np.allclose(partial.hand_alignment['right'], rpy_to_matrix((0.0, 0.0, 0.5)))
+    bad = dict(cal.to_mapping())
+    bad['left'] = dict(bad['left'], hand_alignment_rpy=[0.0, 'x', 0.0])
+    with pytest.raises(CalibrationError, match=r'left\.hand_alignment_rpy'):
+        Calibration.from_mapping(bad, where='subject.yaml')
+    with pytest.raises(CalibrationError, match=r'right\.hand_alignment.*rotation'):
+        cal.with_hand_alignment({'right': np.diag([1.0, 1.0, -1.0])})
+
+
+def test_aligned_hand_frames_map_like_the_reference(robot):
+    from hdrrt_ros.core.mapping import hand_alignment, hand_frame_directions
+    rng = np.random.default_rng(7)
+    params = MappingParams()
+    cal = subject62()
+    q = branch_path(robot, params, n=60, seed=2)
+    reference = robot_made_motion(robot, cal, params, q)
+    # subject "79": the same motion seen through hand frames turned by C (H' = H C)
+    C = {s: rpy_to_matrix(rng.uniform(-1.5, 1.5, 3)) for s in SIDES}
+    other = _rotated_hands(reference, C)
+    ref_dirs = hand_frame_directions([reference], min_elbow_bend_deg=5.0)
+    full = hand_alignment([other], ref_dirs, method='anatomical', min_elbow_bend_deg=5.0)
+    minimal = hand_alignment([other], ref_dirs, method='forearm', min_elbow_bend_deg=5.0)
+    own = hand_frame_directions([other], min_elbow_bend_deg=5.0)
+    for s in SIDES:
+        # R^align takes the subject's hand coordinates to the reference's: here C
+        assert np.allclose(full[s], C[s], atol=1e-9)
+        assert np.allclose(minimal[s] @ own[s].forearm, ref_dirs[s].forearm, atol=1e-12)
+        assert np.allclose(minimal[s].T @ minimal[s], np.eye(3), atol=1e-12)
+    expected = Mapper(robot, cal, params).map_motion(reference)
+    mapper = Mapper(robot, cal.with_hand_alignment(full), params)
+    mapped = mapper.map_motion(other)
+    assert np.max(np.abs(mapped.q - expected.q)) < 1e-9
+    for s in SIDES:
+        # R = R^hand R^alignᵀ R^off
+        assert np.allclose(mapped.targets[s][:, :3, :3],
+                           other.arms[s].hand_rotation @ full[s].T @ params.hand_to_tool(s))
+        assert mapped.report.sides[s].within_tolerance == len(q)
+    # the live path applies the same alignment
+    previous = None
+    for k in range(0, len(q), 10):
+        sample = mapper.map_sample({s: other.arms[s].wrist[k] for s in SIDES},
+                                   {s: other.arms[s].hand_rotation[k] for s in SIDES},
+                                   previous)
+        previous = sample.q
+    assert np.allclose(previous, mapped.q[50], atol=1e-9)
+    # without the alignment the turned frames map elsewhere
+    unaligned = Mapper(robot, cal, params).map_motion(other)
+    assert np.max(np.abs(wrapped(unaligned.q - expected.q))) > 0.1
+
+
+def test_hand_alignment_bad_input():
+    from hdrrt_ros.core.mapping import hand_alignment, hand_frame_directions
+    with pytest.raises(CalibrationError, match='at least one'):
+        hand_frame_directions([])
+    arms = {s: _poses(np.zeros((3, 3)), [[0.0, 0.0, -0.3]] * 3, [[0.0, 0.0, -0.55]] * 3,
+                      np.broadcast_to(np.eye(3), (3, 3, 3))) for s in SIDES}
+    straight = synthetic_motion(arms, trial='62_01')
+    with pytest.raises(CalibrationError, match='bent'):
+        hand_frame_directions([straight])
+    with pytest.raises(CalibrationError, match='subjects'):
+        hand_frame_directions([straight, synthetic_motion(arms, trial='79_01')])
+    with pytest.raises(CalibrationError, match='method'):
+        hand_alignment([straight], {}, method='kabsch')
+    with pytest.raises(CalibrationError, match='reference.left'):
+        hand_alignment([straight], {'left': None}, min_elbow_bend_deg=0.0)
