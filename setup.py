@@ -55,6 +55,8 @@ setup(
             'urdf_gen = hdrrt_ros.tools.urdf_gen:main',
             'hdrrt_replay = hdrrt_ros.tools.replay:main',
             'evaluator = hdrrt_ros.nodes.evaluator_node:main',
+            'planner = hdrrt_ros.nodes.planner_node:main',
+            'dual_arm_demo = hdrrt_ros.tools.dual_arm_demo:main',
         ],
     },
 )

@@ -109,15 +109,21 @@ def request_from_msg(request: Any, joint_names: Sequence[str],
         seed=None if request.seed < 0 else int(request.seed), start_missing_reason=reason)
 
 
-def fill_response(response: Any, outcome: PlanOutcome, joint_names: Sequence[str]) -> Any:
-    """Copy a :class:`PlanOutcome` into a PlanPath response (service or action result)."""
+def fill_response(response: Any, outcome: PlanOutcome, joint_names: Sequence[str],
+                  trajectory: JointTrajectory | None = None) -> Any:
+    """Copy a :class:`PlanOutcome` into a PlanPath response (service or action result).
+
+    ``trajectory`` is the message published on ``~/planned_trajectory`` for this
+    outcome: the response carries the same message (same header stamp), so a
+    client can match the evaluator's HumanLikeness (``trajectory_stamp``) to it.
+    """
     response.error_code.val = int(outcome.code)
     response.message = outcome.message
     response.seed = -1 if outcome.seed is None else int(outcome.seed)
     traj = outcome.trajectory
     if outcome.success and traj is not None:
-        response.trajectory = trajectory_to_msg(joint_names, traj.times, traj.positions,
-                                                traj.velocities, traj.accelerations)
+        response.trajectory = trajectory if trajectory is not None else trajectory_to_msg(
+            joint_names, traj.times, traj.positions, traj.velocities, traj.accelerations)
     m, out = outcome.metrics, response.metrics
     out.planning_time = float(m.planning_time_s)
     out.time_to_first_solution = float(m.time_to_first_solution_s)
@@ -214,8 +220,8 @@ class PlannerNode(Node):
             last = self._last_joint_state
         return request_from_msg(request, self.joint_names, last)
 
-    def _run(self, plan_request: PlanRequest) -> PlanOutcome:
-        """Plan with a cancel event that shutdown can set."""
+    def _run(self, plan_request: PlanRequest) -> tuple[PlanOutcome, JointTrajectory | None]:
+        """Plan with a cancel event that shutdown can set; return the published trajectory."""
         if plan_request.cancel is None:
             plan_request.cancel = threading.Event()
         with self._lock:
@@ -225,19 +231,21 @@ class PlannerNode(Node):
         finally:
             with self._lock:
                 self._running.discard(plan_request.cancel)
+        message = None
         if outcome.success and outcome.trajectory is not None:
             traj = outcome.trajectory
-            self._trajectory_pub.publish(trajectory_to_msg(
+            message = trajectory_to_msg(
                 self.joint_names, traj.times, traj.positions, traj.velocities,
-                traj.accelerations, stamp=self.get_clock().now().to_msg()))
+                traj.accelerations, stamp=self.get_clock().now().to_msg())
+            self._trajectory_pub.publish(message)
         if outcome.success:
             self.get_logger().info(f'SUCCESS: {outcome.message}')
         else:
             self.get_logger().warning(f'{outcome.code.name}: {outcome.message}')
-        return outcome
+        return outcome, message
 
     def _plan_safely(self, request: Any, cancel: threading.Event | None = None,
-                     feedback: Any = None) -> PlanOutcome:
+                     feedback: Any = None) -> tuple[PlanOutcome, JointTrajectory | None]:
         """Convert and plan; refused messages and unexpected errors become coded answers."""
         try:
             plan_request = self._core_request(request)
@@ -246,15 +254,16 @@ class PlannerNode(Node):
             return self._run(plan_request)
         except MessageError as err:
             self.get_logger().warning(f'{err.code.name}: {err}')
-            return PlanOutcome(err.code, str(err))
+            return PlanOutcome(err.code, str(err)), None
         except Exception as err:   # noqa: BLE001 - the node keeps serving
             self.get_logger().error(f'FAILURE: unexpected {type(err).__name__}: {err}')
             return PlanOutcome(ErrorCode.FAILURE,
-                               f'internal error {type(err).__name__}: {err}')
+                               f'internal error {type(err).__name__}: {err}'), None
 
     def _plan_callback(self, request: PlanPath.Request,
                        response: PlanPath.Response) -> PlanPath.Response:
-        return fill_response(response, self._plan_safely(request), self.joint_names)
+        outcome, message = self._plan_safely(request)
+        return fill_response(response, outcome, self.joint_names, message)
 
     def _goal_callback(self, goal_request: Any) -> GoalResponse:
         return GoalResponse.ACCEPT
@@ -285,11 +294,11 @@ class PlannerNode(Node):
         try:
             if goal_handle.is_cancel_requested:
                 cancel.set()
-            outcome = self._plan_safely(goal_handle.request, cancel, feedback)
+            outcome, message = self._plan_safely(goal_handle.request, cancel, feedback)
         finally:
             with self._lock:
                 self._cancels.pop(key, None)
-        fill_response(result, outcome, self.joint_names)
+        fill_response(result, outcome, self.joint_names, message)
         if outcome.code is ErrorCode.PREEMPTED and goal_handle.is_cancel_requested:
             goal_handle.canceled()
         elif outcome.success:
