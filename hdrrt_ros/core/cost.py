@@ -86,6 +86,7 @@ class MotionBatch:
     step: np.ndarray | None = None            # piece length of each motion
     pieces: np.ndarray | None = None          # number of pieces of each motion
     easy: np.ndarray | None = None            # every piece certified by its ends already
+    piece_bound: np.ndarray | None = None     # (m, n_groups) bounds L_g of one piece
 
 
 @dataclass(frozen=True)
@@ -136,8 +137,13 @@ class MotionCost:
         self._w_p, self._w_i, self._w_d = (float(w) for w in self._w)
         self._fractions: dict[int, np.ndarray] = {}   # p ↦ (j / p), j = 0 … p, as a column
         self.scene_points = 0   # number of configurations sent to the scene
-        bound = getattr(field.scene, 'displacement_bound', None) if field is not None else None
+        scene = field.scene if field is not None else None
+        bound = getattr(scene, 'displacement_bound', None)
         self._bound = float(bound) if certify and bound is not None else None
+        # per-group, direction-dependent bounds when the scene offers them
+        motion_bounds = getattr(scene, 'motion_bounds', None)
+        self._motion_bounds = motion_bounds if self._bound is not None and callable(
+            motion_bounds) else None
 
     @classmethod
     def with_straight_motion_weights(cls, field: PotentialField,
@@ -213,19 +219,24 @@ class MotionCost:
         np.abs(v[1:] - v[:-1], out=dv[:-1])
         dv[ends - 1] = 0.0
         comp[:, 2] = np.add.reduceat(dv, offsets)
-        clearance = evaluation.clearance
-        certifiable = self._bound is not None and clearance is not None
+        clearance, piece_bound = self._clearance_and_bounds(evaluation, delta, pieces)
+        certifiable = clearance is not None
         easy = None
         if certifiable:
-            # motions whose every piece (k, k + 1) passes c_k + c_{k+1} > K h at
-            # once; the pair (ends − 1, ends) straddles two motions and is ignored
+            # motions whose every piece (k, k + 1) passes c_k + c_{k+1} > L (per
+            # group) at once; the pair (ends − 1, ends) straddles two motions and
+            # is ignored
             piece_ok = np.empty(points.shape[0], dtype=bool)
-            np.greater(clearance[:-1] + clearance[1:], self._bound * step[owner[:-1]],
-                       out=piece_ok[:-1])
+            if piece_bound is None:
+                np.greater(clearance[:-1] + clearance[1:], self._bound * step[owner[:-1]],
+                           out=piece_ok[:-1])
+            else:
+                piece_ok[:-1] = (clearance[:-1] + clearance[1:]
+                                 > piece_bound[owner[:-1]]).all(axis=1)
             piece_ok[ends - 1] = True
             easy = np.logical_and.reduceat(piece_ok, offsets)
         batch = MotionBatch(comp, comp @ self._w, valid, not certifiable, points,
-                            clearance if certifiable else None, offsets, step, pieces, easy)
+                            clearance, offsets, step, pieces, easy, piece_bound)
         if certifiable and certify:
             self.certify(batch, np.arange(m))
             return MotionBatch(comp, batch.cost, valid, True)
@@ -251,17 +262,33 @@ class MotionCost:
         c_d = float(np.abs(v[1:] - v[:-1]).sum())
         comp = np.array([[length, c_i, c_d]])
         cost = np.array([self._w_p * length + self._w_i * c_i + self._w_d * c_d])
-        clearance = evaluation.clearance
-        certifiable = self._bound is not None and clearance is not None
+        clearance, piece_bound = self._clearance_and_bounds(evaluation, delta[None],
+                                                            np.array([p]))
+        certifiable = clearance is not None
         if certifiable and certify:
-            # certified at once when every piece passes c_a + c_b > K h
-            if valid and not (clearance[:-1] + clearance[1:] > self._bound * step).all():
-                valid = not self._uncertified(points, clearance, np.arange(p),
-                                              np.full(p, step)).any()
+            # certified at once when every piece passes c_a + c_b > K h (per group)
+            bound = self._bound * step if piece_bound is None else piece_bound[0]
+            if valid and not (clearance[:-1] + clearance[1:] > bound).all():
+                valid = not self._uncertified(
+                    points, clearance, np.arange(p), np.full(p, step),
+                    None if piece_bound is None else piece_bound.repeat(p, axis=0)).any()
             return MotionBatch(comp, cost, np.array([valid]), True)
         return MotionBatch(comp, cost, np.array([valid]), not certifiable, points,
-                           clearance if certifiable else None,
-                           np.zeros(1, dtype=np.intp), np.array([step]), np.array([p]))
+                           clearance, np.zeros(1, dtype=np.intp), np.array([step]),
+                           np.array([p]), None, piece_bound)
+
+    def _clearance_and_bounds(self, evaluation, delta: np.ndarray, pieces: np.ndarray):
+        """Clearances of the points and the bound L of one piece of each motion.
+
+        Returns ``(None, None)`` when motions cannot be certified, ``(c (P,),
+        None)`` with the scalar bound K h, or ``(c (P, G), L (m, G))`` with the
+        scene's per-group bounds L_g(Δq)/p of a piece.
+        """
+        if self._bound is None or evaluation.clearance is None:
+            return None, None
+        if self._motion_bounds is None or evaluation.group_clearance is None:
+            return evaluation.clearance, None
+        return evaluation.group_clearance, self._motion_bounds(delta) / pieces[:, None]
 
     def certify(self, batch: MotionBatch, which: np.ndarray) -> np.ndarray:
         """Certify the pieces of the motions ``which`` of a batch; return their validity.
@@ -280,36 +307,46 @@ class MotionCost:
             first = n_pieces.cumsum() - n_pieces
             motion = np.arange(todo.size).repeat(n_pieces)
             a = batch.offsets[todo][motion] + (np.arange(motion.size) - first[motion])
-            failed = self._uncertified(batch.points, batch.clearance, a,
-                                       batch.step[todo][motion])
+            failed = self._uncertified(
+                batch.points, batch.clearance, a, batch.step[todo][motion],
+                None if batch.piece_bound is None else batch.piece_bound[todo][motion])
             if failed.any():
                 batch.valid[todo[np.unique(motion[failed])]] = False
         return batch.valid[which]
 
     def _uncertified(self, points: np.ndarray, clearance: np.ndarray, a: np.ndarray,
-                     h: np.ndarray) -> np.ndarray:
+                     h: np.ndarray, piece_bound: np.ndarray | None = None) -> np.ndarray:
         """Pieces (points[a], points[a + 1]) between free points that cannot be certified.
 
-        A piece of length h is certified free when c_a + c_b > K h. Others are
-        split, in one batched scene query per round, into sub-pieces short
-        enough to be certified by their ends' clearances
-        (h' ≈ (c_a + c_b) / 2K, at least δ/64), until every sub-piece is
-        certified or found in collision; a sub-piece still uncertain at
-        δ/64 is reported as failed (conservative).
+        A piece of length h is certified free when c_a + c_b > K h, or, with
+        the scene's per-group bounds L_g of the piece (``piece_bound``, shape
+        (len(a), G), clearances (P, G)), when c_a,g + c_b,g > L_g for every
+        group g: d_g(q(s)) ≥ max(c_a,g − s L_g, c_b,g − (1 − s) L_g) > 0 on the
+        whole piece. Others are split, in one batched scene query per round,
+        into sub-pieces short enough to be certified by their ends'
+        clearances (n ≈ max_g 2 L_g / (c_a,g + c_b,g), sub-pieces of at least
+        δ/64), until every sub-piece is certified or found in collision; a
+        sub-piece still uncertain at δ/64 is reported as failed (conservative).
         """
-        bound = self._bound
-        unsure = clearance[a] + clearance[a + 1] <= bound * h
+        if piece_bound is None:
+            clearance = clearance[:, None]
+            piece_bound = self._bound * h[:, None]
+            grouped = False
+        else:
+            grouped = True
+        unsure = (clearance[a] + clearance[a + 1] <= piece_bound).any(axis=1)
         failed = np.zeros(a.size, dtype=bool)
         if not unsure.any():
             return failed
         piece = unsure.nonzero()[0]
         qa, qb = points[a[piece]], points[a[piece] + 1]
-        ca, cb, hh = clearance[a[piece]], clearance[a[piece] + 1], h[piece]
+        ca, cb = clearance[a[piece]], clearance[a[piece] + 1]
+        hh, bb = h[piece], piece_bound[piece]
         min_h = self.resolution / 64.0
         while piece.size:
             # number of sub-pieces: enough for the ends' clearances, at most down to δ/64
-            target = np.maximum(0.5 * (ca + cb) / bound, min_h)
-            n_sub = np.minimum(np.ceil(hh / target), np.ceil(hh / min_h)).astype(np.intp)
+            need = (2.0 * bb / np.maximum(ca + cb, 1e-300)).max(axis=1)
+            n_sub = np.minimum(np.ceil(need), np.ceil(hh / min_h)).astype(np.intp)
             n_sub = np.maximum(n_sub, 2)
             owner = np.arange(piece.size).repeat(n_sub + 1)
             first = (n_sub + 1).cumsum() - (n_sub + 1)
@@ -320,8 +357,8 @@ class MotionCost:
             self.scene_points += int(inner.sum())
             ok_p = np.ones(owner.size, dtype=bool)
             ok_p[inner] = sq.valid                      # inside the limits: convex box
-            clear = np.empty(owner.size)
-            clear[inner] = sq.clearance
+            clear = np.empty((owner.size, ca.shape[1]))
+            clear[inner] = sq.group_clearance if grouped else sq.clearance[:, None]
             ends = first + n_sub
             clear[first], clear[ends] = ca, cb
             hit = ~np.logical_and.reduceat(ok_p, first)
@@ -331,14 +368,15 @@ class MotionCost:
             is_start[ends] = False
             sub_a = is_start.nonzero()[0]
             sub_h = (hh / n_sub)[owner[sub_a]]
-            open_ = ~hit[owner[sub_a]] & (clear[sub_a] + clear[sub_a + 1] <= bound * sub_h)
+            sub_b = (bb / n_sub[:, None])[owner[sub_a]]
+            open_ = ~hit[owner[sub_a]] & (clear[sub_a] + clear[sub_a + 1] <= sub_b).any(axis=1)
             too_fine = open_ & (sub_h <= min_h * (1 + 1e-9))
             failed[piece[owner[sub_a[too_fine]]]] = True
             open_ &= ~too_fine & ~failed[piece[owner[sub_a]]]
             sub = sub_a[open_]
             piece = piece[owner[sub]]
             qa, qb = pts[sub], pts[sub + 1]
-            ca, cb, hh = clear[sub], clear[sub + 1], sub_h[open_]
+            ca, cb, hh, bb = clear[sub], clear[sub + 1], sub_h[open_], sub_b[open_]
         return failed
 
     def path(self, path: np.ndarray) -> PathCost:

@@ -189,6 +189,23 @@ class DualArmScene:
         self.point_displacement_bound = max(k_arm.values())
         # a left–right pair: |Δd| ≤ K_L‖Δq_L‖ + K_R‖Δq_R‖ ≤ √(K_L² + K_R²) ‖Δq‖ (Cauchy–Schwarz)
         self.displacement_bound = float(np.hypot(k_arm['left'], k_arm['right']))
+        # per-joint reach r_k in the order of q, for motion_bounds: a (12, 2) matrix
+        # whose columns give Σ_k r_k |Δq_k| over the left and over the right arm
+        reach_cols = np.zeros((12, 2))
+        for c, side in enumerate(SIDES):
+            idx = [i for i, n in enumerate(r.joint_names) if n.startswith(side + '_')]
+            reach_cols[idx, c] = reach[side]
+        self._reach_cols = reach_cols
+        # which bound each group column takes: 0 left, 1 right, 2 left + right, 3 max
+        kinds = []
+        for g in self._active:
+            if g.name == 'arms':
+                kinds.append(2)
+            elif g.name == 'self':
+                kinds.append(3)
+            else:
+                kinds.append(SIDES.index(g.name.split(':', 1)[0]))
+        self._bound_kinds = np.array(kinds, dtype=np.intp)
 
     # -- construction helpers ------------------------------------------------------
     def _check_static(self, groups: dict) -> None:
@@ -331,7 +348,41 @@ class DualArmScene:
         np.maximum(d, 0.0, out=d)
         arms = d[:, self._col_arms] if self._col_arms is not None else np.full(len(d), np.inf)
         obstacles = d[:, self._col_obstacles] if self.n_obstacles else np.zeros((len(d), 2, 0))
-        return SceneQuery(valid, arms, obstacles, np.maximum(low, 0.0))
+        return SceneQuery(valid, arms, obstacles, np.maximum(low, 0.0), d)
+
+    def motion_bounds(self, delta: np.ndarray) -> np.ndarray:
+        r"""Bound how much each group distance changes along straight motions, (m, n_groups).
+
+        For the motion q → q + Δq and every s ∈ [0, 1],
+        |d_g(q + sΔq) − d_g(q)| ≤ s L_g(Δq), where d_g is the minimum distance of
+        group g (the columns of :meth:`group_distances` and of
+        ``SceneQuery.group_clearance``) and, with the per-joint reach r_k of
+        :meth:`arm_reach_bounds`,
+
+        .. math::
+
+            K_A(Δq) = \sum_{k \in A} r_k |Δq_k|, \qquad
+            L_g = \begin{cases} K_L + K_R & \text{left–right pairs}\\
+                  \max(K_L, K_R) & \text{self pairs (one arm each)}\\
+                  K_A & \text{arm } A \text{ – obstacle} \end{cases}
+
+        Each bound is at most :attr:`displacement_bound`·‖Δq‖ (Cauchy–Schwarz)
+        and usually much smaller: it uses the motion's direction and only the
+        joints that move the group's bodies.
+
+        Parameters
+        ----------
+        delta : ndarray of shape (m, 12)
+            Motion vectors Δq [rad], in the order of the robot's joint names.
+
+        Returns
+        -------
+        ndarray of shape (m, n_groups)
+            L_g(Δq) [m].
+        """
+        k = np.abs(delta) @ self._reach_cols                      # (m, 2): K_L, K_R
+        table = np.column_stack([k, k.sum(axis=1), k.max(axis=1)])
+        return table[:, self._bound_kinds]
 
     def gradient(self, q: np.ndarray) -> SceneGradient:
         """Gradients ∂d/∂q of d(L_q, R_q) and d(A_q, O_j) at one configuration q (12,).

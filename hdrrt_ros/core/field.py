@@ -57,11 +57,15 @@ class FieldEvaluation:
         Whether each configuration is collision-free (scene only).
     clearance : ndarray of shape (m,) or None
         The scene's minimum distance over its collision pairs [m].
+    group_clearance : ndarray of shape (m, n_groups) or None
+        The scene's minimum distance per group of collision pairs [m], when
+        it reports them (:attr:`SceneQuery.group_clearance`).
     """
 
     value: np.ndarray
     valid: np.ndarray
     clearance: np.ndarray | None = None
+    group_clearance: np.ndarray | None = None
 
 
 def _check_demonstrations(demonstrations: Sequence[np.ndarray], n: int) -> list[np.ndarray]:
@@ -268,7 +272,7 @@ class PotentialField:
             q = np.atleast_2d(np.asarray(q, dtype=float))
         sq = self.scene.query(q)
         return FieldEvaluation(self._goal_and_paths(q) + self._repulsive(sq), sq.valid,
-                               sq.clearance)
+                               sq.clearance, sq.group_clearance)
 
     def value(self, q: np.ndarray) -> np.ndarray | float:
         """V(q) for one configuration (n,) → float, or a batch (m, n) → (m,)."""

@@ -39,12 +39,17 @@ class SceneQuery:
         Minimum distance over every collision pair checked [m] (0 in
         contact); with the scene's ``displacement_bound`` it certifies whole
         motions (see :class:`~hdrrt_ros.core.cost.MotionCost`).
+    group_clearance : ndarray of shape (m, n_groups) or None
+        Minimum distance of each group of collision pairs [m] (0 in contact),
+        for scenes that also offer ``motion_bounds`` (per-group bounds that
+        certify motions more tightly than one ``displacement_bound``).
     """
 
     valid: np.ndarray
     arms: np.ndarray | None
     obstacles: np.ndarray
     clearance: np.ndarray | None = None
+    group_clearance: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -76,6 +81,9 @@ class Scene(Protocol):
     #: motion, |Δd| ≤ K ‖Δq‖; for two arms moving together it bounds their
     #: relative motion. None if unknown.
     displacement_bound: float | None
+    # Optional: ``motion_bounds(delta)`` → (m, n_groups) bounds L_g(Δq) with
+    # |d_g(q + sΔq) − d_g(q)| ≤ s L_g(Δq) for s ∈ [0, 1], one per column of
+    # ``SceneQuery.group_clearance`` (see DualArmScene.motion_bounds).
 
     def query(self, q: np.ndarray) -> SceneQuery:
         """Check validity and compute distances for configurations of shape (m, n)."""

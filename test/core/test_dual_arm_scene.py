@@ -306,3 +306,48 @@ def test_scene_file_start_goal_and_other_shapes(tmp_path, scene):
     # the floor plane 0.9 m below the waist: the hanging hands are above it
     assert 0.0 < sq.obstacles[0, 0, 1] < 0.6
     assert isinstance(load_scene(path, scene.robot)[0], DualArmScene)
+
+
+def test_motion_bounds_hold_per_group_and_are_tighter(scene):
+    """|d_g(q + sΔq) − d_g(q)| ≤ s L_g(Δq) for every group, and L_g ≤ K ‖Δq‖."""
+    rng = np.random.default_rng(21)
+    q = rng.uniform(-np.pi, np.pi, (30, 12))
+    dq = rng.normal(size=(30, 12))
+    dq *= rng.uniform(1e-3, 0.3, (30, 1)) / np.linalg.norm(dq, axis=1, keepdims=True)
+    bounds = scene.motion_bounds(dq)
+    assert bounds.shape == (30, len(scene.group_names)) and np.all(bounds >= 0.0)
+    norm = np.linalg.norm(dq, axis=1)
+    assert np.all(bounds <= scene.displacement_bound * norm[:, None] + 1e-12)
+    assert np.median(bounds.max(axis=1) / (scene.displacement_bound * norm)) < 0.8
+    s = np.linspace(0.0, 1.0, 6)[1:]
+    d0 = np.maximum(scene.group_distances(q), 0.0)
+    for k in s:
+        dk = np.maximum(scene.group_distances(q + k * dq), 0.0)
+        assert np.all(np.abs(dk - d0) <= k * bounds + 1e-9)
+    # a motion of the right arm only cannot move the left arm's obstacle distances
+    right = np.zeros((1, 12))
+    right[0, 6:] = 0.1
+    b = scene.motion_bounds(right)[0]
+    names = scene.group_names
+    assert b[names.index('left:table')] == 0.0 and b[names.index('right:table')] > 0.0
+
+
+def test_certified_motions_are_free_when_checked_densely(task):
+    """Certification with the per-group bounds stays sound (dense re-check at δ/100)."""
+    from hdrrt_ros.core.cost import MotionCost
+
+    scene = task.scene
+    cs = scene.robot.configuration_space()
+    field = PotentialField([np.vstack([task.q_start, task.q_goal])], task.q_goal, scene)
+    cost = MotionCost(field, cs, resolution=0.1)
+    assert cost._motion_bounds is not None
+    rng = np.random.default_rng(5)
+    a = task.q_start + rng.normal(0.0, 0.3, (40, 12))
+    b = a + rng.normal(0.0, 0.15, (40, 12))
+    valid = cost.motions(a, b).valid
+    lazy = cost.motions(a, b, certify=False)
+    assert np.array_equal(cost.certify(lazy, np.arange(40)), valid)
+    assert 3 <= valid.sum() < 40
+    s = np.linspace(0.0, 1.0, 101)
+    for i in np.flatnonzero(valid):
+        assert scene.query(a[i] + s[:, None] * (b[i] - a[i])).valid.all()
