@@ -147,6 +147,12 @@ class Polylines:
         self._inv_dd_col = self.inv_dd[:, None]
         self._dd_col = self.dd[:, None]
         self._aa_col = self.aa[:, None]
+        # points per block of the distance matrix: OpenBLAS runs a product of
+        # n_segments·m·n multiply-adds above ~10⁶ on every core, and on a busy
+        # machine its threads' synchronisation costs 10–100× the product itself
+        # (measured: 920 segments × 100 points 12 ms vs 24 µs for 64 points);
+        # blocks of at most 2¹⁹ multiply-adds stay single-threaded and in cache
+        self.block = max(8, (1 << 19) // max(1, self.seg_a.shape[0] * self.seg_a.shape[1]))
 
     def _squared(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Squared distances (n_segments, m) from q (m, n) to every segment, and t."""
@@ -190,8 +196,17 @@ class Polylines:
         return d, closest
 
     def distances_by_path(self, q: np.ndarray) -> np.ndarray:
-        """Return d(q, P_i) as an array of shape (n_paths, m) (the field's layout)."""
-        return self._path_minimum(self._squared(q)[0])
+        """Return d(q, P_i) as an array of shape (n_paths, m) (the field's layout).
+
+        Computed in blocks of :attr:`block` configurations (see ``__init__``).
+        """
+        m, block = q.shape[0], self.block
+        if m <= block:
+            return self._path_minimum(self._squared(q)[0])
+        out = np.empty((self.n_paths, m))
+        for s in range(0, m, block):
+            out[:, s:s + block] = self._path_minimum(self._squared(q[s:s + block])[0])
+        return out
 
     def _path_minimum(self, sq: np.ndarray) -> np.ndarray:
         """Square root of the minimum over each path's segments, (n_paths, m)."""

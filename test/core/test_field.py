@@ -100,3 +100,12 @@ def test_bad_demonstrations_are_rejected(conceptual):
         PotentialField([bad], np.zeros(2), scene)
     with pytest.raises(InvalidProblemError, match='q_goal'):
         PotentialField([np.zeros((5, 2))], np.zeros(3), scene)
+
+
+def test_blocked_distances_equal_one_block(rng):
+    """distances_by_path in blocks (the BLAS-threading guard) equals the one-shot result."""
+    paths = [np.cumsum(rng.normal(size=(300, 12)) * 0.05, axis=0) for _ in range(4)]
+    poly = Polylines(paths)
+    assert poly.block < 100
+    q = rng.normal(size=(5 * poly.block + 3, 12)) * 0.5
+    np.testing.assert_allclose(poly.distances_by_path(q), poly.distances(q).T, atol=1e-12)
