@@ -1,6 +1,7 @@
 # hdrrt_ros: set-up, build, demo and tests from a fresh clone.
 #
-#   make demo    venv + colcon build, then the conceptual example
+#   make demo    venv + colcon build, then the dual-arm demo (planner and
+#                evaluator nodes on the assembly task) and the conceptual example
 #   make test    venv + colcon build, then colcon test (pytest + ament linters)
 #
 # Needs python3 (with venv, pip and its C headers), git, make, and cmake with a
@@ -55,7 +56,8 @@ COLCON_TEST_ARGS := $(COLCON_BASE_PATHS) --packages-select hdrrt_ros \
 	--return-code-on-test-failure \
 	--event-handlers console_direct+ --pytest-args ' -q' ' --durations=5'
 
-# Arguments of the console script run by `make demo`.
+# Arguments of the console scripts run by `make demo`.
+DUAL_ARM_DEMO_ARGS ?=
 DEMO_ARGS ?= demo
 
 .PHONY: venv build demo test clean distclean constraints
@@ -106,15 +108,20 @@ $(BUILD_STAMP): $(VENV_STAMP) $(BUILD_INPUTS)
 	$(RUN) "$(COLCON)" build $(COLCON_BUILD_ARGS)
 	@touch $@
 
-# Runs the console script from the install space exactly as
-# `ros2 run hdrrt_ros conceptual demo` does: environment from
-# install/setup.bash, executable found through the ament index.
+# Runs the console scripts from the install space exactly as
+# `ros2 run hdrrt_ros dual_arm_demo` and `ros2 run hdrrt_ros conceptual demo`
+# do: environment from install/setup.bash, executables found through the
+# ament index. First the main job (planner and evaluator nodes plan and score
+# the dual-arm assembly task), then a short run of the conceptual example.
 demo: $(BUILD_STAMP)
 	@. install/setup.bash; \
 	prefix=$$("$(VPY)" -c 'from ament_index_python.packages import get_package_prefix; print(get_package_prefix("hdrrt_ros"))'); \
-	exe="$$prefix/lib/hdrrt_ros/conceptual"; \
-	echo "+ $$exe $(DEMO_ARGS)"; \
-	exec "$$exe" $(DEMO_ARGS)
+	rc=0; \
+	echo "+ $$prefix/lib/hdrrt_ros/dual_arm_demo $(DUAL_ARM_DEMO_ARGS)"; \
+	"$$prefix/lib/hdrrt_ros/dual_arm_demo" $(DUAL_ARM_DEMO_ARGS) || rc=$$?; \
+	echo; echo "+ $$prefix/lib/hdrrt_ros/conceptual $(DEMO_ARGS)"; \
+	"$$prefix/lib/hdrrt_ros/conceptual" $(DEMO_ARGS) || rc=$$?; \
+	exit $$rc
 
 # colcon test hides pytest's exit status behind --return-code-on-test-failure;
 # test-result then lists every failure. Both run; the first failure wins. A
