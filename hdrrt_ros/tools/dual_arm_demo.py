@@ -8,7 +8,8 @@ budgets; the paper's 100 s / 10 s belong to the benchmark), lets the
 evaluator score each planned trajectory (its ``~/human_likeness`` topic, fed
 by the planner's ``~/planned_trajectory``, and its ``~/evaluate`` service),
 prints a table, writes pictures (stick-figure snapshots of the paths like
-Fig. 6 of [1], joint trajectories) and shuts everything down.
+Fig. 6 of [1], joint trajectories), the received trajectories
+(``trajectories.npz``) and shuts everything down.
 
 Usage::
 
@@ -245,14 +246,20 @@ def run(args: argparse.Namespace) -> int:
         _log('')
         for line in _table(results):
             _log(line)
-        paths, timed = {}, {}
-        for r in results:
+        paths, timed, arrays = {}, {}, {}
+        for i, r in enumerate(results):
             if r.trajectory is None:
                 continue
             times, positions = path_from_trajectory(r.trajectory, names)
             velocities = np.array([p.velocities for p in r.trajectory.points])
             paths[r.case.label] = positions
             timed[r.case.label] = (times, positions, velocities)
+            arrays.update({f'case{i}_times': times, f'case{i}_positions': positions,
+                           f'case{i}_velocities': velocities,
+                           f'case{i}_q_p': np.array([r.q_p_service, r.q_p_topic])})
+        # the planned trajectories as received, for checks outside this tool
+        np.savez(out / 'trajectories.npz', joint_names=np.array(names),
+                 labels=np.array([r.case.label for r in results]), **arrays)
         if paths:
             table = next((o for o in task.scene.obstacles if o.name == 'table'), None)
             boxes = [] if table is None or table.kind != 'box' else \
