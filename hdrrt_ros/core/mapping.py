@@ -100,6 +100,24 @@ point; ``pan_roll`` only offsets θ_1), and none of 58 directions over the
 sphere nor 16 within 24° of the shipped one (offsets re-optimised for each)
 had fewer violations.
 
+Per-subject hand alignment (prototype, off by default)
+------------------------------------------------------
+The CMU hand frames sit differently on the hands of subjects 62 and 79: the
+mean forearm direction in the hand frame is 86° (left) and 53° (right) apart,
+5–13° (median) spread within a subject, and nearly all of it is a turn about
+the elbow flexion axis (after the minimal forearm rotation the flexion axes
+agree within 7.6° and 0.8°). :attr:`Calibration.hand_alignment` (identity by
+default) maps a subject's hand frame onto a reference one,
+R = R^hand R^alignᵀ R^off; :func:`hand_alignment` computes it. With subject
+79 aligned onto 62 (``'forearm'``) and offsets re-chosen by the rule of item 3
+(tool axis (−0.940, 0.186, −0.286) left, (0.013, −0.113, 0.993) right in the
+reference hand frame), every bar still holds on the 18 trials (all samples
+within tolerance, no unreachable sample, branch switch or discontinuous step;
+26 and 93 continuity-bar violations, worst 1.79 times the bar,
+|sin θ_5| ≥ 0.51 and 0.25) and 36–100 % of each task trial lies inside the
+free-movement box (22–70 % without). The shipped offsets, bags and cells do
+not use it.
+
 References
 ----------
 [1] N. García, R. Suárez, J. Rosell, "Motion planning by demonstration with
