@@ -2,14 +2,19 @@
 
 Every job runs in a fresh process (``spawn``, one task per child): OMPL
 accepts a seed only before a process first draws random numbers, and fresh
-processes keep runs independent. Jobs are spread over the available cores.
+processes keep runs independent. Jobs are spread over the available cores,
+or over a Ray cluster (``ray_address``; each task in a fresh Ray worker,
+``max_calls=1``). Finished records can be appended to a JSON-lines file as
+they arrive (:func:`append_jsonl`), so an interrupted benchmark resumes from
+it (:func:`read_jsonl`).
 """
 
 from __future__ import annotations
 
 import concurrent.futures as cf
 import csv
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, field, fields
+import json
 import math
 import multiprocessing as mp
 import os
@@ -19,17 +24,32 @@ from typing import Any, Callable, Iterable, Sequence
 
 import numpy as np
 
+from ..core.errors import HdrrtError
 from ..core.metrics import joint_movement, path_length, unit_cost
 from ..core.planners.base import PlanResult
 from ..scenarios.loader import resample_polyline
 
-__all__ = ['RunRecord', 'record_from_result', 'dense_path_valid', 'run_jobs', 'summarise',
-           'write_csv', 'markdown_table', 'fmt_stat']
+__all__ = ['RunRecord', 'RunsError', 'record_from_result', 'dense_path_valid', 'run_jobs',
+           'summarise', 'write_csv', 'append_jsonl', 'write_jsonl', 'read_jsonl', 'markdown_table',
+           'fmt_stat', 'COLUMNS']
+
+
+class RunsError(HdrrtError):
+    """A run file cannot be read, or the Ray backend cannot be used."""
 
 
 @dataclass(frozen=True)
 class RunRecord:
-    """Metrics of one planning run (one CSV row)."""
+    """Metrics of one planning run (one CSV row).
+
+    The fields after ``message`` have defaults (the Table I tool leaves
+    them): ``space``/``dimension`` of the planning space, ``human_likeness``
+    Q_P of Eq. (13) of [1] and ``outside_box`` the share of the path length
+    outside B(⁰S_G), ``planner_cost`` the c_P the planner reported (``cost``
+    may be a re-evaluation with a common objective), ``error_code`` the
+    pipeline's answer, ``progress`` the (time [s], iterations, best cost)
+    samples of the anytime profile (JSON only, not a CSV column).
+    """
 
     case: str
     run: int
@@ -51,6 +71,18 @@ class RunRecord:
     waypoints: int
     dense_valid: bool
     message: str
+    space: str = ''
+    dimension: int = 0
+    human_likeness: float = math.nan
+    outside_box: float = math.nan
+    planner_cost: float = math.nan
+    error_code: str = ''
+    progress: tuple = field(default=(), compare=True)
+
+    @property
+    def key(self) -> tuple[str, int]:
+        """Return ``(case, run)``, the identity of a run in a resumable benchmark."""
+        return self.case, self.run
 
 
 def record_from_result(case: str, run: int, result: PlanResult,
@@ -84,8 +116,17 @@ def dense_path_valid(path: np.ndarray, states_valid: Callable[[np.ndarray], np.n
     return bool(np.all(states_valid(resample_polyline(np.asarray(path, dtype=float), step))))
 
 
+def _describe(record: Any, done: int, total: int) -> str:
+    r = record
+    return (f'[{done}/{total}] {r.case} run {r.run}: {r.status} '
+            f'{r.planning_time_s:.2f} s')
+
+
 def run_jobs(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *,
-             processes: int | None = None, progress: bool = True) -> list[RunRecord]:
+             processes: int | None = None, progress: bool = True,
+             on_record: Callable[[RunRecord], None] | None = None,
+             ray_address: str | None = None,
+             timeout_s: float | None = None) -> list[RunRecord]:
     """Run ``worker(job)`` for every job, each in a fresh process.
 
     Parameters
@@ -95,23 +136,103 @@ def run_jobs(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *,
     jobs : sequence
         Picklable job descriptions.
     processes : int, optional
-        Parallel processes; all cores by default.
+        Parallel processes; all cores by default. With Ray: the CPUs of the
+        local instance started for ``ray_address='local'``.
     progress : bool
         Print ``[done/total]`` lines on stderr.
+    on_record : callable, optional
+        Called in this process with each record as soon as it arrives (e.g.
+        :func:`append_jsonl`, so that an interrupted run can resume).
+    ray_address : str, optional
+        Run the jobs as Ray tasks instead (``ray.init(address=...)``;
+        ``'local'`` starts a local instance): the same ``worker``, one task
+        per job, each in a fresh worker process (``max_calls=1``).
+    timeout_s : float, optional
+        Give up (:class:`RunsError`) when no job finished for this long [s].
+
+    Returns
+    -------
+    list of RunRecord
+        In the order of ``jobs``.
+
+    Notes
+    -----
+    On Ctrl-C (or a worker exception) the jobs not started are cancelled;
+    the records already passed to ``on_record`` are kept.
     """
+    if ray_address is not None:
+        return _run_jobs_ray(worker, jobs, ray_address, processes=processes,
+                             progress=progress, on_record=on_record, timeout_s=timeout_s)
     processes = processes or os.cpu_count() or 1
     ctx = mp.get_context('spawn')
     records: list[RunRecord | None] = [None] * len(jobs)
-    with cf.ProcessPoolExecutor(max_workers=processes, mp_context=ctx,
-                                max_tasks_per_child=1) as pool:
+    pool = cf.ProcessPoolExecutor(max_workers=processes, mp_context=ctx,
+                                  max_tasks_per_child=1)
+    try:
         futures = {pool.submit(worker, job): i for i, job in enumerate(jobs)}
-        for done, fut in enumerate(cf.as_completed(futures), start=1):
-            i = futures[fut]
-            records[i] = fut.result()
-            if progress:
-                r = records[i]
-                print(f'[{done}/{len(jobs)}] {r.case} run {r.run}: {r.status} '
-                      f'{r.planning_time_s:.2f} s', file=sys.stderr, flush=True)
+        try:
+            finished = enumerate(cf.as_completed(futures, timeout=timeout_s), start=1)
+            for done, fut in finished:
+                i = futures[fut]
+                records[i] = fut.result()
+                if on_record is not None:
+                    on_record(records[i])
+                if progress:
+                    print(_describe(records[i], done, len(jobs)), file=sys.stderr,
+                          flush=True)
+        except cf.TimeoutError as err:
+            raise RunsError(f'run_jobs: no job finished within {timeout_s} s') from err
+    except BaseException:
+        pool.shutdown(wait=False, cancel_futures=True)
+        raise
+    pool.shutdown(wait=True)
+    return [r for r in records if r is not None]
+
+
+def _run_jobs_ray(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], address: str, *,
+                  processes: int | None, progress: bool,
+                  on_record: Callable[[RunRecord], None] | None,
+                  timeout_s: float | None) -> list[RunRecord]:
+    """:func:`run_jobs` on Ray: one task per job, results gathered as they finish."""
+    try:
+        import ray
+    except ImportError as err:
+        raise RunsError(f'--ray {address}: Ray is not installed; install the optional extra '
+                        '(pip install "hdrrt_ros[ray]", i.e. ray==2.60.0)') from err
+    if not ray.is_initialized():
+        try:
+            if address == 'local':
+                ray.init(num_cpus=processes or os.cpu_count() or 1, include_dashboard=False,
+                         log_to_driver=False)
+            else:
+                ray.init(address=address, log_to_driver=False)
+        except (ConnectionError, RuntimeError, ValueError) as err:
+            raise RunsError(f'--ray {address}: cannot connect to Ray ({err}); give a '
+                            'running cluster\'s address (ray start --head prints it) or '
+                            '"local"') from err
+    # max_calls=1: a fresh worker process per task (OMPL seeds only before first use)
+    task = ray.remote(num_cpus=1, max_calls=1)(worker)
+    refs = {task.remote(job): i for i, job in enumerate(jobs)}
+    records: list[RunRecord | None] = [None] * len(jobs)
+    pending = list(refs)
+    try:
+        done = 0
+        while pending:
+            ready, pending = ray.wait(pending, num_returns=1, timeout=timeout_s)
+            if not ready:
+                raise RunsError(f'Ray: no task finished within {timeout_s} s')
+            for ref in ready:
+                i = refs[ref]
+                records[i] = ray.get(ref)
+                done += 1
+                if on_record is not None:
+                    on_record(records[i])
+                if progress:
+                    print(_describe(records[i], done, len(jobs)), file=sys.stderr, flush=True)
+    except BaseException:
+        for ref in pending:
+            ray.cancel(ref, force=True)
+        raise
     return [r for r in records if r is not None]
 
 
@@ -124,7 +245,7 @@ def fmt_stat(values: Iterable[float], digits: int = 3) -> str:
     return f'{v.mean():.{digits}f} ± {std:.{digits}f} ({np.median(v):.{digits}f})'
 
 
-_COLUMNS = [
+COLUMNS = [
     ('time_to_first_solution_s', 'Time first solution [s]', 3),
     ('planning_time_s', 'Used time [s]', 2),
     ('path_length', 'Path length L [rad]', 3),
@@ -134,16 +255,18 @@ _COLUMNS = [
     ('iterations', 'Iterations', 0),
     ('tree_growing_success', 'Tree growing success', 3),
 ]
+_COLUMNS = COLUMNS
 
 
-def summarise(records: Sequence[RunRecord]) -> dict[str, dict[str, Any]]:
+def summarise(records: Sequence[RunRecord],
+              columns: Sequence[tuple[str, str, int]] = COLUMNS) -> dict[str, dict[str, Any]]:
     """Summarise per case: runs, success rate and the statistics of each metric."""
     out: dict[str, dict[str, Any]] = {}
     for case in dict.fromkeys(r.case for r in records):
         rows = [r for r in records if r.case == case]
         ok = [r for r in rows if r.solved]
         entry: dict[str, Any] = {'runs': len(rows), 'success': len(ok) / len(rows)}
-        for key, _, _ in _COLUMNS:
+        for key, _, _ in columns:
             vals = np.asarray([getattr(r, key) for r in ok], dtype=float)
             vals = vals[np.isfinite(vals)]
             entry[key] = {
@@ -157,15 +280,21 @@ def summarise(records: Sequence[RunRecord]) -> dict[str, dict[str, Any]]:
 
 
 def markdown_table(records: Sequence[RunRecord],
-                   extra_rows: Sequence[Sequence[str]] = ()) -> str:
-    """Format a markdown table, one row per case: success and mean ± std (median)."""
-    header = ['Planner', 'Runs', 'Success'] + [title for _, title, _ in _COLUMNS]
+                   extra_rows: Sequence[Sequence[str]] = (),
+                   columns: Sequence[tuple[str, str, int]] = COLUMNS,
+                   labels: dict[str, str] | None = None) -> str:
+    """Format a markdown table, one row per case: success and mean ± std (median).
+
+    ``labels`` maps a case to the text of its first cell (default: the case).
+    """
+    header = ['Planner', 'Runs', 'Success'] + [title for _, title, _ in columns]
     lines = ['| ' + ' | '.join(header) + ' |', '|' + '---|' * len(header)]
     for case in dict.fromkeys(r.case for r in records):
         rows = [r for r in records if r.case == case]
         ok = [r for r in rows if r.solved]
-        cells = [case, str(len(rows)), f'{100.0 * len(ok) / len(rows):.0f} %']
-        for key, _, digits in _COLUMNS:
+        cells = [(labels or {}).get(case, case), str(len(rows)),
+                 f'{100.0 * len(ok) / len(rows):.0f} %']
+        for key, _, digits in columns:
             cells.append(fmt_stat([getattr(r, key) for r in ok], digits))
         lines.append('| ' + ' | '.join(cells) + ' |')
     for row in extra_rows:
@@ -173,12 +302,77 @@ def markdown_table(records: Sequence[RunRecord],
     return '\n'.join(lines)
 
 
+#: RunRecord fields that are not CSV columns (kept in the JSON-lines file).
+_NOT_IN_CSV = ('progress',)
+
+
 def write_csv(records: Sequence[RunRecord], path: Path) -> None:
-    """Write one CSV row per run with every field of :class:`RunRecord`."""
+    """Write one CSV row per run with every scalar field of :class:`RunRecord`."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    fields = list(RunRecord.__dataclass_fields__)
+    names = [f for f in RunRecord.__dataclass_fields__ if f not in _NOT_IN_CSV]
     with path.open('w', newline='') as fh:
         writer = csv.writer(fh)
-        writer.writerow(fields)
+        writer.writerow(names)
         for r in records:
-            writer.writerow([getattr(r, f) for f in fields])
+            writer.writerow([getattr(r, f) for f in names])
+
+
+def _plain(value: Any) -> Any:
+    """Convert numpy scalars for JSON."""
+    if isinstance(value, np.generic):
+        return value.item()
+    raise TypeError(f'{type(value).__name__} is not JSON serialisable')
+
+
+def append_jsonl(record: RunRecord, path: Path) -> None:
+    """Append one record as a JSON line (flushed and synced: it survives a crash)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    line = json.dumps(asdict(record), allow_nan=True, default=_plain)
+    with path.open('a', encoding='utf-8') as fh:
+        fh.write(line + '\n')
+        fh.flush()
+        os.fsync(fh.fileno())
+
+
+def write_jsonl(records: Sequence[RunRecord], path: Path) -> None:
+    """Replace ``path`` with these records, one JSON line each (atomically)."""
+    tmp = path.with_name(path.name + '.tmp')
+    with tmp.open('w', encoding='utf-8') as fh:
+        for r in records:
+            fh.write(json.dumps(asdict(r), allow_nan=True, default=_plain) + '\n')
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+
+
+def read_jsonl(path: Path) -> list[RunRecord]:
+    """Read the records of :func:`append_jsonl`; a torn last line (a crash) is dropped.
+
+    Raises
+    ------
+    RunsError
+        If a line other than the last is not a record, naming the file and line.
+    """
+    if not path.is_file():
+        return []
+    names = {f.name for f in fields(RunRecord)}
+    lines = path.read_text(encoding='utf-8').splitlines()
+    records = []
+    for number, line in enumerate(lines, start=1):
+        if not line.strip():
+            continue
+        try:
+            data = json.loads(line)
+            if not isinstance(data, dict) or not {'case', 'run'} <= data.keys():
+                raise ValueError('not a run record (no case/run)')
+            unknown = set(data) - names
+            if unknown:
+                raise ValueError(f'unknown fields {sorted(unknown)}')
+            data['progress'] = tuple(tuple(p) for p in data.get('progress', ()))
+            records.append(RunRecord(**data))
+        except (ValueError, TypeError) as err:
+            if number == len(lines):      # interrupted while writing: rerun that job
+                break
+            raise RunsError(f'{path}: line {number} is not a run record ({err}); remove '
+                            'it or start without --resume') from err
+    return records

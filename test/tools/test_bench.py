@@ -1,0 +1,173 @@
+"""The Tables II/III benchmark runner: a tiny run end to end, resume, determinism, case f/c.
+
+HD-RRT* is not exercised here (it is being optimised); the OMPL cases and the
+artificial path run with iteration budgets, each OMPL run in a fresh process.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import json
+import os
+from pathlib import Path
+import shutil
+import sys
+
+import numpy as np
+import pytest
+
+from hdrrt_ros.core.metrics import path_length
+from hdrrt_ros.core.planning import PlanningConfig, PlanningPipeline
+from hdrrt_ros.tools import bench
+from hdrrt_ros.tools.runs import dense_path_valid, read_jsonl, run_jobs
+
+REPO = Path(__file__).resolve().parents[2]
+ITERATIONS = 30
+# the same fields for the same seed; times (and messages quoting them) differ
+_SAME = ('case', 'run', 'seed', 'status', 'solved', 'iterations', 'tree_size', 'path_length',
+         'joint_movement', 'cost', 'human_likeness', 'waypoints', 'dimension', 'space')
+
+
+def _same(a, b) -> bool:
+    return all(getattr(a, f) == getattr(b, f)
+               or (isinstance(getattr(a, f), float) and np.isnan(getattr(a, f))
+                   and np.isnan(getattr(b, f))) for f in _SAME)
+
+
+@pytest.fixture(scope='module')
+def tiny(tmp_path_factory):
+    """Two runs of e) and of OMPL RRTConnect in C on the local pool."""
+    out = tmp_path_factory.mktemp('bench')
+    rc = bench.main(['--cases', 'e,RRTConnect', '--runs', '2', '--iterations',
+                     str(ITERATIONS), '--out', str(out), '--quiet'])
+    assert rc == 0
+    return out
+
+
+@pytest.fixture(scope='module')
+def pipeline():
+    return PlanningPipeline()
+
+
+def test_tiny_run_writes_every_output(tiny):
+    rows = list(csv.DictReader((tiny / 'runs.csv').open()))
+    assert [(r['case'], r['run']) for r in rows] == [
+        ('e', '0'), ('e', '1'), ('RRTConnect', '0'), ('RRTConnect', '1')]
+    for column in ('time_to_first_solution_s', 'planning_time_s', 'path_length',
+                   'joint_movement', 'cost', 'unit_cost', 'tree_growing_success',
+                   'human_likeness', 'solved', 'dense_valid', 'seed', 'space', 'dimension'):
+        assert column in rows[0]
+    assert 'progress' not in rows[0]
+    for r in rows:
+        assert r['tree_growing_success'] == 'nan'          # no extend step: n/a
+        if r['solved'] == 'True':
+            assert r['dense_valid'] == 'True'
+            assert 0.0 <= float(r['human_likeness']) <= 1.0
+        if r['case'] != 'f':
+            assert int(r['iterations']) <= ITERATIONS + 1
+    assert {r['space'] for r in rows if r['case'] == 'RRTConnect'} == {'C'}
+    e_space = {r['space'] for r in rows if r['case'] == 'e'}
+    assert len(e_space) == 1 and e_space.pop().startswith('B_')
+    summary = list(csv.DictReader((tiny / 'summary.csv').open()))
+    assert {s['metric'] for s in summary} >= {'human_likeness', 'time_to_first_solution_s',
+                                              'cost', 'tree_growing_success'}
+    md = (tiny / 'tables.md').read_text()
+    for f in (REPO / 'config/assembly_task.yaml', REPO / 'config/cells/free_movements.npz'):
+        assert hashlib.sha256(f.read_bytes()).hexdigest() in md
+    assert 'e) RRT (OMPL) in B_k' in md and 'Q_P' in md
+    for png in ('box_qp.png', 'box_time_first_solution.png', 'cost_over_time.png'):
+        assert (tiny / png).read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
+
+
+def test_resume_skips_finished_runs_and_reruns_are_identical(tiny, tmp_path, capsys):
+    out = tmp_path / 'resume'
+    shutil.copytree(tiny, out)
+    original = {r.key: r for r in read_jsonl(out / 'runs.jsonl')}
+    lines = (out / 'runs.jsonl').read_text().splitlines()
+    kept = [ln for ln in lines if json.loads(ln)['case'] != 'e' or json.loads(ln)['run'] == 0]
+    assert len(kept) == len(lines) - 1
+    # a crash while writing leaves a torn last line: it is dropped and its run redone
+    (out / 'runs.jsonl').write_text('\n'.join(kept) + '\n{"case": "e", "ru')
+    args = ['--cases', 'e,RRTConnect', '--runs', '2', '--iterations', str(ITERATIONS),
+            '--out', str(out), '--quiet']
+    assert bench.main(args) == 2                           # refuses to overwrite
+    assert '--resume' in capsys.readouterr().err
+    assert bench.main(args + ['--resume']) == 0
+    assert '1 runs to do (3 already in' in capsys.readouterr().err
+    again = {r.key: r for r in read_jsonl(out / 'runs.jsonl')}
+    assert again.keys() == original.keys()
+    for key, rec in original.items():
+        assert _same(rec, again[key]), key
+    # other settings than the interrupted run's are refused
+    assert bench.main(args[:-1] + ['--resume', '--iterations', '31']) == 2
+
+
+def test_artificial_path_leaves_the_box_and_is_collision_free(pipeline):
+    q_start, q_goal = pipeline.default_query()
+    cost = bench.scoring_cost(pipeline, q_start, q_goal)
+    found = bench.artificial_path(pipeline, cost, q_start, q_goal)
+    assert found.q_m is not None
+    assert not pipeline.cells.zero_order_.in_box(found.q_m)
+
+    np.testing.assert_array_equal(found.path[[0, -1]], np.stack([q_start, q_goal]))
+    assert cost.path(found.path).valid                     # certified motions
+    assert dense_path_valid(found.path, cost.states_valid, 0.005)
+    # the case-f record: the same path again (deterministic search), scored
+    record = bench._run_artificial({'case': 'f', 'run': 0}, pipeline)
+    assert record.solved and record.dense_valid and record.waypoints == 3
+    assert record.path_length == path_length(found.path)
+    assert record.outside_box > 0 and 0 <= record.human_likeness <= 1
+    assert np.isfinite(record.cost) and np.isnan(record.planning_time_s)
+
+
+def test_case_c_subspace_is_4d_and_not_b_k(pipeline):
+    pooled = PlanningPipeline(bench.pooled_config(PlanningConfig()))
+    assert pooled.subspace.dim == 4
+    assert {t.name for t in pooled.trials} > {'62_01', '62_14', '62_18'}
+    basis_c, basis_e = pooled.subspace.basis, pipeline.subspace.basis
+    # projectors onto the two spans differ (not only a different k)
+    k = min(basis_c.shape[1], basis_e.shape[1])
+    p_c, p_e = basis_c[:, :k] @ basis_c[:, :k].T, basis_e[:, :k] @ basis_e[:, :k].T
+    assert np.linalg.norm(p_c - p_e) > 0.1
+    assert not np.allclose(pooled.subspace.origin, pipeline.subspace.origin)
+
+
+def test_bad_case_is_a_clear_error(tmp_path, capsys):
+    assert bench.main(['--cases', 'a,zz', '--out', str(tmp_path)]) == 2
+    assert "unknown cases ['zz']" in capsys.readouterr().err
+
+
+def _ray():
+    extra = os.environ.get('HDRRT_RAY_PATH')       # e.g. a pip --target folder
+    if extra and extra not in sys.path:
+        sys.path.append(extra)
+    try:
+        import ray
+    except ImportError:
+        return None
+    return ray
+
+
+def test_ray_backend_matches_the_local_pool(tiny, monkeypatch):
+    ray = _ray()
+    if ray is None:
+        pytest.skip('ray is not importable (optional extra: pip install ".[ray]")')
+    # Ray's workers are new interpreters: they need the package and Ray on their path
+    paths = [str(REPO), os.environ.get('HDRRT_RAY_PATH', ''), os.environ.get('PYTHONPATH', '')]
+    monkeypatch.setenv('PYTHONPATH', os.pathsep.join(p for p in paths if p))
+    local = {r.key: r for r in read_jsonl(tiny / 'runs.jsonl') if r.case == 'e'}
+    jobs = [j for j in bench.make_jobs(['e'], 2, iterations=ITERATIONS,
+                                       scene_file=str(REPO / 'config/assembly_task.yaml'),
+                                       cells_file=str(REPO / 'config/cells/free_movements.npz'))]
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    try:
+        got = []
+        refs = run_jobs(bench.run_case, jobs, progress=False, ray_address='local',
+                        on_record=got.append, timeout_s=120.0)
+        assert [r.key for r in refs] == [('e', 0), ('e', 1)]
+        assert sorted(r.key for r in got) == [('e', 0), ('e', 1)]
+        for r in refs:
+            assert _same(r, local[r.key]), r.key
+    finally:
+        ray.shutdown()
