@@ -327,6 +327,20 @@ def _run_artificial(job: dict[str, Any], pipeline: PlanningPipeline) -> RunRecor
     return _score(record, path, cost, pipeline.cells)
 
 
+def _check_files(job: dict[str, Any]) -> None:
+    """Refuse a worker whose scene or cells file differs from the driver's (a cluster node)."""
+    for key in ('scene', 'cells'):
+        expected = job.get(f'{key}_sha256')
+        if expected is None:
+            continue
+        path = _resolve(job[f'{key}_file'], f'{key}_file')
+        found = _sha256(path)
+        if found != expected:
+            raise BenchError(f'{platform.node()}: {path} has sha256 {found[:16]}…, the '
+                             f'benchmark was started with {expected[:16]}…: install the '
+                             'same hdrrt_ros on every node')
+
+
 def run_case(job: dict[str, Any]) -> RunRecord:
     """Run one benchmark job (a fresh process: the pool or Ray worker).
 
@@ -334,7 +348,9 @@ def run_case(job: dict[str, Any]) -> RunRecord:
     ----------
     job : dict
         ``case`` (a :data:`CASES` key), ``run``, ``seed``, ``time_limit_s``,
-        ``max_iterations`` (or None), ``scene_file``, ``cells_file``.
+        ``max_iterations`` (or None), ``scene_file``, ``cells_file`` (absolute or
+        relative to the package share, resolved where the job runs) and
+        optionally their ``scene_sha256``/``cells_sha256``, checked there.
 
     Returns
     -------
@@ -343,6 +359,7 @@ def run_case(job: dict[str, Any]) -> RunRecord:
         ``planner_cost`` what the planner reported.
     """
     spec = CASES[job['case']]
+    _check_files(job)
     pipeline = PlanningPipeline(_base_config(job, spec.simplify))
     if spec.key == 'f':
         return _run_artificial(job, pipeline)
@@ -389,7 +406,9 @@ def _sha256(path: Path) -> str:
 def make_jobs(cases: Sequence[str], runs: int, *, seed0: int = 1, budget_c: float = 100.0,
               budget_bk: float = 10.0, iterations: int | None = None,
               scene_file: str = 'config/assembly_task.yaml',
-              cells_file: str = 'config/cells/free_movements.npz') -> list[dict[str, Any]]:
+              cells_file: str = 'config/cells/free_movements.npz',
+              scene_sha256: str | None = None,
+              cells_sha256: str | None = None) -> list[dict[str, Any]]:
     """Build the job list: ``runs`` runs of each case (one of case f), seed ``seed0 + i``.
 
     With ``iterations`` every run is bounded by that many iterations (and a
@@ -415,7 +434,8 @@ def make_jobs(cases: Sequence[str], runs: int, *, seed0: int = 1, budget_c: floa
             jobs.append(dict(case=key, run=i, seed=seed0 + i,
                              time_limit_s=ITERATION_TIME_CAP_S if iterations else budget,
                              max_iterations=iterations, scene_file=scene_file,
-                             cells_file=cells_file))
+                             cells_file=cells_file, scene_sha256=scene_sha256,
+                             cells_sha256=cells_sha256))
     return jobs
 
 
@@ -606,10 +626,13 @@ def main(argv: Sequence[str] | None = None) -> int:
 def _main(args: argparse.Namespace) -> int:
     cases = [c.strip() for c in args.cases.split(',') if c.strip()]
     scene, cells = _resolve(args.scene, '--scene'), _resolve(args.cells, '--cells')
+    settings = _settings(args, _sha256(scene), _sha256(cells))
+    # paths as given: a Ray node resolves them in its own install and checks the hashes
     jobs = make_jobs(cases, args.runs, seed0=args.seed0, budget_c=args.budget_c,
                      budget_bk=args.budget_bk, iterations=args.iterations,
-                     scene_file=str(scene), cells_file=str(cells))
-    settings = _settings(args, _sha256(scene), _sha256(cells))
+                     scene_file=args.scene, cells_file=args.cells,
+                     scene_sha256=settings['scene_sha256'],
+                     cells_sha256=settings['cells_sha256'])
     out = Path(args.out)
     jsonl, meta = out / 'runs.jsonl', out / 'settings.json'
     done: list[RunRecord] = []

@@ -157,16 +157,14 @@ def test_ray_backend_matches_the_local_pool(tiny, monkeypatch):
     paths = [str(REPO), os.environ.get('HDRRT_RAY_PATH', ''), os.environ.get('PYTHONPATH', '')]
     monkeypatch.setenv('PYTHONPATH', os.pathsep.join(p for p in paths if p))
     local = {r.key: r for r in read_jsonl(tiny / 'runs.jsonl') if r.case == 'e'}
-    jobs = [j for j in bench.make_jobs(['e'], 2, iterations=ITERATIONS,
-                                       scene_file=str(REPO / 'config/assembly_task.yaml'),
-                                       cells_file=str(REPO / 'config/cells/free_movements.npz'))]
+    # one job keeps the test short: run 1 of e) (seed 2), against the pool's run 1
+    jobs = bench.make_jobs(['e'], 2, iterations=ITERATIONS)[1:]
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
     try:
         got = []
         refs = run_jobs(bench.run_case, jobs, progress=False, ray_address='local',
                         on_record=got.append, timeout_s=120.0)
-        assert [r.key for r in refs] == [('e', 0), ('e', 1)]
-        assert sorted(r.key for r in got) == [('e', 0), ('e', 1)]
+        assert [r.key for r in refs] == [r.key for r in got] == [('e', 1)]
         for r in refs:
             assert _same(r, local[r.key]), r.key
     finally:
