@@ -116,12 +116,11 @@ def test_validation_table(pipeline, colliding, what, change, code):
                      'goal_outside': dict(q_goal=_bad(q_goal, 5, -6.5)),
                      'goal_collision': dict(q_goal=colliding),
                      'cancelled': dict(cancel=cancel)}[change]
-    t0 = time.perf_counter()
     outcome = pipeline.plan(_request(pipeline, **overrides))
     assert outcome.code is code, outcome.message
     assert outcome.trajectory is None and outcome.path is None
     assert outcome.message
-    assert time.perf_counter() - t0 < 1.0      # refused without planning
+    assert outcome.result is None or outcome.result.iterations == 0   # refused unplanned
 
 
 def test_messages_name_what_was_wrong(pipeline, colliding):
