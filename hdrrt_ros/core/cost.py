@@ -74,6 +74,11 @@ class MotionBatch:
         Whether ``valid`` already includes the certification of the pieces
         (:meth:`MotionCost.motions` with ``certify=False`` defers it to
         :meth:`MotionCost.certify`, for motions that turn out to matter).
+    end_values : ndarray of shape (m, 2) or None
+        V at the start and end of each motion. The total variation c_D is at
+        least |V(q_to) − V(q_from)| (triangle inequality, also for its sum over
+        pieces), which gives planners an admissible bound on a motion's cost
+        before evaluating it.
     """
 
     components: np.ndarray
@@ -87,6 +92,7 @@ class MotionBatch:
     pieces: np.ndarray | None = None          # number of pieces of each motion
     easy: np.ndarray | None = None            # every piece certified by its ends already
     piece_bound: np.ndarray | None = None     # (m, n_groups) bounds L_g of one piece
+    end_values: np.ndarray | None = None      # (m, 2): V(q_from), V(q_to)
 
 
 @dataclass(frozen=True)
@@ -235,11 +241,12 @@ class MotionCost:
                                  > piece_bound[owner[:-1]]).all(axis=1)
             piece_ok[ends - 1] = True
             easy = np.logical_and.reduceat(piece_ok, offsets)
+        end_values = np.column_stack([v[offsets], v[ends - 1]])
         batch = MotionBatch(comp, comp @ self._w, valid, not certifiable, points,
-                            clearance, offsets, step, pieces, easy, piece_bound)
+                            clearance, offsets, step, pieces, easy, piece_bound, end_values)
         if certifiable and certify:
             self.certify(batch, np.arange(m))
-            return MotionBatch(comp, batch.cost, valid, True)
+            return MotionBatch(comp, batch.cost, valid, True, end_values=end_values)
         return batch
 
     def _one_motion(self, q_a: np.ndarray, q_b: np.ndarray, certify: bool) -> MotionBatch:
@@ -272,10 +279,11 @@ class MotionCost:
                 valid = not self._uncertified(
                     points, clearance, np.arange(p), np.full(p, step),
                     None if piece_bound is None else piece_bound.repeat(p, axis=0)).any()
-            return MotionBatch(comp, cost, np.array([valid]), True)
+            return MotionBatch(comp, cost, np.array([valid]), True,
+                               end_values=np.array([[v[0], v[-1]]]))
         return MotionBatch(comp, cost, np.array([valid]), not certifiable, points,
                            clearance, np.zeros(1, dtype=np.intp), np.array([step]),
-                           np.array([p]), None, piece_bound)
+                           np.array([p]), None, piece_bound, np.array([[v[0], v[-1]]]))
 
     def _clearance_and_bounds(self, evaluation, delta: np.ndarray, pieces: np.ndarray):
         """Clearances of the points and the bound L of one piece of each motion.
@@ -394,6 +402,26 @@ class MotionCost:
         q = np.atleast_2d(np.asarray(q, dtype=float))
         self.scene_points += q.shape[0]
         return self.field.scene.query(q).valid & self.space.contains(q)
+
+    def motion_lower_bound(self, length: np.ndarray, v_from: np.ndarray,
+                           v_to: np.ndarray | float) -> np.ndarray:
+        r"""Admissible bound on the cost of Eq. (1) of [1] of straight motions, without them.
+
+        .. math::
+
+            c(q_a, q_b) ≥ ω_P ‖q_b − q_a‖ + ω_D |V(q_b) − V(q_a)|
+
+        since c_I ≥ 0 (V ≥ 0) and the total variation c_D, as computed here
+        (Σ |V_{k+1} − V_k| over the pieces), is at least |V_b − V_a|.
+
+        Parameters
+        ----------
+        length : ndarray of shape (m,)
+            ‖q_b − q_a‖ [rad].
+        v_from, v_to : ndarray of shape (m,) or float
+            V at the ends (e.g. ``MotionBatch.end_values``).
+        """
+        return self._w_p * length + self._w_d * np.abs(v_to - v_from)
 
     def lower_bound(self, q: np.ndarray, q_goal: np.ndarray) -> np.ndarray | float:
         """Admissible cost-to-go h(q) = ω_P ‖q_goal − q‖ (c_I, c_D ≥ 0)."""

@@ -92,6 +92,9 @@ class DualArmScene:
     n_joints = 12
     n_arms = 2
     has_arm_pair = True
+    #: Typical time of one configuration in :meth:`query` [s] (30–90 µs measured on
+    #: the assembly task, 2-core machine): a batching hint for planners.
+    query_cost_s = 5e-5
 
     def __init__(self, robot: DualArmRobot | None = None,
                  obstacles: Sequence[ShapeSpec] = (), held_objects: Sequence[ShapeSpec] = (),

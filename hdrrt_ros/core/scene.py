@@ -81,6 +81,9 @@ class Scene(Protocol):
     #: motion, |Δd| ≤ K ‖Δq‖; for two arms moving together it bounds their
     #: relative motion. None if unknown.
     displacement_bound: float | None
+    # Optional: ``query_cost_s``, a static hint of the typical time [s] one
+    # configuration of a query takes (planners batch differently for expensive
+    # scenes; results do not depend on it).
     # Optional: ``motion_bounds(delta)`` → (m, n_groups) bounds L_g(Δq) with
     # |d_g(q + sΔq) − d_g(q)| ≤ s L_g(Δq) for s ∈ [0, 1], one per column of
     # ``SceneQuery.group_clearance`` (see DualArmScene.motion_bounds).

@@ -102,3 +102,16 @@ def test_certified_motions_are_sound_and_tight(conceptual, rng):
     assert np.all(cert[dense & (margin > cost._bound * cost.resolution / 64)])
     # the plain discrete check skips thin C-obstacle corners that the dense one finds
     assert np.sum(plain.motions(a, b).valid & ~dense) >= np.sum(cert & ~dense)
+
+
+def test_motion_lower_bound_is_admissible(conceptual, rng):
+    """ω_P‖Δq‖ + ω_D|V_b − V_a| ≤ c(q_a, q_b) (the bound HD-RRT* ranks neighbours by)."""
+    cost = conceptual.cost()
+    a = rng.uniform(-3, 3, (200, 2))
+    b = a + rng.normal(size=(200, 2)) * rng.uniform(0.01, 2.0, (200, 1))
+    batch = cost.motions(a, b, certify=False)
+    ends = batch.end_values
+    np.testing.assert_allclose(ends, cost.field.value(np.vstack([a, b])).reshape(2, -1).T)
+    lb = cost.motion_lower_bound(np.linalg.norm(b - a, axis=1), ends[:, 0], ends[:, 1])
+    assert np.all(lb <= batch.cost + 1e-12)
+    assert np.median(lb / batch.cost) > 0.3          # and not trivially loose

@@ -46,6 +46,10 @@ __all__ = ['HdrrtStarParams', 'HdrrtStar', 'csteer']
 
 _LOG = logging.getLogger(__name__)
 
+#: Scenes whose ``query_cost_s`` hint exceeds this [s per configuration] get
+#: their neighbour motions evaluated a few at a time, in order of the bound.
+_SEQUENTIAL_QUERY_COST_S = 1e-5
+
 
 @dataclass(frozen=True)
 class HdrrtStarParams(ParamsBase):
@@ -72,19 +76,22 @@ class _Tree:
         self.x = np.empty((capacity, dim))
         self.parent = np.full(capacity, -1, dtype=np.intp)
         self.cost = np.empty(capacity)
+        self.v = np.empty(capacity)          # V at each node (for the motion-cost bound)
         self.children: list[list[int]] = []
         self.size = 0
 
-    def add(self, x: np.ndarray, parent: int, cost: float) -> int:
+    def add(self, x: np.ndarray, parent: int, cost: float, v: float) -> int:
         if self.size == self.x.shape[0]:
             cap = 2 * self.size
             self.x = np.resize(self.x, (cap, self.x.shape[1]))
             self.parent = np.resize(self.parent, cap)
             self.cost = np.resize(self.cost, cap)
+            self.v = np.resize(self.v, cap)
         i = self.size
         self.x[i] = x
         self.parent[i] = parent
         self.cost[i] = cost
+        self.v[i] = v
         self.children.append([])
         if parent >= 0:
             self.children[parent].append(i)
@@ -249,6 +256,11 @@ class _Run:
         self.w_p, self.w_i, self.w_d = w.path, w.integral, w.variation
         self.k_rrt = params.rewire_factor * math.e * (1.0 + 1.0 / self.dim)
         self.tree = _Tree(self.dim)
+        # neighbour motions per batch in choose-parent: a few at a time where a
+        # scene query is expensive (each batch can end the search), all at once
+        # where the per-call overhead dominates (the analytic planar scene)
+        query_cost_s = getattr(self.cost.field.scene, 'query_cost_s', 0.0)
+        self._chunk = 4 if query_cost_s > _SEQUENTIAL_QUERY_COST_S else 1 << 30
         # uniform samples as lower + (upper − lower)·U: the arithmetic and the
         # random stream of Generator.uniform, without its broadcasting overhead
         self._lower, self._span = self.space.lower, self.space.upper - self.space.lower
@@ -315,10 +327,14 @@ class _Run:
         """One extension: CSTEER, choose parent, rewire (lazy, exact).
 
         The motion x_near → x_new is evaluated first (it decides the tree
-        growing success). Other neighbours are evaluated only when the
-        admissible bound c(x_j) + ω_P‖x_j − x_new‖ could make them a better
-        parent, or c_lb(x_new) + ω_P‖x_j − x_new‖ could rewire them, so the
-        result equals evaluating every neighbour.
+        growing success). The other neighbours x_j are ranked by the
+        admissible bound c(x_j) + ĉ_j with ĉ_j = ω_P‖x_j − x_new‖ +
+        ω_D|V(x_j) − V(x_new)| ≤ c(x_j, x_new) (:meth:`MotionCost.motion_lower_bound`)
+        and evaluated in that order, a few per batch, until the bound of the
+        next one cannot beat the best parent found; for rewiring only those
+        with c(x_new) + ĉ_j < c(x_j) are evaluated, reusing the motions of
+        the parent choice (c is symmetric). The result equals evaluating
+        every neighbour.
         """
         tree = self.tree
         d2 = tree.sq_distances(x_rand)
@@ -335,33 +351,40 @@ class _Run:
         if not first.valid[0]:
             return
         self.valid_ext += 1
+        v_new = float(first.end_values[0, 1])
         n = tree.size
         d_new = np.sqrt(tree.sq_distances(x_new))
         k = min(n, max(1, math.ceil(self.k_rrt * math.log(n + 1))))
         nbrs = d_new.argpartition(k - 1)[:k] if k < n else np.arange(n)
         nbrs = nbrs[nbrs != near]
         parent, new_cost = near, float(tree.cost[near] + first.cost[0])
-        cand = np.empty(0, dtype=np.intp)
+        done: list[tuple[np.ndarray, object]] = []     # (nodes, their motions to x_new)
+        lb_edge = np.empty(0)
         if nbrs.size:
-            cost_nbrs = tree.cost[nbrs]
-            lb_edge = self.w_p * d_new[nbrs]
-            lb_through = cost_nbrs + lb_edge
-            lb_new = min(new_cost, float(lb_through.min()))
-            mask = (lb_through < new_cost) | (lb_new + lb_edge < cost_nbrs)
-            cand = nbrs[mask]
-        if cand.size:
-            # lazy collision checking: costs and point checks for every
-            # candidate, the certification of pieces only for those that win
-            batch = self.cost.motions(lift(tree.x[cand]), q_new[None].repeat(cand.size, axis=0),
-                                      certify=False)
-            through = np.where(batch.valid, tree.cost[cand] + batch.cost, np.inf)
-            better = (through < new_cost).nonzero()[0]
-            if better.size:
-                ok = self.cost.certify(batch, better)
-                through[better[~ok]] = np.inf
-                best = int(through.argmin())
-                if through[best] < new_cost:
-                    parent, new_cost = int(cand[best]), float(through[best])
+            lb_edge = self.cost.motion_lower_bound(d_new[nbrs], tree.v[nbrs], v_new)
+            lb_through = tree.cost[nbrs] + lb_edge
+            order = lb_through.argsort()
+            pos = 0
+            # parent choice in increasing order of the bound c(x_j) + ĉ_j
+            while pos < order.size and lb_through[order[pos]] < new_cost:
+                take = order[pos:pos + self._chunk]
+                take = take[lb_through[take] < new_cost]
+                pos += self._chunk
+                cand = nbrs[take]
+                # lazy collision checking: costs and point checks first, the
+                # certification of pieces only for motions that would win
+                batch = self.cost.motions(lift(tree.x[cand]),
+                                          q_new[None].repeat(cand.size, axis=0),
+                                          certify=False)
+                done.append((cand, batch))
+                through = np.where(batch.valid, tree.cost[cand] + batch.cost, np.inf)
+                better = (through < new_cost).nonzero()[0]
+                if better.size:
+                    ok = self.cost.certify(batch, better)
+                    through[better[~ok]] = np.inf
+                    best = int(through.argmin())
+                    if through[best] < new_cost:
+                        parent, new_cost = int(cand[best]), float(through[best])
         to_goal = x_new - self.x_goal
         is_goal = float(to_goal @ to_goal) < 1e-24
         if is_goal and self.goal_node >= 0:
@@ -369,26 +392,37 @@ class _Run:
             if new_cost < tree.cost[self.goal_node] - 1e-12 and parent != self.goal_node:
                 tree.reparent(self.goal_node, parent, new_cost)
             return
-        i = tree.add(x_new, parent, new_cost)
+        i = tree.add(x_new, parent, new_cost, v_new)
         if is_goal:
             self.goal_node = i
         if parent != near and new_cost + float(first.cost[0]) < tree.cost[near] - 1e-12:
             tree.reparent(near, i, new_cost + float(first.cost[0]))
-        if not cand.size:
+        if not nbrs.size:
             return
-        # rewire: cost(x_new) + c(x_new → x_j) < cost(x_j). Edge costs are > 0,
-        # so an ancestor of x_new never passes the test (no cycles). c is
-        # symmetric (c_P, the trapezoid c_I and the total variation c_D are
-        # invariant under reversal), so the batch above serves both ways.
-        rewire = (batch.valid & (new_cost + batch.cost < tree.cost[cand] - 1e-12)
-                  & (cand != parent)).nonzero()[0]
-        if rewire.size:
-            rewire = rewire[self.cost.certify(batch, rewire)]
-        for pos in rewire:
-            j = int(cand[pos])
-            c = new_cost + float(batch.cost[pos])
-            if c < tree.cost[j] - 1e-12:       # an earlier rewire may have lowered it
-                tree.reparent(j, i, c)
+        # rewire: cost(x_new) + c(x_new → x_j) < cost(x_j), only where the bound
+        # allows it. Edge costs are > 0, so an ancestor of x_new never passes the
+        # test (no cycles). c is symmetric (c_P, the trapezoid c_I and the total
+        # variation c_D are invariant under reversal): x_j → x_new motions serve.
+        may = (new_cost + lb_edge < tree.cost[nbrs] - 1e-12) & (nbrs != parent)
+        if not may.any():
+            return
+        todo = nbrs[may]
+        seen = np.concatenate([c for c, _ in done]) if done else np.empty(0, dtype=np.intp)
+        rest = todo[~np.isin(todo, seen)]
+        if rest.size:
+            done.append((rest, self.cost.motions(lift(tree.x[rest]),
+                                                 q_new[None].repeat(rest.size, axis=0),
+                                                 certify=False)))
+        for cand, batch in done:
+            rewire = (batch.valid & (new_cost + batch.cost < tree.cost[cand] - 1e-12)
+                      & (cand != parent)).nonzero()[0]
+            if rewire.size:
+                rewire = rewire[self.cost.certify(batch, rewire)]
+            for p_ in rewire:
+                j = int(cand[p_])
+                c = new_cost + float(batch.cost[p_])
+                if c < tree.cost[j] - 1e-12:       # an earlier rewire may have lowered it
+                    tree.reparent(j, i, c)
 
     def execute(self) -> PlanResult:
         problem = self.problem
@@ -404,7 +438,8 @@ class _Run:
                               f'{problem.space.name} to q_goal is not collision-free')
             result.planning_time_s = self.term.elapsed()
             return result
-        self.tree.add(self.x_start, -1, 0.0)
+        self.tree.add(self.x_start, -1, 0.0,
+                      float(self.cost.field.value(self.space.lift(self.x_start))))
         if float(np.sum((self.x_start - self.x_goal) ** 2)) < 1e-24:
             self.goal_node = 0
         iteration = 0
