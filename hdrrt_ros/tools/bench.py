@@ -61,8 +61,10 @@ References
 from __future__ import annotations
 
 import argparse
+import contextlib
 import csv
 from dataclasses import dataclass, replace
+import fcntl
 import hashlib
 import json
 import math
@@ -71,7 +73,7 @@ from pathlib import Path
 import platform
 import sys
 import time
-from typing import Any, Sequence
+from typing import Any, Iterator, Sequence
 
 import numpy as np
 
@@ -634,6 +636,25 @@ def _main(args: argparse.Namespace) -> int:
                      scene_sha256=settings['scene_sha256'],
                      cells_sha256=settings['cells_sha256'])
     out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    with _locked(out / '.lock'):
+        return _run(args, cases, scene, cells, settings, jobs, out)
+
+
+@contextlib.contextmanager
+def _locked(path: Path) -> Iterator[None]:
+    """Hold an exclusive lock on ``path``: one benchmark per output folder at a time."""
+    with path.open('w') as fh:
+        try:
+            fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError as err:
+            raise BenchError(f'{path.parent}: another hdrrt-bench is writing there; wait for '
+                             'it or use another --out') from err
+        yield
+
+
+def _run(args: argparse.Namespace, cases: list[str], scene: Path, cells: Path,
+         settings: dict[str, Any], jobs: list[dict[str, Any]], out: Path) -> int:
     jsonl, meta = out / 'runs.jsonl', out / 'settings.json'
     done: list[RunRecord] = []
     if args.resume and jsonl.is_file():
@@ -648,7 +669,6 @@ def _main(args: argparse.Namespace) -> int:
         raise BenchError(f'{jsonl} exists: continue it with --resume, or discard it with '
                          '--force')
     else:
-        out.mkdir(parents=True, exist_ok=True)
         jsonl.unlink(missing_ok=True)
         meta.write_text(json.dumps(settings, indent=1))
     finished = {r.key for r in done}

@@ -183,7 +183,13 @@ def run_jobs(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *,
         except cf.TimeoutError as err:
             raise RunsError(f'run_jobs: no job finished within {timeout_s} s') from err
     except BaseException:
+        # Ctrl-C or a failed job: drop the queue and stop the running jobs now (their
+        # records are lost; finished ones went to on_record already)
+        processes_alive = list(getattr(pool, '_processes', {}).values())
         pool.shutdown(wait=False, cancel_futures=True)
+        for proc in processes_alive:
+            if proc.is_alive():
+                proc.terminate()
         raise
     pool.shutdown(wait=True)
     return [r for r in records if r is not None]
@@ -348,6 +354,8 @@ def write_jsonl(records: Sequence[RunRecord], path: Path) -> None:
 def read_jsonl(path: Path) -> list[RunRecord]:
     """Read the records of :func:`append_jsonl`; a torn last line (a crash) is dropped.
 
+    A ``(case, run)`` that appears twice is kept once (its first record).
+
     Raises
     ------
     RunsError
@@ -357,7 +365,8 @@ def read_jsonl(path: Path) -> list[RunRecord]:
         return []
     names = {f.name for f in fields(RunRecord)}
     lines = path.read_text(encoding='utf-8').splitlines()
-    records = []
+    records: list[RunRecord] = []
+    seen: set[tuple[str, int]] = set()
     for number, line in enumerate(lines, start=1):
         if not line.strip():
             continue
@@ -369,7 +378,10 @@ def read_jsonl(path: Path) -> list[RunRecord]:
             if unknown:
                 raise ValueError(f'unknown fields {sorted(unknown)}')
             data['progress'] = tuple(tuple(p) for p in data.get('progress', ()))
-            records.append(RunRecord(**data))
+            record = RunRecord(**data)
+            if record.key not in seen:       # a run recorded twice counts once (the first)
+                seen.add(record.key)
+                records.append(record)
         except (ValueError, TypeError) as err:
             if number == len(lines):      # interrupted while writing: rerun that job
                 break
