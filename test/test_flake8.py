@@ -12,23 +12,38 @@
 # See the License for the specific language governing permissions and
 # limitations under the License.
 
-"""Code style check of the whole package with ament_flake8."""
+"""Code style check of the whole package with ament_flake8.
+
+flake8 runs its checks in a multiprocessing pool that forks the calling
+process; by the time this test runs, the pytest process may hold ROS 2
+(DDS) threads of earlier tests, and forking it crashed flake8's workers
+(segmentation faults while garbage-collecting rclpy objects). So ament_flake8
+runs in a fresh interpreter of its own.
+"""
 
 from pathlib import Path
+import subprocess
+import sys
 
-from ament_flake8.main import main_with_errors
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 # Generated or third-party trees at the repository root that are not ours.
 EXCLUDED = ('build', 'install', 'log', '.venv')
+_RUN = """
+import sys
+from ament_flake8.main import main_with_errors
+rc, errors = main_with_errors(argv=sys.argv[1:])
+print('\\n'.join(errors))
+sys.exit(rc)
+"""
 
 
 @pytest.mark.flake8
 @pytest.mark.linter
 def test_flake8():
     argv = [str(ROOT), '--exclude'] + [str(ROOT / name) for name in EXCLUDED]
-    rc, errors = main_with_errors(argv=argv)
-    assert rc == 0, \
-        'Found %d code style errors / warnings:\n' % len(errors) + \
-        '\n'.join(errors)
+    run = subprocess.run([sys.executable, '-c', _RUN, *argv], capture_output=True,
+                         text=True, timeout=600)
+    assert run.returncode == 0, \
+        'Found code style errors / warnings:\n' + run.stdout[-20000:] + run.stderr[-5000:]
