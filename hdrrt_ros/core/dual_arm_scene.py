@@ -10,7 +10,9 @@ d(A_q, O_j) of Eq. (6).
 The collision pairs are split into groups, each with its own
 ``GeometryData`` whose other pairs are deactivated: the left–right group
 (Eq. 5), one group per (arm, obstacle) (Eq. 6) and the remaining self pairs
-(arm × own arm, arm × torso/head, held object × torso/own arm). One
+(arm × own arm, arm × torso/head, held object × torso/own arm) in four
+sub-groups per arm (see :func:`_self_kind`), each with its own motion bound
+(:meth:`DualArmScene.motion_bounds`) for certifying motions. One
 ``computeDistances`` per group returns the index of its closest pair, so a
 query costs a few C++ calls per configuration and no Python loop over pairs.
 
@@ -149,6 +151,30 @@ class DualArmScene:
                                if sg == other[s] and s == 'left']
             groups['self'] += [(h, t) for t in r.torso_geometries]
             groups['self'] += [(h, b) for b in r.arm_geometries[s] if joint[b] != joint[h]]
+        # self pairs by (side, chain joint of the deeper body): each sub-group gets
+        # its own motion bound, with only the joints between the two bodies
+        tables = self._reach_tables()
+        chains = {s: [r.model.getJointId(n) for n in r.joint_names if n.startswith(s + '_')]
+                  for s in SIDES}
+        on_chain = {j: (s, i) for s, chain in chains.items() for i, j in enumerate(chain)}
+        q_index = {s: [i for i, n in enumerate(r.joint_names) if n.startswith(s + '_')]
+                   for s in SIDES}
+        self_groups: dict[str, list[tuple[str, str]]] = {}
+        self._self_bounds: dict[str, np.ndarray] = {}
+        for a, b in groups.pop('self'):
+            ia = on_chain.get(joint[a], (None, -1))
+            ib = on_chain.get(joint[b], (None, -1))
+            (side, deep), (_, shallow) = (ia, ib) if ia[1] >= ib[1] else (ib, ia)
+            gname = f'self:{side}:{_self_kind(shallow, deep)}'
+            self_groups.setdefault(gname, []).append((a, b))
+            # |Δd| ≤ Σ_{shallow < k ≤ deep} R[k, deep] |Δq_k|: only the joints between
+            # the bodies change their relative placement
+            vec = self._self_bounds.setdefault(gname, np.zeros(12))
+            ks = np.arange(shallow + 1, deep + 1)
+            idx = np.asarray(q_index[side])[ks]
+            vec[idx] = np.maximum(vec[idx], tables[side][ks, deep])
+        groups = {'arms': groups['arms'], **self_groups,
+                  **{k: v for k, v in groups.items() if k != 'arms'}}
         for s in SIDES:
             for o in self.obstacle_names:
                 groups[f'{s}:{o}'] = [(b, o) for b in self.arm_bodies[s]]
@@ -192,23 +218,20 @@ class DualArmScene:
         self.point_displacement_bound = max(k_arm.values())
         # a left–right pair: |Δd| ≤ K_L‖Δq_L‖ + K_R‖Δq_R‖ ≤ √(K_L² + K_R²) ‖Δq‖ (Cauchy–Schwarz)
         self.displacement_bound = float(np.hypot(k_arm['left'], k_arm['right']))
-        # per-joint reach r_k in the order of q, for motion_bounds: a (12, 2) matrix
-        # whose columns give Σ_k r_k |Δq_k| over the left and over the right arm
-        reach_cols = np.zeros((12, 2))
-        for c, side in enumerate(SIDES):
-            idx = [i for i, n in enumerate(r.joint_names) if n.startswith(side + '_')]
-            reach_cols[idx, c] = reach[side]
-        self._reach_cols = reach_cols
-        # which bound each group column takes: 0 left, 1 right, 2 left + right, 3 max
-        kinds = []
-        for g in self._active:
+        # motion_bounds: L_g(Δq) = Σ_k M[k, g] |Δq_k|, one column per active group
+        arm_rows = {}
+        for side in SIDES:
+            arm_rows[side] = np.zeros(12)
+            arm_rows[side][q_index[side]] = reach[side]
+        bound_matrix = np.zeros((12, len(self._active)))
+        for c, g in enumerate(self._active):
             if g.name == 'arms':
-                kinds.append(2)
-            elif g.name == 'self':
-                kinds.append(3)
+                bound_matrix[:, c] = arm_rows['left'] + arm_rows['right']
+            elif g.name in self._self_bounds:
+                bound_matrix[:, c] = self._self_bounds[g.name]
             else:
-                kinds.append(SIDES.index(g.name.split(':', 1)[0]))
-        self._bound_kinds = np.array(kinds, dtype=np.intp)
+                bound_matrix[:, c] = arm_rows[g.name.split(':', 1)[0]]
+        self._bound_matrix = bound_matrix
 
     # -- construction helpers ------------------------------------------------------
     def _check_static(self, groups: dict) -> None:
@@ -254,6 +277,13 @@ class DualArmScene:
         two of its bodies (it only depends on the joints between them), and a
         left–right pair changes by at most K_L‖Δq_L‖ + K_R‖Δq_R‖.
         """
+        return {side: table.max(axis=1) for side, table in self._reach_tables().items()}
+
+    def _reach_tables(self) -> dict[str, np.ndarray]:
+        """Return R[k, i] per arm: r_k of :meth:`arm_reach_bounds` for the shapes on joint i.
+
+        R[k, i] = 0 for i < k; r_k = max_i R[k, i].
+        """
         r = self.robot
         model = r.model
         gm = self.geometry_model
@@ -273,12 +303,11 @@ class DualArmScene:
                 a, b, rad = spec.segment()
                 pts = [_shape_point(data, obj, spec, x) for x in (a, b)]
                 shapes[obj.parentJoint].append((np.array(pts), rad))
-            bound = np.zeros(len(chain))
+            table = np.zeros((len(chain), len(chain)))
             for k in range(len(chain)):
                 ak = axis[k]
                 parallel = True
                 acc = 0.0
-                best = 0.0
                 for i in range(k, len(chain)):
                     if i > k:
                         step = origin[i] - origin[i - 1]
@@ -290,9 +319,9 @@ class DualArmScene:
                         rel = pts - origin[i]
                         if parallel:
                             rel = rel - np.outer(rel @ ak, ak)
-                        best = max(best, acc + float(np.max(np.linalg.norm(rel, axis=1))) + rad)
-                bound[k] = best
-            out[side] = bound
+                        table[k, i] = max(table[k, i],
+                                          acc + float(np.max(np.linalg.norm(rel, axis=1))) + rad)
+            out[side] = table
         return out
 
     # -- Scene protocol ------------------------------------------------------------------
@@ -313,7 +342,8 @@ class DualArmScene:
         """Return the signed minimum distance [m] of each active pair group, shape (m, n_groups).
 
         Negative values are penetration depths (coal). Group order: ``arms``,
-        ``self``, then ``{side}:{obstacle}`` (see :attr:`group_names`).
+        the self sub-groups ``self:{side}:{shoulder,torso,arm,wrist}``, then
+        ``{side}:{obstacle}`` (see :attr:`group_names`).
         """
         qp = self._configurations(q)
         model, data, gm = self.model, self._data, self.geometry_model
@@ -366,12 +396,19 @@ class DualArmScene:
 
             K_A(Δq) = \sum_{k \in A} r_k |Δq_k|, \qquad
             L_g = \begin{cases} K_L + K_R & \text{left–right pairs}\\
-                  \max(K_L, K_R) & \text{self pairs (one arm each)}\\
+                  \max_{(a, b) \in g} \sum_{a < k \le b} R_{kb} |Δq_k|
+                    & \text{self pairs of arm } A\\
                   K_A & \text{arm } A \text{ – obstacle} \end{cases}
 
-        Each bound is at most :attr:`displacement_bound`·‖Δq‖ (Cauchy–Schwarz)
-        and usually much smaller: it uses the motion's direction and only the
-        joints that move the group's bodies.
+        For a self pair, body a is on chain joint a (−1: torso, head, base)
+        and body b on joint b > a: only the joints between them change their
+        relative placement, and R_kb (:meth:`_reach_tables`) bounds how far the
+        shapes on joint b are from axis k; a sub-group takes the largest
+        coefficient of its pairs per joint (an upper bound of the max). Each
+        bound is at most :attr:`displacement_bound`·‖Δq‖ (Cauchy–Schwarz) and
+        usually much smaller: it uses the motion's direction and only the
+        joints that move the group's bodies. All are linear in |Δq|:
+        L = |Δq| M with a fixed (12, n_groups) matrix M.
 
         Parameters
         ----------
@@ -383,9 +420,7 @@ class DualArmScene:
         ndarray of shape (m, n_groups)
             L_g(Δq) [m].
         """
-        k = np.abs(delta) @ self._reach_cols                      # (m, 2): K_L, K_R
-        table = np.column_stack([k, k.sum(axis=1), k.max(axis=1)])
-        return table[:, self._bound_kinds]
+        return np.abs(delta) @ self._bound_matrix
 
     def gradient(self, q: np.ndarray) -> SceneGradient:
         """Gradients ∂d/∂q of d(L_q, R_q) and d(A_q, O_j) at one configuration q (12,).
@@ -469,6 +504,21 @@ class DualArmScene:
             raise InvalidProblemError(f'{what} is in collision in scene {self.name!r}: '
                                       f'{text}{more}')
         return q
+
+
+def _self_kind(shallow: int, deep: int) -> str:
+    """Sub-group of a self pair from the chain indices (0 = shoulder pan) of its bodies.
+
+    ``shallow`` is −1 for the torso, head or an arm's base. Few sub-groups (each
+    costs a distance call per configuration), split where the bound differs
+    most: bodies moved by the shoulder joints only (the shoulder housings next
+    to the torso, ~30 mm at the task's start and goal), other bodies against
+    the torso, wrist-area pairs (only the wrist joints move them relative to
+    each other) and the remaining pairs within an arm.
+    """
+    if shallow < 0:
+        return 'shoulder' if deep <= 1 else 'torso'
+    return 'wrist' if shallow >= 2 else 'arm'
 
 
 def _joint_axis(model: pin.Model, joint: int) -> np.ndarray:

@@ -351,3 +351,18 @@ def test_certified_motions_are_free_when_checked_densely(task):
     s = np.linspace(0.0, 1.0, 101)
     for i in np.flatnonzero(valid):
         assert scene.query(a[i] + s[:, None] * (b[i] - a[i])).valid.all()
+
+
+def test_self_subgroups_bound_only_the_joints_between_their_bodies(scene):
+    """The shoulder sub-group moves with the shoulder joints only; wrist pairs with wrists."""
+    names = scene.group_names
+    assert {'self:left:shoulder', 'self:right:wrist', 'arms', 'left:table'} <= set(names)
+    dq = np.zeros((1, 12))
+    dq[0, 9:12] = 0.2                                  # right wrist joints only
+    b = dict(zip(names, scene.motion_bounds(dq)[0]))
+    assert b['self:right:shoulder'] == 0.0 and b['self:left:wrist'] == 0.0
+    assert 0.0 < b['self:right:wrist'] <= b['self:right:torso'] <= b['arms']
+    dq[:] = 0.0
+    dq[0, 7] = 0.2                                     # right shoulder lift only
+    b = dict(zip(names, scene.motion_bounds(dq)[0]))
+    assert b['self:right:wrist'] == 0.0 < b['self:right:shoulder'] < b['self:right:torso']
