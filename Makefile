@@ -123,12 +123,25 @@ demo: $(BUILD_STAMP)
 	"$$prefix/lib/hdrrt_ros/conceptual" $(DEMO_ARGS) || rc=$$?; \
 	exit $$rc
 
+# The optional Ray backend of hdrrt-bench (setup.py extra 'ray') is installed
+# beside the venv, not into it, so that the runtime set stays the pinned one;
+# the Ray test finds it through HDRRT_RAY_PATH.
+RAY_PIN := ray==2.60.0
+RAY_DIR := $(VENV_ABS)/ray
+RAY_STAMP := $(VENV)/ray/.hdrrt_ros-$(RAY_PIN).stamp
+
+$(RAY_STAMP): $(VENV_STAMP)
+	@echo "installing $(RAY_PIN) into $(RAY_DIR) (optional bench backend, for its test)"
+	@rm -rf "$(RAY_DIR)"
+	$(PIP_INSTALL) --target "$(RAY_DIR)" "$(RAY_PIN)"
+	@touch $@
+
 # colcon test hides pytest's exit status behind --return-code-on-test-failure;
 # test-result then lists every failure. Both run; the first failure wins. A
 # run that collected no test at all fails too.
-test: $(BUILD_STAMP)
+test: $(BUILD_STAMP) $(RAY_STAMP)
 	@rc=0; \
-	$(RUN) "$(COLCON)" test $(COLCON_TEST_ARGS) || rc=$$?; \
+	HDRRT_RAY_PATH="$(RAY_DIR)" $(RUN) "$(COLCON)" test $(COLCON_TEST_ARGS) || rc=$$?; \
 	$(RUN) "$(COLCON)" test-result --verbose > build/test-result.txt || { [ $$rc -ne 0 ] || rc=1; }; \
 	cat build/test-result.txt; \
 	if ! grep -Eq '^Summary: [1-9][0-9]* tests?,' build/test-result.txt; then \

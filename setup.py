@@ -39,7 +39,9 @@ setup(
         'robots: HD-RRT* and the human-likeness index Q_P.'
     ),
     license='Apache-2.0',
-    extras_require={'test': ['pytest']},
+    # ray: the optional distributed backend of hdrrt-bench (--ray ADDRESS), not a default
+    # dependency; `make test` installs it beside the venv to test that backend.
+    extras_require={'test': ['pytest'], 'ray': ['ray==2.60.0']},
     tests_require=['pytest'],
     entry_points={
         'console_scripts': [
@@ -57,6 +59,7 @@ setup(
             'evaluator = hdrrt_ros.nodes.evaluator_node:main',
             'planner = hdrrt_ros.nodes.planner_node:main',
             'dual_arm_demo = hdrrt_ros.tools.dual_arm_demo:main',
+            'hdrrt-bench = hdrrt_ros.tools.bench:main',
         ],
     },
 )
