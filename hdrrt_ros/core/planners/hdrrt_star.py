@@ -261,6 +261,8 @@ class _Run:
         # where the per-call overhead dominates (the analytic planar scene)
         query_cost_s = getattr(self.cost.field.scene, 'query_cost_s', 0.0)
         self._chunk = 4 if query_cost_s > _SEQUENTIAL_QUERY_COST_S else 1 << 30
+        # on such scenes x_new is checked alone before the motion x_near → x_new
+        self._endpoint_first = query_cost_s > _SEQUENTIAL_QUERY_COST_S
         # uniform samples as lower + (upper − lower)·U: the arithmetic and the
         # random stream of Generator.uniform, without its broadcasting overhead
         self._lower, self._span = self.space.lower, self.space.upper - self.space.lower
@@ -347,6 +349,8 @@ class _Run:
         self.attempted += 1
         lift = self.space.lift
         q_new = lift(x_new)
+        if self._endpoint_first and not self.cost.states_valid(q_new[None])[0]:
+            return                   # the motion cannot be valid: skip its other points
         first = self.cost.motions(lift(x_near)[None], q_new[None])
         if not first.valid[0]:
             return
