@@ -1,0 +1,365 @@
+"""Profile HD-RRT* on the dual-arm assembly task (issue 5, section 3).
+
+Usage (candidate console script ``hdrrt_profile``)::
+
+    python -m hdrrt_ros.tools.profile_planner                 # C and B_k, 10 seeds
+    python -m hdrrt_ros.tools.profile_planner --space B_k --seeds 5 --time-limit 3
+
+It prints, per planning space:
+
+* iterations/s of an iteration-budgeted run (``--profile-iterations``) and
+  where its time goes, as exclusive shares and µs per iteration: scene
+  queries (pinocchio/coal distance calls), potential field (V_goal, V_paths
+  and the repulsive terms, Eqs. (2)–(6) of [1]), motion-cost bookkeeping
+  (interpolation, Eq. (1) integration, certification) and the planner's own
+  logic (sampling, nearest neighbours, CSTEER, choose-parent/rewire);
+* scene configurations per iteration and µs per configuration;
+* optionally the iterations/s of OMPL RRT* with the same validity checker
+  (``--ompl-seconds``), and the ratio;
+* the time to first solution over ``--seeds`` seeded runs (budget
+  ``--time-limit``, stop at the first solution): success rate, median,
+  quartiles, iterations and tree-growing success (Table II of [1]).
+
+The task, demonstrations and cost are those of the planner node: the scene
+``config/assembly_task.yaml``, the bags of ``bags/demonstrations``, the field
+of Eq. (2) with ``--path-tolerance``, ω_Γ from the straight start→goal motion
+and B_k from the zero-order synergies (95 % variance).
+
+References
+----------
+[1] N. García, R. Suárez, J. Rosell, IEEE T-SMC: Systems, 2019.
+"""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import dataclass, field
+import json
+import math
+import sys
+import time
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+from ..core.cost import MotionCost
+from ..core.errors import HdrrtError
+from ..core.field import PotentialField, PotentialFieldParams
+from ..core.planners.base import PlanningProblem, Termination
+from ..core.planners.hdrrt_star import HdrrtStar, HdrrtStarParams
+from ..core.resources import share_file_candidates
+from ..core.synergies import ZeroOrderSynergies
+
+__all__ = ['ProfileError', 'TaskSetup', 'PartTimes', 'load_setup', 'profile_run',
+           'first_solutions', 'main']
+
+
+class ProfileError(HdrrtError):
+    """The assembly task or its demonstrations cannot be loaded for profiling."""
+
+
+class _Timers:
+    """Exclusive wall time per part, for nested timed calls."""
+
+    def __init__(self) -> None:
+        self.total: dict[str, float] = {}
+        self.calls: dict[str, int] = {}
+        self._stack: list[list[float]] = []     # per open call: [child time]
+
+    def wrap(self, part: str, fn: Callable) -> Callable:
+        total, calls, stack = self.total, self.calls, self._stack
+        total.setdefault(part, 0.0)
+        calls.setdefault(part, 0)
+        clock = time.perf_counter
+
+        def timed(*args, **kwargs):
+            stack.append([0.0])
+            t0 = clock()
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                dt = clock() - t0
+                child = stack.pop()[0]
+                total[part] += dt - child
+                calls[part] += 1
+                if stack:
+                    stack[-1][0] += dt
+        return timed
+
+
+class _TimedScene:
+    """A scene whose ``query``/``gradient`` are timed; everything else is forwarded."""
+
+    def __init__(self, scene: Any, timers: _Timers) -> None:
+        self._scene = scene
+        self.query = timers.wrap('scene', scene.query)
+        self.gradient = timers.wrap('scene', scene.gradient)
+        self.points = 0
+        query = self.query
+
+        def counted(q):
+            self.points += len(q)
+            return query(q)
+        self.query = counted
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._scene, name)
+
+
+@dataclass
+class TaskSetup:
+    """Everything a profiled run needs: task, demonstrations, field, cost, spaces."""
+
+    task: Any
+    demonstrations: list
+    field: PotentialField
+    cost: MotionCost
+    spaces: dict
+    n_segments: int
+
+
+def _locate(relative: str, directory: bool = False):
+    for c in share_file_candidates(relative):
+        if (c.is_dir() if directory else c.is_file()):
+            return c
+    raise ProfileError(f'{relative!r} not found in '
+                       f'{[str(c) for c in share_file_candidates(relative)]}')
+
+
+def load_setup(*, resolution: float = 0.1, path_tolerance: float = 0.005,
+               scene_wrapper: Callable | None = None) -> TaskSetup:
+    """Load the assembly task, its demonstrations, the field, the cost and C / B_k.
+
+    Parameters
+    ----------
+    resolution : float
+        δ of the motion cost [rad].
+    path_tolerance : float
+        Demonstration simplification tolerance of the field [rad].
+    scene_wrapper : callable, optional
+        Applied to the scene before the field is built (timing proxy).
+    """
+    from ..core.dual_arm_scene import load_assembly_task
+    from ..io.demonstrations import load_trials
+
+    task = load_assembly_task(_locate('config/assembly_task.yaml'))
+    if task.q_start is None or task.q_goal is None:
+        raise ProfileError(f'{task.path}: q_start/q_goal are null; the profile needs both')
+    trials = load_trials(str(_locate('bags/demonstrations', directory=True)),
+                         joint_names=task.scene.robot.joint_names)
+    demos = [t.q for t in trials]
+    if not demos:
+        raise ProfileError('bags/demonstrations: no trials')
+    scene = scene_wrapper(task.scene) if scene_wrapper is not None else task.scene
+    pf = PotentialField(demos, task.q_goal, scene,
+                        PotentialFieldParams(path_tolerance=path_tolerance))
+    cs = task.scene.robot.configuration_space()
+    cost = MotionCost.with_straight_motion_weights(pf, cs, task.q_start, task.q_goal,
+                                                   resolution=resolution)
+    b_k = ZeroOrderSynergies().fit(np.vstack(demos)).subspace(cs)
+    return TaskSetup(task, demos, pf, cost, {'C': cs.full_space(), 'B_k': b_k},
+                     int(pf._polylines.seg_a.shape[0]) if pf._polylines is not None else 0)
+
+
+@dataclass
+class PartTimes:
+    """Where an iteration-budgeted run spent its time."""
+
+    space: str
+    iterations: int
+    wall_s: float
+    seconds: dict = field(default_factory=dict)      # exclusive time per part
+    scene_points: int = 0
+    tree_size: int = 0
+    growing_success: float = math.nan
+
+    @property
+    def iterations_per_s(self) -> float:
+        """Return the iterations per second of wall time."""
+        return self.iterations / self.wall_s if self.wall_s > 0 else math.nan
+
+    def share(self, part: str) -> float:
+        """Fraction of the wall time spent in ``part``."""
+        return self.seconds.get(part, 0.0) / self.wall_s if self.wall_s > 0 else math.nan
+
+    def us_per_iteration(self, part: str) -> float:
+        """µs per iteration spent in ``part``."""
+        return 1e6 * self.seconds.get(part, 0.0) / max(1, self.iterations)
+
+
+PARTS = ('scene', 'field', 'cost', 'planner')
+
+
+def profile_run(space_name: str, *, iterations: int, step_size: float, resolution: float,
+                path_tolerance: float, seed: int = 0) -> PartTimes:
+    """Run HD-RRT* for a fixed number of iterations with timed scene, field and cost.
+
+    Exclusive times: ``scene`` = the scene's query/gradient (pinocchio/coal),
+    ``field`` = V and ∇V without their scene calls, ``cost`` = the motion
+    cost's interpolation, integration and certification without field and
+    scene, ``planner`` = everything else of the run (sampling, nearest
+    neighbours, CSTEER, choose-parent, rewiring).
+    """
+    timers = _Timers()
+    proxy: list[_TimedScene] = []
+
+    def wrap(scene):
+        proxy.append(_TimedScene(scene, timers))
+        return proxy[0]
+
+    setup = load_setup(resolution=resolution, path_tolerance=path_tolerance,
+                       scene_wrapper=wrap)
+    pf, cost = setup.field, setup.cost
+    pf.evaluate = timers.wrap('field', pf.evaluate)
+    pf.gradient = timers.wrap('field', pf.gradient)
+    for name in ('motions', 'certify', 'states_valid'):
+        setattr(cost, name, timers.wrap('cost', getattr(cost, name)))
+    problem = PlanningProblem(setup.spaces[space_name], cost, setup.task.q_start,
+                              setup.task.q_goal)
+    proxy[0].points = 0
+    for part in timers.total:
+        timers.total[part] = 0.0
+    planner = HdrrtStar(HdrrtStarParams(step_size=step_size))
+    t0 = time.perf_counter()
+    result = planner.solve(problem, Termination(max_iterations=iterations), seed=seed)
+    wall = time.perf_counter() - t0
+    seconds = {p: timers.total.get(p, 0.0) for p in PARTS[:3]}
+    seconds['planner'] = max(0.0, wall - sum(seconds.values()))
+    attempted = result.extensions_attempted
+    return PartTimes(space_name, result.iterations, wall, seconds, proxy[0].points,
+                     result.tree_size,
+                     result.extensions_valid / attempted if attempted else math.nan)
+
+
+def ompl_iterations_per_s(space_name: str, *, seconds: float, step_size: float,
+                          resolution: float, path_tolerance: float) -> float:
+    """Iterations/s of OMPL RRT* (same validity checker, range ε) over a timed run."""
+    from ..core.planners.ompl_baselines import OmplPlanner
+
+    setup = load_setup(resolution=resolution, path_tolerance=path_tolerance)
+    problem = PlanningProblem(setup.spaces[space_name], setup.cost, setup.task.q_start,
+                              setup.task.q_goal)
+    result = OmplPlanner('RRTstar', range_=step_size).solve(
+        problem, Termination(time_limit_s=seconds), seed=1)
+    return result.iterations / result.planning_time_s if result.planning_time_s else math.nan
+
+
+def first_solutions(space_name: str, *, seeds: Sequence[int], time_limit_s: float,
+                    step_size: float, resolution: float, path_tolerance: float,
+                    progress: Callable[[str], None] | None = None) -> list[dict]:
+    """Seeded first-solution runs; one record per seed (status, times, iterations)."""
+    setup = load_setup(resolution=resolution, path_tolerance=path_tolerance)
+    problem = PlanningProblem(setup.spaces[space_name], setup.cost, setup.task.q_start,
+                              setup.task.q_goal)
+    planner = HdrrtStar(HdrrtStarParams(step_size=step_size))
+    out = []
+    for seed in seeds:
+        r = planner.solve(problem, Termination(time_limit_s=time_limit_s,
+                                               stop_at_first_solution=True), seed=int(seed))
+        rec = {'space': space_name, 'seed': int(seed), 'solved': r.status.solved,
+               'time_to_first_solution_s': (float(r.time_to_first_solution_s)
+                                            if r.status.solved else math.nan),
+               'iterations': int(r.iterations), 'tree_size': int(r.tree_size),
+               'growing_success': (r.extensions_valid / r.extensions_attempted
+                                   if r.extensions_attempted else math.nan),
+               'cost': float(r.cost) if r.status.solved else math.nan}
+        out.append(rec)
+        if progress is not None:
+            progress(f'  {space_name} seed {seed}: {r.status.name}, '
+                     f'first {rec["time_to_first_solution_s"]:.2f} s, {r.iterations} it')
+    return out
+
+
+def _summary(records: list[dict]) -> dict:
+    t = np.array([r['time_to_first_solution_s'] for r in records if r['solved']])
+    it = np.array([r['iterations'] for r in records if r['solved']])
+    grow = np.array([r['growing_success'] for r in records])
+    return {'runs': len(records), 'success': float(len(t) / max(1, len(records))),
+            'median_s': float(np.median(t)) if t.size else math.nan,
+            'q25_s': float(np.percentile(t, 25)) if t.size else math.nan,
+            'q75_s': float(np.percentile(t, 75)) if t.size else math.nan,
+            'max_s': float(t.max()) if t.size else math.nan,
+            'median_iterations': float(np.median(it)) if it.size else math.nan,
+            'growing_success': float(np.nanmean(grow)) if grow.size else math.nan}
+
+
+def format_parts(p: PartTimes) -> str:
+    """Return a text block with iterations/s and the per-part shares of one run."""
+    lines = [f'{p.space}: {p.iterations} iterations in {p.wall_s:.2f} s = '
+             f'{p.iterations_per_s:.0f} it/s; tree {p.tree_size} nodes, tree-growing success '
+             f'{100 * p.growing_success:.0f} %',
+             f'  scene configurations/iteration {p.scene_points / max(1, p.iterations):.0f}, '
+             f'{1e6 * p.seconds["scene"] / max(1, p.scene_points):.1f} µs each']
+    for part, label in (('scene', 'scene queries (pinocchio/coal)'),
+                        ('field', 'potential field V, ∇V (numpy)'),
+                        ('cost', 'motion cost & certification bookkeeping'),
+                        ('planner', 'planner logic (sample, NN, CSTEER, parent, rewire)')):
+        lines.append(f'  {label:52s} {100 * p.share(part):5.1f} %  '
+                     f'{p.us_per_iteration(part):9.0f} µs/it')
+    return '\n'.join(lines)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Command-line entry point; returns the exit status."""
+    ap = argparse.ArgumentParser(prog='hdrrt_profile', description=__doc__.split('\n')[0])
+    ap.add_argument('--space', choices=('C', 'B_k', 'both'), default='both')
+    ap.add_argument('--step-size', type=float, default=None,
+                    help='ε [rad]; default 0.6 in C and 0.6 in B_k')
+    ap.add_argument('--resolution', type=float, default=0.1, help='δ of the cost [rad]')
+    ap.add_argument('--path-tolerance', type=float, default=0.005,
+                    help='demonstration simplification tolerance [rad]')
+    ap.add_argument('--profile-iterations', type=int, default=300)
+    ap.add_argument('--seeds', type=int, default=10, help='first-solution runs per space')
+    ap.add_argument('--time-limit', type=float, default=None,
+                    help='budget of each first-solution run [s]; default 10 (C), 3 (B_k)')
+    ap.add_argument('--ompl-seconds', type=float, default=0.0,
+                    help='also time OMPL RRT* for this long (same validity checker)')
+    ap.add_argument('--json', default=None, help='write every figure to this JSON file')
+    args = ap.parse_args(argv)
+    spaces = ('C', 'B_k') if args.space == 'both' else (args.space,)
+    report: dict[str, Any] = {'resolution': args.resolution,
+                              'path_tolerance': args.path_tolerance, 'spaces': {}}
+    try:
+        for space in spaces:
+            eps = args.step_size if args.step_size is not None else 0.6
+            budget = args.time_limit if args.time_limit is not None else (
+                10.0 if space == 'C' else 3.0)
+            common = dict(step_size=eps, resolution=args.resolution,
+                          path_tolerance=args.path_tolerance)
+            entry: dict[str, Any] = {'step_size': eps, 'time_limit_s': budget}
+            if args.profile_iterations > 0:
+                parts = profile_run(space, iterations=args.profile_iterations, **common)
+                print(format_parts(parts), flush=True)
+                entry['profile'] = {'iterations': parts.iterations, 'wall_s': parts.wall_s,
+                                    'iterations_per_s': parts.iterations_per_s,
+                                    'seconds': parts.seconds,
+                                    'scene_points': parts.scene_points,
+                                    'growing_success': parts.growing_success}
+                if args.ompl_seconds > 0:
+                    ompl = ompl_iterations_per_s(space, seconds=args.ompl_seconds, **common)
+                    entry['ompl_rrtstar_iterations_per_s'] = ompl
+                    print(f'  OMPL RRT* (same validity checker): {ompl:.0f} it/s; '
+                          f'HD-RRT*/OMPL = {parts.iterations_per_s / ompl:.2f}', flush=True)
+            if args.seeds > 0:
+                print(f'{space}: first solutions, {args.seeds} seeds, ε = {eps}, budget '
+                      f'{budget} s', flush=True)
+                recs = first_solutions(space, seeds=range(args.seeds), time_limit_s=budget,
+                                       progress=print, **common)
+                s = _summary(recs)
+                entry['runs'], entry['summary'] = recs, s
+                print(f'  success {100 * s["success"]:.0f} %, median {s["median_s"]:.2f} s '
+                      f'(quartiles {s["q25_s"]:.2f}–{s["q75_s"]:.2f}, max {s["max_s"]:.2f}), '
+                      f'median {s["median_iterations"]:.0f} iterations, tree-growing success '
+                      f'{100 * s["growing_success"]:.0f} %', flush=True)
+            report['spaces'][space] = entry
+    except HdrrtError as err:
+        print(f'hdrrt_profile: {err}', file=sys.stderr)
+        return 2
+    if args.json:
+        with open(args.json, 'w', encoding='utf-8') as fh:
+            json.dump(report, fh, indent=1, default=float)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

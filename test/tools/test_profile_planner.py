@@ -1,0 +1,31 @@
+"""The HD-RRT* profile of the assembly task (hdrrt_profile): shares and first solutions."""
+
+from __future__ import annotations
+
+import json
+import math
+
+from hdrrt_ros.tools import profile_planner
+
+
+def test_profile_run_shares_add_up_and_count_scene_points():
+    parts = profile_planner.profile_run('B_k', iterations=25, step_size=0.6, resolution=0.1,
+                                        path_tolerance=0.005, seed=3)
+    assert parts.iterations == 25 and parts.tree_size >= 1
+    assert set(parts.seconds) == set(profile_planner.PARTS)
+    assert all(v >= 0.0 for v in parts.seconds.values())
+    assert math.isclose(sum(parts.share(p) for p in profile_planner.PARTS), 1.0, rel_tol=1e-6)
+    assert parts.scene_points > 25 and parts.seconds['scene'] > 0.0
+    assert 'it/s' in profile_planner.format_parts(parts)
+
+
+def test_main_writes_the_report(tmp_path, capsys):
+    out = tmp_path / 'profile.json'
+    assert profile_planner.main(['--space', 'B_k', '--profile-iterations', '10', '--seeds', '1',
+                                 '--time-limit', '0.5', '--json', str(out)]) == 0
+    text = capsys.readouterr().out
+    assert 'scene queries' in text and 'first solutions' in text
+    report = json.loads(out.read_text())
+    entry = report['spaces']['B_k']
+    assert entry['profile']['iterations'] == 10
+    assert entry['summary']['runs'] == 1 and len(entry['runs']) == 1
