@@ -53,6 +53,11 @@ planner:
       field_cache_size: 8
       # Period of the action's feedback [s].
       progress_period_s: 0.5
+      # Valid plan requests (service and action) waiting behind the running one, served in
+      # arrival order; a further one is refused at once with FAILURE and "busy: ..." (MoveIt
+      # has no busy code, docs/error_codes.md). Read at start: the node sizes its executor
+      # threads from it.
+      max_queued_requests: 2
     # HD-RRT* (Sec. IV-B of [1]): epsilon, alpha, beta, gamma, ...
     hdrrt_star:
       step_size: 0.2

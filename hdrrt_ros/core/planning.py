@@ -34,7 +34,9 @@ no goal (empty request goal)                                INVALID_GOAL_CONSTRA
 goal of the wrong size, or with NaN/inf                     INVALID_ROBOT_STATE (-17)
 goal outside the joint limits                               GOAL_STATE_INVALID (-27)
 goal in collision                                           GOAL_IN_COLLISION (-12)
-cancel event set (before or during planning)                PREEMPTED (-7)
+queue full: one plan running and ``max_queued_requests``    FAILURE (99999), message
+waiting (valid requests only)                               ``"busy: …"``
+cancel event set (while queued, before or during planning)  PREEMPTED (-7)
 no solution when the time budget ran out                    TIMED_OUT (-6)
 no solution within the iteration budget; in B_k, the        PLANNING_FAILED (-1)
 straight connection of start/goal to its projection
@@ -63,6 +65,18 @@ Why these codes (MoveIt has no code for several of these cases):
   closest; the message names the field and the range expected.
 * *No solution.* As MoveIt's OMPL interface: TIMED_OUT when the planner's
   time ran out, PLANNING_FAILED otherwise.
+* *Busy.* MoveIt has no busy code (move_group queues without bound). Plans
+  are served one at a time, first come first served, and at most
+  ``max_queued_requests`` valid requests wait behind the running one; a
+  further one is refused at once with FAILURE and a message starting with
+  ``busy:`` (not PLANNING_FAILED, which says the planner ran and found
+  nothing: a busy refusal means "try again later"). Bad requests are
+  answered at once even while the queue is full. The time budget counts
+  from the start of planning, not from the arrival of the request: a
+  request waits at most the budgets of the plans ahead of it.
+
+The same table, with the node's message checks and one example per row,
+is ``docs/error_codes.md`` (a test checks every row against this module).
 
 References
 ----------
@@ -72,7 +86,7 @@ References
 
 from __future__ import annotations
 
-from collections import OrderedDict
+from collections import deque, OrderedDict
 from dataclasses import dataclass, field
 import logging
 import math
@@ -178,6 +192,9 @@ class PlanningConfig(ParamsBase):
                                       'waypoint-insertion rounds where the spline collides')
     field_cache_size: int = param(8, 1, 1000, 'potential fields kept (one per goal)')
     progress_period_s: float = param(0.5, 0.01, 60.0, 'period of progress reports [s]')
+    max_queued_requests: int = param(2, 0, 64,
+                                     'valid plan requests waiting behind the running one; '
+                                     'more are refused with FAILURE "busy: ..."')
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -387,6 +404,61 @@ class _ObservedTermination(Termination):
         return super().should_stop(iterations, solved)
 
 
+class _PlanQueue:
+    """First-come first-served admission of plans: one runs, at most ``capacity()`` wait.
+
+    ``enter`` returns a ticket once it is the ticket's turn (or raises a
+    :class:`CodedError`: FAILURE "busy" when the queue is full, PREEMPTED
+    when the cancel event is set while waiting); ``leave`` hands the turn to
+    the next ticket. Waiting threads poll their cancel event every
+    ``poll_s``, so a cancelled or shut-down request leaves the queue at once.
+    """
+
+    def __init__(self, capacity: Callable[[], int], poll_s: float = 0.05) -> None:
+        self._capacity = capacity
+        self._poll_s = poll_s
+        self._cond = threading.Condition()
+        self._tickets: deque[object] = deque()
+        self.refused = 0
+
+    def __len__(self) -> int:
+        with self._cond:
+            return len(self._tickets)
+
+    def enter(self, cancel: threading.Event | None) -> object:
+        """Queue a request and wait for its turn; return its ticket."""
+        ticket = object()
+        with self._cond:
+            capacity = self._capacity()
+            if len(self._tickets) > capacity:
+                self.refused += 1
+                raise CodedError(
+                    ErrorCode.FAILURE,
+                    f'busy: one plan is running and {len(self._tickets) - 1} are waiting '
+                    f'(max_queued_requests={capacity}); expected at most {capacity + 1} '
+                    'requests at a time: try again when an answer has arrived')
+            self._tickets.append(ticket)
+            t0 = time.perf_counter()
+            while self._tickets[0] is not ticket:
+                if cancel is not None and cancel.is_set():
+                    self._tickets.remove(ticket)
+                    self._cond.notify_all()
+                    raise CodedError(ErrorCode.PREEMPTED,
+                                     f'cancelled while waiting for its turn '
+                                     f'({time.perf_counter() - t0:.3f} s in the queue)')
+                self._cond.wait(self._poll_s)
+        return ticket
+
+    def leave(self, ticket: object) -> None:
+        """End the turn of ``ticket`` (the running request)."""
+        with self._cond:
+            if self._tickets and self._tickets[0] is ticket:
+                self._tickets.popleft()
+            else:   # pragma: no cover - a ticket leaves once, after its turn
+                self._tickets.remove(ticket)
+            self._cond.notify_all()
+
+
 def _resolve(path: str, what: str, *, directory: bool = False) -> Path:
     """Return an existing file (or folder) given absolutely or relative to the package share."""
     p = Path(path).expanduser()
@@ -436,9 +508,14 @@ class PlanningPipeline:
 
     Notes
     -----
-    ``plan`` calls are served one at a time (OMPL's seed and log state are
-    process-wide); a second caller waits. Parameter updates and reloads may
-    come from other threads: each request works on a snapshot of them.
+    ``plan`` calls are served one at a time, in arrival order (OMPL's seed
+    and log state are process-wide); at most ``max_queued_requests`` valid
+    requests wait, further ones are refused "busy" (module docstring).
+    Validation runs in the caller's thread, on a second copy of the scene
+    (the scene's pinocchio/coal buffers are not thread-safe), so bad
+    requests are answered at once while a plan runs. Parameter updates and
+    reloads may come from other threads: each request works on a snapshot of
+    them.
     """
 
     def __init__(self, config: PlanningConfig | None = None, *,
@@ -447,7 +524,8 @@ class PlanningPipeline:
         self.config = config or PlanningConfig()
         self.hdrrt_star = hdrrt_star or HdrrtStarParams()
         self.field_params = field_params or PotentialFieldParams()
-        self._plan_lock = threading.Lock()
+        self._queue = _PlanQueue(lambda: self.config.max_queued_requests)
+        self._check_lock = threading.Lock()
         self._state_lock = threading.RLock()
         self._fields: OrderedDict[bytes, PotentialField] = OrderedDict()
         cfg = self.config
@@ -461,6 +539,8 @@ class PlanningPipeline:
             self.task: AssemblyTask = load_assembly_task(
                 _resolve(cfg.scene_file, 'scene_file'), robot=robot)
             self.robot = self.task.scene.robot
+            # validation's own scene: requests are checked while a plan uses self.scene
+            self._check_scene = load_assembly_task(self.task.path, robot=self.robot).scene
             self.joint_names = tuple(self.robot.joint_names)
             self.configuration_space = self.robot.configuration_space()
             if cfg.joint_limits_file:
@@ -635,8 +715,10 @@ class PlanningPipeline:
                 f'{what} state: joint {self.joint_names[i]}={arr[i]:.6g} rad is outside its '
                 f'limits [{cs.lower[i]:.6g}, {cs.upper[i]:.6g}]'
                 + (f' ({outside.size} joints outside)' if outside.size > 1 else ''))
-        if not self.scene.query(arr[None]).valid[0]:
-            pairs = self.scene.colliding_pairs(arr)
+        with self._check_lock:
+            collides = not self._check_scene.query(arr[None]).valid[0]
+            pairs = self._check_scene.colliding_pairs(arr) if collides else []
+        if collides:
             shown = ', '.join(f'{a}–{b} ({d * 1000:.0f} mm)' for a, b, d in pairs[:4])
             raise CodedError(
                 ErrorCode.START_STATE_IN_COLLISION if start else ErrorCode.GOAL_IN_COLLISION,
@@ -677,16 +759,31 @@ class PlanningPipeline:
         """Validate, plan, time-parameterise and score one request.
 
         Never raises for bad input or planning failures: the outcome's code
-        says what happened (module docstring). Requests are served one at a
-        time.
+        says what happened (module docstring). Valid requests are served one
+        at a time in arrival order; with ``max_queued_requests`` already
+        waiting the answer is FAILURE "busy: …", and a request cancelled
+        while it waits is answered PREEMPTED.
         """
         try:
             checked = self.validate(request)
+            ticket = self._queue.enter(request.cancel)
         except CodedError as err:
             return PlanOutcome(err.code, str(err), planner_id=request.planner_id,
                                planning_space=request.planning_space)
-        with self._plan_lock:
+        try:
             return self._plan(request, checked)
+        finally:
+            self._queue.leave(ticket)
+
+    @property
+    def queue_length(self) -> int:
+        """Return the number of valid requests running or waiting (0 when idle)."""
+        return len(self._queue)
+
+    @property
+    def busy_refusals(self) -> int:
+        """Return how many requests were refused "busy" since the start."""
+        return self._queue.refused
 
     def _plan(self, request: PlanRequest, checked: ValidatedRequest) -> PlanOutcome:
         planner_id, space_name = checked.planner_id, checked.planning_space

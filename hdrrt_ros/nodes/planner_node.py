@@ -27,12 +27,30 @@ duplicate names, NaN, sizes) are refused first, with INVALID_ROBOT_STATE, by
 :mod:`hdrrt_ros.nodes.messages`. ``allowed_planning_time`` is used as given:
 0 is refused like any budget ≤ 0 (issue 4, "Bad input").
 
-Concurrency: a MultiThreadedExecutor; plan service requests sit in their own
-mutually exclusive callback group (served one at a time), everything else
-(action, reload, joint states) in a reentrant group, parameters in the node's
-default group, so a long plan blocks none of them. Plans of the service and
-the action share the pipeline, which serves them one at a time in arrival
-order. SIGINT/SIGTERM cancel running plans and shut the node down.
+Concurrency (issue 6): a MultiThreadedExecutor of
+``planning.max_queued_requests + 1 + 4`` threads (:func:`executor_threads`);
+the plan service, the action, reload and joint states sit in a reentrant
+callback group, parameters in the node's default group. Service and action
+plans share the pipeline's queue: one runs, at most ``max_queued_requests``
+(default 2, read-only at run time) wait and are served in arrival order, and
+a further valid request is answered at once with FAILURE and a message
+starting with ``busy:`` (an action goal is accepted and aborted with that
+result). So at most ``max_queued_requests + 1`` threads ever block on plans
+and four stay free for parameters, reload, cancels, joint states and
+refusals: none of them waits for a long plan. A cancelled action goal stops
+its planner within one iteration, or leaves the queue within 0.05 s if it
+was waiting (PREEMPTED).
+
+A service client that goes away cannot be detected (rclpy tells a service
+server nothing about its clients): its plan runs until its budget
+(``allowed_planning_time``, plus the time parameterisation of a found path),
+the answer is then dropped by the middleware, and the next request in the
+queue starts right after. The queue therefore stays bounded by the budgets
+of the requests in it; clients that may give up should send short budgets or
+use the action, whose cancel stops the planner.
+
+The full table of codes is ``docs/error_codes.md``. SIGINT/SIGTERM cancel
+running and waiting plans and shut the node down.
 """
 
 from __future__ import annotations
@@ -47,7 +65,7 @@ from hdrrt_interfaces.srv import PlanPath
 from rcl_interfaces.msg import SetParametersResult
 import rclpy
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
-from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
+from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -66,13 +84,21 @@ from ..core.planning import (PlanningConfig, PlanningPipeline, PlanOutcome, Plan
 from .messages import MessageError, positions_from_joint_state, trajectory_to_msg
 from .parameters import ParamsBinding
 
-__all__ = ['PlannerNode', 'request_from_msg', 'fill_response', 'main']
+__all__ = ['PlannerNode', 'SPARE_THREADS', 'executor_threads', 'request_from_msg',
+           'fill_response', 'main']
 
 #: Parameters read once at start (files): changing them needs a restart.
 _READ_ONLY = ('scene_file', 'urdf_file', 'robot_description_file', 'joint_limits_file',
-              'cells_file')
+              'cells_file', 'max_queued_requests')
+#: Executor threads beyond those a full plan queue blocks (parameters, reload, refusals).
+SPARE_THREADS = 4
 _NO_JOINT_STATES = ('the request\'s start is empty and no /joint_states message has been '
                     'received yet; give a start state or publish /joint_states')
+
+
+def executor_threads(config: PlanningConfig) -> int:
+    """Return the executor's thread count: the plans a full queue blocks, plus spares."""
+    return config.max_queued_requests + 1 + SPARE_THREADS
 
 
 def _is_empty(msg: JointState) -> bool:
@@ -164,7 +190,8 @@ class PlannerNode(Node):
         self._last_joint_state: JointState | None = None
         self._cancels: dict[bytes, threading.Event] = {}
         self._running: set[threading.Event] = set()
-        self._plan_group = MutuallyExclusiveCallbackGroup()
+        # plans wait in the pipeline's bounded queue, not in the middleware's: a
+        # reentrant group lets every request reach it (answered or refused "busy")
         self._reentrant = ReentrantCallbackGroup()
         qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -174,7 +201,7 @@ class PlannerNode(Node):
             JointState, '/joint_states', self._joint_state_callback, 10,
             callback_group=self._reentrant)
         self._plan_service = self.create_service(PlanPath, '~/plan', self._plan_callback,
-                                                 callback_group=self._plan_group)
+                                                 callback_group=self._reentrant)
         self._reload_service = self.create_service(Trigger, '~/reload_demonstrations',
                                                    self._reload_callback,
                                                    callback_group=self._reentrant)
@@ -187,7 +214,8 @@ class PlannerNode(Node):
         self.get_logger().info(
             f'scene {p.task.name!r} ({p.task.path}), {len(p.trials)} demonstrations, '
             f'B_{p.subspace.dim}; Q_P {"on" if p.cells is not None else "off"}; services '
-            f'{self._plan_service.srv_name}, action ~/plan_path, ~/reload_demonstrations')
+            f'{self._plan_service.srv_name}, action ~/plan_path, ~/reload_demonstrations; '
+            f'queue: 1 running + {p.config.max_queued_requests} waiting')
 
     # -- parameters --------------------------------------------------------------------
     def _refuse_read_only(self, parameters: list[Parameter]) -> SetParametersResult:
@@ -350,7 +378,7 @@ def main(args: Sequence[str] | None = None) -> int:
     code = 0
     try:
         node = PlannerNode()
-        executor = MultiThreadedExecutor(num_threads=4)
+        executor = MultiThreadedExecutor(num_threads=executor_threads(node.pipeline.config))
         executor.add_node(node)
         while not stop.is_set() and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)

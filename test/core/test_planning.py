@@ -252,3 +252,49 @@ def test_config_errors_name_the_field(tmp_path):
         PlanningPipeline(PlanningConfig(scene_file=str(tmp_path / 'missing.yaml')))
     with pytest.raises(PlanningSetupError, match='demonstrations'):
         PlanningPipeline(PlanningConfig(demonstrations=(str(tmp_path),)))
+
+
+def test_queue_serves_in_order_refuses_busy_and_answers_bad_requests_at_once(pipeline):
+    """One plan runs, max_queued_requests wait (FIFO), more are refused "busy" (issue 6)."""
+    old = pipeline.config
+    pipeline.config = dataclasses.replace(old, max_queued_requests=2)
+    done: dict[str, tuple[float, object]] = {}
+    t0 = time.perf_counter()
+    cancel_waiting = threading.Event()
+
+    def run(name: str, request: PlanRequest) -> None:
+        out = pipeline.plan(request)
+        done[name] = (time.perf_counter() - t0, out)
+
+    requests = [('long', _request(pipeline, planner_id='', time_limit_s=1.0, seed=4)),
+                ('second', _request(pipeline, seed=3)),
+                ('cancelled', _request(pipeline, seed=3, cancel=cancel_waiting))]
+    threads = []
+    try:
+        for name, request in requests:
+            threads.append(threading.Thread(target=run, args=(name, request)))
+            threads[-1].start()
+            time.sleep(0.1)
+        assert pipeline.queue_length == 3
+        busy = pipeline.plan(_request(pipeline, seed=3))          # queue full
+        t_busy = time.perf_counter() - t0
+        bad = pipeline.plan(_request(pipeline, time_limit_s=-1.0))  # bad: answered at once
+        t_bad = time.perf_counter() - t0
+        cancel_waiting.set()
+        for t in threads:
+            t.join(timeout=30.0)
+    finally:
+        pipeline.config = old
+    assert busy.code is ErrorCode.FAILURE and busy.message.startswith('busy:'), busy.message
+    assert 'max_queued_requests=2' in busy.message and t_busy < 0.5
+    assert bad.code is ErrorCode.INVALID_MOTION_PLAN and t_bad < 0.5
+    t_cancel, cancelled = done['cancelled']
+    assert cancelled.code is ErrorCode.PREEMPTED and 'waiting' in cancelled.message
+    assert t_cancel < 0.8                                     # left the queue, long still runs
+    t_long, long_out = done['long']
+    t_second, second = done['second']
+    assert long_out.code is ErrorCode.TIMED_OUT, long_out.message
+    assert second.code is ErrorCode.SUCCESS, second.message
+    assert t_long < t_second                                  # served in arrival order
+    assert long_out.metrics.planning_time_s == pytest.approx(1.0, abs=0.5)
+    assert pipeline.queue_length == 0 and pipeline.busy_refusals >= 1
