@@ -679,8 +679,9 @@ class PlanningPipeline:
             if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) \
                     or not low <= seed <= high:
                 raise CodedError(ErrorCode.INVALID_MOTION_PLAN,
-                                 f'seed={seed!r}: {planner_id} takes integer seeds in '
-                                 f'[{low}, {high}] (or none: drawn at random)')
+                                 f'seed={seed!r}: {planner_id} takes integer seeds; '
+                                 f'expected one in [{low}, {high}] (or none: drawn at '
+                                 'random)')
             seed = int(seed)
         return dict(planner_id=planner_id, planning_space=space, time_limit_s=float(budget),
                     max_iterations=None if iterations is None else int(iterations),
