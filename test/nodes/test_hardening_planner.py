@@ -1,0 +1,220 @@
+"""The planner node under bad input, parallel clients and clients that go away (issue 6).
+
+One planner process (``config/planner.yaml``: ``max_queued_requests`` 2) for
+the module, with this test process's ROS_DOMAIN_ID (conftest.py). Timing
+figures (budget overrun, latencies) are printed, and asserted only loosely:
+the bars live in the soak script (``hdrrt_ros/tools/soak.py``).
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+import signal
+import subprocess
+import sys
+import time
+
+from hypothesis import given, HealthCheck, settings, strategies as st
+import numpy as np
+import pytest
+
+try:
+    from hdrrt_interfaces.msg import MoveItErrorCodes
+    from hdrrt_interfaces.srv import PlanPath
+except ImportError as exc:  # pragma: no cover - depends on the environment
+    if 'COLCON' in os.environ:
+        raise
+    pytest.skip(f'hdrrt_interfaces is not importable ({exc}): it is built into the colcon '
+                f'install space; run these tests with `make test` (colcon test) or after '
+                f'`. install/setup.bash`', allow_module_level=True)
+
+from sensor_msgs.msg import JointState
+from test_hardening_table import expected_code, pools, random_request  # noqa: F401
+
+from hdrrt_ros.core.error_codes import ErrorCode
+from hdrrt_ros.core.planning import PlanningPipeline
+
+REPO = Path(__file__).resolve().parents[2]
+PARAMS = REPO / 'config' / 'planner.yaml'
+STARTUP_TIMEOUT_S = 40.0
+#: Answers of valid requests (the planner ran): the outcome rows of docs/error_codes.md.
+PLANNED = {ErrorCode.SUCCESS, ErrorCode.TIMED_OUT, ErrorCode.PLANNING_FAILED,
+           ErrorCode.INVALID_MOTION_PLAN}
+
+
+@pytest.fixture(scope='module')
+def pipeline() -> PlanningPipeline:
+    return PlanningPipeline()
+
+
+@pytest.fixture(scope='module')
+def node_process(tmp_path_factory):
+    env = dict(os.environ)
+    env['PYTHONPATH'] = os.pathsep.join([str(REPO), env.get('PYTHONPATH', '')])
+    log_path = tmp_path_factory.mktemp('planner') / 'planner.log'
+    log = log_path.open('w')
+    proc = subprocess.Popen([sys.executable, '-m', 'hdrrt_ros.nodes.planner_node',
+                             '--ros-args', '--params-file', str(PARAMS)],
+                            env=env, stdout=log, stderr=subprocess.STDOUT, cwd=str(REPO))
+    yield proc, log_path
+    if proc.poll() is None:
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait(timeout=5)
+    log.close()
+
+
+class Client:
+    """A client node in its own context: plan, reload and parameter services."""
+
+    def __init__(self, name: str) -> None:
+        import rclpy
+        from rcl_interfaces.srv import GetParameters, SetParameters
+        from rclpy.executors import SingleThreadedExecutor
+        from std_srvs.srv import Trigger
+        self.rclpy = rclpy
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context)
+        self.node = rclpy.create_node(name, context=self.context)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self.plan = self.node.create_client(PlanPath, '/planner/plan')
+        self.reload = self.node.create_client(Trigger, '/planner/reload_demonstrations')
+        self.get_params = self.node.create_client(GetParameters, '/planner/get_parameters')
+        self.set_params = self.node.create_client(SetParameters, '/planner/set_parameters')
+
+    def wait(self, future, timeout: float):
+        deadline = time.monotonic() + timeout
+        while not future.done() and time.monotonic() < deadline:
+            self.executor.spin_once(timeout_sec=0.02)
+        assert future.done(), f'no answer within {timeout} s'
+        return future.result()
+
+    def timed(self, future, timeout: float, t0: float) -> tuple[float, object]:
+        result = self.wait(future, timeout)
+        return time.monotonic() - t0, result
+
+    def close(self) -> None:
+        self.node.destroy_node()
+        self.rclpy.shutdown(context=self.context)
+
+
+@pytest.fixture(scope='module')
+def client(node_process):
+    proc, log_path = node_process
+    c = Client('hardening_test')
+    deadline = time.monotonic() + STARTUP_TIMEOUT_S
+    while not c.plan.wait_for_service(timeout_sec=0.5):
+        assert proc.poll() is None, f'planner exited: {log_path.read_text()}'
+        assert time.monotonic() < deadline, f'no ~/plan service: {log_path.read_text()}'
+    yield c
+    c.close()
+
+
+def request(pipeline, *, planner_id='RRTConnect', budget=5.0, seed=3, goal=None):
+    q_start, q_goal = pipeline.default_query()
+    names = list(pipeline.joint_names)
+    msg = PlanPath.Request()
+    msg.start = JointState(name=names, position=[float(x) for x in q_start])
+    q = q_goal if goal is None else goal
+    msg.goal = JointState(name=names, position=[float(x) for x in q])
+    msg.planner_id = planner_id
+    msg.allowed_planning_time = budget
+    msg.seed = seed
+    return msg
+
+
+@settings(derandomize=True, max_examples=30, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
+@given(data=st.data())
+def test_random_requests_through_the_service(client, pools, data):  # noqa: F811
+    """Random requests through the real service: the table's code, or a planning outcome."""
+    msg, cases = data.draw(random_request(pools, planners=('RRTConnect',), max_budget=0.5))
+    expected = expected_code(cases)
+    res = client.wait(client.plan.call_async(msg), 30.0)
+    code = ErrorCode(res.error_code.val)
+    if expected is None:
+        assert code in PLANNED, f'valid request answered {code!r}: {res.message}'
+    else:
+        assert code is expected, f'{cases}: {code!r}: {res.message}'
+        assert res.message and not res.trajectory.points
+
+
+def test_parallel_clients_are_served_in_order_or_refused_busy(client, pipeline):
+    """A long plan, two waiting, one refused "busy"; other services answer meanwhile."""
+    from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
+    from rcl_interfaces.srv import GetParameters, SetParameters
+    from std_srvs.srv import Trigger
+    t0 = time.monotonic()
+    budget = 3.0
+    long = client.plan.call_async(request(pipeline, planner_id='HDRRTstar', budget=budget,
+                                          seed=4))
+    time.sleep(0.3)     # arrival order: long, first, second, refused
+    futures = []
+    for _ in range(3):
+        futures.append(client.plan.call_async(request(pipeline)))
+        client.executor.spin_once(timeout_sec=0.1)
+    t_busy, busy = client.timed(futures[2], 5.0, t0)
+    # bad requests, parameters and reload are answered while the long plan runs
+    t1 = time.monotonic()
+    t_bad, bad = client.timed(client.plan.call_async(request(pipeline, budget=-1.0)), 5.0, t1)
+    t1 = time.monotonic()
+    t_get, got = client.timed(client.get_params.call_async(
+        GetParameters.Request(names=['planning.max_queued_requests'])), 5.0, t1)
+    t1 = time.monotonic()
+    t_set, sets = client.timed(client.set_params.call_async(SetParameters.Request(parameters=[
+        Parameter(name='hdrrt_star.goal_bias', value=ParameterValue(
+            type=ParameterType.PARAMETER_DOUBLE, double_value=0.05))])), 5.0, t1)
+    t1 = time.monotonic()
+    t_reload, reloaded = client.timed(client.reload.call_async(Trigger.Request()), 10.0, t1)
+    t_long, long_res = client.timed(long, budget + 20.0, t0)
+    t_first, first = client.timed(futures[0], 30.0, t0)
+    t_second, second = client.timed(futures[1], 30.0, t0)
+    overrun = long_res.metrics.planning_time - budget
+    print(f'busy after {t_busy:.3f} s, bad {t_bad:.3f} s, get {t_get:.3f} s, set '
+          f'{t_set:.3f} s, reload {t_reload:.3f} s; long answered at {t_long:.2f} s '
+          f'(planning overrun {overrun * 1000:.0f} ms), then {t_first:.2f} s, {t_second:.2f} s')
+    assert busy.error_code.val == MoveItErrorCodes.FAILURE
+    assert busy.message.startswith('busy:') and 'max_queued_requests=2' in busy.message
+    assert t_busy < budget, 'the busy refusal waited for the running plan'
+    assert bad.error_code.val == MoveItErrorCodes.INVALID_MOTION_PLAN
+    assert got.values[0].integer_value == 2 and sets.results[0].successful
+    assert reloaded.success, reloaded.message
+    for t in (t_bad, t_get, t_set):
+        assert t < 1.5, 'a service waited for the running plan'
+    assert t_reload < 5.0
+    assert long_res.error_code.val == MoveItErrorCodes.TIMED_OUT, long_res.message
+    assert 0.0 <= overrun < 1.0
+    assert first.error_code.val == second.error_code.val == MoveItErrorCodes.SUCCESS
+    assert t_long <= t_first <= t_second                     # arrival order
+    assert t_long >= budget
+
+
+def test_a_client_that_went_away_holds_the_queue_for_its_budget_only(client, pipeline,
+                                                                     node_process):
+    """rclpy cannot tell the server: the plan runs its budget, then the next one starts."""
+    gone = Client('hardening_gone')
+    assert gone.plan.wait_for_service(timeout_sec=10.0)
+    budget = 2.0
+    t0 = time.monotonic()
+    gone.plan.call_async(request(pipeline, planner_id='HDRRTstar', budget=budget, seed=4))
+    deadline = time.monotonic() + 0.5
+    while time.monotonic() < deadline:          # let the request go out, then leave
+        gone.executor.spin_once(timeout_sec=0.05)
+    gone.close()
+    t_next, res = client.timed(client.plan.call_async(request(pipeline, seed=5)), 30.0, t0)
+    print(f'next client answered {t_next:.2f} s after the gone client\'s request '
+          f'(budget {budget} s)')
+    assert res.error_code.val == MoveItErrorCodes.SUCCESS, res.message
+    assert budget - 0.2 <= t_next <= budget + 5.0
+    proc, log_path = node_process
+    assert proc.poll() is None
+    assert 'Traceback' not in log_path.read_text()
+    # still serving normally afterwards
+    res = client.wait(client.plan.call_async(request(pipeline, seed=6)), 30.0)
+    assert res.error_code.val == MoveItErrorCodes.SUCCESS, res.message
+    assert np.isfinite(res.metrics.path_cost)
