@@ -196,7 +196,7 @@ def test_parallel_clients_are_served_in_order_or_refused_busy(client, pipeline):
 
 def test_a_client_that_went_away_holds_the_queue_for_its_budget_only(client, pipeline,
                                                                      node_process):
-    """rclpy cannot tell the server: the plan runs its budget, then the next one starts."""
+    """Run the plan of a gone client for its budget (no way to tell), then the next one."""
     gone = Client('hardening_gone')
     assert gone.plan.wait_for_service(timeout_sec=10.0)
     budget = 2.0
