@@ -364,16 +364,30 @@ class _Run:
         parent, new_cost = near, float(tree.cost[near] + first.cost[0])
         done: list[tuple[np.ndarray, object]] = []     # (nodes, their motions to x_new)
         lb_edge = np.empty(0)
+        evaluated = np.zeros(nbrs.size, dtype=bool)
         if nbrs.size:
             lb_edge = self.cost.motion_lower_bound(d_new[nbrs], tree.v[nbrs], v_new)
-            lb_through = tree.cost[nbrs] + lb_edge
-            order = lb_through.argsort()
-            pos = 0
-            # parent choice in increasing order of the bound c(x_j) + ĉ_j
-            while pos < order.size and lb_through[order[pos]] < new_cost:
-                take = order[pos:pos + self._chunk]
-                take = take[lb_through[take] < new_cost]
-                pos += self._chunk
+            cost_nbrs = tree.cost[nbrs]
+            lb_through = cost_nbrs + lb_edge
+            if self._chunk >= nbrs.size:
+                # one batch: every neighbour that could be a better parent or be
+                # rewired (c(x_new) ≥ lb_new for any parent)
+                lb_new = min(new_cost, float(lb_through.min()))
+                batches = [((lb_through < new_cost)
+                            | (lb_new + lb_edge < cost_nbrs)).nonzero()[0]]
+            else:
+                # a few at a time in increasing order of the bound c(x_j) + ĉ_j,
+                # while the bound can still beat the best parent
+                order = lb_through.argsort()
+                batches = (order[p:p + self._chunk] for p in range(0, order.size, self._chunk))
+            for take in batches:
+                if self._chunk < nbrs.size:
+                    if not lb_through[take[0]] < new_cost:
+                        break
+                    take = take[lb_through[take] < new_cost]
+                if not take.size:
+                    continue
+                evaluated[take] = True
                 cand = nbrs[take]
                 # lazy collision checking: costs and point checks first, the
                 # certification of pieces only for motions that would win
@@ -410,9 +424,7 @@ class _Run:
         may = (new_cost + lb_edge < tree.cost[nbrs] - 1e-12) & (nbrs != parent)
         if not may.any():
             return
-        todo = nbrs[may]
-        seen = np.concatenate([c for c, _ in done]) if done else np.empty(0, dtype=np.intp)
-        rest = todo[~np.isin(todo, seen)]
+        rest = nbrs[may & ~evaluated]
         if rest.size:
             done.append((rest, self.cost.motions(lift(tree.x[rest]),
                                                  q_new[None].repeat(rest.size, axis=0),
