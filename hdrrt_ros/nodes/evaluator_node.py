@@ -21,8 +21,17 @@ Bad trajectories (no points, a single point, unknown/missing/duplicate joint
 names, NaN/inf, non-increasing ``time_from_start``, more than ``max_points``)
 are refused with a MoveIt error code (:mod:`hdrrt_ros.nodes.messages`): a
 counted rejection logged at most once per ``log_throttle_s`` and topic on
-topics, an error code and message in the service answer. The node keeps
-running. Counts are logged at shutdown. A missing or corrupt cells file ends
+topics, an error code and message in the service answer. An unexpected
+error while scoring (a bug) is answered and counted the same way, with
+FAILURE and its name. The node keeps running. Counts are logged at shutdown.
+
+Load (issue 6): every queue is bounded. Trajectory subscriptions keep the
+last ``queue_depth`` messages (KEEP_LAST), so under a flood the oldest
+unscored ones are dropped by the middleware rather than piling up; the
+service has rclpy's default depth; the counters are keyed by topic and error
+code only. Scoring a 200-point trajectory takes about 3 ms, so a flood of
+100 trajectories/s is scored in full on an idle core (figures:
+``hdrrt_ros/tools/soak.py``). A missing or corrupt cells file ends
 the console script at start with exit code 2 and a message naming the file.
 
 Usage::
@@ -381,6 +390,10 @@ class EvaluatorNode(Node):
             except CodedError as err:
                 self.counts['rejected'][err.code.name] += 1
                 raise
+            except Exception as err:   # noqa: BLE001 - a bug must not stop the node
+                self.counts['rejected'][ErrorCode.FAILURE.name] += 1
+                raise CodedError(ErrorCode.FAILURE, f'internal error scoring the trajectory: '
+                                 f'{type(err).__name__}: {err}') from err
             self.counts['scored'][source] += 1
             return report
 
