@@ -165,3 +165,44 @@ def test_start_equals_goal_projection_in_a_subspace(conceptual):
     problem = PlanningProblem(space, conceptual.cost(), conceptual.q_start, q_g)
     r = HdrrtStar().solve(problem, Termination(max_iterations=10), seed=0)
     assert r.solved and r.path.shape[0] == 2
+
+
+@pytest.fixture(scope='module')
+def assembly():
+    """Build the dual-arm assembly task with a two-path field (small: fast to build)."""
+    from hdrrt_ros.core.cost import MotionCost
+    from hdrrt_ros.core.dual_arm_scene import load_assembly_task
+    from hdrrt_ros.core.field import PotentialField
+
+    task = load_assembly_task()
+    cs = task.scene.robot.configuration_space()
+    line = np.linspace(task.q_start, task.q_goal, 20)
+    demos = [line + 0.2 * np.sin(np.linspace(0, np.pi, 20))[:, None], line]
+    field = PotentialField(demos, task.q_goal, task.scene)
+    cost = MotionCost.with_straight_motion_weights(field, cs, task.q_start, task.q_goal,
+                                                   resolution=0.1)
+    space = ZeroOrderSynergies().fit(np.vstack(demos + [line[::-1] * 0.9])).subspace(cs, 4)
+    return task, cost, space
+
+
+def test_dual_arm_tree_edges_are_free_and_lazy_modes_agree(assembly, monkeypatch):
+    """Sequential (expensive-scene) and one-batch neighbour evaluation build the same tree.
+
+    Every edge is re-checked densely (δ/10) with the collision model: the
+    per-group certification and the endpoint-first check stay sound.
+    """
+    import hdrrt_ros.core.planners.hdrrt_star as module
+
+    task, cost, space = assembly
+    problem = PlanningProblem(space, cost, task.q_start, task.q_goal)
+    params = HdrrtStarParams(step_size=0.6)
+    sequential = HdrrtStar(params).solve(problem, Termination(max_iterations=120), seed=4)
+    monkeypatch.setattr(module, '_SEQUENTIAL_QUERY_COST_S', np.inf)
+    batched = HdrrtStar(params).solve(problem, Termination(max_iterations=120), seed=4)
+    assert sequential.tree_size == batched.tree_size > 20
+    np.testing.assert_array_equal(sequential.tree_parents, batched.tree_parents)
+    x, parents = sequential.tree_nodes, sequential.tree_parents
+    for child in range(1, x.shape[0]):
+        a, b = x[parents[child]], x[child]
+        s = np.linspace(0.0, 1.0, int(np.ceil(np.linalg.norm(b - a) / 0.01)) + 1)[:, None]
+        assert task.scene.query(a + s * (b - a)).valid.all()
