@@ -40,12 +40,14 @@
   <!-- ros-jazzy-ompl is the C++ library only. The Python bindings this
        package imports (ompl 2.x) come from PyPI: `pip install ompl==2.0.1`. -->
   <exec_depend>ompl</exec_depend>
-  <!-- Bag reading (mcap, rosbags) has no rosdep key; install from PyPI:
-       `pip install mcap==1.6.0 rosbags==0.11.9` (see README.md). -->
+  <!-- Bag reading (mcap, rosbags) and time parameterisation (toppra) have no rosdep
+       key; install from PyPI: `pip install mcap==1.6.0 rosbags==0.11.9 toppra==0.6.10`
+       (see README.md). The interfaces come from the nested package hdrrt_interfaces. -->
 
   <test_depend>ament_flake8</test_depend>
   <test_depend>ament_pep257</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-hypothesis</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

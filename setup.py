@@ -60,6 +60,8 @@ setup(
             'planner = hdrrt_ros.nodes.planner_node:main',
             'dual_arm_demo = hdrrt_ros.tools.dual_arm_demo:main',
             'hdrrt-bench = hdrrt_ros.tools.bench:main',
+            'hdrrt_profile = hdrrt_ros.tools.profile_planner:main',
+            'hdrrt_soak = hdrrt_ros.tools.soak:main',
         ],
     },
 )

@@ -29,8 +29,13 @@ planner:
       # B_k: k from the explained variance (0.95 in [1]) unless synergy_dimension > 0.
       synergy_variance: 0.95
       synergy_dimension: 0
-      # delta of Eq. (1): integration and motion-check step [rad].
-      cost_resolution: 0.05
+      # delta of Eq. (1): integration step [rad]; motions are certified collision-free
+      # whatever delta (0.1: median cost error 6e-5, max 4 % against delta = 0.005).
+      cost_resolution: 0.1
+      # Plans in C sample the box of the demonstrations, start and goal widened by this
+      # margin and clipped to the joint limits [rad] (the task region); < 0: the whole
+      # +-2 pi joint-limit box (a single-tree planner rarely finds the goal there).
+      sampling_margin: 0.5
       # Request defaults: planner id (HDRRTstar, RRT, RRTConnect, RRTstar, InformedRRTstar,
       # BITstar) and space (full, synergy) of requests that leave them empty; the budget of
       # requests without one (core API only: the service takes allowed_planning_time as
@@ -58,9 +63,10 @@ planner:
       # has no busy code, docs/error_codes.md). Read at start: the node sizes its executor
       # threads from it.
       max_queued_requests: 2
-    # HD-RRT* (Sec. IV-B of [1]): epsilon, alpha, beta, gamma, ...
+    # HD-RRT* (Sec. IV-B of [1]): epsilon (task dependent: 0.6 rad measured best on the
+    # assembly task), alpha, beta, gamma (the paper's), ...
     hdrrt_star:
-      step_size: 0.2
+      step_size: 0.6
       goal_bias: 0.05
       solution_bias: 0.1
       csteer_probability: 0.1
@@ -79,4 +85,6 @@ planner:
       arms_diffusion: 10.0
       obstacle_strength: 0.3
       obstacle_diffusion: 10.0
-      path_tolerance: 1.0e-09
+      # demonstration polylines simplified within 5 mrad (920 -> 298 segments, V changes
+      # by at most ~1e-3)
+      path_tolerance: 0.005

@@ -111,7 +111,7 @@ from .planners.base import (PlannerStatus, PlanningProblem, PlanResult, ProblemD
 from .planners.hdrrt_star import HdrrtStar, HdrrtStarParams
 from .resources import find_share_file, share_file_candidates
 from .robot import DualArmRobot
-from .space import PlanningSpace
+from .space import ConfigurationSpace, PlanningSpace
 from .synergies import SynergyCells, ZeroOrderSynergies
 from .timing import (JointLimits, TimedTrajectory, load_joint_limits,
                      load_robot_joint_limits, scaling_factor, time_parameterize_checked)
@@ -132,6 +132,15 @@ PLANNER_IDS = (PLANNER_HDRRT_STAR, 'RRT', 'RRTConnect', 'RRTstar', 'InformedRRTs
 SPACE_FULL = 'full'
 SPACE_SYNERGY = 'synergy'
 SPACES = (SPACE_FULL, SPACE_SYNERGY)
+
+#: HD-RRT* parameters for the dual-arm assembly task: the paper's α, β, γ, with the
+#: task-dependent ε (Sec. IV-B of [1]) chosen by measurement (issue 5 profile: ε = 0.6 rad
+#: gave the fastest first solutions in C and B_k of the values tried, 0.3–1.0).
+TASK_HDRRT_STAR = HdrrtStarParams(step_size=0.6)
+#: Field parameters for the task: the paper's λ/σ; the demonstration polylines simplified
+#: within 5 mrad (920 → 298 segments; V changes by at most 2.3·λ·tolerance ≈ 1e-3, measured
+#: 2.2e-4, against a median V of 0.1).
+TASK_FIELD = PotentialFieldParams(path_tolerance=0.005)
 # Seeds drawn for requests without one: valid for HD-RRT* and OMPL alike.
 _SEED_RANGE = (1, 2 ** 31 - 1)
 _OMPL_SEED_RANGE = (1, 2 ** 32 - 1)
@@ -169,8 +178,13 @@ class PlanningConfig(ParamsBase):
     synergy_variance: float = param(0.95, 0.01, 1.0,
                                     'explained variance that fixes k of B_k (0.95 in [1])')
     synergy_dimension: int = param(0, 0, 12, 'k of B_k; 0 = from synergy_variance')
-    cost_resolution: float = param(0.05, 1e-4, 1.0,
-                                   'δ: integration and motion-check step of Eq. (1) [rad]')
+    cost_resolution: float = param(0.1, 1e-4, 1.0,
+                                   'δ: integration step of Eq. (1) [rad] (motions are '
+                                   'certified collision-free whatever δ)')
+    sampling_margin: float = param(
+        0.5, -1.0, 100.0, 'C is sampled in the box of the demonstrations, start and goal '
+                          'widened by this margin and clipped to the joint limits [rad] (the '
+                          'task region of [1]); < 0: the whole joint-limit box')
     default_planner: str = param(PLANNER_HDRRT_STAR, None, None,
                                  'planner of requests with an empty planner id',
                                  choices=PLANNER_IDS)
@@ -522,8 +536,8 @@ class PlanningPipeline:
                  hdrrt_star: HdrrtStarParams | None = None,
                  field_params: PotentialFieldParams | None = None) -> None:
         self.config = config or PlanningConfig()
-        self.hdrrt_star = hdrrt_star or HdrrtStarParams()
-        self.field_params = field_params or PotentialFieldParams()
+        self.hdrrt_star = hdrrt_star or TASK_HDRRT_STAR
+        self.field_params = field_params or TASK_FIELD
         self._queue = _PlanQueue(lambda: self.config.max_queued_requests)
         self._check_lock = threading.Lock()
         self._state_lock = threading.RLock()
@@ -613,6 +627,26 @@ class PlanningPipeline:
         _LOG.debug('planning: %d demonstrations (%d samples), B_%d (%.1f %% variance)',
                    len(trials), summary.samples, k, 100 * summary.explained_variance)
         return summary
+
+    def task_region(self, q_start: np.ndarray, q_goal: np.ndarray) -> ConfigurationSpace:
+        """Return the part of C that plans in C sample: the task region.
+
+        The axis-aligned box of the demonstration samples, q_start and q_goal,
+        widened by ``sampling_margin`` on every joint and clipped to the joint
+        limits. The paper bounds the relevant region of C by the captured
+        motions (the box B(⁰S_G), Sec. III-B of [1]); sampling the whole
+        ±2π box of the UR5 instead (12.6 rad per joint) leaves a
+        single-tree planner exploring mostly irrelevant space: on the
+        assembly task neither HD-RRT* nor OMPL's RRT found a path in 30–90 s
+        there, while in this region HD-RRT* does within seconds.
+        """
+        with self._state_lock:
+            samples = np.vstack([*self.demonstrations, q_start[None], q_goal[None]])
+        cs = self.configuration_space
+        m = self.config.sampling_margin
+        return ConfigurationSpace(np.maximum(cs.lower, samples.min(axis=0) - m),
+                                  np.minimum(cs.upper, samples.max(axis=0) + m),
+                                  joint_names=cs.joint_names)
 
     def set_planner_params(self, params: HdrrtStarParams) -> None:
         """Use new HD-RRT* parameters from the next request on."""
@@ -803,6 +837,8 @@ class PlanningPipeline:
             subspace = self.subspace
             pf = self.potential_field(q_goal)
         cs = self.configuration_space
+        if space_name != SPACE_SYNERGY and self.config.sampling_margin >= 0.0:
+            cs = self.task_region(q_start, q_goal)
         cost = MotionCost.with_straight_motion_weights(
             pf, cs, q_start, q_goal, resolution=self.config.cost_resolution)
         if space_name == SPACE_SYNERGY:

@@ -80,7 +80,7 @@ from ..core.errors import HdrrtError
 from ..core.field import PotentialFieldParams
 from ..core.planners.hdrrt_star import HdrrtStarParams
 from ..core.planning import (PlanningConfig, PlanningPipeline, PlanOutcome, PlanProgress,
-                             PlanRequest)
+                             PlanRequest, TASK_FIELD, TASK_HDRRT_STAR)
 from .messages import MessageError, positions_from_joint_state, trajectory_to_msg
 from .parameters import ParamsBinding
 
@@ -177,9 +177,9 @@ class PlannerNode(Node):
         super().__init__(node_name, **kwargs)
         self._config = ParamsBinding(self, 'planning', PlanningConfig(),
                                      on_change=self._config_changed)
-        self._planner_params = ParamsBinding(self, 'hdrrt_star', HdrrtStarParams(),
+        self._planner_params = ParamsBinding(self, 'hdrrt_star', TASK_HDRRT_STAR,
                                              on_change=self._planner_params_changed)
-        self._field_params = ParamsBinding(self, 'potential_field', PotentialFieldParams(),
+        self._field_params = ParamsBinding(self, 'potential_field', TASK_FIELD,
                                            on_change=self._field_params_changed)
         self.add_on_set_parameters_callback(self._refuse_read_only)
         self.pipeline = PlanningPipeline(self._config.value,

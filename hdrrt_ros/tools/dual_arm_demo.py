@@ -13,7 +13,7 @@ Fig. 6 of [1], joint trajectories), the received trajectories
 
 Usage::
 
-    dual_arm_demo [--c-budget 10] [--bk-budget 3] [--seed 1] [--planner ID] [--out results/demo]
+    dual_arm_demo [--c-budget 10] [--bk-budget 5] [--seed 2] [--planner ID] [--out results/demo]
 
 The ROS domain is ``ROS_DOMAIN_ID`` when set, else one derived from the
 process id (so that a demo never talks to other ROS processes on the
@@ -285,8 +285,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``dual_arm_demo`` console script."""
     ap = argparse.ArgumentParser(prog='dual_arm_demo', description=__doc__.split('\n\n')[0])
     ap.add_argument('--c-budget', type=float, default=10.0, help='planning time in C [s]')
-    ap.add_argument('--bk-budget', type=float, default=3.0, help='planning time in B_k [s]')
-    ap.add_argument('--seed', type=int, default=1)
+    ap.add_argument('--bk-budget', type=float, default=5.0, help='planning time in B_k [s]')
+    ap.add_argument('--seed', type=int, default=2,
+                    help='seed of both plans (README: success rates over seeds 1-10)')
     ap.add_argument('--planner', default='',
                     help="planner id ('' = HD-RRT*; OMPL baselines: RRTConnect, RRT, ...)")
     ap.add_argument('--out', default='results/demo', help='output folder')

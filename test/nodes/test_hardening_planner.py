@@ -187,7 +187,10 @@ def test_parallel_clients_are_served_in_order_or_refused_busy(client, pipeline):
     for t in (t_bad, t_get, t_set):
         assert t < 1.5, 'a service waited for the running plan'
     assert t_reload < 5.0
-    assert long_res.error_code.val == MoveItErrorCodes.TIMED_OUT, long_res.message
+    # the long plan ran its whole budget (anytime HD-RRT*: solved or timed out, both fine)
+    assert long_res.error_code.val in (MoveItErrorCodes.SUCCESS, MoveItErrorCodes.TIMED_OUT), \
+        long_res.message
+    assert long_res.metrics.planning_time >= budget - 0.05
     assert 0.0 <= overrun < 1.0
     assert first.error_code.val == second.error_code.val == MoveItErrorCodes.SUCCESS
     assert t_long <= t_first <= t_second                     # arrival order

@@ -165,12 +165,11 @@ def check_trajectory(msg, task, q_start, q_goal):
 def test_yaml_defaults_equal_the_dataclasses():
     from dataclasses import fields
 
-    from hdrrt_ros.core.field import PotentialFieldParams
-    from hdrrt_ros.core.planners.hdrrt_star import HdrrtStarParams
+    from hdrrt_ros.core.planning import TASK_FIELD, TASK_HDRRT_STAR
     values = yaml.safe_load(PARAMS.read_text())['planner']['ros__parameters']
-    for namespace, cls in (('planning', PlanningConfig), ('hdrrt_star', HdrrtStarParams),
-                           ('potential_field', PotentialFieldParams)):
-        defaults = cls()
+    for namespace, defaults in (('planning', PlanningConfig()), ('hdrrt_star', TASK_HDRRT_STAR),
+                                ('potential_field', TASK_FIELD)):
+        cls = type(defaults)
         assert set(values[namespace]) == {f.name for f in fields(cls)}
         for f in fields(cls):
             expected = getattr(defaults, f.name)
@@ -255,7 +254,8 @@ def test_action_feedback_and_cancel_within_a_second(client, task):
     assert len(feedback) >= 2, 'fewer than 2 feedback messages in 5 s'
     assert feedback[-1].elapsed_time > feedback[0].elapsed_time
     assert feedback[-1].iterations >= feedback[0].iterations > 0
-    assert math.isnan(feedback[-1].best_cost)         # no solution of the full task yet
+    # best_cost: NaN before the first solution, then the best path's cost (anytime)
+    assert all(math.isnan(f.best_cost) or f.best_cost > 0.0 for f in feedback)
     # another service stays responsive during the plan
     t0 = time.monotonic()
     reload = client.wait(client.reload.call_async(Trigger.Request()), 10.0)
@@ -266,7 +266,7 @@ def test_action_feedback_and_cancel_within_a_second(client, task):
     t0 = time.monotonic()
     got = client.wait(params.call_async(GetParameters.Request(
         names=['hdrrt_star.step_size'])), 5.0)
-    assert got.values[0].double_value == 0.2 and time.monotonic() - t0 < 2.0
+    assert got.values[0].double_value == 0.6 and time.monotonic() - t0 < 2.0
     t_cancel = time.monotonic()
     client.wait(handle.cancel_goal_async(), 5.0)
     wrapped = client.wait(result_future, 5.0)
