@@ -921,7 +921,7 @@ class PlanningPipeline:
                 acceleration_scaling=checked.acceleration_scaling,
                 sample_period=cfg.trajectory_sample_period,
                 resolution=cfg.timing_resolution, max_rounds=cfg.timing_repair_rounds,
-                space=cs)
+                space=self.configuration_space)     # the joint limits, not the task region
         except HdrrtError as err:   # TimingError, or a waypoint the check refuses
             outcome.code = ErrorCode.INVALID_MOTION_PLAN
             outcome.message = (f'{planner.name} in {space.name} found a path (cost '
