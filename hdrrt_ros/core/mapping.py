@@ -142,7 +142,8 @@ from .ik import (Branch, BranchIk, BRANCHES, IkTrajectory, pose_error, ur_jacobi
                  UrKinematics)
 from .mocap import ArmMotion, SIDES
 from .params import param, ParamsBase
-from .robot import ARM_JOINTS, DualArmRobot, find_share_file, matrix_to_rpy, rpy_to_matrix
+from .robot import (ARM_JOINTS, DualArmRobot, find_share_file, load_yaml_file, matrix_to_rpy,
+                    rpy_to_matrix)
 
 __all__ = [
     'BRANCH_NAMES',
@@ -379,19 +380,8 @@ class Calibration:
     @classmethod
     def from_yaml(cls, path: str | Path) -> 'Calibration':
         """Load a calibration YAML file (the recorder node's ``calibration`` parameter)."""
-        path = Path(path)
-        try:
-            raw = path.read_bytes()
-        except OSError as err:
-            raise CalibrationError(f'{path}: cannot read the calibration ({err.strerror})') \
-                from err
-        if len(raw) > _MAX_YAML_BYTES:
-            raise CalibrationError(f'{path}: {len(raw)} bytes; a calibration has at most '
-                                   f'{_MAX_YAML_BYTES}')
-        try:
-            data = yaml.safe_load(raw)
-        except yaml.YAMLError as err:
-            raise CalibrationError(f'{path}: invalid YAML ({err})') from err
+        data, _ = load_yaml_file(path, error=CalibrationError, max_bytes=_MAX_YAML_BYTES,
+                                 what='calibration')
         return cls.from_mapping(data, where=str(path))
 
 
@@ -727,12 +717,8 @@ def load_mapping_params(path: str | Path | None = None) -> MappingParams:
         Naming the file and key of an unknown or invalid parameter.
     """
     path = Path(path) if path is not None else find_share_file('config/mapping.yaml')
-    try:
-        data = yaml.safe_load(path.read_bytes())
-    except OSError as err:
-        raise InvalidParameterError(f'{path}: cannot read ({err.strerror})') from err
-    except yaml.YAMLError as err:
-        raise InvalidParameterError(f'{path}: invalid YAML ({err})') from err
+    data, _ = load_yaml_file(path, error=InvalidParameterError, max_bytes=_MAX_YAML_BYTES,
+                             what='mapping parameter file')
     if not isinstance(data, dict) or not isinstance(data.get('mapping'), dict):
         raise InvalidParameterError(f'{path}: expected a top-level mapping with a "mapping" '
                                     'section of MappingParams fields')

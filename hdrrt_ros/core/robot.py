@@ -26,6 +26,7 @@ import hashlib
 import math
 from pathlib import Path
 from typing import Any, Sequence
+from xml.etree import ElementTree
 
 import coal
 import numpy as np
@@ -37,9 +38,10 @@ from .errors import HdrrtError, InvalidProblemError
 from .space import ConfigurationSpace
 
 __all__ = [
-    'ARM_JOINTS', 'SIDES', 'NAMED_FRAMES', 'RobotDescriptionError', 'ShapeSpec',
-    'RobotDescription', 'DualArmRobot', 'find_share_file', 'load_yaml_mapping',
-    'parse_shape', 'mount_rotation', 'rpy_to_matrix', 'matrix_to_rpy', 'rotation_z_to',
+    'ARM_JOINTS', 'SIDES', 'NAMED_FRAMES', 'MAX_URDF_BYTES', 'MAX_YAML_BYTES',
+    'RobotDescriptionError', 'ShapeSpec', 'RobotDescription', 'DualArmRobot', 'find_share_file',
+    'load_yaml_file', 'load_yaml_mapping', 'parse_shape', 'parse_yaml', 'read_bounded',
+    'mount_rotation', 'rpy_to_matrix', 'matrix_to_rpy', 'rotation_z_to',
 ]
 
 #: Arms, in the order of the joint vector.
@@ -57,7 +59,10 @@ ARM_LINKS = ('base_link', 'shoulder_link', 'upper_arm_link', 'forearm_link',
 NAMED_FRAMES = {'base': 'base_link', 'shoulder': 'shoulder_link', 'elbow': 'forearm_link',
                 'wrist': 'wrist_1_link', 'tool0': 'tool0'}
 SHAPES = ('sphere', 'capsule', 'box', 'cylinder', 'halfspace')
-_MAX_FILE_BYTES = 4 * 1024 * 1024
+MAX_YAML_BYTES = 4 * 1024 * 1024
+"""Largest YAML configuration file accepted by :func:`load_yaml_file` (4 MiB)."""
+MAX_URDF_BYTES = 16 * 1024 * 1024
+"""Largest URDF accepted by :class:`DualArmRobot` (16 MiB; ours has 30 kB)."""
 
 
 class RobotDescriptionError(HdrrtError, ValueError):
@@ -80,25 +85,94 @@ def find_share_file(relative: str) -> Path:
     return resources.find_share_file(relative, RobotDescriptionError)
 
 
+def read_bounded(path: str | Path, *, max_bytes: int,
+                 error: type[HdrrtError] | None = None, what: str = 'file') -> bytes:
+    """Read a regular file of at most ``max_bytes`` bytes (never more into memory).
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    max_bytes : int
+        Size cap; a larger file is refused without being read.
+    error : type of HdrrtError, optional
+        Exception raised (built from one message naming the file);
+        :class:`RobotDescriptionError` by default.
+    what : str
+        What the file is, for the message (``'calibration'``).
+
+    Raises
+    ------
+    HdrrtError
+        Of class ``error``: the file is missing, a directory or device,
+        unreadable, or larger than ``max_bytes``.
+    """
+    error = error or RobotDescriptionError
+    path = Path(path)
+    try:
+        if path.exists() and not path.is_file():
+            raise error(f'{path}: not a regular file; expected a {what}')
+        with path.open('rb') as fh:
+            raw = fh.read(max_bytes + 1)
+    except OSError as err:
+        raise error(f'{path}: cannot read the {what} ({err.strerror or err})') from err
+    if len(raw) > max_bytes:
+        raise error(f'{path}: more than {max_bytes} bytes; a {what} has at most {max_bytes} '
+                    f'(size cap against runaway input)')
+    return raw
+
+
+def parse_yaml(raw: bytes | str, where: str, error: type[HdrrtError] | None = None) -> Any:
+    """Parse a YAML document with ``yaml.safe_load``, any failure raised as ``error``.
+
+    Besides syntax errors this catches input that makes PyYAML's recursive
+    constructor fail (e.g. 20 000 nested ``[``: ``RecursionError``).
+
+    Raises
+    ------
+    HdrrtError
+        Of class ``error`` (:class:`RobotDescriptionError` by default), the
+        message starting with ``where``.
+    """
+    error = error or RobotDescriptionError
+    try:
+        return yaml.safe_load(raw)
+    except yaml.YAMLError as err:
+        detail = ' '.join(str(err).split())  # PyYAML's messages span several lines
+        raise error(f'{where}: invalid YAML ({detail})') from err
+    except (RecursionError, MemoryError) as err:
+        raise error(f'{where}: YAML nested too deeply or too large to parse '
+                    f'({type(err).__name__})') from err
+
+
+def load_yaml_file(path: str | Path, *, error: type[HdrrtError] | None = None,
+                   max_bytes: int = MAX_YAML_BYTES, what: str = 'YAML file') -> tuple[Any, bytes]:
+    """Read and parse a YAML file of bounded size; return the document and the raw bytes.
+
+    The one YAML reader of the configuration loaders (robot description,
+    scene, calibration, mapping parameters, joint limits, recorder):
+    :func:`read_bounded` then :func:`parse_yaml`.
+
+    Raises
+    ------
+    HdrrtError
+        Of class ``error`` (:class:`RobotDescriptionError` by default),
+        naming the file.
+    """
+    raw = read_bounded(path, max_bytes=max_bytes, error=error, what=what)
+    return parse_yaml(raw, str(path), error), raw
+
+
 def load_yaml_mapping(path: str | Path) -> tuple[dict, str]:
     """Read a YAML file whose top level is a mapping; return it and its SHA-256.
 
     Raises
     ------
     RobotDescriptionError
-        Naming the file if it cannot be read, is not YAML or not a mapping.
+        Naming the file if it cannot be read, is larger than
+        :data:`MAX_YAML_BYTES`, is not YAML or not a mapping.
     """
-    path = Path(path)
-    try:
-        raw = path.read_bytes()
-    except OSError as err:
-        raise RobotDescriptionError(f'{path}: cannot read ({err.strerror})') from err
-    if len(raw) > _MAX_FILE_BYTES:
-        raise RobotDescriptionError(f'{path}: {len(raw)} bytes, more than {_MAX_FILE_BYTES}')
-    try:
-        data = yaml.safe_load(raw)
-    except yaml.YAMLError as err:
-        raise RobotDescriptionError(f'{path}: invalid YAML ({err})') from err
+    data, raw = load_yaml_file(path)
     if not isinstance(data, dict):
         raise RobotDescriptionError(f'{path}: expected a mapping at the top level')
     return data, hashlib.sha256(raw).hexdigest()
@@ -519,6 +593,24 @@ class RobotDescription:
 
 
 # -- the robot ------------------------------------------------------------------------
+def _check_urdf_xml(path: Path) -> None:
+    """Refuse a URDF that is too large, not well-formed XML or not a ``<robot>``.
+
+    Checked before pinocchio (urdfdom) sees it, so the error names the line
+    and column and urdfdom prints nothing.
+    """
+    raw = read_bounded(path, max_bytes=MAX_URDF_BYTES, what='URDF file')
+    try:
+        root = ElementTree.fromstring(raw)
+    except ElementTree.ParseError as err:
+        line, column = err.position
+        raise RobotDescriptionError(f'{path}: not well-formed XML at line {line}, column '
+                                    f'{column + 1}; expected a URDF') from err
+    if root.tag != 'robot':
+        raise RobotDescriptionError(f'{path}: root element <{root.tag}>; expected a URDF '
+                                    f'<robot>')
+
+
 class DualArmRobot:
     """Kinematic and collision model of the dual-UR5 robot (pinocchio + coal).
 
@@ -555,8 +647,7 @@ class DualArmRobot:
         self.description = RobotDescription.from_yaml(description_path)
         self.urdf_path = Path(urdf_path) if urdf_path is not None else find_share_file(
             'urdf/dual_ur5.urdf')
-        if not self.urdf_path.is_file():
-            raise RobotDescriptionError(f'{self.urdf_path}: no such URDF file')
+        _check_urdf_xml(self.urdf_path)
         try:
             self.model = pin.buildModelFromUrdf(str(self.urdf_path))
         except (RuntimeError, ValueError) as err:

@@ -59,7 +59,6 @@ import numpy as np
 import toppra
 import toppra.algorithm
 import toppra.constraint
-import yaml
 
 from . import resources
 from .errors import HdrrtError, InvalidParameterError, InvalidProblemError
@@ -79,6 +78,8 @@ _LOG = logging.getLogger(__name__)
 DUPLICATE_TOLERANCE = 1e-9
 #: Relative tolerance of the final limit check (floating-point noise only).
 LIMIT_TOLERANCE = 1e-9
+#: Largest joint_limits.yaml accepted [bytes] (ours has 2 kB).
+MAX_JOINT_LIMITS_BYTES = 1024 * 1024
 
 #: A validity test of configurations: a Scene (``query(q).valid``) or a
 #: callable mapping (m, n) configurations to (m,) booleans (True = free).
@@ -202,12 +203,9 @@ def load_joint_limits(path: str | Path, joint_names: Sequence[str],
     """
     path = Path(path)
     names = tuple(joint_names)
-    try:
-        data = yaml.safe_load(path.read_text())
-    except OSError as err:
-        raise JointLimitsError(f'{path}: cannot read ({err.strerror})') from err
-    except yaml.YAMLError as err:
-        raise JointLimitsError(f'{path}: invalid YAML ({err})') from err
+    from .robot import load_yaml_file  # lazy: importing timing needs no pinocchio/coal
+    data, _ = load_yaml_file(path, error=JointLimitsError, max_bytes=MAX_JOINT_LIMITS_BYTES,
+                             what='joint_limits.yaml')
     table = data.get('joint_limits') if isinstance(data, dict) else None
     if not isinstance(table, dict):
         raise JointLimitsError(f'{path}: expected a mapping "joint_limits: {{<joint>: ...}}" '

@@ -81,6 +81,7 @@ import yaml
 
 from ..core.errors import HdrrtError, InvalidParameterError
 from ..core.params import param, ParamsBase
+from ..core.robot import parse_yaml, read_bounded
 from ..io.bags import BagWriter, JOINT_STATE, POSE_STAMPED
 from .parameters import descriptor_for
 
@@ -105,6 +106,8 @@ CALIBRATION_KEY = 'hdrrt_ros/calibration'
 :func:`hdrrt_ros.io.trackers.arm_motion_from_bag`)."""
 CALIBRATION_FILE_KEY = 'hdrrt_ros/calibration_file'
 """Custom-data key of the text of the ``calibration_file`` parameter's file, verbatim."""
+CALIBRATION_MAX_BYTES = 1024 * 1024
+"""Largest calibration file accepted (1 MiB; a calibration has ~300 B)."""
 SOURCE_KEY = 'hdrrt_ros/source'
 """Custom-data key of the recording's role and origin (as in ``bvh2bag``'s bags)."""
 MAPPING_KEY = 'hdrrt_ros/mapping'
@@ -697,19 +700,15 @@ def read_calibration_text(path: str) -> str:
                             'forearm_m), e.g. '
                             '-p calibration_file:=subject62.yaml')
     file = Path(os.path.expanduser(path))
+    where = f'calibration_file {str(file)!r}'
+    raw = read_bounded(file, max_bytes=CALIBRATION_MAX_BYTES, error=RecorderError,
+                       what='calibration YAML (parameter calibration_file)')
     try:
-        if file.stat().st_size > 1024 * 1024:
-            raise RecorderError(f'calibration_file {str(file)!r} is larger than 1 MiB; '
-                                f'expected a small YAML mapping')
-        text = file.read_text(encoding='utf-8')
-    except (OSError, UnicodeDecodeError) as err:
-        raise RecorderError(f'calibration_file {str(file)!r} cannot be read ({err}); expected '
-                            f'the subject calibration YAML') from err
-    try:
-        doc = yaml.safe_load(text)
-    except yaml.YAMLError as err:
-        raise RecorderError(f'calibration_file {str(file)!r} is not valid YAML ({err})') \
-            from err
+        text = raw.decode('utf-8')
+    except UnicodeDecodeError as err:
+        raise RecorderError(f'{where}: not UTF-8 text ({err}); expected the subject '
+                            f'calibration YAML') from err
+    doc = parse_yaml(text, where, RecorderError)
     if not isinstance(doc, dict):
         raise RecorderError(f'calibration_file {str(file)!r}: expected a YAML mapping, got '
                             f'{type(doc).__name__}')
