@@ -118,6 +118,7 @@ __all__ = [
     'PoseSeries',
     'ReindexReport',
     'bag_topics',
+    'custom_yaml_mapping',
     'main',
     'read_custom_metadata',
     'read_joint_states',
@@ -919,8 +920,8 @@ def _load_metadata(path: str | os.PathLike[str]) -> tuple[Path, dict[str, Any]]:
             raise BagMetadataError(f'{meta}: {size} bytes, more than the '
                                    f'{_MAX_METADATA_BYTES} accepted')
         doc = yaml.safe_load(meta.read_text(encoding='utf-8'))
-    except (OSError, UnicodeDecodeError, yaml.YAMLError) as err:
-        detail = ' '.join(str(err).split())  # YAML errors span several lines
+    except (OSError, UnicodeDecodeError, yaml.YAMLError, RecursionError) as err:
+        detail = ' '.join(str(err).split()) or type(err).__name__  # YAML errors span lines
         raise BagMetadataError(f'{meta}: unreadable ({detail}); delete it and '
                                f'{_reindex_hint(bag)}') from err
     info = doc.get('rosbag2_bagfile_information') if isinstance(doc, dict) else None
@@ -1248,6 +1249,46 @@ def read_custom_metadata(path: str | os.PathLike[str]) -> dict[str, str]:
     """
     _, info = _load_metadata(path)
     return dict(info.get('custom_data') or {})
+
+
+def custom_yaml_mapping(path: str | os.PathLike[str], custom: Mapping[str, str], key: str, *,
+                        required: bool = False) -> dict[str, Any]:
+    """Parse one custom-data entry of a bag as a YAML mapping (e.g. ``hdrrt_ros/source``).
+
+    Parameters
+    ----------
+    path : str or Path
+        The bag directory (for the message).
+    custom : mapping of str to str
+        Its custom data (:func:`read_custom_metadata`).
+    key : str
+        The entry.
+    required : bool
+        Whether an absent or empty entry is an error; else it reads as ``{}``.
+
+    Raises
+    ------
+    BagMetadataError
+        Naming the bag's ``metadata.yaml`` and the key: absent (if required),
+        not YAML (syntax, nested too deeply) or not a mapping.
+    """
+    where = f'{Path(path) / METADATA_FILE}: custom_data {key!r}'
+    text = custom.get(key) or ''
+    if not text.strip():
+        if required:
+            raise BagMetadataError(f'{where}: missing; expected a YAML mapping')
+        return {}
+    try:
+        doc = yaml.safe_load(text)
+    except (yaml.YAMLError, RecursionError) as err:
+        detail = ' '.join(str(err).split()) or type(err).__name__
+        raise BagMetadataError(f'{where}: not valid YAML ({detail}); expected a YAML '
+                               f'mapping') from err
+    if doc is None and not required:
+        return {}
+    if not isinstance(doc, dict):
+        raise BagMetadataError(f'{where}: a YAML {type(doc).__name__}; expected a mapping')
+    return doc
 
 
 # --------------------------------------------------------------------------------------------
@@ -1619,7 +1660,7 @@ def _rewrite(path: Path, scan: _McapScan) -> Path:
 def _yaml_map(text: str) -> dict[str, Any]:
     try:
         doc = yaml.safe_load(text)
-    except yaml.YAMLError:
+    except (yaml.YAMLError, RecursionError):
         return {}
     return doc if isinstance(doc, dict) else {}
 

@@ -15,10 +15,9 @@ from pathlib import Path
 from typing import Sequence
 
 import numpy as np
-import yaml
 
-from .bags import read_custom_metadata, read_joint_states
-from .errors import BagDataError, BagNotFoundError
+from .bags import custom_yaml_mapping, read_custom_metadata, read_joint_states
+from .errors import BagDataError, BagMetadataError, BagNotFoundError
 
 __all__ = ['Trial', 'load_trial', 'load_trials', 'DEMONSTRATION_TOPIC']
 
@@ -77,10 +76,37 @@ def load_trial(path: str | os.PathLike[str], *, topic: str = DEMONSTRATION_TOPIC
         order = [names.index(n) for n in joint_names]
         q, names = q[:, order], tuple(joint_names)
     custom = read_custom_metadata(path)
-    source = yaml.safe_load(custom.get('hdrrt_ros/source', '') or '{}') or {}
-    role = str(source.get('role', 'unknown')) if isinstance(source, dict) else 'unknown'
+    source = custom_yaml_mapping(path, custom, 'hdrrt_ros/source')
+    role = str(source.get('role', 'unknown'))
     times = series.times_s - series.times_s[0]
     return Trial(path.name, role, times, q, names, path, custom)
+
+
+def _bags_in(root: Path) -> list[Path]:
+    """Return the bag directories of a folder of bags (or ``[root]`` for a bag).
+
+    A sub-folder holding ``.mcap`` files but no ``metadata.yaml`` (a recording
+    whose recorder was killed) is an error, not skipped: it would silently
+    drop a demonstration.
+    """
+    if not root.is_dir():
+        raise BagNotFoundError(f'{root}: no such folder of bags')
+    if (root / 'metadata.yaml').is_file() or any(root.glob('*.mcap')):
+        return [root]       # a bag; a missing metadata.yaml is reported by load_trial
+    subdirs = sorted(p for p in root.iterdir() if p.is_dir())
+    unfinished = [p for p in subdirs
+                  if not (p / 'metadata.yaml').is_file() and any(p.glob('*.mcap'))]
+    if unfinished:
+        raise BagMetadataError(
+            f'{unfinished[0]}/metadata.yaml: missing, but the folder holds .mcap file(s): a '
+            f'recorder killed before it finalised the bag leaves no metadata.yaml; rebuild it '
+            f'with `python -m hdrrt_ros.io.bags reindex {unfinished[0]}` (or move the folder '
+            f'out of {root})')
+    bags = [p for p in subdirs if (p / 'metadata.yaml').is_file()]
+    if not bags:
+        raise BagNotFoundError(f'{root}: no bag in this folder; expected rosbag2 bag '
+                               f'directories (metadata.yaml + .mcap) or one bag directory')
+    return bags
 
 
 def load_trials(paths: str | os.PathLike[str] | Sequence[str | os.PathLike[str]], *,
@@ -101,11 +127,7 @@ def load_trials(paths: str | os.PathLike[str] | Sequence[str | os.PathLike[str]]
         Reorder every trial's joints to these (see :func:`load_trial`).
     """
     if isinstance(paths, (str, os.PathLike)):
-        root = Path(paths)
-        if not root.is_dir():
-            raise BagNotFoundError(f'{root}: no such folder of bags')
-        bags = [root] if (root / 'metadata.yaml').is_file() else sorted(
-            p for p in root.iterdir() if (p / 'metadata.yaml').is_file())
+        bags = _bags_in(Path(paths))
     else:
         bags = [Path(p) for p in paths]
     trials = [load_trial(b, topic=topic, joint_names=joint_names) for b in bags]

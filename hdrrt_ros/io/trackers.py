@@ -19,7 +19,7 @@ import yaml
 
 from ..core.mapping import Calibration, CalibrationError
 from ..core.mocap import SIDES, ArmLengths, ArmMotion, ArmPoses, MocapParams
-from .bags import read_custom_metadata, read_poses
+from .bags import custom_yaml_mapping, read_custom_metadata, read_poses
 from .errors import BagDataError
 
 __all__ = ['arm_motion_from_bag', 'FINGER_AXIS', 'TRACKER_FRAME']
@@ -40,10 +40,11 @@ def arm_motion_from_bag(path: str | os.PathLike[str]) -> ArmMotion:
     """
     path = Path(path)
     custom = read_custom_metadata(path)
+    source = custom_yaml_mapping(path, custom, 'hdrrt_ros/source')
     try:
-        cal = Calibration.from_mapping(yaml.safe_load(custom['hdrrt_ros/calibration']),
-                                       where=f'{path}: custom data "hdrrt_ros/calibration"')
-        source = yaml.safe_load(custom.get('hdrrt_ros/source', '') or '{}') or {}
+        cal = Calibration.from_mapping(
+            custom_yaml_mapping(path, custom, 'hdrrt_ros/calibration', required=True),
+            where=f'{path}: custom data "hdrrt_ros/calibration"')
         shoulders = {s: np.asarray(cal.shoulder[s], dtype=float) for s in SIDES}
         lengths = {s: ArmLengths(cal.upper_arm_m[s], cal.forearm_m[s]) for s in SIDES}
     except CalibrationError as err:

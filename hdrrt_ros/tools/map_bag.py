@@ -30,7 +30,7 @@ from ..core.mapping import Calibration, MappedMotion, Mapper, load_mapping_param
 from ..core.mocap import segment_approach
 from ..core.robot import DualArmRobot
 from ..core.synergies import finite_difference_velocities
-from ..io.bags import BagWriter, read_custom_metadata
+from ..io.bags import BagWriter, custom_yaml_mapping, read_custom_metadata
 from ..io.demonstrations import DEMONSTRATION_TOPIC
 from ..io.trackers import arm_motion_from_bag
 from .bvh2bag import TIME_BASE_NS
@@ -61,7 +61,7 @@ def map_tracker_bag(raw: Path, out: Path, *, approach: bool = False, mapper: Map
     segment = tuple(segment_approach(motion)) if approach else None
     mapped = mapper.map_motion(motion, segment)
     custom = dict(read_custom_metadata(raw))
-    source = yaml.safe_load(custom.get('hdrrt_ros/source', '') or '{}') or {}
+    source = custom_yaml_mapping(raw, custom, 'hdrrt_ros/source')
     if approach:
         source = dict(source, role='demonstration', task='assembly (approach phase of a '
                       'bimanual bolt/screwing trial)', segment_samples=list(segment))
