@@ -470,7 +470,11 @@ def main(args: Sequence[str] | None = None) -> int:
     error (parameters, cells file) is logged as one FATAL line naming the file
     or field, and the exit code is 2 (no traceback).
     """
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    try:
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    except RuntimeError as err:  # rclpy's RCLError, e.g. a --params-file that is not YAML
+        rclpy.logging.get_logger('evaluator').fatal(' '.join(str(err).split()))
+        return EXIT_CONFIGURATION_ERROR
     stop = threading.Event()
 
     def request_stop(signum: int, frame: Any) -> None:

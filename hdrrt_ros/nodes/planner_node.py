@@ -365,7 +365,11 @@ def main(args: Sequence[str] | None = None) -> int:
     cancel running plans); a configuration error ends the process with exit
     code 1 and a message naming the file or field.
     """
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    try:
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    except RuntimeError as err:  # rclpy's RCLError, e.g. a --params-file that is not YAML
+        rclpy.logging.get_logger('planner').fatal(' '.join(str(err).split()))
+        return 1
     stop = threading.Event()
 
     def request_stop(signum: int, frame: Any) -> None:

@@ -1399,7 +1399,11 @@ def main(args: Sequence[str] | None = None) -> int:
     error (parameters, ``output_dir``, calibration) ends the process with exit
     code 1 and a message naming the file or field.
     """
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    try:
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    except RuntimeError as err:  # rclpy's RCLError, e.g. a --params-file that is not YAML
+        rclpy.logging.get_logger('recorder').fatal(' '.join(str(err).split()))
+        return 1
     stop = threading.Event()
 
     def request_stop(signum: int, frame: Any) -> None:
