@@ -53,6 +53,8 @@ _LOG = logging.getLogger(__name__)
 
 #: Version of the cells file written by :meth:`SynergyCells.save`.
 CELLS_FORMAT_VERSION = 1
+#: Largest cells file :meth:`SynergyCells.load` reads (the shipped one: 53 kB).
+MAX_CELLS_FILE_BYTES = 64 * 1024 * 1024
 
 
 def box_scale(coverage: float, m: int) -> float:
@@ -457,8 +459,23 @@ class SynergyCells:
 
     @classmethod
     def load(cls, path: str | Path) -> 'SynergyCells':
-        """Load cells stored by :meth:`save`; errors name the file and the key."""
+        """Load cells stored by :meth:`save`; errors name the file and the key.
+
+        Files above :data:`MAX_CELLS_FILE_BYTES`, or whose arrays would
+        decompress to more than 4 times that, are refused before reading.
+        """
         try:
+            size = Path(path).stat().st_size
+            if size > MAX_CELLS_FILE_BYTES:
+                raise InvalidProblemError(f'{path}: {size} bytes; a cells file is expected '
+                                          f'to be at most {MAX_CELLS_FILE_BYTES} bytes')
+            if zipfile.is_zipfile(path):
+                with zipfile.ZipFile(path) as archive:
+                    unpacked = sum(info.file_size for info in archive.infolist())
+                if unpacked > 4 * MAX_CELLS_FILE_BYTES:
+                    raise InvalidProblemError(
+                        f'{path}: its arrays unpack to {unpacked} bytes; expected at most '
+                        f'{4 * MAX_CELLS_FILE_BYTES}')
             with np.load(path, allow_pickle=False) as data:
                 d = {k: data[k] for k in data.files}
         except (OSError, ValueError, zipfile.BadZipFile, EOFError) as err:

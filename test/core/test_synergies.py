@@ -72,7 +72,7 @@ def test_cells_of_the_ellipse_follow_the_motion():
     assert cells.locate(np.array([[40.0, 0.0], [0.1, 1.0]]))[0] == -1
 
 
-def test_save_and_load_round_trip(tmp_path):
+def test_save_and_load_round_trip(tmp_path, monkeypatch):
     cells = SynergyCells().fit(*ellipse_motion())
     cells.save(tmp_path / 'cells.npz')
     loaded = SynergyCells.load(tmp_path / 'cells.npz')
@@ -82,6 +82,13 @@ def test_save_and_load_round_trip(tmp_path):
     (tmp_path / 'truncated.npz').write_bytes((tmp_path / 'cells.npz').read_bytes()[:200])
     with pytest.raises(InvalidProblemError, match='truncated.npz'):
         SynergyCells.load(tmp_path / 'truncated.npz')
+    import zipfile
+    from hdrrt_ros.core import synergies
+    monkeypatch.setattr(synergies, 'MAX_CELLS_FILE_BYTES', 1024 * 1024)
+    with zipfile.ZipFile(tmp_path / 'bomb.npz', 'w', zipfile.ZIP_DEFLATED) as bomb:
+        bomb.writestr('axes.npy', b'\0' * (5 * 1024 * 1024))    # 5 MB of zeros in ~5 kB
+    with pytest.raises(InvalidProblemError, match='bomb.npz: its arrays unpack to'):
+        SynergyCells.load(tmp_path / 'bomb.npz')
     (tmp_path / 'bad.npz').write_bytes(b'not a zip')
     with pytest.raises(InvalidProblemError, match='bad.npz'):
         SynergyCells.load(tmp_path / 'bad.npz')
