@@ -242,7 +242,7 @@ def test_replay_exits_2_naming_the_file_before_any_ros_entity(bad_bag, capsys):
 
 @pytest.mark.parametrize('bad_bag', ['corrupted', 'no_metadata'], indirect=True)
 def test_planning_pipeline_names_the_bad_demonstration(bad_bag):
-    from hdrrt_ros.core.planning import PlanningConfig, PlanningPipeline, PlanningSetupError
+    from hdrrt_ros.planning import PlanningConfig, PlanningPipeline, PlanningSetupError
     fault, bag = bad_bag
     with pytest.raises(PlanningSetupError) as info:
         PlanningPipeline(PlanningConfig(demonstrations=(str(bag.parent),)))

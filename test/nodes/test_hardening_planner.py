@@ -33,7 +33,7 @@ from sensor_msgs.msg import JointState
 from test_hardening_table import expected_code, pools, random_request  # noqa: F401
 
 from hdrrt_ros.core.error_codes import ErrorCode
-from hdrrt_ros.core.planning import PlanningPipeline
+from hdrrt_ros.planning import PlanningPipeline
 
 REPO = Path(__file__).resolve().parents[2]
 PARAMS = REPO / 'config' / 'planner.yaml'

@@ -1,5 +1,7 @@
 """The planning pipeline of the planner node: validated request → plan → timed trajectory.
 
+It sits above the ROS-free core (:mod:`hdrrt_ros.core`) and the bag I/O
+(:mod:`hdrrt_ros.io`): it composes both and imports neither ROS nor a node.
 :class:`PlanningPipeline` loads the robot, the task scene and the
 demonstrations once, builds the synergy subspace B_k (zero-order synergies of
 the demonstration samples, k at 95 % of the variance, Sec. III of [1]) and,
@@ -97,24 +99,24 @@ from typing import Callable
 
 import numpy as np
 
-from ..io.demonstrations import load_trials
-from . import metrics
-from .cost import MotionCost
-from .dual_arm_scene import AssemblyTask, load_assembly_task
-from .error_codes import CodedError, ErrorCode
-from .errors import HdrrtError, InvalidParameterError
-from .field import PotentialField, PotentialFieldParams
-from .likeness import evaluate_likeness
-from .params import ParamsBase, param
-from .planners.base import (PlannerStatus, PlanningProblem, PlanResult, ProblemDefect,
-                            ProblemError, ProgressSample, Termination)
-from .planners.hdrrt_star import HdrrtStar, HdrrtStarParams
-from .resources import find_share_file, share_file_candidates
-from .robot import DualArmRobot
-from .space import ConfigurationSpace, PlanningSpace
-from .synergies import SynergyCells, ZeroOrderSynergies
-from .timing import (JointLimits, TimedTrajectory, load_joint_limits,
-                     load_robot_joint_limits, scaling_factor, time_parameterize_checked)
+from .io.demonstrations import load_trials
+from .core import metrics
+from .core.cost import MotionCost
+from .core.dual_arm_scene import AssemblyTask, load_assembly_task
+from .core.error_codes import CodedError, ErrorCode
+from .core.errors import HdrrtError, InvalidParameterError
+from .core.field import PotentialField, PotentialFieldParams
+from .core.likeness import evaluate_likeness
+from .core.params import ParamsBase, param
+from .core.planners.base import (PlannerStatus, PlanningProblem, PlanResult, ProblemDefect,
+                                 ProblemError, ProgressSample, Termination)
+from .core.planners.hdrrt_star import HdrrtStar, HdrrtStarParams
+from .core.resources import find_share_file, share_file_candidates
+from .core.robot import DualArmRobot
+from .core.space import ConfigurationSpace, PlanningSpace
+from .core.synergies import SynergyCells, ZeroOrderSynergies
+from .core.timing import (JointLimits, TimedTrajectory, load_joint_limits,
+                          load_robot_joint_limits, scaling_factor, time_parameterize_checked)
 
 __all__ = ['PLANNER_HDRRT_STAR', 'PLANNER_IDS', 'SPACE_FULL', 'SPACE_SYNERGY', 'SPACES',
            'PlanningConfig', 'PlanningSetupError', 'PlanRequest', 'PlanProgress',
@@ -785,7 +787,7 @@ class PlanningPipeline:
     def _planner(self, planner_id: str, params: HdrrtStarParams):
         if planner_id == PLANNER_HDRRT_STAR:
             return HdrrtStar(params)
-        from .planners.ompl_baselines import OmplPlanner
+        from .core.planners.ompl_baselines import OmplPlanner
         cfg = self.config
         range_ = cfg.ompl_range if cfg.ompl_range > 0 and planner_id != 'BITstar' else None
         return OmplPlanner(planner_id, simplify=cfg.ompl_simplify, range_=range_)
