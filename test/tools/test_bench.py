@@ -1,7 +1,7 @@
 """The Tables II/III benchmark runner: a tiny run end to end, resume, determinism, case f/c.
 
-HD-RRT* is not exercised here (it is being optimised); the OMPL cases and the
-artificial path run with iteration budgets, each OMPL run in a fresh process.
+The OMPL cases, the artificial path and (in the small suite of issue 5) HD-RRT* in C
+and B_k run with iteration budgets, each OMPL run in a fresh process.
 """
 
 from __future__ import annotations
@@ -169,3 +169,23 @@ def test_ray_backend_matches_the_local_pool(tiny, monkeypatch):
             assert _same(r, local[r.key]), r.key
     finally:
         ray.shutdown()
+
+
+def test_small_suite_solves_a_b_and_f_with_valid_paths(tmp_path):
+    # issue 5's CI run: N = 2, short deterministic budgets (1300 iterations: 3-6 s per run
+    # here), seeds 2 and 3; a), b) and f) must succeed and every path pass the runner's own
+    # dense re-check from start to goal (dense_valid); planners that find nothing would be
+    # reported in the tables, not failed
+    out = tmp_path / 'small'
+    assert bench.main(['--cases', 'a,b,f', '--runs', '2', '--seed0', '2', '--iterations',
+                       '1300', '--out', str(out), '--quiet']) == 0
+    records = read_jsonl(out / 'runs.jsonl')
+    assert sorted((r.case, r.run) for r in records) == [('a', 0), ('a', 1), ('b', 0),
+                                                        ('b', 1), ('f', 0)]
+    for r in records:
+        assert r.solved and r.dense_valid, (r.case, r.run, r.message)
+        assert 0.0 <= r.human_likeness <= 1.0 and r.path_length > 0.0
+    assert {r.dimension for r in records if r.case == 'a'} == {12}
+    assert {r.dimension for r in records if r.case == 'b'} == {6}
+    table = (out / 'tables.md').read_text()
+    assert 'a) HD-RRT* in C' in table and 'b) HD-RRT* in B_k' in table
