@@ -52,7 +52,6 @@ from dataclasses import dataclass, fields, replace
 import math
 import os
 from pathlib import Path
-import signal
 import sys
 import threading
 import time
@@ -66,11 +65,10 @@ from rcl_interfaces.msg import SetParametersResult
 import rclpy
 from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.exceptions import ParameterException
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.signals import SignalHandlerOptions
 from trajectory_msgs.msg import JointTrajectory
 
 from ..core.error_codes import CodedError, ErrorCode
@@ -81,6 +79,7 @@ from ..core.resources import find_share_file
 from ..core.synergies import SynergyCells
 from .messages import MessageError, path_from_trajectory
 from .parameters import descriptor_for
+from .runtime import run_node
 
 __all__ = [
     'DEFAULT_CELLS_FILE',
@@ -468,40 +467,15 @@ def main(args: Sequence[str] | None = None) -> int:
     SIGINT and SIGTERM set a flag that ends the spin loop between two
     callbacks (within 0.1 s); the counts are then logged. A configuration
     error (parameters, cells file) is logged as one FATAL line naming the file
-    or field, and the exit code is 2 (no traceback).
+    or field, and the exit code is 2 (no traceback; :func:`~.runtime.run_node`).
     """
-    try:
-        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    except RuntimeError as err:  # rclpy's RCLError, e.g. a --params-file that is not YAML
-        rclpy.logging.get_logger('evaluator').fatal(' '.join(str(err).split()))
-        return EXIT_CONFIGURATION_ERROR
-    stop = threading.Event()
+    def log_counts(node: EvaluatorNode, executor: Any) -> None:
+        rclpy.logging.get_logger('evaluator').info(f'shutdown: {node.summary()}')
 
-    def request_stop(signum: int, frame: Any) -> None:
-        stop.set()
-
-    previous = {sig: signal.signal(sig, request_stop) for sig in (signal.SIGINT, signal.SIGTERM)}
-    node = None
-    code = 0
-    try:
-        node = EvaluatorNode()
-        executor = SingleThreadedExecutor(context=node.context)
-        executor.add_node(node)
-        while not stop.is_set() and rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except HdrrtError as err:
-        rclpy.logging.get_logger('evaluator').fatal(str(err))
-        code = EXIT_CONFIGURATION_ERROR
-    finally:
-        for sig, handler in previous.items():
-            signal.signal(sig, handler)
-        if node is not None:
-            rclpy.logging.get_logger('evaluator').info(f'shutdown: {node.summary()}')
-            node.destroy_node()
-        rclpy.try_shutdown()
-    return code
+    return run_node('evaluator', EvaluatorNode,
+                    lambda node: SingleThreadedExecutor(context=node.context),
+                    args=args, configuration_exit_code=EXIT_CONFIGURATION_ERROR,
+                    before_shutdown=log_counts)
 
 
 if __name__ == '__main__':

@@ -55,7 +55,6 @@ running and waiting plans and shut the node down.
 
 from __future__ import annotations
 
-import signal
 import sys
 import threading
 from typing import Any, Sequence
@@ -63,14 +62,12 @@ from typing import Any, Sequence
 from hdrrt_interfaces.action import PlanPath as PlanPathAction
 from hdrrt_interfaces.srv import PlanPath
 from rcl_interfaces.msg import SetParametersResult
-import rclpy
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.signals import SignalHandlerOptions
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory
@@ -83,6 +80,7 @@ from ..planning import (PlanningConfig, PlanningPipeline, PlanOutcome, PlanProgr
                         PlanRequest, TASK_FIELD, TASK_HDRRT_STAR)
 from .messages import MessageError, positions_from_joint_state, trajectory_to_msg
 from .parameters import ParamsBinding
+from .runtime import run_node
 
 __all__ = ['PlannerNode', 'SPARE_THREADS', 'executor_threads', 'request_from_msg',
            'fill_response', 'main']
@@ -363,43 +361,15 @@ def main(args: Sequence[str] | None = None) -> int:
 
     As the recorder: SIGINT/SIGTERM set a flag that ends the spin loop (and
     cancel running plans); a configuration error ends the process with exit
-    code 1 and a message naming the file or field.
+    code 1 and a message naming the file or field (:func:`~.runtime.run_node`).
     """
-    try:
-        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    except RuntimeError as err:  # rclpy's RCLError, e.g. a --params-file that is not YAML
-        rclpy.logging.get_logger('planner').fatal(' '.join(str(err).split()))
-        return 1
-    stop = threading.Event()
+    def cancel(node: PlannerNode, executor: Any) -> None:
+        node.cancel_all()
 
-    def request_stop(signum: int, frame: Any) -> None:
-        stop.set()
-
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, request_stop)
-    node = None
-    executor = None
-    code = 0
-    try:
-        node = PlannerNode()
-        executor = MultiThreadedExecutor(num_threads=executor_threads(node.pipeline.config))
-        executor.add_node(node)
-        while not stop.is_set() and rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except HdrrtError as err:
-        rclpy.logging.get_logger('planner').fatal(str(err))
-        code = 1
-    finally:
-        if node is not None:
-            node.cancel_all()
-        if executor is not None:
-            executor.shutdown(timeout_sec=5.0)
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
-    return code
+    return run_node('planner', PlannerNode,
+                    lambda node: MultiThreadedExecutor(
+                        num_threads=executor_threads(node.pipeline.config)),
+                    args=args, configuration_exit_code=1, before_shutdown=cancel)
 
 
 if __name__ == '__main__':
