@@ -118,8 +118,10 @@ __all__ = [
     'PoseSeries',
     'ReindexReport',
     'bag_topics',
+    'corrupted_bag_error',
     'custom_yaml_mapping',
     'main',
+    'open_bag',
     'read_custom_metadata',
     'read_joint_states',
     'read_messages',
@@ -965,7 +967,9 @@ def _damaged_files(bag: Path, info: dict[str, Any]) -> list[str]:
     return out or [str(bag / Path(n).name) for n in info['relative_file_paths']]
 
 
-def _corrupted(bag: Path, info: dict[str, Any], err: BaseException, topic: str = '') -> BagError:
+def corrupted_bag_error(bag: Path, info: dict[str, Any], err: BaseException,
+                        topic: str = '') -> BagError:
+    """Return the error for a bag whose MCAP file(s) cannot be read: files, topic, recovery."""
     files = ', '.join(_damaged_files(bag, info))
     on = f' while reading topic {topic!r}' if topic else ''
     return BagCorruptedError(
@@ -976,13 +980,18 @@ def _corrupted(bag: Path, info: dict[str, Any], err: BaseException, topic: str =
 
 
 @contextmanager
-def _open_bag(path: str | os.PathLike[str]) -> Iterator[tuple[Path, dict[str, Any], Reader]]:
+def open_bag(path: str | os.PathLike[str]) -> Iterator[tuple[Path, dict[str, Any], Reader]]:
+    """Open a bag for reading: yield (bag folder, metadata, an open rosbags Reader).
+
+    Errors name the file: a missing bag or metadata.yaml (with the reindex
+    command), an unreadable MCAP (:func:`corrupted_bag_error`).
+    """
     bag, info = _load_metadata(path)
     try:
         reader = Reader(bag)
         reader.open()
     except Exception as err:  # noqa: BLE001 - rosbags/mcap/OS errors are wrapped
-        raise _corrupted(bag, info, err) from err
+        raise corrupted_bag_error(bag, info, err) from err
     try:
         yield bag, info, reader
     finally:
@@ -1049,7 +1058,7 @@ def _iter_messages(bag: Path, info: dict[str, Any], reader: Reader, conns: list[
         try:
             item = next(it, None)
         except Exception as err:  # noqa: BLE001 - rosbags/mcap errors are wrapped
-            raise _corrupted(bag, info, err, topic) from err
+            raise corrupted_bag_error(bag, info, err, topic) from err
         if item is None:
             return
         _, t_ns, raw = item
@@ -1091,7 +1100,7 @@ def read_messages(path: str | os.PathLike[str], topic: str, *,
     list of (int, object)
         Log time [ns] and rosbags message, in log-time order.
     """
-    with _open_bag(path) as (bag, info, reader):
+    with open_bag(path) as (bag, info, reader):
         conns = _select(bag, reader, topic, msgtype)
         return [(t, msg) for _, t, msg in _iter_messages(bag, info, reader, conns, topic)]
 
@@ -1127,7 +1136,7 @@ def read_joint_states(path: str | os.PathLike[str], topic: str, *,
     rows: dict[str, list[Any]] = {'position': [], 'velocity': [], 'effort': []}
     names: tuple[str, ...] | None = None
     has = {'velocity': False, 'effort': False}
-    with _open_bag(path) as (bag, info, reader):
+    with open_bag(path) as (bag, info, reader):
         conns = _select(bag, reader, topic, JOINT_STATE)
         for i, t_log, msg in _iter_messages(bag, info, reader, conns, topic):
             t = _stamp_ns(msg) if time_source == 'header' else t_log
@@ -1201,7 +1210,7 @@ def read_poses(path: str | os.PathLike[str], topic: str, *, expected_frame_id: s
     values: list[tuple[float, ...]] = []
     frame: str | None = expected_frame_id
     first = True
-    with _open_bag(path) as (bag, info, reader):
+    with open_bag(path) as (bag, info, reader):
         conns = _select(bag, reader, topic, POSE_STAMPED)
         for i, t_log, msg in _iter_messages(bag, info, reader, conns, topic):
             t = _stamp_ns(msg) if time_source == 'header' else t_log
@@ -1237,7 +1246,7 @@ def read_poses(path: str | os.PathLike[str], topic: str, *, expected_frame_id: s
 
 def bag_topics(path: str | os.PathLike[str]) -> dict[str, tuple[str, int]]:
     """Return the topics of a bag: ``{topic: (msgtype, message_count)}``."""
-    with _open_bag(path) as (_, _, reader):
+    with open_bag(path) as (_, _, reader):
         return {name: (info.msgtype or '', int(info.msgcount))
                 for name, info in sorted(reader.topics.items())}
 

@@ -67,7 +67,7 @@ from rclpy.utilities import remove_ros_args
 from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability
 
 from ..core.errors import HdrrtError
-from ..io.bags import _corrupted, _open_bag
+from ..io.bags import corrupted_bag_error, open_bag
 from ..io.errors import BagError, BagTopicError
 
 __all__ = [
@@ -249,7 +249,7 @@ def plan_replay(bag: str | os.PathLike[str], options: ReplayOptions) -> BagPlan:
         A ``--topics`` entry that the bag does not hold, a message type that
         is not installed, a window that holds no message.
     """
-    with _open_bag(bag) as (path, _, reader):
+    with open_bag(bag) as (path, _, reader):
         conns = {c.topic: [] for c in reader.connections}
         for c in reader.connections:
             conns[c.topic].append(c)
@@ -286,14 +286,14 @@ def plan_replay(bag: str | os.PathLike[str], options: ReplayOptions) -> BagPlan:
 def _iter_serialized(plan: BagPlan) -> Iterator[tuple[str, int, bytes]]:
     """Yield (topic, log_time_ns, CDR bytes) of the plan's window in log-time order."""
     wanted = {t.name for t in plan.topics}
-    with _open_bag(plan.bag) as (path, info, reader):
+    with open_bag(plan.bag) as (path, info, reader):
         conns = [c for c in reader.connections if c.topic in wanted]
         it = reader.messages(connections=conns, start=plan.start_ns, stop=plan.stop_ns)
         while True:
             try:
                 item = next(it, None)
             except Exception as err:  # noqa: BLE001 - rosbags/mcap errors are wrapped
-                raise _corrupted(path, info, err) from err
+                raise corrupted_bag_error(path, info, err) from err
             if item is None:
                 return
             conn, t_ns, raw = item
