@@ -1304,27 +1304,26 @@ class RecorderNode(Node):
 
     # -- services and timer ------------------------------------------------------------------
 
-    def _start_recording_callback(self, request: Trigger.Request,
-                                  response: Trigger.Response) -> Trigger.Response:
+    def _trigger(self, what: str, action: Callable[[], Any],
+                 response: Trigger.Response) -> Trigger.Response:
+        """Answer a Trigger service: success with the action's text, or the refusal."""
         try:
-            path = self.start_recording()
+            text = action()
         except HdrrtError as err:
-            self.get_logger().warning(f'start_recording refused: {err}')
+            self.get_logger().warning(f'{what} refused: {err}')
             response.success, response.message = False, str(err)
             return response
-        response.success, response.message = True, f'recording to {path}'
+        response.success, response.message = True, text
         return response
+
+    def _start_recording_callback(self, request: Trigger.Request,
+                                  response: Trigger.Response) -> Trigger.Response:
+        return self._trigger('start_recording',
+                             lambda: f'recording to {self.start_recording()}', response)
 
     def _stop_recording_callback(self, request: Trigger.Request,
                                  response: Trigger.Response) -> Trigger.Response:
-        try:
-            summary = self.stop_recording()
-        except HdrrtError as err:
-            self.get_logger().warning(f'stop_recording refused: {err}')
-            response.success, response.message = False, str(err)
-            return response
-        response.success, response.message = True, summary
-        return response
+        return self._trigger('stop_recording', self.stop_recording, response)
 
     def _flush_callback(self) -> None:
         with self._lock:

@@ -37,6 +37,26 @@ def robot_sticks(robot: DualArmRobot, q: np.ndarray) -> dict[str, np.ndarray]:
     return {side: points[i * n:(i + 1) * n] for i, side in enumerate(SIDES)}
 
 
+def _pyplot():
+    """Return matplotlib's pyplot with the file-only Agg backend."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def _save(fig, out: Path, title: str) -> Path:
+    """Title, lay out, write and close a figure; return its path."""
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+    _pyplot().close(fig)
+    return out
+
+
 def _draw_robot(ax, robot: DualArmRobot, q: np.ndarray, axis: int, colour) -> None:
     sticks = robot_sticks(robot, q)
     for side in SIDES:
@@ -80,10 +100,7 @@ def dual_arm_snapshots(robot: DualArmRobot, paths: Mapping[str, np.ndarray], out
     Path
         ``out``.
     """
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
-
+    plt = _pyplot()
     if not paths:
         raise ValueError('dual_arm_snapshots: no path to draw')
     fig, axes = plt.subplots(len(paths), 2, figsize=(10.5, 4.6 * len(paths)), squeeze=False)
@@ -110,14 +127,7 @@ def dual_arm_snapshots(robot: DualArmRobot, paths: Mapping[str, np.ndarray], out
             ax.set_aspect('equal', adjustable='datalim')
             ax.grid(alpha=0.3)
             ax.legend(fontsize=7, loc='lower right')
-    if title:
-        fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return _save(fig, out, title)
 
 
 def joint_trajectory_figure(trajectories: Mapping[str, tuple[np.ndarray, np.ndarray, np.ndarray]],
@@ -143,10 +153,7 @@ def joint_trajectory_figure(trajectories: Mapping[str, tuple[np.ndarray, np.ndar
     Path
         ``out``.
     """
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
-
+    plt = _pyplot()
     if not trajectories:
         raise ValueError('joint_trajectory_figure: no trajectory to draw')
     fig, axes = plt.subplots(2, len(trajectories), figsize=(6.0 * len(trajectories), 7.0),
@@ -167,11 +174,4 @@ def joint_trajectory_figure(trajectories: Mapping[str, tuple[np.ndarray, np.ndar
         for ax in axes[:, col]:
             ax.grid(alpha=0.3)
     axes[0, 0].legend(fontsize=6, ncol=2, loc='best')
-    if title:
-        fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return _save(fig, out, title)
