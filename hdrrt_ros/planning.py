@@ -650,6 +650,40 @@ class PlanningPipeline:
                                   np.minimum(cs.upper, samples.max(axis=0) + m),
                                   joint_names=cs.joint_names)
 
+    def problem(self, planning_space: str, q_start: np.ndarray,
+                q_goal: np.ndarray) -> PlanningProblem:
+        """Return the problem a request plans: space, Eq. (1) objective, start and goal.
+
+        In ``SPACE_FULL`` the space is the :meth:`task_region` (the whole C
+        when ``sampling_margin`` < 0); in ``SPACE_SYNERGY`` it is B_k with its
+        box widened to hold the projections of q_start and q_goal (every
+        planner then samples the same box). The cost is Eq. (1) of [1] on the
+        field toward ``q_goal``, ω_Γ from the straight start→goal motion and
+        the resolution ``cost_resolution``.
+
+        Raises
+        ------
+        ProblemError
+            If q_start or q_goal is invalid or in collision.
+        """
+        if planning_space not in SPACES:
+            raise PlanningSetupError(f'planning_space={planning_space!r}: expected one of '
+                                     f'{list(SPACES)}')
+        with self._state_lock:
+            subspace = self.subspace
+            pf = self.potential_field(q_goal)
+        cs = self.configuration_space
+        if planning_space == SPACE_FULL and self.config.sampling_margin >= 0.0:
+            cs = self.task_region(q_start, q_goal)
+        cost = MotionCost.with_straight_motion_weights(
+            pf, cs, q_start, q_goal, resolution=self.config.cost_resolution)
+        if planning_space == SPACE_SYNERGY:
+            space = subspace.including(np.stack([subspace.project(q_start),
+                                                 subspace.project(q_goal)]))
+        else:
+            space = cs.full_space()
+        return PlanningProblem(space, cost, q_start, q_goal)
+
     def set_planner_params(self, params: HdrrtStarParams) -> None:
         """Use new HD-RRT* parameters from the next request on."""
         with self._state_lock:
@@ -836,21 +870,8 @@ class PlanningPipeline:
         outcome.seed = seed
         with self._state_lock:
             params = self.hdrrt_star
-            subspace = self.subspace
-            pf = self.potential_field(q_goal)
-        cs = self.configuration_space
-        if space_name != SPACE_SYNERGY and self.config.sampling_margin >= 0.0:
-            cs = self.task_region(q_start, q_goal)
-        cost = MotionCost.with_straight_motion_weights(
-            pf, cs, q_start, q_goal, resolution=self.config.cost_resolution)
-        if space_name == SPACE_SYNERGY:
-            # the box of B_k holds the projections of start and goal (as HD-RRT* does)
-            space = subspace.including(np.stack([subspace.project(q_start),
-                                                 subspace.project(q_goal)]))
-        else:
-            space = cs.full_space()
         try:
-            problem = PlanningProblem(space, cost, q_start, q_goal)
+            problem = self.problem(space_name, q_start, q_goal)
         except ProblemError as err:   # validated above: only reached on a changed scene
             code = {ProblemDefect.START_INVALID: ErrorCode.START_STATE_INVALID,
                     ProblemDefect.START_IN_COLLISION: ErrorCode.START_STATE_IN_COLLISION,
@@ -858,6 +879,7 @@ class PlanningPipeline:
                     ProblemDefect.GOAL_IN_COLLISION: ErrorCode.GOAL_IN_COLLISION}[err.defect]
             outcome.code, outcome.message = code, str(err)
             return outcome
+        space = problem.space
         planner = self._planner(planner_id, params)
         best = {'cost': math.nan, 'first': math.nan}
         callback = request.progress_callback

@@ -20,10 +20,12 @@ It prints, per planning space:
   ``--time-limit``, stop at the first solution): success rate, median,
   quartiles, iterations and tree-growing success (Table II of [1]).
 
-The task, demonstrations and cost are those of the planner node: the scene
-``config/assembly_task.yaml``, the bags of ``bags/demonstrations``, the field
-of Eq. (2) with ``--path-tolerance``, ω_Γ from the straight start→goal motion
-and B_k from the zero-order synergies (95 % variance).
+The problem is the one the planner node and ``hdrrt-bench`` plan
+(:meth:`PlanningPipeline.problem`): the scene ``config/assembly_task.yaml``,
+the bags of ``bags/demonstrations``, the field of Eq. (2) with
+``--path-tolerance``, ω_Γ from the straight start→goal motion, C sampled in
+the task region and B_k from the zero-order synergies (95 % variance); the
+HD-RRT* parameters of the task (``TASK_HDRRT_STAR``) with ``--step-size``.
 
 References
 ----------
@@ -33,7 +35,7 @@ References
 from __future__ import annotations
 
 import argparse
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 import json
 import math
 import sys
@@ -44,11 +46,11 @@ import numpy as np
 
 from ..core.cost import MotionCost
 from ..core.errors import HdrrtError
-from ..core.field import PotentialField, PotentialFieldParams
+from ..core.field import PotentialField
 from ..core.planners.base import PlanningProblem, Termination
-from ..core.planners.hdrrt_star import HdrrtStar, HdrrtStarParams
-from ..core.resources import share_file_candidates
-from ..core.synergies import ZeroOrderSynergies
+from ..core.planners.hdrrt_star import HdrrtStar
+from ..planning import (SPACE_FULL, SPACE_SYNERGY, TASK_FIELD, TASK_HDRRT_STAR,
+                        PlanningConfig, PlanningPipeline, PlanningSetupError)
 
 __all__ = ['ProfileError', 'TaskSetup', 'PartTimes', 'load_setup', 'profile_run',
            'first_solutions', 'main']
@@ -108,57 +110,58 @@ class _TimedScene:
 
 @dataclass
 class TaskSetup:
-    """Everything a profiled run needs: task, demonstrations, field, cost, spaces."""
+    """Everything a profiled run needs: the pipeline and the problem it plans."""
 
-    task: Any
-    demonstrations: list
+    pipeline: PlanningPipeline
+    problem: PlanningProblem
     field: PotentialField
     cost: MotionCost
-    spaces: dict
     n_segments: int
 
 
-def _locate(relative: str, directory: bool = False):
-    for c in share_file_candidates(relative):
-        if (c.is_dir() if directory else c.is_file()):
-            return c
-    raise ProfileError(f'{relative!r} not found in '
-                       f'{[str(c) for c in share_file_candidates(relative)]}')
+_SPACES = {'C': SPACE_FULL, 'B_k': SPACE_SYNERGY}
 
 
-def load_setup(*, resolution: float = 0.1, path_tolerance: float = 0.005,
+def load_setup(space_name: str, *, resolution: float = 0.1, path_tolerance: float = 0.005,
                scene_wrapper: Callable | None = None) -> TaskSetup:
-    """Load the assembly task, its demonstrations, the field, the cost and C / B_k.
+    """Build the problem the planner node plans for the assembly task in ``space_name``.
+
+    The problem comes from :meth:`PlanningPipeline.problem` (the node's, the
+    benchmark's): in C the task region (``planning.sampling_margin``), in
+    B_k the synergy box holding start and goal; the field of Eq. (2) of [1]
+    on the demonstration bags, ω_Γ from the straight start→goal motion.
 
     Parameters
     ----------
+    space_name : {'C', 'B_k'}
+        The planning space: the task region of C or B_k.
     resolution : float
-        δ of the motion cost [rad].
+        δ of the motion cost [rad] (``planning.cost_resolution``).
     path_tolerance : float
         Demonstration simplification tolerance of the field [rad].
     scene_wrapper : callable, optional
-        Applied to the scene before the field is built (timing proxy).
-    """
-    from ..core.dual_arm_scene import load_assembly_task
-    from ..io.demonstrations import load_trials
+        Applied to the field's scene (timing proxy); queries go through it.
 
-    task = load_assembly_task(_locate('config/assembly_task.yaml'))
-    if task.q_start is None or task.q_goal is None:
-        raise ProfileError(f'{task.path}: q_start/q_goal are null; the profile needs both')
-    trials = load_trials(str(_locate('bags/demonstrations', directory=True)),
-                         joint_names=task.scene.robot.joint_names)
-    demos = [t.q for t in trials]
-    if not demos:
-        raise ProfileError('bags/demonstrations: no trials')
-    scene = scene_wrapper(task.scene) if scene_wrapper is not None else task.scene
-    pf = PotentialField(demos, task.q_goal, scene,
-                        PotentialFieldParams(path_tolerance=path_tolerance))
-    cs = task.scene.robot.configuration_space()
-    cost = MotionCost.with_straight_motion_weights(pf, cs, task.q_start, task.q_goal,
-                                                   resolution=resolution)
-    b_k = ZeroOrderSynergies().fit(np.vstack(demos)).subspace(cs)
-    return TaskSetup(task, demos, pf, cost, {'C': cs.full_space(), 'B_k': b_k},
-                     int(pf._polylines.seg_a.shape[0]) if pf._polylines is not None else 0)
+    Raises
+    ------
+    ProfileError
+        If ``space_name`` is unknown or the task cannot be loaded.
+    """
+    if space_name not in _SPACES:
+        raise ProfileError(f'space {space_name!r}: expected one of {list(_SPACES)}')
+    try:
+        pipeline = PlanningPipeline(PlanningConfig(cost_resolution=resolution),
+                                    field_params=replace(TASK_FIELD,
+                                                         path_tolerance=path_tolerance))
+    except PlanningSetupError as err:
+        raise ProfileError(f'the assembly task cannot be loaded: {err}') from err
+    q_start, q_goal = pipeline.default_query()
+    pf = pipeline.potential_field(q_goal)
+    if scene_wrapper is not None:
+        pf.scene = scene_wrapper(pf.scene)
+    problem = pipeline.problem(_SPACES[space_name], q_start, q_goal)
+    segments = int(pf._polylines.seg_a.shape[0]) if pf._polylines is not None else 0
+    return TaskSetup(pipeline, problem, pf, problem.cost, segments)
 
 
 @dataclass
@@ -207,19 +210,17 @@ def profile_run(space_name: str, *, iterations: int, step_size: float, resolutio
         proxy.append(_TimedScene(scene, timers))
         return proxy[0]
 
-    setup = load_setup(resolution=resolution, path_tolerance=path_tolerance,
+    setup = load_setup(space_name, resolution=resolution, path_tolerance=path_tolerance,
                        scene_wrapper=wrap)
-    pf, cost = setup.field, setup.cost
+    pf, cost, problem = setup.field, setup.cost, setup.problem
     pf.evaluate = timers.wrap('field', pf.evaluate)
     pf.gradient = timers.wrap('field', pf.gradient)
     for name in ('motions', 'certify', 'states_valid'):
         setattr(cost, name, timers.wrap('cost', getattr(cost, name)))
-    problem = PlanningProblem(setup.spaces[space_name], cost, setup.task.q_start,
-                              setup.task.q_goal)
     proxy[0].points = 0
     for part in timers.total:
         timers.total[part] = 0.0
-    planner = HdrrtStar(HdrrtStarParams(step_size=step_size))
+    planner = HdrrtStar(replace(TASK_HDRRT_STAR, step_size=step_size))
     t0 = time.perf_counter()
     result = planner.solve(problem, Termination(max_iterations=iterations), seed=seed)
     wall = time.perf_counter() - t0
@@ -236,9 +237,8 @@ def ompl_iterations_per_s(space_name: str, *, seconds: float, step_size: float,
     """Iterations/s of OMPL RRT* (same validity checker, range ε) over a timed run."""
     from ..core.planners.ompl_baselines import OmplPlanner
 
-    setup = load_setup(resolution=resolution, path_tolerance=path_tolerance)
-    problem = PlanningProblem(setup.spaces[space_name], setup.cost, setup.task.q_start,
-                              setup.task.q_goal)
+    problem = load_setup(space_name, resolution=resolution,
+                         path_tolerance=path_tolerance).problem
     result = OmplPlanner('RRTstar', range_=step_size).solve(
         problem, Termination(time_limit_s=seconds), seed=1)
     return result.iterations / result.planning_time_s if result.planning_time_s else math.nan
@@ -248,10 +248,9 @@ def first_solutions(space_name: str, *, seeds: Sequence[int], time_limit_s: floa
                     step_size: float, resolution: float, path_tolerance: float,
                     progress: Callable[[str], None] | None = None) -> list[dict]:
     """Seeded first-solution runs; one record per seed (status, times, iterations)."""
-    setup = load_setup(resolution=resolution, path_tolerance=path_tolerance)
-    problem = PlanningProblem(setup.spaces[space_name], setup.cost, setup.task.q_start,
-                              setup.task.q_goal)
-    planner = HdrrtStar(HdrrtStarParams(step_size=step_size))
+    problem = load_setup(space_name, resolution=resolution,
+                         path_tolerance=path_tolerance).problem
+    planner = HdrrtStar(replace(TASK_HDRRT_STAR, step_size=step_size))
     out = []
     for seed in seeds:
         r = planner.solve(problem, Termination(time_limit_s=time_limit_s,
