@@ -113,6 +113,10 @@ def test_planning_in_a_synergy_subspace(conceptual):
     inner = result.path[1:-1]
     # every inner waypoint lies on the affine line b + c u₁
     np.testing.assert_allclose(space.lift(space.project(inner)), inner, atol=1e-9)
+    # the anytime profile reports whole-path costs, connectors included
+    connectors = problem.connector_motions()
+    assert connectors.cost.sum() > 0.0
+    assert result.progress[-1].best_cost == pytest.approx(result.cost, rel=1e-9)
 
 
 def test_cancel_and_budgets(conceptual):

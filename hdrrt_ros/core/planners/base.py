@@ -111,12 +111,21 @@ class PlanningProblem:
         """
         return self.space.project(self.q_start), self.space.project(self.q_goal)
 
-    def connectors_valid(self) -> tuple[bool, bool]:
-        """Whether the straight motions q_start→P(q_start), P(q_goal)→q_goal are valid."""
+    def connector_motions(self):
+        """Return the :class:`MotionBatch` of q_start→P(q_start) and P(q_goal)→q_goal.
+
+        Certified validity and cost of Eq. (1) of [1] of the two straight
+        motions every path in the space starts and ends with (both of length
+        0 and cost 0 in C).
+        """
         x_s, x_g = self.endpoints()
         q_from = np.stack([self.q_start, self.space.lift(x_g)])
         q_to = np.stack([self.space.lift(x_s), self.q_goal])
-        valid = self.cost.motions(q_from, q_to).valid
+        return self.cost.motions(q_from, q_to)
+
+    def connectors_valid(self) -> tuple[bool, bool]:
+        """Whether the straight motions q_start→P(q_start), P(q_goal)→q_goal are valid."""
+        valid = self.connector_motions().valid
         return bool(valid[0]), bool(valid[1])
 
     def to_path(self, x_path: np.ndarray) -> np.ndarray:
@@ -181,7 +190,11 @@ class Termination:
 
 @dataclass(frozen=True)
 class ProgressSample:
-    """One point of the anytime profile: best cost after some iterations."""
+    """One point of the anytime profile: best cost after some iterations.
+
+    ``best_cost`` is the cost of Eq. (1) of [1] of the whole path from
+    q_start to q_goal (in B_k with both connectors), as ``PlanResult.cost``.
+    """
 
     time_s: float
     iterations: int

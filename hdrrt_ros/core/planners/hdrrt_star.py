@@ -275,6 +275,7 @@ class _Run:
         self.valid_ext = 0
         self.progress: list[ProgressSample] = []
         self.first_solution_s = math.nan
+        self._reported_offset = 0.0
 
     # -- sampling -------------------------------------------------------------
     def _sample(self) -> np.ndarray | None:
@@ -325,7 +326,7 @@ class _Run:
                 self.first_solution_s = now
             self.best_cost = c
             self.best_branch = self.tree.branch(self.goal_node)
-            self.progress.append(ProgressSample(now, iteration, c))
+            self.progress.append(ProgressSample(now, iteration, c + self._reported_offset))
 
     def _extend(self, x_rand: np.ndarray) -> None:
         """One extension: CSTEER, choose parent, rewire (lazy, exact).
@@ -446,7 +447,10 @@ class _Run:
         problem = self.problem
         result = PlanResult(PlannerStatus.TIMEOUT, HdrrtStar.name, problem.space.name,
                             seed=self.seed)
-        ok_start, ok_goal = problem.connectors_valid()
+        connectors = problem.connector_motions()
+        ok_start, ok_goal = (bool(v) for v in connectors.valid)
+        # reported costs are those of whole paths: the tree's plus both connectors
+        self._reported_offset = float(connectors.cost.sum())
         if not ok_start or not ok_goal:
             result.status = (PlannerStatus.INVALID_START if not ok_start
                              else PlannerStatus.INVALID_GOAL)
@@ -471,7 +475,8 @@ class _Run:
                 self._update_best(iteration)
             if self.callback is not None and self.term.elapsed() >= next_report:
                 next_report += self.p.progress_period_s
-                self.callback(ProgressSample(self.term.elapsed(), iteration, self.best_cost))
+                self.callback(ProgressSample(self.term.elapsed(), iteration,
+                                             self.best_cost + self._reported_offset))
         result.planning_time_s = self.term.elapsed()
         result.iterations = iteration
         result.tree_size = self.tree.size
