@@ -7,6 +7,7 @@ Usage (also ``ros2 run hdrrt_ros hdrrt-bench …``)::
     hdrrt-bench --runs 2 --iterations 200        # iteration budgets: reproducible
     hdrrt-bench --resume                         # continue an interrupted run
     hdrrt-bench --ray local                      # the same runs as Ray tasks
+    hdrrt-bench --merge out/a out/rest --out out/all   # one table of separate runs
 
 Cases (Sec. V of [1], Tables II and III; ``--cases`` takes the keys):
 
@@ -50,7 +51,9 @@ field, with the anytime profile), ``runs.csv``, ``summary.csv`` (mean, std,
 median per case and metric), ``tables.md`` (Tables II/III style, header with
 the scene and cells files' SHA-256), ``box_qp.png``,
 ``box_time_first_solution.png`` and ``cost_over_time.png`` (HD-RRT* in C
-and B_k, from the PlanResult progress samples).
+and B_k, from the PlanResult progress samples). ``tables.md`` also has the
+anytime summary (:func:`anytime_summary`): best cost at the first solution,
+at 10 s and at the end of the budget.
 
 References
 ----------
@@ -88,7 +91,8 @@ from .runs import (RunRecord, append_jsonl, dense_path_valid, markdown_table, re
                    record_from_result, run_jobs, summarise, write_csv, write_jsonl)
 
 __all__ = ['CaseSpec', 'CASES', 'BenchError', 'ArtificialPath', 'artificial_path',
-           'pooled_config', 'scoring_cost', 'make_jobs', 'run_case', 'write_outputs', 'main']
+           'pooled_config', 'scoring_cost', 'make_jobs', 'run_case', 'write_outputs',
+           'AnytimeSummary', 'anytime_summary', 'merge_runs', 'main']
 
 #: δ_Q of Eq. (13) [rad] and the step of the dense collision re-check [rad].
 LIKENESS_STEP = 0.01
@@ -485,6 +489,57 @@ def _header(settings: dict[str, Any], scene: Path, cells: Path, jobs: int) -> st
             f'{platform.python_version()}; {time.strftime("%Y-%m-%d %H:%M:%S")}\n')
 
 
+def merge_runs(folders: Sequence[Path], scene: Path, cells: Path
+               ) -> tuple[list[RunRecord], str]:
+    """Read the runs of several output folders into one table (``--merge``).
+
+    Rows measured separately (another N or budget, another day) end up in
+    one set of outputs; the header names each folder's cases, runs and
+    budgets.
+
+    Raises
+    ------
+    BenchError
+        If a folder has no ``runs.jsonl``/``settings.json``, if the folders
+        were run with another scene or cells file than ``scene``/``cells``,
+        or if two folders hold the same case.
+    """
+    want = {'scene_sha256': _sha256(scene), 'cells_sha256': _sha256(cells)}
+    records: list[RunRecord] = []
+    owner: dict[str, Path] = {}
+    lines = []
+    for folder in folders:
+        folder = Path(folder)
+        jsonl, meta = folder / 'runs.jsonl', folder / 'settings.json'
+        if not jsonl.is_file() or not meta.is_file():
+            raise BenchError(f'{folder}: expected runs.jsonl and settings.json of an '
+                             'hdrrt-bench --out folder')
+        settings = json.loads(meta.read_text())
+        for key, sha in want.items():
+            if settings.get(key) != sha:
+                raise BenchError(f'{meta}: {key} {str(settings.get(key))[:16]}…, but the '
+                                 f'current file has {sha[:16]}…: merge runs of one scene '
+                                 'and one cells file')
+        rows = read_jsonl(jsonl)
+        cases = list(dict.fromkeys(r.case for r in rows))
+        for case in cases:
+            if case in owner:
+                raise BenchError(f'case {case!r} is in both {owner[case]} and {folder}')
+            owner[case] = folder
+        records.extend(rows)
+        it = settings.get('iterations')
+        budget = (f'{it} iterations per run' if it else
+                  f'{settings["budget_c"]:g} s in C, {settings["budget_bk"]:g} s in B_k')
+        runs = {c: sum(r.case == c for r in rows) for c in cases}
+        lines.append(f'- `{folder}`: ' + ', '.join(f'{c} ×{n}' for c, n in runs.items())
+                     + f'; {budget}; seeds from {settings["seed0"]}')
+    header = (f'# Tables II/III of [1]: assembly task\n\n'
+              f'Scene `{scene}` sha256 `{want["scene_sha256"]}`; cells `{cells}` sha256 '
+              f'`{want["cells_sha256"]}`; {len(records)} runs merged from:\n\n'
+              + '\n'.join(lines) + '\n')
+    return records, header
+
+
 def _write_summary_csv(records: Sequence[RunRecord], path: Path) -> None:
     summary = summarise(records, _TABLE_COLUMNS)
     with path.open('w', newline='') as fh:
@@ -550,6 +605,86 @@ def _cost_plot(records: Sequence[RunRecord], path: Path) -> None:
     plt.close(fig)
 
 
+@dataclass(frozen=True)
+class AnytimeSummary:
+    """How the best cost of one anytime case evolves (issue 5: 10 s against 100 s).
+
+    Attributes
+    ----------
+    case : str
+    runs : int
+        Successful runs with an anytime profile.
+    checkpoint_s : float
+        The intermediate time [s].
+    first, at_checkpoint, final : ndarray of shape (runs,)
+        Best cost c_P at the first solution, at ``checkpoint_s`` (NaN if the
+        first solution came later) and at the end of the budget.
+    """
+
+    case: str
+    runs: int
+    checkpoint_s: float
+    first: np.ndarray
+    at_checkpoint: np.ndarray
+    final: np.ndarray
+
+    @property
+    def checkpoint_excess(self) -> np.ndarray:
+        """Return c(checkpoint)/c(end) − 1 per run (NaN without a checkpoint cost)."""
+        return self.at_checkpoint / self.final - 1.0
+
+    @property
+    def improvement(self) -> np.ndarray:
+        """Return 1 − c(end)/c(first) per run: how much the budget lowered the cost."""
+        return 1.0 - self.final / self.first
+
+
+def anytime_summary(records: Sequence[RunRecord], checkpoint_s: float = 10.0
+                    ) -> list[AnytimeSummary]:
+    """Summarise the anytime profiles (``progress``) of every case that has them.
+
+    The best cost at time t is that of the last progress sample at or before
+    t (the planner's objective, Eq. (1) of [1]); runs whose first solution
+    came after ``checkpoint_s`` have no checkpoint cost.
+    """
+    out = []
+    for case in dict.fromkeys(r.case for r in records):
+        rows = [r for r in records if r.case == case and r.solved and r.progress]
+        if not rows:
+            continue
+        first = np.array([r.progress[0][2] for r in rows])
+        final = np.array([r.progress[-1][2] for r in rows])
+        at = np.array([min((p[2] for p in r.progress if p[0] <= checkpoint_s),
+                           default=math.nan) for r in rows])
+        out.append(AnytimeSummary(case, len(rows), checkpoint_s, first, at, final))
+    return out
+
+
+def _anytime_markdown(summaries: Sequence[AnytimeSummary]) -> str:
+    if not summaries:
+        return ''
+    t = summaries[0].checkpoint_s
+    lines = [f'\nAnytime (best c_P of the planner objective; cost at {t:g} s against the '
+             'end of the budget, per run):\n',
+             f'| Planner | Runs | c_P first | c_P at {t:g} s | c_P at the end | '
+             f'c({t:g} s)/c(end) − 1 (median, max) | runs within 5 % at {t:g} s | '
+             '1 − c(end)/c(first) (median, min) |',
+             '|---|---|---|---|---|---|---|---|']
+    for s in summaries:
+        ex, imp = s.checkpoint_excess, s.improvement
+        known = ex[np.isfinite(ex)]
+        within = f'{int((known <= 0.05).sum())}/{s.runs}'
+        lines.append(
+            f'| {CASES[s.case].label if s.case in CASES else s.case} | {s.runs} | '
+            f'{np.median(s.first):.3f} | '
+            f'{np.nanmedian(s.at_checkpoint) if known.size else math.nan:.3f} | '
+            f'{np.median(s.final):.3f} | '
+            + (f'{100 * np.median(known):.1f} %, {100 * known.max():.1f} %' if known.size
+               else 'n/a') + f' | {within} | '
+            f'{100 * np.median(imp):.1f} %, {100 * imp.min():.1f} % |')
+    return '\n'.join(lines) + '\n'
+
+
 def write_outputs(records: Sequence[RunRecord], out: Path, header: str) -> dict[str, Path]:
     """Write CSVs, the markdown tables and the PNGs; return them by name."""
     out.mkdir(parents=True, exist_ok=True)
@@ -574,6 +709,7 @@ def write_outputs(records: Sequence[RunRecord], out: Path, header: str) -> dict[
           'unless "+ simplify". Dense re-check at '
           f'{DENSE_STEP} rad: {sum(r.dense_valid for r in dense)}/{len(dense)} paths passed. '
           'For f), Iterations = candidates q_m examined (:func:`artificial_path`).\n'
+          + _anytime_markdown(anytime_summary(records))
           + (f'\nThe paper (Tables II and III, 2.13 GHz PC):\n\n{paper}\n' if paper else ''))
     files['markdown'].write_text(md)
     _box_plot(records, 'human_likeness', 'Q_P (Eq. 13)', files['box_qp'])
@@ -608,6 +744,9 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument('--ray', metavar='ADDRESS', default=None,
                     help='run as Ray tasks (ray.init(address=ADDRESS); "local" starts one)')
     ap.add_argument('--quiet', action='store_true', help='no per-run progress lines')
+    ap.add_argument('--merge', nargs='+', metavar='DIR', default=None,
+                    help='run nothing: write the outputs of the runs in these --out '
+                    'folders (same scene and cells, distinct cases) to --out')
     return ap
 
 
@@ -628,6 +767,14 @@ def main(argv: Sequence[str] | None = None) -> int:
 def _main(args: argparse.Namespace) -> int:
     cases = [c.strip() for c in args.cases.split(',') if c.strip()]
     scene, cells = _resolve(args.scene, '--scene'), _resolve(args.cells, '--cells')
+    if args.merge:
+        records, header = merge_runs([Path(m) for m in args.merge], scene, cells)
+        order = {k: i for i, k in enumerate(CASES)}
+        records.sort(key=lambda r: (order.get(r.case, len(order)), r.run))
+        files = write_outputs(records, Path(args.out), header)
+        print(files['markdown'].read_text())
+        print('written: ' + ', '.join(str(p) for p in files.values()))
+        return 0
     settings = _settings(args, _sha256(scene), _sha256(cells))
     # paths as given: a Ray node resolves them in its own install and checks the hashes
     jobs = make_jobs(cases, args.runs, seed0=args.seed0, budget_c=args.budget_c,

@@ -189,3 +189,42 @@ def test_small_suite_solves_a_b_and_f_with_valid_paths(tmp_path):
     assert {r.dimension for r in records if r.case == 'b'} == {6}
     table = (out / 'tables.md').read_text()
     assert 'a) HD-RRT* in C' in table and 'b) HD-RRT* in B_k' in table
+    # the anytime summary: best cost at the first solution, at 10 s and at the end
+    assert 'Anytime' in table
+    summaries = {s.case: s for s in bench.anytime_summary(records)}
+    assert set(summaries) == {'a', 'b'}                   # f) is not planned
+    for s in summaries.values():
+        ends = [r.planner_cost for r in records if r.case == s.case]
+        assert np.allclose(s.final, ends, rtol=1e-9)
+        assert np.all(s.final <= s.first + 1e-12) and np.all(s.improvement >= -1e-12)
+        known = np.isfinite(s.at_checkpoint)
+        assert np.all(s.at_checkpoint[known] >= s.final[known] - 1e-12)
+
+
+def test_merge_writes_one_table_of_separate_folders(tiny, tmp_path, capsys):
+    lines = (tiny / 'runs.jsonl').read_text().splitlines()
+    parts = []
+    for case in ('e', 'RRTConnect'):
+        part = tmp_path / case
+        part.mkdir()
+        shutil.copy(tiny / 'settings.json', part / 'settings.json')
+        (part / 'runs.jsonl').write_text(
+            '\n'.join(ln for ln in lines if json.loads(ln)['case'] == case) + '\n')
+        parts.append(str(part))
+    out = tmp_path / 'merged'
+    assert bench.main(['--merge', *parts, '--out', str(out)]) == 0
+    table = (out / 'tables.md').read_text()
+    assert 'e) RRT (OMPL) in B_k' in table and 'RRTConnect (OMPL) in C' in table
+    assert all(f'`{p}`' in table for p in parts) and 'e ×2' in table
+    merged = list(csv.DictReader((out / 'runs.csv').open()))
+    assert [(r['case'], r['run']) for r in merged] == [
+        ('e', '0'), ('e', '1'), ('RRTConnect', '0'), ('RRTConnect', '1')]
+    capsys.readouterr()
+    # the same case twice, or runs of another scene, are refused with the reason
+    assert bench.main(['--merge', parts[0], parts[0], '--out', str(out)]) == 2
+    assert 'is in both' in capsys.readouterr().err
+    settings = json.loads((tiny / 'settings.json').read_text())
+    settings['scene_sha256'] = '0' * 64
+    (Path(parts[1]) / 'settings.json').write_text(json.dumps(settings))
+    assert bench.main(['--merge', *parts, '--out', str(out)]) == 2
+    assert 'one scene' in capsys.readouterr().err
