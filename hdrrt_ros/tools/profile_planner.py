@@ -12,7 +12,8 @@ It prints, per planning space:
   queries (pinocchio/coal distance calls), potential field (V_goal, V_paths
   and the repulsive terms, Eqs. (2)–(6) of [1]), motion-cost bookkeeping
   (interpolation, Eq. (1) integration, certification) and the planner's own
-  logic (sampling, nearest neighbours, CSTEER, choose-parent/rewire);
+  logic per step (sampling, nearest neighbours, CSTEER, choose-parent,
+  rewiring, the rest), with the planner logic against the scene-query time;
 * scene configurations per iteration and µs per configuration;
 * optionally the iterations/s of OMPL RRT* with the same validity checker
   (``--ompl-seconds``), and the ratio;
@@ -190,19 +191,35 @@ class PartTimes:
         return 1e6 * self.seconds.get(part, 0.0) / max(1, self.iterations)
 
 
-PARTS = ('scene', 'field', 'cost', 'planner')
+#: Exclusive parts of an iteration: the scene (pinocchio/coal), the field (numpy), the motion
+#: cost's bookkeeping, and the planner's own logic split by step.
+PARTS = ('scene', 'field', 'cost', 'sampling', 'nearest', 'steering', 'choose_parent',
+         'rewire', 'other')
+#: The planner's own logic (everything but scene queries, field and cost bookkeeping).
+PLANNER_PARTS = PARTS[3:]
+# the HD-RRT* steps that are timed, as (class, method, part)
+_PLANNER_STEPS = (('_Run', '_sample', 'sampling'), ('_Run', '_nearest', 'nearest'),
+                  ('_Run', '_neighbours', 'nearest'), ('_Tree', 'sq_distances', 'nearest'),
+                  ('_Run', '_csteer', 'steering'), ('_Run', '_choose_parent', 'choose_parent'),
+                  ('_Run', '_rewire', 'rewire'))
 
 
 def profile_run(space_name: str, *, iterations: int, step_size: float, resolution: float,
                 path_tolerance: float, seed: int = 0) -> PartTimes:
-    """Run HD-RRT* for a fixed number of iterations with timed scene, field and cost.
+    """Run HD-RRT* for a fixed number of iterations with every part timed.
 
     Exclusive times: ``scene`` = the scene's query/gradient (pinocchio/coal),
     ``field`` = V and ∇V without their scene calls, ``cost`` = the motion
     cost's interpolation, integration and certification without field and
-    scene, ``planner`` = everything else of the run (sampling, nearest
-    neighbours, CSTEER, choose-parent, rewiring).
+    scene; the planner's logic: ``sampling`` (uniform, goal- and
+    solution-biased samples, node rejection), ``nearest`` (nearest node and
+    the k-nearest neighbourhood, also inside node rejection), ``steering``
+    (CSTEER, Alg. 1 of [1]), ``choose_parent`` and ``rewire`` (RRT*
+    bookkeeping without their motion costs) and ``other`` (the loop, tree
+    insertion, the first motion's handling, best-path updates).
     """
+    from ..core.planners import hdrrt_star
+
     timers = _Timers()
     proxy: list[_TimedScene] = []
 
@@ -217,15 +234,23 @@ def profile_run(space_name: str, *, iterations: int, step_size: float, resolutio
     pf.gradient = timers.wrap('field', pf.gradient)
     for name in ('motions', 'certify', 'states_valid'):
         setattr(cost, name, timers.wrap('cost', getattr(cost, name)))
-    proxy[0].points = 0
-    for part in timers.total:
-        timers.total[part] = 0.0
-    planner = HdrrtStar(replace(TASK_HDRRT_STAR, step_size=step_size))
-    t0 = time.perf_counter()
-    result = planner.solve(problem, Termination(max_iterations=iterations), seed=seed)
-    wall = time.perf_counter() - t0
-    seconds = {p: timers.total.get(p, 0.0) for p in PARTS[:3]}
-    seconds['planner'] = max(0.0, wall - sum(seconds.values()))
+    originals = [(getattr(hdrrt_star, c), m, getattr(getattr(hdrrt_star, c), m))
+                 for c, m, _ in _PLANNER_STEPS]
+    for (cls, method, fn), (_, _, part) in zip(originals, _PLANNER_STEPS):
+        setattr(cls, method, timers.wrap(part, fn))
+    try:
+        proxy[0].points = 0
+        for part in timers.total:
+            timers.total[part] = 0.0
+        planner = HdrrtStar(replace(TASK_HDRRT_STAR, step_size=step_size))
+        t0 = time.perf_counter()
+        result = planner.solve(problem, Termination(max_iterations=iterations), seed=seed)
+        wall = time.perf_counter() - t0
+    finally:
+        for cls, method, fn in originals:
+            setattr(cls, method, fn)
+    seconds = {p: timers.total.get(p, 0.0) for p in PARTS[:-1]}
+    seconds['other'] = max(0.0, wall - sum(seconds.values()))
     attempted = result.extensions_attempted
     return PartTimes(space_name, result.iterations, wall, seconds, proxy[0].points,
                      result.tree_size,
@@ -282,6 +307,17 @@ def _summary(records: list[dict]) -> dict:
             'growing_success': float(np.nanmean(grow)) if grow.size else math.nan}
 
 
+_LABELS = (('scene', 'scene queries (pinocchio/coal)'),
+           ('field', 'potential field V, ∇V (numpy)'),
+           ('cost', 'motion cost & certification bookkeeping'),
+           ('sampling', 'planner: sampling, node rejection'),
+           ('nearest', 'planner: nearest node, k-nearest neighbours'),
+           ('steering', 'planner: steering (CSTEER)'),
+           ('choose_parent', 'planner: choose parent'),
+           ('rewire', 'planner: rewiring'),
+           ('other', 'planner: loop, tree insertion, best path'))
+
+
 def format_parts(p: PartTimes) -> str:
     """Return a text block with iterations/s and the per-part shares of one run."""
     lines = [f'{p.space}: {p.iterations} iterations in {p.wall_s:.2f} s = '
@@ -289,12 +325,13 @@ def format_parts(p: PartTimes) -> str:
              f'{100 * p.growing_success:.0f} %',
              f'  scene configurations/iteration {p.scene_points / max(1, p.iterations):.0f}, '
              f'{1e6 * p.seconds["scene"] / max(1, p.scene_points):.1f} µs each']
-    for part, label in (('scene', 'scene queries (pinocchio/coal)'),
-                        ('field', 'potential field V, ∇V (numpy)'),
-                        ('cost', 'motion cost & certification bookkeeping'),
-                        ('planner', 'planner logic (sample, NN, CSTEER, parent, rewire)')):
+    for part, label in _LABELS:
         lines.append(f'  {label:52s} {100 * p.share(part):5.1f} %  '
                      f'{p.us_per_iteration(part):9.0f} µs/it')
+    logic = sum(p.us_per_iteration(part) for part in PLANNER_PARTS)
+    lines.append(f'  planner logic {logic:.0f} µs/it against scene queries '
+                 f'{p.us_per_iteration("scene"):.0f} µs/it (ratio '
+                 f'{logic / max(1e-12, p.us_per_iteration("scene")):.2f})')
     return '\n'.join(lines)
 
 
@@ -330,6 +367,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                 parts = profile_run(space, iterations=args.profile_iterations, **common)
                 print(format_parts(parts), flush=True)
                 entry['profile'] = {'iterations': parts.iterations, 'wall_s': parts.wall_s,
+                                    'us_per_iteration': {k: parts.us_per_iteration(k)
+                                                         for k in PARTS},
                                     'iterations_per_s': parts.iterations_per_s,
                                     'seconds': parts.seconds,
                                     'scene_points': parts.scene_points,

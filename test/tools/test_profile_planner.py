@@ -15,8 +15,12 @@ def test_profile_run_shares_add_up_and_count_scene_points():
     assert set(parts.seconds) == set(profile_planner.PARTS)
     assert all(v >= 0.0 for v in parts.seconds.values())
     assert math.isclose(sum(parts.share(p) for p in profile_planner.PARTS), 1.0, rel_tol=1e-6)
+    # every step of the planner's logic is timed (25 iterations sample, steer and wire)
+    steps = ('sampling', 'nearest', 'steering', 'choose_parent')
+    assert all(parts.seconds[p] > 0.0 for p in steps)
     assert parts.scene_points > 25 and parts.seconds['scene'] > 0.0
-    assert 'it/s' in profile_planner.format_parts(parts)
+    text = profile_planner.format_parts(parts)
+    assert 'it/s' in text and 'planner: rewiring' in text and 'against scene queries' in text
 
 
 def test_main_writes_the_report(tmp_path, capsys):

@@ -186,6 +186,17 @@ def csteer(x_near: np.ndarray, x_rand: np.ndarray, x_goal: np.ndarray,
     return x_near + step_size * _rand_orth_norm(grad, rng)
 
 
+@dataclass
+class _ParentChoice:
+    """The parent chosen for x_new and what rewiring reuses of that choice."""
+
+    parent: int
+    cost: float                             # c(x_new) through ``parent``
+    motions: list                           # (nodes, their motions to x_new) evaluated
+    lb_edge: np.ndarray                     # ĉ_j of every neighbour
+    evaluated: np.ndarray                   # neighbours whose motion is in ``motions``
+
+
 class HdrrtStar:
     """The HD-RRT* planner of [1].
 
@@ -328,6 +339,20 @@ class _Run:
             self.best_branch = self.tree.branch(self.goal_node)
             self.progress.append(ProgressSample(now, iteration, c + self._reported_offset))
 
+    def _nearest(self, x: np.ndarray) -> int:
+        """Return the index of the tree node nearest to x (Euclidean, planning coordinates)."""
+        return int(self.tree.sq_distances(x).argmin())
+
+    def _neighbours(self, x_new: np.ndarray, near: int) -> tuple[np.ndarray, np.ndarray]:
+        """Return the k = ⌈k_RRT ln(n + 1)⌉ nearest nodes of x_new but x_near, with distances."""
+        tree = self.tree
+        n = tree.size
+        d_new = np.sqrt(tree.sq_distances(x_new))
+        k = min(n, max(1, math.ceil(self.k_rrt * math.log(n + 1))))
+        nbrs = d_new.argpartition(k - 1)[:k] if k < n else np.arange(n)
+        nbrs = nbrs[nbrs != near]
+        return nbrs, d_new[nbrs]
+
     def _extend(self, x_rand: np.ndarray) -> None:
         """One extension: CSTEER, choose parent, rewire (lazy, exact).
 
@@ -335,15 +360,14 @@ class _Run:
         growing success). The other neighbours x_j are ranked by the
         admissible bound c(x_j) + ĉ_j with ĉ_j = ω_P‖x_j − x_new‖ +
         ω_D|V(x_j) − V(x_new)| ≤ c(x_j, x_new) (:meth:`MotionCost.motion_lower_bound`)
-        and evaluated in that order, one by one on expensive scenes, until the bound of the
-        next one cannot beat the best parent found; for rewiring only those
-        with c(x_new) + ĉ_j < c(x_j) are evaluated, reusing the motions of
-        the parent choice (c is symmetric). The result equals evaluating
-        every neighbour.
+        and evaluated in that order, one by one on expensive scenes, until the
+        bound of the next one cannot beat the best parent found; for rewiring
+        only those with c(x_new) + ĉ_j < c(x_j) are evaluated, reusing the
+        motions of the parent choice (c is symmetric). The result equals
+        evaluating every neighbour.
         """
         tree = self.tree
-        d2 = tree.sq_distances(x_rand)
-        near = int(d2.argmin())
+        near = self._nearest(x_rand)
         x_near = tree.x[near]
         x_new = self._csteer(x_near, x_rand)
         step = x_new - x_near
@@ -359,53 +383,10 @@ class _Run:
             return
         self.valid_ext += 1
         v_new = float(first.end_values[0, 1])
-        n = tree.size
-        d_new = np.sqrt(tree.sq_distances(x_new))
-        k = min(n, max(1, math.ceil(self.k_rrt * math.log(n + 1))))
-        nbrs = d_new.argpartition(k - 1)[:k] if k < n else np.arange(n)
-        nbrs = nbrs[nbrs != near]
-        parent, new_cost = near, float(tree.cost[near] + first.cost[0])
-        done: list[tuple[np.ndarray, object]] = []     # (nodes, their motions to x_new)
-        lb_edge = np.empty(0)
-        evaluated = np.zeros(nbrs.size, dtype=bool)
-        if nbrs.size:
-            lb_edge = self.cost.motion_lower_bound(d_new[nbrs], tree.v[nbrs], v_new)
-            cost_nbrs = tree.cost[nbrs]
-            lb_through = cost_nbrs + lb_edge
-            if self._chunk >= nbrs.size:
-                # one batch: every neighbour that could be a better parent or be
-                # rewired (c(x_new) ≥ lb_new for any parent)
-                lb_new = min(new_cost, float(lb_through.min()))
-                batches = [((lb_through < new_cost)
-                            | (lb_new + lb_edge < cost_nbrs)).nonzero()[0]]
-            else:
-                # one at a time in increasing order of the bound c(x_j) + ĉ_j,
-                # while the bound can still beat the best parent
-                order = lb_through.argsort()
-                batches = (order[p:p + self._chunk] for p in range(0, order.size, self._chunk))
-            for take in batches:
-                if self._chunk < nbrs.size:
-                    if not lb_through[take[0]] < new_cost:
-                        break
-                    take = take[lb_through[take] < new_cost]
-                if not take.size:
-                    continue
-                evaluated[take] = True
-                cand = nbrs[take]
-                # lazy collision checking: costs and point checks first, the
-                # certification of pieces only for motions that would win
-                batch = self.cost.motions(lift(tree.x[cand]),
-                                          q_new[None].repeat(cand.size, axis=0),
-                                          certify=False)
-                done.append((cand, batch))
-                through = np.where(batch.valid, tree.cost[cand] + batch.cost, np.inf)
-                better = (through < new_cost).nonzero()[0]
-                if better.size:
-                    ok = self.cost.certify(batch, better)
-                    through[better[~ok]] = np.inf
-                    best = int(through.argmin())
-                    if through[best] < new_cost:
-                        parent, new_cost = int(cand[best]), float(through[best])
+        nbrs, d_nbrs = self._neighbours(x_new, near)
+        choice = self._choose_parent(nbrs, d_nbrs, q_new, v_new, near,
+                                     float(tree.cost[near] + first.cost[0]))
+        parent, new_cost = choice.parent, choice.cost
         to_goal = x_new - self.x_goal
         is_goal = float(to_goal @ to_goal) < 1e-24
         if is_goal and self.goal_node >= 0:
@@ -418,17 +399,78 @@ class _Run:
             self.goal_node = i
         if parent != near and new_cost + float(first.cost[0]) < tree.cost[near] - 1e-12:
             tree.reparent(near, i, new_cost + float(first.cost[0]))
+        if nbrs.size:
+            self._rewire(i, nbrs, q_new, choice)
+
+    def _choose_parent(self, nbrs: np.ndarray, d_nbrs: np.ndarray, q_new: np.ndarray,
+                       v_new: float, near: int, cost_via_near: float) -> _ParentChoice:
+        """Return the cheapest valid parent of x_new among x_near and ``nbrs`` (lazy, exact)."""
+        tree = self.tree
+        lift = self.space.lift
+        choice = _ParentChoice(near, cost_via_near, [], np.empty(0),
+                               np.zeros(nbrs.size, dtype=bool))
         if not nbrs.size:
-            return
-        # rewire: cost(x_new) + c(x_new → x_j) < cost(x_j), only where the bound
-        # allows it. Edge costs are > 0, so an ancestor of x_new never passes the
-        # test (no cycles). c is symmetric (c_P, the trapezoid c_I and the total
-        # variation c_D are invariant under reversal): x_j → x_new motions serve.
-        may = (new_cost + lb_edge < tree.cost[nbrs] - 1e-12) & (nbrs != parent)
+            return choice
+        new_cost = cost_via_near
+        lb_edge = self.cost.motion_lower_bound(d_nbrs, tree.v[nbrs], v_new)
+        choice.lb_edge = lb_edge
+        evaluated, done = choice.evaluated, choice.motions
+        cost_nbrs = tree.cost[nbrs]
+        lb_through = cost_nbrs + lb_edge
+        if self._chunk >= nbrs.size:
+            # one batch: every neighbour that could be a better parent or be
+            # rewired (c(x_new) ≥ lb_new for any parent)
+            lb_new = min(new_cost, float(lb_through.min()))
+            batches = [((lb_through < new_cost)
+                        | (lb_new + lb_edge < cost_nbrs)).nonzero()[0]]
+        else:
+            # one at a time in increasing order of the bound c(x_j) + ĉ_j,
+            # while the bound can still beat the best parent
+            order = lb_through.argsort()
+            batches = (order[p:p + self._chunk] for p in range(0, order.size, self._chunk))
+        for take in batches:
+            if self._chunk < nbrs.size:
+                if not lb_through[take[0]] < new_cost:
+                    break
+                take = take[lb_through[take] < new_cost]
+            if not take.size:
+                continue
+            evaluated[take] = True
+            cand = nbrs[take]
+            # lazy collision checking: costs and point checks first, the
+            # certification of pieces only for motions that would win
+            batch = self.cost.motions(lift(tree.x[cand]),
+                                      q_new[None].repeat(cand.size, axis=0),
+                                      certify=False)
+            done.append((cand, batch))
+            through = np.where(batch.valid, tree.cost[cand] + batch.cost, np.inf)
+            better = (through < new_cost).nonzero()[0]
+            if better.size:
+                ok = self.cost.certify(batch, better)
+                through[better[~ok]] = np.inf
+                best = int(through.argmin())
+                if through[best] < new_cost:
+                    choice.parent, new_cost = int(cand[best]), float(through[best])
+        choice.cost = new_cost
+        return choice
+
+    def _rewire(self, i: int, nbrs: np.ndarray, q_new: np.ndarray,
+                choice: _ParentChoice) -> None:
+        """Reparent the neighbours x_j with c(x_new) + c(x_new → x_j) < c(x_j) to x_new = node i.
+
+        Only where the bound allows it. Edge costs are > 0, so an ancestor of
+        x_new never passes the test (no cycles). c is symmetric (c_P, the
+        trapezoid c_I and the total variation c_D are invariant under
+        reversal): the x_j → x_new motions of the parent choice serve.
+        """
+        tree = self.tree
+        new_cost, parent, done = choice.cost, choice.parent, choice.motions
+        may = (new_cost + choice.lb_edge < tree.cost[nbrs] - 1e-12) & (nbrs != parent)
         if not may.any():
             return
-        rest = nbrs[may & ~evaluated]
+        rest = nbrs[may & ~choice.evaluated]
         if rest.size:
+            lift = self.space.lift
             done.append((rest, self.cost.motions(lift(tree.x[rest]),
                                                  q_new[None].repeat(rest.size, axis=0),
                                                  certify=False)))
