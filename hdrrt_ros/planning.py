@@ -663,6 +663,8 @@ class PlanningPipeline:
 
         Raises
         ------
+        PlanningSetupError
+            If ``planning_space`` is not one of :data:`SPACES`.
         ProblemError
             If q_start or q_goal is invalid or in collision.
         """

@@ -35,13 +35,15 @@ import math
 import numpy as np
 
 from .errors import InvalidParameterError
-from .field import PotentialField
+from .field import FieldEvaluation, PotentialField
 from .metrics import unit_cost
 from .space import ConfigurationSpace
 
 __all__ = ['MotionCost', 'MotionBatch', 'CostWeights', 'PathCost']
 
 _LOG = logging.getLogger(__name__)
+# the end points of a single motion's points
+_FIRST, _LAST = np.array([0]), np.array([-1])
 
 
 @dataclass(frozen=True)
@@ -177,7 +179,8 @@ class MotionCost:
                    weights=CostWeights(*(float(x) for x in w)))
 
     def motions(self, q_from: np.ndarray, q_to: np.ndarray, *,
-                certify: bool = True) -> MotionBatch:
+                certify: bool = True, known_from: FieldEvaluation | None = None,
+                known_to: FieldEvaluation | None = None) -> MotionBatch:
         """Costs and validity of the straight motions q_from[i] → q_to[i].
 
         Parameters
@@ -188,6 +191,12 @@ class MotionCost:
             Certify the pieces now. With ``False`` only the interpolated
             points are checked and :meth:`certify` finishes the check for the
             motions that are used (lazy collision checking).
+        known_from, known_to : FieldEvaluation, optional
+            ``field.evaluate`` of q_from (m rows) or of q_to (m rows, or one
+            row shared by every motion), when the caller has it already (a
+            planner keeps it for its tree nodes): those end points are not
+            sent to the scene again. Costs, validity and certification are
+            those of evaluating them here.
         """
         if type(q_from) is not np.ndarray or q_from.ndim != 2 or q_from.dtype != np.float64:
             q_from = np.atleast_2d(np.asarray(q_from, dtype=float))
@@ -195,7 +204,7 @@ class MotionCost:
             q_to = np.atleast_2d(np.asarray(q_to, dtype=float))
         m = q_from.shape[0]
         if m == 1:
-            return self._one_motion(q_from[0], q_to[0], certify)
+            return self._one_motion(q_from[0], q_to[0], certify, known_from, known_to)
         delta = q_to - q_from
         length = np.sqrt(np.einsum('ij,ij->i', delta, delta))
         pieces = np.maximum(1, np.ceil(length / self.resolution - 1e-9)).astype(np.intp)
@@ -206,8 +215,12 @@ class MotionCost:
         owner = np.arange(m).repeat(counts)
         frac = (np.arange(ends[-1]) - offsets[owner]) / pieces[owner]
         points = q_from[owner] + frac[:, None] * delta[owner]
-        evaluation = self.field.evaluate(points)
-        self.scene_points += points.shape[0]
+        if known_from is None and known_to is None:
+            evaluation = self.field.evaluate(points)
+            self.scene_points += points.shape[0]
+        else:
+            evaluation = self._evaluate_with_ends(points, offsets, ends - 1, known_from,
+                                                  known_to)
         # the joint-limit box is convex: a motion is inside iff both ends are
         lower, upper = self.space.lower, self.space.upper
         inside = ((q_from >= lower) & (q_from <= upper) & (q_to >= lower)
@@ -249,7 +262,44 @@ class MotionCost:
             return MotionBatch(comp, batch.cost, valid, True, end_values=end_values)
         return batch
 
-    def _one_motion(self, q_a: np.ndarray, q_b: np.ndarray, certify: bool) -> MotionBatch:
+    def _evaluate_with_ends(self, points: np.ndarray, first: np.ndarray, last: np.ndarray,
+                            known_from: FieldEvaluation | None,
+                            known_to: FieldEvaluation | None) -> FieldEvaluation:
+        """``field.evaluate(points)`` where the first/last points of the motions are known.
+
+        Only the other points go to the field (and the scene); the known rows
+        are copied in. Evaluations without clearances (a scene that has none)
+        give none.
+        """
+        need = np.ones(points.shape[0], dtype=bool)
+        if known_from is not None:
+            need[first] = False
+        if known_to is not None:
+            need[last] = False
+        n_need = int(need.sum())
+        fresh = self.field.evaluate(points[need]) if n_need else None
+        self.scene_points += n_need
+        parts = [e for e in (fresh, known_from, known_to) if e is not None]
+        value = np.empty(points.shape[0])
+        valid = np.empty(points.shape[0], dtype=bool)
+        with_clearance = all(e.clearance is not None for e in parts)
+        with_groups = with_clearance and all(e.group_clearance is not None for e in parts)
+        clearance = np.empty(points.shape[0]) if with_clearance else None
+        groups = (np.empty((points.shape[0], parts[0].group_clearance.shape[1]))
+                  if with_groups else None)
+        for rows, e in ((need, fresh), (first, known_from), (last, known_to)):
+            if e is None:
+                continue
+            value[rows], valid[rows] = e.value, e.valid
+            if clearance is not None:
+                clearance[rows] = e.clearance
+            if groups is not None:
+                groups[rows] = e.group_clearance
+        return FieldEvaluation(value, valid, clearance, groups)
+
+    def _one_motion(self, q_a: np.ndarray, q_b: np.ndarray, certify: bool,
+                    known_from: FieldEvaluation | None = None,
+                    known_to: FieldEvaluation | None = None) -> MotionBatch:
         """:meth:`motions` for a single motion with scalar bookkeeping (the hot path)."""
         delta = q_b - q_a
         length = math.sqrt(float(delta @ delta))
@@ -258,8 +308,11 @@ class MotionCost:
         if frac is None:
             frac = self._fractions.setdefault(p, (np.arange(p + 1) / p)[:, None])
         points = q_a + frac * delta
-        evaluation = self.field.evaluate(points)
-        self.scene_points += p + 1
+        if known_from is None and known_to is None:
+            evaluation = self.field.evaluate(points)
+            self.scene_points += p + 1
+        else:
+            evaluation = self._evaluate_with_ends(points, _FIRST, _LAST, known_from, known_to)
         v = evaluation.value
         lower, upper = self.space.lower, self.space.upper
         valid = bool(evaluation.valid.all()) and bool(
@@ -402,6 +455,22 @@ class MotionCost:
         q = np.atleast_2d(np.asarray(q, dtype=float))
         self.scene_points += q.shape[0]
         return self.field.scene.query(q).valid & self.space.contains(q)
+
+    def evaluate_states(self, q: np.ndarray) -> tuple[FieldEvaluation | None, np.ndarray]:
+        """Return ``field.evaluate(q)`` for configurations (m, n) and their validity.
+
+        Valid = within the limits and collision-free (:meth:`states_valid`);
+        the evaluation can be handed back to :meth:`motions` as
+        ``known_from``/``known_to``. It is None when no configuration is
+        valid (V is then not computed: one scene query, as ``states_valid``).
+        """
+        q = np.atleast_2d(np.asarray(q, dtype=float))
+        self.scene_points += q.shape[0]
+        sq = self.field.scene.query(q)
+        valid = sq.valid & self.space.contains(q)
+        if not valid.any():
+            return None, valid
+        return self.field.evaluate_query(q, sq), valid
 
     def motion_lower_bound(self, length: np.ndarray, v_from: np.ndarray,
                            v_to: np.ndarray | float) -> np.ndarray:

@@ -285,7 +285,10 @@ class PotentialField:
         """
         if type(q) is not np.ndarray or q.ndim != 2 or q.dtype != np.float64:
             q = np.atleast_2d(np.asarray(q, dtype=float))
-        sq = self.scene.query(q)
+        return self.evaluate_query(q, self.scene.query(q))
+
+    def evaluate_query(self, q: np.ndarray, sq: SceneQuery) -> FieldEvaluation:
+        """V and validity of configurations q (m, n) whose scene query ``sq`` is done."""
         return FieldEvaluation(self._goal_and_paths(q) + self._repulsive(sq), sq.valid,
                                sq.clearance, sq.group_clearance)
 

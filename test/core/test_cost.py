@@ -115,3 +115,45 @@ def test_motion_lower_bound_is_admissible(conceptual, rng):
     lb = cost.motion_lower_bound(np.linalg.norm(b - a, axis=1), ends[:, 0], ends[:, 1])
     assert np.all(lb <= batch.cost + 1e-12)
     assert np.median(lb / batch.cost) > 0.3          # and not trivially loose
+
+
+def test_known_motion_ends_are_not_queried_again(rng):
+    """Evaluations handed in for the ends give the costs and validity of evaluating them.
+
+    On the dual-arm scene (certified with per-group clearances): one known
+    start per motion and one end shared by all, as a planner's tree nodes and
+    x_new; the scene sees two configurations fewer per motion.
+    """
+    from hdrrt_ros.core.dual_arm_scene import load_assembly_task
+
+    task = load_assembly_task()
+    cs = task.scene.robot.configuration_space()
+    demo = np.linspace(task.q_start, task.q_goal, 10)
+    cost = MotionCost(PotentialField([demo], task.q_goal, task.scene), cs, resolution=0.1)
+    q_to = task.q_goal.copy()               # next to the table: some motions collide
+    q_from = q_to + rng.normal(scale=0.3, size=(48, 12))
+    start_states, ok = cost.evaluate_states(q_from)
+    q_from, start_states = q_from[ok], cost.field.evaluate(q_from[ok])
+    end_state, end_ok = cost.evaluate_states(q_to[None])
+    assert end_ok[0] and q_from.shape[0] >= 8
+    m = q_from.shape[0]
+    fresh = cost.motions(q_from, q_to[None].repeat(m, axis=0))
+    before = cost.scene_points
+    known = cost.motions(q_from, q_to[None].repeat(m, axis=0), known_from=start_states,
+                         known_to=end_state)
+    np.testing.assert_allclose(known.cost, fresh.cost, rtol=1e-9)
+    np.testing.assert_array_equal(known.valid, fresh.valid)
+    assert not known.valid.all() and known.valid.any()     # both kinds are compared
+    pieces = np.ceil(np.linalg.norm(q_to - q_from, axis=1) / 0.1)
+    assert cost.scene_points - before <= (pieces - 1).sum() + 64 * pieces.sum()
+    # the single-motion path and the lazy (uncertified) batch agree too
+    one = cost.motions(q_from[:1], q_to[None], known_from=cost.field.evaluate(q_from[:1]),
+                       known_to=end_state)
+    assert one.cost[0] == pytest.approx(fresh.cost[0], rel=1e-9)
+    assert one.valid[0] == fresh.valid[0]
+    lazy = cost.motions(q_from, q_to[None].repeat(m, axis=0), certify=False,
+                        known_from=start_states, known_to=end_state)
+    np.testing.assert_array_equal(cost.certify(lazy, np.arange(m)), fresh.valid)
+    # nothing valid: no V computed, validity only
+    none, bad = cost.evaluate_states(np.full((1, 12), 10.0))
+    assert none is None and not bad[0]

@@ -38,6 +38,7 @@ from typing import Callable
 
 import numpy as np
 
+from ..field import FieldEvaluation
 from ..params import ParamsBase, param
 from .base import (PlannerStatus, PlanningProblem, PlanResult, ProgressCallback,
                    ProgressSample, Termination)
@@ -77,21 +78,37 @@ class _Tree:
         self.parent = np.full(capacity, -1, dtype=np.intp)
         self.cost = np.empty(capacity)
         self.v = np.empty(capacity)          # V at each node (for the motion-cost bound)
+        # clearance and group clearances at each node, when kept (reused as the
+        # known end of the motions from the node: MotionCost.motions(known_from=…))
+        self.clear: np.ndarray | None = None
+        self.gclear: np.ndarray | None = None
         self.children: list[list[int]] = []
         self.size = 0
 
-    def add(self, x: np.ndarray, parent: int, cost: float, v: float) -> int:
+    def keep_states(self, n_groups: int) -> None:
+        """Keep each node's clearances from now on (before the first node is added)."""
+        self.clear = np.empty(self.x.shape[0])
+        self.gclear = np.empty((self.x.shape[0], n_groups))
+
+    def add(self, x: np.ndarray, parent: int, cost: float, v: float,
+            state: FieldEvaluation | None = None) -> int:
         if self.size == self.x.shape[0]:
             cap = 2 * self.size
             self.x = np.resize(self.x, (cap, self.x.shape[1]))
             self.parent = np.resize(self.parent, cap)
             self.cost = np.resize(self.cost, cap)
             self.v = np.resize(self.v, cap)
+            if self.clear is not None:
+                self.clear = np.resize(self.clear, cap)
+                self.gclear = np.resize(self.gclear, (cap, self.gclear.shape[1]))
         i = self.size
         self.x[i] = x
         self.parent[i] = parent
         self.cost[i] = cost
         self.v[i] = v
+        if self.clear is not None:
+            self.clear[i] = state.clearance[0]
+            self.gclear[i] = state.group_clearance[0]
         self.children.append([])
         if parent >= 0:
             self.children[parent].append(i)
@@ -113,6 +130,11 @@ class _Tree:
             u = stack.pop()
             self.cost[u] += delta
             stack.extend(self.children[u])
+
+    def states(self, nodes: np.ndarray) -> FieldEvaluation:
+        """Return the kept evaluation of V and the clearances at ``nodes`` (all valid)."""
+        return FieldEvaluation(self.v[nodes], np.ones(len(nodes), dtype=bool),
+                               self.clear[nodes], self.gclear[nodes])
 
     def branch(self, i: int) -> list[int]:
         nodes = []
@@ -376,16 +398,24 @@ class _Run:
         self.attempted += 1
         lift = self.space.lift
         q_new = lift(x_new)
-        if self._endpoint_first and not self.cost.states_valid(q_new[None])[0]:
-            return                   # the motion cannot be valid: skip its other points
-        first = self.cost.motions(lift(x_near)[None], q_new[None])
+        new_state = None
+        if self._reuse:
+            new_state, ok = self.cost.evaluate_states(q_new[None])
+            if not ok[0]:
+                return               # the motion cannot be valid: skip its other points
+            first = self.cost.motions(lift(x_near)[None], q_new[None],
+                                      known_from=tree.states([near]), known_to=new_state)
+        else:
+            if self._endpoint_first and not self.cost.states_valid(q_new[None])[0]:
+                return
+            first = self.cost.motions(lift(x_near)[None], q_new[None])
         if not first.valid[0]:
             return
         self.valid_ext += 1
         v_new = float(first.end_values[0, 1])
         nbrs, d_nbrs = self._neighbours(x_new, near)
         choice = self._choose_parent(nbrs, d_nbrs, q_new, v_new, near,
-                                     float(tree.cost[near] + first.cost[0]))
+                                     float(tree.cost[near] + first.cost[0]), new_state)
         parent, new_cost = choice.parent, choice.cost
         to_goal = x_new - self.x_goal
         is_goal = float(to_goal @ to_goal) < 1e-24
@@ -394,19 +424,29 @@ class _Run:
             if new_cost < tree.cost[self.goal_node] - 1e-12 and parent != self.goal_node:
                 tree.reparent(self.goal_node, parent, new_cost)
             return
-        i = tree.add(x_new, parent, new_cost, v_new)
+        i = tree.add(x_new, parent, new_cost, v_new, new_state)
         if is_goal:
             self.goal_node = i
         if parent != near and new_cost + float(first.cost[0]) < tree.cost[near] - 1e-12:
             tree.reparent(near, i, new_cost + float(first.cost[0]))
         if nbrs.size:
-            self._rewire(i, nbrs, q_new, choice)
+            self._rewire(i, nbrs, q_new, choice, new_state)
+
+    def _motions_to_new(self, nodes: np.ndarray, q_new: np.ndarray,
+                        new_state: FieldEvaluation | None):
+        """Uncertified motions from tree ``nodes`` to q_new (their known ends reused)."""
+        q_from = self.space.lift(self.tree.x[nodes])
+        q_to = q_new[None].repeat(nodes.size, axis=0)
+        if new_state is None:
+            return self.cost.motions(q_from, q_to, certify=False)
+        return self.cost.motions(q_from, q_to, certify=False,
+                                 known_from=self.tree.states(nodes), known_to=new_state)
 
     def _choose_parent(self, nbrs: np.ndarray, d_nbrs: np.ndarray, q_new: np.ndarray,
-                       v_new: float, near: int, cost_via_near: float) -> _ParentChoice:
+                       v_new: float, near: int, cost_via_near: float,
+                       new_state: FieldEvaluation | None = None) -> _ParentChoice:
         """Return the cheapest valid parent of x_new among x_near and ``nbrs`` (lazy, exact)."""
         tree = self.tree
-        lift = self.space.lift
         choice = _ParentChoice(near, cost_via_near, [], np.empty(0),
                                np.zeros(nbrs.size, dtype=bool))
         if not nbrs.size:
@@ -439,9 +479,7 @@ class _Run:
             cand = nbrs[take]
             # lazy collision checking: costs and point checks first, the
             # certification of pieces only for motions that would win
-            batch = self.cost.motions(lift(tree.x[cand]),
-                                      q_new[None].repeat(cand.size, axis=0),
-                                      certify=False)
+            batch = self._motions_to_new(cand, q_new, new_state)
             done.append((cand, batch))
             through = np.where(batch.valid, tree.cost[cand] + batch.cost, np.inf)
             better = (through < new_cost).nonzero()[0]
@@ -454,8 +492,8 @@ class _Run:
         choice.cost = new_cost
         return choice
 
-    def _rewire(self, i: int, nbrs: np.ndarray, q_new: np.ndarray,
-                choice: _ParentChoice) -> None:
+    def _rewire(self, i: int, nbrs: np.ndarray, q_new: np.ndarray, choice: _ParentChoice,
+                new_state: FieldEvaluation | None = None) -> None:
         """Reparent the neighbours x_j with c(x_new) + c(x_new → x_j) < c(x_j) to x_new = node i.
 
         Only where the bound allows it. Edge costs are > 0, so an ancestor of
@@ -470,10 +508,7 @@ class _Run:
             return
         rest = nbrs[may & ~choice.evaluated]
         if rest.size:
-            lift = self.space.lift
-            done.append((rest, self.cost.motions(lift(tree.x[rest]),
-                                                 q_new[None].repeat(rest.size, axis=0),
-                                                 certify=False)))
+            done.append((rest, self._motions_to_new(rest, q_new, new_state)))
         for cand, batch in done:
             rewire = (batch.valid & (new_cost + batch.cost < tree.cost[cand] - 1e-12)
                       & (cand != parent)).nonzero()[0]
@@ -502,8 +537,14 @@ class _Run:
                               f'{problem.space.name} to q_goal is not collision-free')
             result.planning_time_s = self.term.elapsed()
             return result
-        self.tree.add(self.x_start, -1, 0.0,
-                      float(self.cost.field.value(self.space.lift(self.x_start))))
+        state = self.cost.field.evaluate(self.space.lift(self.x_start)[None])
+        # on expensive scenes the nodes keep V and their clearances: each motion
+        # from a node or to x_new then sends only its inner points to the scene
+        self._reuse = (self._endpoint_first and state.clearance is not None
+                       and state.group_clearance is not None)
+        if self._reuse:
+            self.tree.keep_states(state.group_clearance.shape[1])
+        self.tree.add(self.x_start, -1, 0.0, float(state.value[0]), state)
         if float(np.sum((self.x_start - self.x_goal) ** 2)) < 1e-24:
             self.goal_node = 0
         iteration = 0
