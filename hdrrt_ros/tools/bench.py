@@ -489,13 +489,16 @@ def _header(settings: dict[str, Any], scene: Path, cells: Path, jobs: int) -> st
             f'{platform.python_version()}; {time.strftime("%Y-%m-%d %H:%M:%S")}\n')
 
 
-def merge_runs(folders: Sequence[Path], scene: Path, cells: Path
-               ) -> tuple[list[RunRecord], str]:
+def merge_runs(folders: Sequence[Path], scene: Path, cells: Path, *,
+               names: tuple[str, str] | None = None) -> tuple[list[RunRecord], str]:
     """Read the runs of several output folders into one table (``--merge``).
 
     Rows measured separately (another N or budget, another day) end up in
     one set of outputs; the header names each folder's cases, runs and
     budgets.
+
+    ``names`` are how the header names the scene and cells files (default:
+    their paths).
 
     Raises
     ------
@@ -533,8 +536,9 @@ def merge_runs(folders: Sequence[Path], scene: Path, cells: Path
         runs = {c: sum(r.case == c for r in rows) for c in cases}
         lines.append(f'- `{folder}`: ' + ', '.join(f'{c} ×{n}' for c, n in runs.items())
                      + f'; {budget}; seeds from {settings["seed0"]}')
+    scene_name, cells_name = names or (str(scene), str(cells))
     header = (f'# Tables II/III of [1]: assembly task\n\n'
-              f'Scene `{scene}` sha256 `{want["scene_sha256"]}`; cells `{cells}` sha256 '
+              f'Scene `{scene_name}` sha256 `{want["scene_sha256"]}`; cells `{cells_name}` sha256 '
               f'`{want["cells_sha256"]}`; {len(records)} runs merged from:\n\n'
               + '\n'.join(lines) + '\n')
     return records, header
@@ -641,14 +645,18 @@ class AnytimeSummary:
 
 def anytime_summary(records: Sequence[RunRecord], checkpoint_s: float = 10.0
                     ) -> list[AnytimeSummary]:
-    """Summarise the anytime profiles (``progress``) of every case that has them.
+    """Summarise the anytime profiles (``progress``) of the HD-RRT* cases.
 
     The best cost at time t is that of the last progress sample at or before
     t (the planner's objective, Eq. (1) of [1]); runs whose first solution
-    came after ``checkpoint_s`` have no checkpoint cost.
+    came after ``checkpoint_s`` have no checkpoint cost. OMPL's anytime
+    planners are left out: their progress is in their own objective (path
+    length), not Eq. (1).
     """
     out = []
     for case in dict.fromkeys(r.case for r in records):
+        if case not in CASES or CASES[case].planner_id != PLANNER_HDRRT_STAR:
+            continue
         rows = [r for r in records if r.case == case and r.solved and r.progress]
         if not rows:
             continue
@@ -664,8 +672,8 @@ def _anytime_markdown(summaries: Sequence[AnytimeSummary]) -> str:
     if not summaries:
         return ''
     t = summaries[0].checkpoint_s
-    lines = [f'\nAnytime (best c_P of the planner objective; cost at {t:g} s against the '
-             'end of the budget, per run):\n',
+    lines = [f'\nAnytime, HD-RRT* (best c_P of Eq. (1) found by then; at {t:g} s against '
+             'the end of the budget, per run):\n',
              f'| Planner | Runs | c_P first | c_P at {t:g} s | c_P at the end | '
              f'c({t:g} s)/c(end) − 1 (median, max) | runs within 5 % at {t:g} s | '
              '1 − c(end)/c(first) (median, min) |',
@@ -768,7 +776,8 @@ def _main(args: argparse.Namespace) -> int:
     cases = [c.strip() for c in args.cases.split(',') if c.strip()]
     scene, cells = _resolve(args.scene, '--scene'), _resolve(args.cells, '--cells')
     if args.merge:
-        records, header = merge_runs([Path(m) for m in args.merge], scene, cells)
+        records, header = merge_runs([Path(m) for m in args.merge], scene, cells,
+                                     names=(args.scene, args.cells))
         order = {k: i for i, k in enumerate(CASES)}
         records.sort(key=lambda r: (order.get(r.case, len(order)), r.run))
         files = write_outputs(records, Path(args.out), header)
