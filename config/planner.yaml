@@ -63,10 +63,10 @@ planner:
       # has no busy code, docs/error_codes.md). Read at start: the node sizes its executor
       # threads from it.
       max_queued_requests: 2
-    # HD-RRT* (Sec. IV-B of [1]): epsilon (task dependent: 0.6 rad measured best on the
+    # HD-RRT* (Sec. IV-B of [1]): epsilon (task dependent: 1.0 rad measured best on the
     # assembly task), alpha, beta, gamma (the paper's), ...
     hdrrt_star:
-      step_size: 0.6
+      step_size: 1.0
       goal_bias: 0.05
       solution_bias: 0.1
       csteer_probability: 0.1

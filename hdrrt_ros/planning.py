@@ -136,9 +136,11 @@ SPACE_SYNERGY = 'synergy'
 SPACES = (SPACE_FULL, SPACE_SYNERGY)
 
 #: HD-RRT* parameters for the dual-arm assembly task: the paper's α, β, γ, with the
-#: task-dependent ε (Sec. IV-B of [1]) chosen by measurement (issue 5 profile: ε = 0.6 rad
-#: gave the fastest first solutions in C and B_k of the values tried, 0.3–1.0).
-TASK_HDRRT_STAR = HdrrtStarParams(step_size=0.6)
+#: task-dependent ε (Sec. IV-B of [1]) chosen by measurement: in C, seeds 0–29, ε = 1.0 rad
+#: found a first path in 30/30 runs (median 0.57 s, 252 iterations), ε = 0.6 in 27/30
+#: (1.61 s, 749 iterations), at a lower first-solution cost (5.91 against 6.06); in B_k
+#: 1.0 and 0.6 were alike (9–10/10, medians 1.59 and 1.54 s).
+TASK_HDRRT_STAR = HdrrtStarParams(step_size=1.0)
 #: Field parameters for the task: the paper's λ/σ; the demonstration polylines simplified
 #: within 5 mrad (920 → 298 segments; V changes by at most 2.3·λ·tolerance ≈ 1e-3, measured
 #: 2.2e-4, against a median V of 0.1).

@@ -340,7 +340,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog='hdrrt_profile', description=__doc__.split('\n')[0])
     ap.add_argument('--space', choices=('C', 'B_k', 'both'), default='both')
     ap.add_argument('--step-size', type=float, default=None,
-                    help='ε [rad]; default 0.6 in C and 0.6 in B_k')
+                    help='ε [rad]; default: the task\'s (TASK_HDRRT_STAR)')
     ap.add_argument('--resolution', type=float, default=0.1, help='δ of the cost [rad]')
     ap.add_argument('--path-tolerance', type=float, default=0.005,
                     help='demonstration simplification tolerance [rad]')
@@ -357,7 +357,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                               'path_tolerance': args.path_tolerance, 'spaces': {}}
     try:
         for space in spaces:
-            eps = args.step_size if args.step_size is not None else 0.6
+            eps = (args.step_size if args.step_size is not None
+                   else TASK_HDRRT_STAR.step_size)
             budget = args.time_limit if args.time_limit is not None else (
                 10.0 if space == 'C' else 3.0)
             common = dict(step_size=eps, resolution=args.resolution,
