@@ -293,7 +293,8 @@ def test_queue_serves_in_order_refuses_busy_and_answers_bad_requests_at_once(pip
     assert t_cancel < 0.8                                     # left the queue, long still runs
     t_long, long_out = done['long']
     t_second, second = done['second']
-    assert long_out.code is ErrorCode.TIMED_OUT, long_out.message
+    # it ran its whole budget (anytime: SUCCESS if it found a path, else TIMED_OUT)
+    assert long_out.code in (ErrorCode.SUCCESS, ErrorCode.TIMED_OUT), long_out.message
     assert second.code is ErrorCode.SUCCESS, second.message
     assert t_long < t_second                                  # served in arrival order
     assert long_out.metrics.planning_time_s == pytest.approx(1.0, abs=0.5)

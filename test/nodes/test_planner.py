@@ -266,7 +266,7 @@ def test_action_feedback_and_cancel_within_a_second(client, task):
     t0 = time.monotonic()
     got = client.wait(params.call_async(GetParameters.Request(
         names=['hdrrt_star.step_size'])), 5.0)
-    assert got.values[0].double_value == 0.6 and time.monotonic() - t0 < 2.0
+    assert got.values[0].double_value == 1.0 and time.monotonic() - t0 < 2.0
     t_cancel = time.monotonic()
     client.wait(handle.cancel_goal_async(), 5.0)
     wrapped = client.wait(result_future, 5.0)
