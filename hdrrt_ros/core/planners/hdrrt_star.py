@@ -298,6 +298,7 @@ class _Run:
         self._chunk = 1 if query_cost_s > _SEQUENTIAL_QUERY_COST_S else 1 << 30
         # on such scenes x_new is checked alone before the motion x_near → x_new
         self._endpoint_first = query_cost_s > _SEQUENTIAL_QUERY_COST_S
+        self._reuse = False          # tree nodes keep V and clearances (set in execute)
         # uniform samples as lower + (upper − lower)·U: the arithmetic and the
         # random stream of Generator.uniform, without its broadcasting overhead
         self._lower, self._span = self.space.lower, self.space.upper - self.space.lower
