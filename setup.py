@@ -55,7 +55,7 @@ setup(
             'recorder = hdrrt_ros.nodes.recorder_node:main',
             'recorder_load = hdrrt_ros.tools.recorder_load:main',
             'urdf_gen = hdrrt_ros.tools.urdf_gen:main',
-            'hdrrt_replay = hdrrt_ros.tools.replay:main',
+            'hdrrt_replay = hdrrt_ros.nodes.replay_node:main',
             'evaluator = hdrrt_ros.nodes.evaluator_node:main',
             'planner = hdrrt_ros.nodes.planner_node:main',
             'dual_arm_demo = hdrrt_ros.tools.dual_arm_demo:main',

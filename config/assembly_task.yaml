@@ -1,7 +1,7 @@
 # Assembly task of [1] (Sec. IV-D, Figs. 1 and 6): the dual-UR5 robot holds a
 # cylindrical box in one hand and a soda can in the other and moves both to a
 # pre-assembly pose that allows inserting the can into the box. Loaded by
-# hdrrt_ros.core.dual_arm_scene.load_assembly_task. Frozen once the
+# hdrrt_ros.robot.scene.load_assembly_task. Frozen once the
 # benchmarks use it (they print its SHA-256).
 #
 # Frame: the robot's `torso` frame (x forward, y left, z up, origin on the

@@ -1,6 +1,6 @@
 # Human -> robot mapping of [1] (Sec. III-A) on the dual-UR5 robot: the
-# MappingParams of hdrrt_ros/core/mapping.py (same names; load with
-# hdrrt_ros.core.mapping.load_mapping_params). Units: m, rad.
+# MappingParams of hdrrt_ros/capture/mapping.py (same names; load with
+# hdrrt_ros.capture.mapping.load_mapping_params). Units: m, rad.
 #
 # Tool target of arm s:  p = S_robot + scale * (w_human - S_human),
 #                        R = R_hand * Rz(yaw) Ry(pitch) Rx(roll)   (rpy below)

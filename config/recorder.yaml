@@ -10,7 +10,7 @@
 # sync_tolerance_s, max_wait_s, elbow_timeout_s, continuity_reset_s and log_throttle_s.
 recorder:
   ros__parameters:
-    # Subject calibration YAML (hdrrt_ros.core.mapping.Calibration: format_version 1, left/right
+    # Subject calibration YAML (hdrrt_ros.capture.mapping.Calibration: format_version 1, left/right
     # with shoulder [m, thorax frame], upper_arm_m, forearm_m). Required; stored in every bag.
     calibration_file: ""
     # Mapping parameters YAML ('mapping' section); "" = the shipped config/mapping.yaml.

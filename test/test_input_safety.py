@@ -25,12 +25,16 @@ import re
 import numpy as np
 import pytest
 
-from hdrrt_ros.core.dual_arm_scene import load_assembly_task, SceneFileError
+from hdrrt_ros.robot.scene import load_assembly_task, SceneFileError
 from hdrrt_ros.core.errors import HdrrtError, InvalidParameterError
-from hdrrt_ros.core.mapping import Calibration, CalibrationError, load_mapping_params
-from hdrrt_ros.core.robot import (DualArmRobot, find_share_file, MAX_YAML_BYTES,
-                                  RobotDescription, RobotDescriptionError)
-from hdrrt_ros.core.timing import JointLimitsError, load_joint_limits, MAX_JOINT_LIMITS_BYTES
+from hdrrt_ros.capture.calibration import Calibration, CalibrationError
+from hdrrt_ros.capture.mapping import load_mapping_params
+from hdrrt_ros.io.files import MAX_YAML_BYTES
+from hdrrt_ros.io.resources import find_share_file
+from hdrrt_ros.robot.description import RobotDescription, RobotDescriptionError
+from hdrrt_ros.robot.model import DualArmRobot
+from hdrrt_ros.core.timing import JointLimitsError
+from hdrrt_ros.robot.limits import load_joint_limits, MAX_JOINT_LIMITS_BYTES
 
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = ROOT / 'hdrrt_ros'

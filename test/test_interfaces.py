@@ -92,7 +92,7 @@ def test_error_codes_are_moveits():
 
 def test_core_error_codes_equal_the_message():
     """The ROS-free core answers with the same names and values as the message."""
-    from hdrrt_ros.core.error_codes import ErrorCode
+    from hdrrt_ros.pipeline.error_codes import ErrorCode
     assert {c.name: int(c) for c in ErrorCode} == MOVEIT_ERROR_CODES
 
 

@@ -27,16 +27,8 @@ from __future__ import annotations
 import importlib
 from typing import Any
 
-from .errors import (
-    BagCorruptedError,
-    BagDataError,
-    BagError,
-    BagMetadataError,
-    BagNotFoundError,
-    BagTopicError,
-    BagWriteError,
-    ConversionError,
-)
+from .errors import (BagCorruptedError, BagDataError, BagError, BagMetadataError, BagNotFoundError,
+                     BagTopicError, BagWriteError, ConversionError)
 
 _BAGS_NAMES = (
     'BagWriter',

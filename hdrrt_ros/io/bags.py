@@ -79,15 +79,8 @@ from typing import Any, Callable, NamedTuple
 import zlib
 
 import numpy as np
-from rosbags.interfaces import (
-    Connection,
-    Qos,
-    QosDurability,
-    QosHistory,
-    QosLiveliness,
-    QosReliability,
-    QosTime,
-)
+from rosbags.interfaces import (Connection, Qos, QosDurability, QosHistory, QosLiveliness,
+                                QosReliability, QosTime)
 from rosbags.rosbag2 import Reader, StoragePlugin, Writer, WriterError
 from rosbags.rosbag2.metadata import dump_qos_v9, parse_qos
 from rosbags.serde import SerdeError
@@ -95,15 +88,8 @@ from rosbags.typesys import get_types_from_msg, get_typestore, Stores
 import yaml
 
 from ..core.errors import InvalidParameterError
-from .errors import (
-    BagCorruptedError,
-    BagDataError,
-    BagError,
-    BagMetadataError,
-    BagNotFoundError,
-    BagTopicError,
-    BagWriteError,
-)
+from .errors import (BagCorruptedError, BagDataError, BagError, BagMetadataError, BagNotFoundError,
+                     BagTopicError, BagWriteError)
 
 __all__ = [
     'BAG_VERSION',

@@ -71,11 +71,11 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from trajectory_msgs.msg import JointTrajectory
 
-from ..core.error_codes import CodedError, ErrorCode
+from ..pipeline.error_codes import CodedError, ErrorCode
 from ..core.errors import HdrrtError, InvalidParameterError
 from ..core.likeness import DEFAULT_STEP, evaluate_likeness, LikenessReport
 from ..core.params import param, ParamsBase
-from ..core.resources import find_share_file
+from ..io.resources import find_share_file
 from ..core.synergies import SynergyCells
 from .messages import MessageError, path_from_trajectory
 from .parameters import descriptor_for
@@ -96,7 +96,7 @@ DEFAULT_CELLS_FILE = 'config/cells/free_movements.npz'
 """Cells shipped with the package (31 cells of the 8 mapped free movements), share-relative."""
 DEFAULT_JOINT_NAMES = tuple(f'{side}_{joint}_joint' for side in ('left', 'right') for joint in (
     'shoulder_pan', 'shoulder_lift', 'elbow', 'wrist_1', 'wrist_2', 'wrist_3'))
-"""The 12 joints of :class:`~hdrrt_ros.core.robot.DualArmRobot`, in its order (a test checks)."""
+"""The 12 joints of :class:`~hdrrt_ros.robot.model.DualArmRobot`, in its order (a test checks)."""
 EXIT_CONFIGURATION_ERROR = 2
 """Exit code of :func:`main` when the node cannot start (parameters, cells file)."""
 

@@ -1,9 +1,9 @@
 """Conversions between ROS messages and the core's arrays, with input checks.
 
 Joint vectors are matched **by name** to a node's joint order (the 12 joints
-of :class:`~hdrrt_ros.core.robot.DualArmRobot`); the order in the message does
+of :class:`~hdrrt_ros.robot.model.DualArmRobot`); the order in the message does
 not matter. Every malformed input raises :class:`MessageError`, a
-:class:`~hdrrt_ros.core.error_codes.CodedError` that carries the MoveIt error
+:class:`~hdrrt_ros.pipeline.error_codes.CodedError` that carries the MoveIt error
 code of the answer and a message saying what was wrong and what was expected:
 
 * ``INVALID_ROBOT_STATE`` (or the caller's code, e.g. ``GOAL_STATE_INVALID``):
@@ -39,7 +39,7 @@ import numpy as np
 from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
-from ..core.error_codes import CodedError, ErrorCode
+from ..pipeline.error_codes import CodedError, ErrorCode
 
 __all__ = [
     'MessageError',

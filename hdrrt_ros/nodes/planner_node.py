@@ -6,7 +6,7 @@ Usage::
     ros2 service call /planner/plan hdrrt_interfaces/srv/PlanPath "{goal: {name: [...], \
         position: [...]}, planner_id: RRTConnect, allowed_planning_time: 5.0}"
 
-On start the node builds a :class:`~hdrrt_ros.planning.PlanningPipeline`
+On start the node builds a :class:`~hdrrt_ros.pipeline.planning.PlanningPipeline`
 from its parameters (robot, scene, demonstration bags, B_k; a configuration
 error ends the process with exit code 1 and the file or field named) and
 offers:
@@ -22,7 +22,7 @@ offers:
   transient local): every successful plan.
 
 Bad requests are answered with the codes of the table in
-:mod:`hdrrt_ros.planning`; malformed joint states (unknown, missing or
+:mod:`hdrrt_ros.pipeline.planning`; malformed joint states (unknown, missing or
 duplicate names, NaN, sizes) are refused first, with INVALID_ROBOT_STATE, by
 :mod:`hdrrt_ros.nodes.messages`. ``allowed_planning_time`` is used as given:
 0 is refused like any budget ≤ 0 (issue 4, "Bad input").
@@ -72,12 +72,12 @@ from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory
 
-from ..core.error_codes import ErrorCode
+from ..pipeline.error_codes import ErrorCode
 from ..core.errors import HdrrtError
 from ..core.field import PotentialFieldParams
 from ..core.planners.hdrrt_star import HdrrtStarParams
-from ..planning import (PlanningConfig, PlanningPipeline, PlanOutcome, PlanProgress,
-                        PlanRequest, TASK_FIELD, TASK_HDRRT_STAR)
+from ..pipeline.planning import (PlanningConfig, PlanningPipeline, PlanOutcome, PlanProgress,
+                                 PlanRequest, TASK_FIELD, TASK_HDRRT_STAR)
 from .messages import MessageError, positions_from_joint_state, trajectory_to_msg
 from .parameters import ParamsBinding
 from .runtime import run_node

@@ -81,7 +81,7 @@ import yaml
 
 from ..core.errors import HdrrtError, InvalidParameterError
 from ..core.params import param, ParamsBase
-from ..core.robot import parse_yaml, read_bounded
+from ..io.files import parse_yaml, read_bounded
 from ..io.bags import BagWriter, JOINT_STATE, POSE_STAMPED
 from .parameters import descriptor_for
 
@@ -101,9 +101,9 @@ DEMONSTRATION_TOPIC = '/demonstration/joint_states'
 """Topic of the mapped joint states in a recorded bag (the demonstration bags' layout)."""
 CALIBRATION_KEY = 'hdrrt_ros/calibration'
 """Custom-data key of the subject calibration (the calibration file format,
-:meth:`~hdrrt_ros.core.mapping.Calibration.to_mapping`, as in the raw tracker bags of
+:meth:`~hdrrt_ros.capture.mapping.Calibration.to_mapping`, as in the raw tracker bags of
 ``bvh2bag``), so a recorded bag is a raw tracker bag too (``map_bag``,
-:func:`hdrrt_ros.io.trackers.arm_motion_from_bag`)."""
+:func:`hdrrt_ros.capture.trackers.arm_motion_from_bag`)."""
 CALIBRATION_FILE_KEY = 'hdrrt_ros/calibration_file'
 """Custom-data key of the text of the ``calibration_file`` parameter's file, verbatim."""
 CALIBRATION_MAX_BYTES = 1024 * 1024
@@ -140,7 +140,7 @@ class RecorderParams(ParamsBase):
     """Parameters of the recorder node (ROS parameters of the same names)."""
 
     calibration_file: str = param('', None, None,
-                                  'subject calibration YAML (hdrrt_ros.core.mapping.Calibration: '
+                                  'subject calibration YAML (capture.mapping.Calibration: '
                                   'shoulder, upper_arm_m, forearm_m per side); required; its '
                                   'text is stored in every bag')
     mapping_file: str = param('', None, None,
@@ -747,7 +747,7 @@ def quaternion_to_matrix(q_xyzw: np.ndarray) -> np.ndarray:
 
 
 class LiveMapper:
-    """Streaming adapter over :class:`~hdrrt_ros.core.mapping.Mapper`: one pair at a time.
+    """Streaming adapter over :class:`~hdrrt_ros.capture.mapping.Mapper`: one pair at a time.
 
     Each pair is mapped by :meth:`Mapper.map_sample` from the previous
     mapped configuration (continuity: same IK branch, nearest
@@ -769,8 +769,9 @@ class LiveMapper:
     """
 
     def __init__(self, calibration_file: str, mapping_file: str = '') -> None:
-        from ..core.mapping import Calibration, load_mapping_params, Mapper, MappingParams
-        from ..core.robot import DualArmRobot
+        from ..capture.calibration import Calibration
+        from ..capture.mapping import load_mapping_params, Mapper, MappingParams
+        from ..robot.model import DualArmRobot
         self.calibration = Calibration.from_yaml(os.path.expanduser(calibration_file))
         self.fallback = ''
         if mapping_file:

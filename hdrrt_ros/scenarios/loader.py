@@ -17,10 +17,10 @@ import yaml
 from ..core.cost import MotionCost
 from ..core.errors import HdrrtError, InvalidParameterError
 from ..core.field import PotentialField, PotentialFieldParams
-from ..core.planar import PlanarArmScene
+from ..robot.planar import PlanarArmScene
 from ..core.planners.base import PlanningProblem
 from ..core.planners.hdrrt_star import HdrrtStarParams
-from ..core.resources import find_share_file
+from ..io.resources import find_share_file
 from ..core.space import ConfigurationSpace, PlanningSpace
 
 __all__ = ['ScenarioError', 'ConceptualScenario', 'load_conceptual', 'find_config',

@@ -31,7 +31,7 @@ Cases (Sec. V of [1], Tables II and III; ``--cases`` takes the keys):
                        with OMPL's path simplification (``simplifyMax``)
 =====================  =====================================================
 
-Every run plans through :class:`~hdrrt_ros.planning.PlanningPipeline`
+Every run plans through :class:`~hdrrt_ros.pipeline.planning.PlanningPipeline`
 (the planner node's pipeline) in a fresh process (OMPL seeds only before its
 first random number), two at a time by default, or as Ray tasks
 (``--ray``). Run ``i`` of a case uses the seed ``--seed0 + i``. Each finished
@@ -84,9 +84,9 @@ from ..core.cost import MotionCost
 from ..core.errors import HdrrtError
 from ..core.likeness import evaluate_likeness
 from ..core.metrics import joint_movement, path_length, unit_cost
-from ..planning import (PLANNER_HDRRT_STAR, SPACE_FULL, SPACE_SYNERGY, PlanningConfig,
-                        PlanningPipeline, PlanRequest)
-from ..core.resources import find_share_file
+from ..pipeline.planning import (PLANNER_HDRRT_STAR, SPACE_FULL, SPACE_SYNERGY, PlanningConfig,
+                                 PlanningPipeline, PlanRequest)
+from ..io.resources import find_share_file
 from .runs import (RunRecord, append_jsonl, dense_path_valid, markdown_table, read_jsonl,
                    record_from_result, run_jobs, summarise, write_csv, write_jsonl)
 
@@ -120,7 +120,7 @@ class CaseSpec:
     label : str
         Description in the tables.
     planner_id : str
-        A :data:`~hdrrt_ros.planning.PLANNER_IDS` entry; '' for case f).
+        A :data:`~hdrrt_ros.pipeline.planning.PLANNER_IDS` entry; '' for case f).
     space : str
         ``'full'`` (C), ``'synergy'`` (B_k), ``'pooled'`` (the 4-D subspace
         of all tasks, case c) or ``''`` (case f).

@@ -37,8 +37,9 @@ from scipy.spatial.transform import Rotation
 import yaml
 
 from ..core.errors import HdrrtError
-from ..core.mapping import Calibration
-from ..core.mocap import SIDES, ArmMotion, MocapParams, load_arm_motion
+from ..capture.calibration import Calibration
+from ..capture.bvh import SIDES
+from ..capture.motion import ArmMotion, load_arm_motion, MocapParams
 from ..io.bags import BagWriter
 
 __all__ = ['main', 'write_tracker_bag', 'calibration_of', 'TIME_BASE_NS']

@@ -28,8 +28,8 @@ from ..core.errors import HdrrtError
 from ..core.planners.base import PlanResult, Termination
 from ..core.planners.hdrrt_star import HdrrtStar
 from ..scenarios.loader import ConceptualScenario, find_config, load_conceptual
-from .runs import (RunRecord, dense_path_valid, markdown_table, record_from_result,
-                   run_jobs, summarise, write_csv)
+from .runs import (RunRecord, dense_path_valid, markdown_table, record_from_result, run_jobs,
+                   summarise, write_csv)
 
 __all__ = ['main']
 

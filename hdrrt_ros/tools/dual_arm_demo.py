@@ -134,9 +134,9 @@ def run(args: argparse.Namespace) -> int:
     from hdrrt_interfaces.msg import HumanLikeness
     from hdrrt_interfaces.srv import EvaluatePath, PlanPath
 
-    from ..core.dual_arm_scene import load_assembly_task
-    from ..core.error_codes import ErrorCode
-    from ..core.resources import find_share_file
+    from ..robot.scene import load_assembly_task
+    from ..pipeline.error_codes import ErrorCode
+    from ..io.resources import find_share_file
     from ..nodes.messages import path_from_trajectory
     from .dual_arm_figures import dual_arm_snapshots, joint_trajectory_figure
 

@@ -17,8 +17,8 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from ..core.mocap import SIDES
-from ..core.robot import DualArmRobot
+from ..capture.bvh import SIDES
+from ..robot.model import DualArmRobot
 
 __all__ = ['STICK_LINKS', 'robot_sticks', 'dual_arm_snapshots', 'joint_trajectory_figure']
 

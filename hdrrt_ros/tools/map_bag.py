@@ -1,12 +1,12 @@
 """Map raw tracker bags onto the dual-UR5 robot: demonstration bags (Sec. III-A of [1]).
 
 Reads a raw tracker bag (``bvh2bag``), maps the wrist poses by IK
-(:mod:`hdrrt_ros.core.mapping`) and writes a demonstration bag with
+(:mod:`hdrrt_ros.capture.mapping`) and writes a demonstration bag with
 sensor_msgs/JointState on ``/demonstration/joint_states`` (the robot's 12
 joints, positions and finite-difference velocities). The custom data keeps
 the calibration and source of the raw bag and adds the mapping report (the
 bars of issue 3 per arm). ``--approach`` keeps only the approach phase
-(rest → two-handed working pose, :func:`hdrrt_ros.core.mocap.segment_approach`):
+(rest → two-handed working pose, :func:`hdrrt_ros.capture.bvh.segment_approach`):
 the demonstrations of the assembly task.
 
 Usage::
@@ -26,13 +26,14 @@ import numpy as np
 import yaml
 
 from ..core.errors import HdrrtError
-from ..core.mapping import Calibration, MappedMotion, Mapper, load_mapping_params
-from ..core.mocap import segment_approach
-from ..core.robot import DualArmRobot
+from ..capture.calibration import Calibration
+from ..capture.mapping import load_mapping_params, MappedMotion, Mapper
+from ..capture.approach import segment_approach
+from ..robot.model import DualArmRobot
 from ..core.synergies import finite_difference_velocities
 from ..io.bags import BagWriter, custom_yaml_mapping, read_custom_metadata
 from ..io.demonstrations import DEMONSTRATION_TOPIC
-from ..io.trackers import arm_motion_from_bag
+from ..capture.trackers import arm_motion_from_bag
 from .bvh2bag import TIME_BASE_NS
 
 __all__ = ['main', 'map_tracker_bag']

@@ -11,7 +11,7 @@ repository) is mapped onto the dual-UR5 robot with the parameters of
 measured on the file itself (:meth:`Calibration.from_motion`; the files of
 one CMU subject share one skeleton, hence one calibration). The five bolt and
 screwing demonstrations are also mapped on their approach phase
-(:func:`~hdrrt_ros.core.mocap.segment_approach`). For every trial and arm the
+(:func:`~hdrrt_ros.capture.bvh.segment_approach`). For every trial and arm the
 tool prints the bars: samples within 1 mm / 0.5°, unreachable samples, IK
 branch switches, continuity-bar violations and worst ratio, elbow angle
 (mean/max), max joint speed and slow-down factor, singularity margins and
@@ -40,10 +40,14 @@ from typing import Sequence
 import numpy as np
 
 from ..core.errors import HdrrtError
-from ..core.mapping import (BRANCH_NAMES, Calibration, load_mapping_params, MappedMotion,
-                            Mapper, MappingParams, MappingReport, survey_branches)
-from ..core.mocap import ArmMotion, load_arm_motion, segment_approach, SIDES
-from ..core.robot import DualArmRobot
+from ..capture.calibration import BRANCH_NAMES, Calibration
+from ..capture.mapping import (load_mapping_params, MappedMotion, Mapper, MappingParams,
+                               survey_branches)
+from ..capture.mapping_report import MappingReport
+from ..capture.approach import segment_approach
+from ..capture.bvh import SIDES
+from ..capture.motion import ArmMotion, load_arm_motion
+from ..robot.model import DualArmRobot
 from .dual_arm_figures import robot_sticks
 
 __all__ = ['DEMONSTRATIONS', 'main', 'map_all', 'plot_demonstration', 'survey_table']

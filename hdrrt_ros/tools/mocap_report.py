@@ -25,8 +25,9 @@ from typing import Sequence
 import numpy as np
 
 from ..core.errors import HdrrtError
-from ..core.mocap import (ArmMotion, arm_motion, forward_kinematics, load_bvh, MocapParams,
-                          SIDES, segment_approach)
+from ..capture.approach import segment_approach
+from ..capture.bvh import forward_kinematics, load_bvh, SIDES
+from ..capture.motion import arm_motion, ArmMotion, MocapParams
 
 #: The bolt and screwing trials whose approach phases are our 5 demonstrations.
 DEMONSTRATIONS = ('62_01', '62_02', '62_23', '62_04', '62_05')

@@ -50,8 +50,8 @@ from ..core.errors import HdrrtError
 from ..core.field import PotentialField
 from ..core.planners.base import PlanningProblem, Termination
 from ..core.planners.hdrrt_star import HdrrtStar
-from ..planning import (SPACE_FULL, SPACE_SYNERGY, TASK_FIELD, TASK_HDRRT_STAR,
-                        PlanningConfig, PlanningPipeline, PlanningSetupError)
+from ..pipeline.planning import (SPACE_FULL, SPACE_SYNERGY, TASK_FIELD, TASK_HDRRT_STAR,
+                                 PlanningConfig, PlanningPipeline, PlanningSetupError)
 
 __all__ = ['ProfileError', 'TaskSetup', 'PartTimes', 'load_setup', 'profile_run',
            'first_solutions', 'main']

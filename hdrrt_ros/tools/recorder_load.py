@@ -93,10 +93,10 @@ class TrackerTrial:
         """Write the calibration file of the recorder (``calibration_file``); return it.
 
         The bag stores the calibration in the calibration file format
-        (:meth:`~hdrrt_ros.core.mapping.Calibration.to_mapping`); it is
+        (:meth:`~hdrrt_ros.capture.mapping.Calibration.to_mapping`); it is
         validated and written as is.
         """
-        from ..core.mapping import Calibration
+        from ..capture.calibration import Calibration
         calibration = Calibration.from_mapping(self.calibration,
                                                where=f'{self.name} calibration')
         out = Path(path)
@@ -143,7 +143,7 @@ def load_trial(source: str | os.PathLike[str]) -> TrackerTrial:
                             yaml.safe_load(text), frame)
     from scipy.spatial.transform import Rotation
 
-    from ..core.mocap import load_arm_motion
+    from ..capture.motion import load_arm_motion
     from .bvh2bag import calibration_of
     motion = load_arm_motion(path)
     for side in SIDES:

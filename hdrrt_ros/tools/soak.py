@@ -102,8 +102,8 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
 
     from hdrrt_interfaces.srv import EvaluatePath, PlanPath
 
-    from ..core.dual_arm_scene import load_assembly_task
-    from ..core.error_codes import ErrorCode
+    from ..robot.scene import load_assembly_task
+    from ..pipeline.error_codes import ErrorCode
     from ..nodes.evaluator_node import DEFAULT_JOINT_NAMES
     from ..nodes.messages import trajectory_to_msg
 

@@ -29,8 +29,8 @@ from typing import Sequence
 
 import numpy as np
 
-from ..core.robot import (ARM_JOINTS, SIDES, RobotDescription, RobotDescriptionError,
-                          ShapeSpec, matrix_to_rpy, rotation_z_to)
+from ..robot.description import (ARM_JOINTS, matrix_to_rpy, RobotDescription,
+                                 RobotDescriptionError, rotation_z_to, ShapeSpec, SIDES)
 
 __all__ = ['generate_urdf', 'default_output', 'main']
 

@@ -8,7 +8,7 @@ import pytest
 from hdrrt_ros.core.cost import CostWeights, MotionCost
 from hdrrt_ros.core.errors import InvalidParameterError
 from hdrrt_ros.core.field import PotentialField
-from hdrrt_ros.core.planar import PlanarArmScene
+from hdrrt_ros.robot.planar import PlanarArmScene
 from hdrrt_ros.core.space import ConfigurationSpace
 
 
@@ -124,7 +124,7 @@ def test_known_motion_ends_are_not_queried_again(rng):
     start per motion and one end shared by all, as a planner's tree nodes and
     x_new; the scene sees two configurations fewer per motion.
     """
-    from hdrrt_ros.core.dual_arm_scene import load_assembly_task
+    from hdrrt_ros.robot.scene import load_assembly_task
 
     task = load_assembly_task()
     cs = task.scene.robot.configuration_space()

@@ -6,9 +6,8 @@ import numpy as np
 import pytest
 
 from hdrrt_ros.core.errors import InvalidProblemError
-from hdrrt_ros.core.field import (Polylines, PotentialField, PotentialFieldParams,
-                                  simplify_polyline)
-from hdrrt_ros.core.planar import PlanarArmScene
+from hdrrt_ros.core.field import Polylines, PotentialField, PotentialFieldParams, simplify_polyline
+from hdrrt_ros.robot.planar import PlanarArmScene
 
 from conftest import free_samples
 

@@ -9,8 +9,7 @@ import numpy as np
 import pytest
 
 from hdrrt_ros.core.errors import InvalidParameterError, InvalidProblemError
-from hdrrt_ros.core.planners.base import (PlannerStatus, PlanningProblem, ProblemDefect,
-                                          Termination)
+from hdrrt_ros.core.planners.base import PlannerStatus, PlanningProblem, ProblemDefect, Termination
 from hdrrt_ros.core.planners.hdrrt_star import HdrrtStar, HdrrtStarParams, csteer
 from hdrrt_ros.core.space import PlanningSpace
 from hdrrt_ros.core.synergies import ZeroOrderSynergies
@@ -175,7 +174,7 @@ def test_start_equals_goal_projection_in_a_subspace(conceptual):
 def assembly():
     """Build the dual-arm assembly task with a two-path field (small: fast to build)."""
     from hdrrt_ros.core.cost import MotionCost
-    from hdrrt_ros.core.dual_arm_scene import load_assembly_task
+    from hdrrt_ros.robot.scene import load_assembly_task
     from hdrrt_ros.core.field import PotentialField
 
     task = load_assembly_task()

@@ -29,7 +29,7 @@ import pytest
 from hdrrt_ros.core.cost import MotionCost
 from hdrrt_ros.core.errors import InvalidParameterError
 from hdrrt_ros.core.field import PotentialField
-from hdrrt_ros.core.planar import PlanarArmScene
+from hdrrt_ros.robot.planar import PlanarArmScene
 from hdrrt_ros.core.planners.base import PlannerStatus, PlanningProblem, Termination
 from hdrrt_ros.core.planners.ompl_baselines import OmplPlanner, PLANNER_IDS
 from hdrrt_ros.core.space import ConfigurationSpace, PlanningSpace
@@ -219,7 +219,7 @@ def test_fresh_process_seed_and_no_leaks_at_exit():
         import numpy as np
         from hdrrt_ros.core.cost import MotionCost
         from hdrrt_ros.core.field import PotentialField
-        from hdrrt_ros.core.planar import PlanarArmScene
+        from hdrrt_ros.robot.planar import PlanarArmScene
         from hdrrt_ros.core.planners.base import PlanningProblem, Termination
         from hdrrt_ros.core.planners.ompl_baselines import OmplPlanner
         from hdrrt_ros.core.space import ConfigurationSpace

@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 
 from hdrrt_ros.core.errors import InvalidParameterError, InvalidProblemError
-from hdrrt_ros.core.robot import DualArmRobot
-from hdrrt_ros.core.timing import (
-    JointLimits, JointLimitsError, TrajectoryRepairError, load_joint_limits,
-    load_robot_joint_limits, sample_path_densely, time_parameterize, time_parameterize_checked,
-)
+from hdrrt_ros.robot.model import DualArmRobot
+from hdrrt_ros.core.timing import (JointLimits, JointLimitsError, sample_path_densely,
+                                   time_parameterize, time_parameterize_checked,
+                                   TrajectoryRepairError)
+from hdrrt_ros.robot.limits import load_joint_limits, load_robot_joint_limits
 
 TOL = 1e-6
 
@@ -251,7 +251,7 @@ def test_dense_samples_respect_resolution(limits):
 
 
 def test_checked_on_the_dual_arm_scene(robot, limits):
-    from hdrrt_ros.core.dual_arm_scene import load_assembly_task
+    from hdrrt_ros.robot.scene import load_assembly_task
     scene = load_assembly_task(robot=robot).scene
     rng = np.random.default_rng(11)
     # a short free path: random steps from a free configuration, kept while free

@@ -19,23 +19,10 @@ from rosbags.rosbag2 import Reader
 import yaml
 
 from hdrrt_ros.core.errors import HdrrtError
-from hdrrt_ros.io import (
-    bag_topics,
-    BagCorruptedError,
-    BagDataError,
-    BagMetadataError,
-    BagNotFoundError,
-    BagTopicError,
-    BagWriteError,
-    BagWriter,
-    read_custom_metadata,
-    read_joint_states,
-    read_messages,
-    read_poses,
-    reindex,
-    write_joint_states,
-    write_poses,
-)
+from hdrrt_ros.io import (bag_topics, BagCorruptedError, BagDataError, BagMetadataError,
+                          BagNotFoundError, BagTopicError, BagWriteError, BagWriter,
+                          read_custom_metadata, read_joint_states, read_messages, read_poses,
+                          reindex, write_joint_states, write_poses)
 from hdrrt_ros.io import bags
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -26,12 +26,12 @@ import pytest
 import yaml
 
 from hdrrt_ros.core.errors import HdrrtError
-from hdrrt_ros.core.robot import ARM_JOINTS, SIDES
+from hdrrt_ros.robot.description import ARM_JOINTS, SIDES
 from hdrrt_ros.io import (bag_topics, BagCorruptedError, BagError, BagMetadataError,
                           BagNotFoundError, BagTopicError, BagWriter, read_custom_metadata,
                           read_joint_states, read_messages, write_joint_states, write_poses)
 from hdrrt_ros.io.demonstrations import DEMONSTRATION_TOPIC, load_trial, load_trials
-from hdrrt_ros.io.trackers import arm_motion_from_bag
+from hdrrt_ros.capture.trackers import arm_motion_from_bag
 
 ROOT = Path(__file__).resolve().parents[2]
 RAW_BAG = ROOT / 'bags' / 'raw' / '62_01'
@@ -226,7 +226,7 @@ def test_raw_tracker_bag_faults_in_arm_motion_and_map_bag(tmp_path, fault, capsy
                          indirect=True)
 def test_replay_exits_2_naming_the_file_before_any_ros_entity(bad_bag, capsys):
     try:
-        from hdrrt_ros.tools.replay import EXIT_BAD_INPUT, main as replay
+        from hdrrt_ros.nodes.replay_node import EXIT_BAD_INPUT, main as replay
     except ImportError as exc:  # pragma: no cover - depends on the environment
         if 'COLCON' in os.environ:
             raise
@@ -242,7 +242,7 @@ def test_replay_exits_2_naming_the_file_before_any_ros_entity(bad_bag, capsys):
 
 @pytest.mark.parametrize('bad_bag', ['corrupted', 'no_metadata'], indirect=True)
 def test_planning_pipeline_names_the_bad_demonstration(bad_bag):
-    from hdrrt_ros.planning import PlanningConfig, PlanningPipeline, PlanningSetupError
+    from hdrrt_ros.pipeline.planning import PlanningConfig, PlanningPipeline, PlanningSetupError
     fault, bag = bad_bag
     with pytest.raises(PlanningSetupError) as info:
         PlanningPipeline(PlanningConfig(demonstrations=(str(bag.parent),)))

@@ -28,9 +28,9 @@ except ImportError as exc:  # pragma: no cover - depends on the environment
     pytest.skip(f'hdrrt_interfaces is not importable ({exc}): run with `make test` or after '
                 f'`. install/setup.bash`', allow_module_level=True)
 
-from hdrrt_ros.core.dual_arm_scene import load_assembly_task
+from hdrrt_ros.robot.scene import load_assembly_task
 from hdrrt_ros.core.likeness import evaluate_likeness
-from hdrrt_ros.core.resources import find_share_file
+from hdrrt_ros.io.resources import find_share_file
 from hdrrt_ros.core.synergies import SynergyCells
 
 REPO = Path(__file__).resolve().parents[2]

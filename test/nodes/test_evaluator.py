@@ -38,7 +38,7 @@ except ImportError as exc:  # pragma: no cover - depends on the environment
 from builtin_interfaces.msg import Time
 from trajectory_msgs.msg import JointTrajectory
 
-from hdrrt_ros.core.error_codes import ErrorCode
+from hdrrt_ros.pipeline.error_codes import ErrorCode
 from hdrrt_ros.core.errors import InvalidParameterError
 from hdrrt_ros.core.likeness import evaluate_likeness
 from hdrrt_ros.core.synergies import SynergyCells
@@ -79,7 +79,7 @@ def _shuffled_msg(rng, times, q, stamp_sec: int) -> JointTrajectory:
 # --------------------------------------------------------------------------------------------
 
 def test_parameter_file_holds_the_defaults():
-    from hdrrt_ros.core.robot import ARM_JOINTS, SIDES
+    from hdrrt_ros.robot.description import ARM_JOINTS, SIDES
     doc = yaml.safe_load((REPO / 'config' / 'evaluator.yaml').read_text())
     values = doc['evaluator']['ros__parameters']
     defaults = EvaluatorParams()

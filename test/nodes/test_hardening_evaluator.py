@@ -33,7 +33,7 @@ except ImportError as exc:  # pragma: no cover - depends on the environment
 
 from trajectory_msgs.msg import JointTrajectory
 
-from hdrrt_ros.core.error_codes import ErrorCode
+from hdrrt_ros.pipeline.error_codes import ErrorCode
 from hdrrt_ros.nodes.evaluator_node import DEFAULT_JOINT_NAMES, EvaluatorNode
 from hdrrt_ros.nodes.messages import trajectory_to_msg
 

@@ -32,8 +32,8 @@ except ImportError as exc:  # pragma: no cover - depends on the environment
 from sensor_msgs.msg import JointState
 from test_hardening_table import expected_code, pools, random_request  # noqa: F401
 
-from hdrrt_ros.core.error_codes import ErrorCode
-from hdrrt_ros.planning import PlanningPipeline
+from hdrrt_ros.pipeline.error_codes import ErrorCode
+from hdrrt_ros.pipeline.planning import PlanningPipeline
 
 REPO = Path(__file__).resolve().parents[2]
 PARAMS = REPO / 'config' / 'planner.yaml'

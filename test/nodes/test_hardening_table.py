@@ -36,8 +36,8 @@ except ImportError as exc:  # pragma: no cover - depends on the environment
 
 from sensor_msgs.msg import JointState
 
-from hdrrt_ros.core.error_codes import CodedError, ErrorCode
-from hdrrt_ros.planning import PlanningPipeline, PlanRequest
+from hdrrt_ros.pipeline.error_codes import CodedError, ErrorCode
+from hdrrt_ros.pipeline.planning import PlanningPipeline, PlanRequest
 from hdrrt_ros.nodes.messages import MessageError
 from hdrrt_ros.nodes.planner_node import PlannerNode, request_from_msg
 
@@ -185,7 +185,7 @@ def test_the_document_lists_every_case_once_with_moveit_values():
     for _, case, _, name, value in ROWS:
         assert int(ErrorCode[name]) == value, case
     # the planning module's docstring table has the same codes
-    from hdrrt_ros import planning
+    from hdrrt_ros.pipeline import planning
     for name in {r[3] for r in ROWS} - {'FAILURE'}:
         assert name in planning.__doc__, name
 

@@ -10,11 +10,12 @@ import pytest
 from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
-from hdrrt_ros.core.error_codes import CodedError, ErrorCode
-from hdrrt_ros.core.robot import ARM_JOINTS
-from hdrrt_ros.nodes.messages import (
-    duration_to_ns, duration_to_seconds, MessageError, ns_to_duration, path_from_trajectory,
-    positions_by_name, positions_from_joint_state, seconds_to_duration, trajectory_to_msg)
+from hdrrt_ros.pipeline.error_codes import CodedError, ErrorCode
+from hdrrt_ros.robot.description import ARM_JOINTS
+from hdrrt_ros.nodes.messages import (duration_to_ns, duration_to_seconds, MessageError,
+                                      ns_to_duration, path_from_trajectory, positions_by_name,
+                                      positions_from_joint_state, seconds_to_duration,
+                                      trajectory_to_msg)
 
 JOINTS = [f'{s}_{j}' for s in ('left', 'right') for j in ARM_JOINTS]
 

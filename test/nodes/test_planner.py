@@ -32,8 +32,8 @@ except ImportError as exc:  # pragma: no cover - depends on the environment
                 f'install space; run these tests with `make test` (colcon test) or after '
                 f'`. install/setup.bash`', allow_module_level=True)
 
-from hdrrt_ros.core.dual_arm_scene import load_assembly_task
-from hdrrt_ros.planning import PlanningConfig
+from hdrrt_ros.robot.scene import load_assembly_task
+from hdrrt_ros.pipeline.planning import PlanningConfig
 from hdrrt_ros.nodes.messages import duration_to_seconds
 
 REPO = Path(__file__).resolve().parents[2]
@@ -165,7 +165,7 @@ def check_trajectory(msg, task, q_start, q_goal):
 def test_yaml_defaults_equal_the_dataclasses():
     from dataclasses import fields
 
-    from hdrrt_ros.planning import TASK_FIELD, TASK_HDRRT_STAR
+    from hdrrt_ros.pipeline.planning import TASK_FIELD, TASK_HDRRT_STAR
     values = yaml.safe_load(PARAMS.read_text())['planner']['ros__parameters']
     for namespace, defaults in (('planning', PlanningConfig()), ('hdrrt_star', TASK_HDRRT_STAR),
                                 ('potential_field', TASK_FIELD)):

@@ -22,9 +22,9 @@ import pytest
 import yaml
 
 from hdrrt_ros.core.errors import InvalidParameterError
-from hdrrt_ros.nodes.recorder_node import (
-    check_output_dir, check_pose, DEMONSTRATION_TOPIC, parse_joint_state_cdr, parse_pose_cdr,
-    RecorderError, RecorderParams, REJECTION_REASONS, StampSynchronizer)
+from hdrrt_ros.nodes.recorder_node import (check_output_dir, check_pose, DEMONSTRATION_TOPIC,
+                                           parse_joint_state_cdr, parse_pose_cdr, RecorderError,
+                                           RecorderParams, REJECTION_REASONS, StampSynchronizer)
 
 DATA = Path(__file__).resolve().parents[3] / 'shared' / 'data' / 'mocap'
 REPO = Path(__file__).resolve().parents[2]
@@ -217,8 +217,8 @@ def trial(tmp_path_factory):
 
 def _offline(calibration: Path, last: int) -> np.ndarray:
     """Map samples 0..last of the trial offline (the whole-trajectory mapping)."""
-    from hdrrt_ros.core.mapping import map_motion
-    from hdrrt_ros.core.mocap import load_arm_motion
+    from hdrrt_ros.capture.mapping import map_motion
+    from hdrrt_ros.capture.motion import load_arm_motion
     from hdrrt_ros.nodes.recorder_node import LiveMapper
     live = LiveMapper(str(calibration))
     mapped = map_motion(load_arm_motion(DATA / f'{TRIAL}.bvh'), live.robot, live.calibration,
@@ -384,7 +384,7 @@ def test_maps_publishes_records_and_survives_bad_input(ros_context, trial, tmp_p
         assert str(bag) in stopped.message and f'{n + 1} mapped joint states' in stopped.message
 
         # published joint states: count, names, stamps, values = offline mapping
-        from hdrrt_ros.core.robot import ARM_JOINTS
+        from hdrrt_ros.robot.description import ARM_JOINTS
         names = tuple(f'{s}_{j}' for s in SIDES for j in ARM_JOINTS)
         got = client.received
         assert len(got) == n + 1
@@ -468,9 +468,10 @@ def test_sigterm_finalises_the_bag(ros_context, trial, tmp_path):
         np.testing.assert_array_equal(series.positions, q_live)
         assert 'shutdown:' in recorder.text() and 'executor single_threaded' in recorder.text()
         # the recorded bag is a raw tracker bag: mapped offline as map_bag does, same values
-        from hdrrt_ros.core.mapping import Calibration, load_mapping_params, Mapper
-        from hdrrt_ros.core.robot import DualArmRobot
-        from hdrrt_ros.io.trackers import arm_motion_from_bag
+        from hdrrt_ros.capture.calibration import Calibration
+        from hdrrt_ros.capture.mapping import load_mapping_params, Mapper
+        from hdrrt_ros.robot.model import DualArmRobot
+        from hdrrt_ros.capture.trackers import arm_motion_from_bag
         motion = arm_motion_from_bag(bag)
         mapper = Mapper(DualArmRobot(), Calibration.from_motion(motion), load_mapping_params())
         np.testing.assert_allclose(mapper.map_motion(motion).q, q_live, atol=1e-9)

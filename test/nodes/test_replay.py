@@ -1,6 +1,6 @@
 """Bag replay (``hdrrt_replay``): options, QoS, bad input, and real-process replays.
 
-The end-to-end tests start ``python -m hdrrt_ros.tools.replay`` as a child
+The end-to-end tests start ``python -m hdrrt_ros.nodes.replay_node`` as a child
 process (with this test process's ROS_DOMAIN_ID, see conftest.py) on the raw
 tracker bag ``bags/raw/62_01`` and subscribe to its topics with raw (CDR)
 subscriptions; the received bytes are compared with the bag's, read here with
@@ -22,8 +22,8 @@ import numpy as np
 import pytest
 
 from hdrrt_ros.io.bags import BagWriter, DEFAULT_QOS, LATCHED_QOS
-from hdrrt_ros.tools.replay import (main, message_class, plan_replay, qos_profile, ReplayError,
-                                    ReplayOptions)
+from hdrrt_ros.nodes.replay_node import (main, message_class, plan_replay, qos_profile,
+                                         ReplayError, ReplayOptions)
 
 REPO = Path(__file__).resolve().parents[2]
 BAG = REPO / 'bags' / 'raw' / '62_01'
@@ -39,7 +39,7 @@ def _env() -> dict[str, str]:
 
 
 def _start(*args: str) -> subprocess.Popen:
-    return subprocess.Popen([sys.executable, '-m', 'hdrrt_ros.tools.replay', *args],
+    return subprocess.Popen([sys.executable, '-m', 'hdrrt_ros.nodes.replay_node', *args],
                             cwd=REPO, env=_env(), stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True)
 

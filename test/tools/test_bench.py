@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from hdrrt_ros.core.metrics import path_length
-from hdrrt_ros.planning import PlanningConfig, PlanningPipeline
+from hdrrt_ros.pipeline.planning import PlanningConfig, PlanningPipeline
 from hdrrt_ros.tools import bench
 from hdrrt_ros.tools.runs import dense_path_valid, read_jsonl, run_jobs
 

@@ -9,8 +9,8 @@ import pytest
 from scipy.spatial.transform import Rotation
 import yaml
 
-from hdrrt_ros.core.mapping import Calibration
-from hdrrt_ros.core.mocap import load_arm_motion
+from hdrrt_ros.capture.calibration import Calibration
+from hdrrt_ros.capture.motion import load_arm_motion
 from hdrrt_ros.io.bags import bag_topics, read_custom_metadata, read_poses
 from hdrrt_ros.tools.bvh2bag import TIME_BASE_NS, main
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from hdrrt_ros.core.robot import DualArmRobot
+from hdrrt_ros.robot.model import DualArmRobot
 from hdrrt_ros.tools.dual_arm_figures import (dual_arm_snapshots, joint_trajectory_figure,
                                               robot_sticks, STICK_LINKS)
 

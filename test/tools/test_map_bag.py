@@ -8,12 +8,13 @@ import numpy as np
 import pytest
 import yaml
 
-from hdrrt_ros.core.mapping import Calibration, Mapper, load_mapping_params
-from hdrrt_ros.core.mocap import load_arm_motion
-from hdrrt_ros.core.robot import DualArmRobot
+from hdrrt_ros.capture.calibration import Calibration
+from hdrrt_ros.capture.mapping import load_mapping_params, Mapper
+from hdrrt_ros.capture.motion import load_arm_motion
+from hdrrt_ros.robot.model import DualArmRobot
 from hdrrt_ros.io.bags import read_custom_metadata
 from hdrrt_ros.io.demonstrations import load_trial
-from hdrrt_ros.io.trackers import arm_motion_from_bag
+from hdrrt_ros.capture.trackers import arm_motion_from_bag
 from hdrrt_ros.tools import bvh2bag, map_bag
 
 DATA = Path(__file__).resolve().parents[3] / 'shared' / 'data' / 'mocap'

@@ -40,8 +40,8 @@ import numpy as np
 
 from ..field import FieldEvaluation
 from ..params import ParamsBase, param
-from .base import (PlannerStatus, PlanningProblem, PlanResult, ProgressCallback,
-                   ProgressSample, Termination)
+from .base import (PlannerStatus, PlanningProblem, PlanResult, ProgressCallback, ProgressSample,
+                   Termination)
 
 __all__ = ['HdrrtStarParams', 'HdrrtStar', 'csteer']
 

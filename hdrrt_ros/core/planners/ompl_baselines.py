@@ -47,8 +47,8 @@ from typing import Any
 import numpy as np
 
 from ..errors import InvalidParameterError
-from .base import (PlannerStatus, PlanningProblem, PlanResult, ProgressCallback,
-                   ProgressSample, Termination)
+from .base import (PlannerStatus, PlanningProblem, PlanResult, ProgressCallback, ProgressSample,
+                   Termination)
 
 __all__ = ['OmplPlanner', 'PLANNER_IDS']
 

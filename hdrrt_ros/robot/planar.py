@@ -14,8 +14,8 @@ from typing import Sequence
 
 import numpy as np
 
-from .errors import InvalidParameterError
-from .scene import SceneGradient, SceneQuery
+from ..core.errors import InvalidParameterError
+from ..core.scene import SceneGradient, SceneQuery
 
 __all__ = ['PlanarArmScene']
 

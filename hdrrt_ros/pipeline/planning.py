@@ -16,7 +16,7 @@ planner node converts messages to a :class:`PlanRequest` and a
 :class:`PlanOutcome` back to a response.
 
 Every answer carries one of MoveIt's error codes
-(:class:`~hdrrt_ros.core.error_codes.ErrorCode`). Requests are validated in
+(:class:`~hdrrt_ros.pipeline.error_codes.ErrorCode`). Requests are validated in
 the order of the table below, so a request with several defects gets the
 code of the first row it violates:
 
@@ -99,24 +99,24 @@ from typing import Callable
 
 import numpy as np
 
-from .io.demonstrations import load_trials
-from .core import metrics
-from .core.cost import MotionCost
-from .core.dual_arm_scene import AssemblyTask, load_assembly_task
-from .core.error_codes import CodedError, ErrorCode
-from .core.errors import HdrrtError, InvalidParameterError
-from .core.field import PotentialField, PotentialFieldParams
-from .core.likeness import evaluate_likeness
-from .core.params import ParamsBase, param
-from .core.planners.base import (PlannerStatus, PlanningProblem, PlanResult, ProblemDefect,
-                                 ProblemError, ProgressSample, Termination)
-from .core.planners.hdrrt_star import HdrrtStar, HdrrtStarParams
-from .core.resources import find_share_file, share_file_candidates
-from .core.robot import DualArmRobot
-from .core.space import ConfigurationSpace, PlanningSpace
-from .core.synergies import SynergyCells, ZeroOrderSynergies
-from .core.timing import (JointLimits, TimedTrajectory, load_joint_limits,
-                          load_robot_joint_limits, scaling_factor, time_parameterize_checked)
+from ..core import metrics
+from ..core.cost import MotionCost
+from ..core.errors import HdrrtError, InvalidParameterError
+from ..core.field import PotentialField, PotentialFieldParams
+from ..core.likeness import evaluate_likeness
+from ..core.params import param, ParamsBase
+from ..core.planners.base import (PlannerStatus, PlanningProblem, PlanResult, ProblemDefect,
+                                  ProblemError, ProgressSample, Termination)
+from ..core.planners.hdrrt_star import HdrrtStar, HdrrtStarParams
+from ..core.space import ConfigurationSpace, PlanningSpace
+from ..core.synergies import SynergyCells, ZeroOrderSynergies
+from ..core.timing import JointLimits, scaling_factor, time_parameterize_checked, TimedTrajectory
+from ..io.demonstrations import load_trials
+from ..io.resources import find_share_file, share_file_candidates
+from ..robot.limits import load_joint_limits, load_robot_joint_limits
+from ..robot.model import DualArmRobot
+from ..robot.scene import AssemblyTask, load_assembly_task
+from .error_codes import CodedError, ErrorCode
 
 __all__ = ['PLANNER_HDRRT_STAR', 'PLANNER_IDS', 'SPACE_FULL', 'SPACE_SYNERGY', 'SPACES',
            'PlanningConfig', 'PlanningSetupError', 'PlanRequest', 'PlanProgress',
@@ -160,7 +160,7 @@ class PlanningConfig(ParamsBase):
     """What the planning pipeline loads and its request defaults (ROS namespace ``planning``).
 
     File paths are absolute or relative to the package share (install space
-    first, then the source tree, :mod:`hdrrt_ros.core.resources`). The
+    first, then the source tree, :mod:`hdrrt_ros.io.resources`). The
     HD-RRT* parameters (α, β, γ, ε) and the field's λ/σ are the separate
     :class:`HdrrtStarParams` and :class:`PotentialFieldParams`.
     """
@@ -825,7 +825,7 @@ class PlanningPipeline:
     def _planner(self, planner_id: str, params: HdrrtStarParams):
         if planner_id == PLANNER_HDRRT_STAR:
             return HdrrtStar(params)
-        from .core.planners.ompl_baselines import OmplPlanner
+        from ..core.planners.ompl_baselines import OmplPlanner
         cfg = self.config
         range_ = cfg.ompl_range if cfg.ompl_range > 0 and planner_id != 'BITstar' else None
         return OmplPlanner(planner_id, simplify=cfg.ompl_simplify, range_=range_)

@@ -10,10 +10,10 @@ import time
 import numpy as np
 import pytest
 
-from hdrrt_ros.core.error_codes import ErrorCode
+from hdrrt_ros.pipeline.error_codes import ErrorCode
 from hdrrt_ros.core.errors import InvalidParameterError
-from hdrrt_ros.planning import (PLANNER_HDRRT_STAR, PlanningConfig, PlanningPipeline,
-                                PlanningSetupError, PlanRequest)
+from hdrrt_ros.pipeline.planning import (PLANNER_HDRRT_STAR, PlanningConfig, PlanningPipeline,
+                                         PlanningSetupError, PlanRequest)
 
 
 @pytest.fixture(scope='module')

@@ -1,7 +1,7 @@
 """Scene provider of the potential field (Eqs. 5–6 of [1]) for the dual-UR5 robot.
 
 :class:`DualArmScene` implements :class:`~hdrrt_ros.core.scene.Scene` with
-pinocchio and coal: the robot's collision model (:mod:`hdrrt_ros.core.robot`),
+pinocchio and coal: the robot's collision model (:mod:`hdrrt_ros.robot.model`),
 obstacles fixed in the torso frame (spheres, capsules, boxes, cylinders,
 half-spaces) and objects held in the hands. Held objects count as part of
 their hand's arm: d(L_q, R_q) of Eq. (5) includes them, and so does
@@ -31,10 +31,12 @@ from typing import Any, Sequence
 import numpy as np
 import pinocchio as pin
 
-from .errors import InvalidProblemError
-from .robot import (SIDES, DualArmRobot, RobotDescriptionError, ShapeSpec, find_share_file,
-                    load_yaml_mapping, parse_shape)
-from .scene import SceneGradient, SceneQuery
+from ..core.errors import InvalidProblemError
+from ..core.scene import SceneGradient, SceneQuery
+from ..io.files import load_yaml_mapping
+from ..io.resources import find_share_file
+from .description import parse_shape, RobotDescriptionError, ShapeSpec, SIDES
+from .model import DualArmRobot
 
 __all__ = ['SceneFileError', 'DualArmScene', 'AssemblyTask', 'load_assembly_task',
            'load_scene']
@@ -579,7 +581,7 @@ def load_scene(path: str | Path, robot: DualArmRobot | None = None
     The file has ``format_version: 1``, ``name``, optional ``robot``
     (``description`` and ``urdf``, paths inside the package share or
     absolute), ``obstacles`` (shapes in the torso frame, see
-    :func:`~hdrrt_ros.core.robot.parse_shape`) and ``held_objects`` (shapes
+    :func:`~hdrrt_ros.robot.model.parse_shape`) and ``held_objects`` (shapes
     with ``attached_to: left_tool0`` or another arm frame; the placement is in
     that frame).
 
@@ -598,7 +600,7 @@ def load_scene(path: str | Path, robot: DualArmRobot | None = None
     """
     path = Path(path)
     try:
-        data, digest = load_yaml_mapping(path)
+        data, digest = load_yaml_mapping(path, error=RobotDescriptionError)
     except RobotDescriptionError as err:
         raise SceneFileError(str(err)) from err
     if data.get('format_version') != 1:
@@ -625,7 +627,7 @@ def load_scene(path: str | Path, robot: DualArmRobot | None = None
             if p.is_absolute():
                 return p
             try:
-                return find_share_file(raw)
+                return find_share_file(raw, RobotDescriptionError)
             except RobotDescriptionError as err:
                 raise _scene_error(path, f'robot.{key}', str(err)) from err
 
@@ -680,7 +682,9 @@ def load_assembly_task(path: str | Path | None = None,
         Naming the file and field: a malformed entry, or a start/goal outside
         the limits or in collision (with the colliding pairs).
     """
-    path = Path(path) if path is not None else find_share_file('config/assembly_task.yaml')
+    if path is None:
+        path = find_share_file('config/assembly_task.yaml', RobotDescriptionError)
+    path = Path(path)
     scene, data, digest = load_scene(path, robot)
     q = {}
     for key in ('q_start', 'q_goal'):

@@ -9,8 +9,7 @@ import pinocchio as pin
 import pytest
 from scipy.optimize import least_squares
 
-from hdrrt_ros.core.dual_arm_scene import (DualArmScene, SceneFileError, load_assembly_task,
-                                           load_scene)
+from hdrrt_ros.robot.scene import DualArmScene, SceneFileError, load_assembly_task, load_scene
 from hdrrt_ros.core.errors import InvalidProblemError
 from hdrrt_ros.core.field import PotentialField
 from hdrrt_ros.core.scene import Scene

@@ -10,7 +10,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from .errors import HdrrtError
+from ..core.errors import HdrrtError
 
 __all__ = ['share_file_candidates', 'find_share_file']
 

@@ -4,7 +4,7 @@ The inverse of :mod:`hdrrt_ros.tools.bvh2bag`: a raw tracker bag holds
 ``/tracker/{left,right}_wrist`` and ``/tracker/{left,right}_elbow``
 (geometry_msgs/PoseStamped, frame ``thorax``) and the subject calibration in
 its custom data. :func:`arm_motion_from_bag` rebuilds the
-:class:`~hdrrt_ros.core.mocap.ArmMotion` the mapping takes, so bags and BVH
+:class:`~hdrrt_ros.capture.bvh.ArmMotion` the mapping takes, so bags and BVH
 files are mapped by the same code.
 """
 
@@ -17,15 +17,16 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 import yaml
 
-from ..core.mapping import Calibration, CalibrationError
-from ..core.mocap import SIDES, ArmLengths, ArmMotion, ArmPoses, MocapParams
-from .bags import custom_yaml_mapping, read_custom_metadata, read_poses
-from .errors import BagDataError
+from ..io.bags import custom_yaml_mapping, read_custom_metadata, read_poses
+from ..io.errors import BagDataError
+from .bvh import SIDES
+from .calibration import Calibration, CalibrationError
+from .motion import ArmLengths, ArmMotion, ArmPoses, MocapParams
 
 __all__ = ['arm_motion_from_bag', 'FINGER_AXIS', 'TRACKER_FRAME']
 
 TRACKER_FRAME = 'thorax'
-#: Finger direction in the hand frame of the CMU data (see core.mocap).
+#: Finger direction in the hand frame of the CMU data (see capture.bvh).
 FINGER_AXIS = {'left': np.array([1.0, 0.0, 0.0]), 'right': np.array([-1.0, 0.0, 0.0])}
 
 

@@ -11,9 +11,9 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from hdrrt_ros.core.robot import (ARM_JOINTS, DualArmRobot, RobotDescription,
-                                  RobotDescriptionError, matrix_to_rpy, mount_rotation,
-                                  rpy_to_matrix)
+from hdrrt_ros.robot.description import (ARM_JOINTS, matrix_to_rpy, mount_rotation,
+                                         RobotDescription, RobotDescriptionError, rpy_to_matrix)
+from hdrrt_ros.robot.model import DualArmRobot
 from hdrrt_ros.tools.urdf_gen import generate_urdf, main as urdf_gen_main
 
 ROOT = Path(__file__).resolve().parents[2]

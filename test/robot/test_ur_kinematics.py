@@ -9,9 +9,10 @@ import pinocchio as pin
 import pytest
 from scipy.optimize import brentq
 
-from hdrrt_ros.core.ik import (
-    Branch, BranchIk, BRANCHES, branch_of, IkError, nearest_equivalent, NotUrLikeError, pose_error,
-    solve_trajectory, UR10, UR3, UR5, ur5_fk, ur5_ik, ur_fk, ur_ik, ur_jacobian, UrKinematics)
+from hdrrt_ros.robot.ur_arm import BranchIk, solve_trajectory, UrKinematics
+from hdrrt_ros.robot.ur_kinematics import (Branch, branch_of, BRANCHES, IkError,
+                                           nearest_equivalent, NotUrLikeError, pose_error, UR10,
+                                           UR3, UR5, ur5_fk, ur5_ik, ur_fk, ur_ik, ur_jacobian)
 
 TWO_PI = 2.0 * math.pi
 UR5_JOINTS = ['shoulder_pan_joint', 'shoulder_lift_joint', 'elbow_joint', 'wrist_1_joint',

@@ -12,13 +12,16 @@ import pytest
 import yaml
 
 from hdrrt_ros.core.errors import HdrrtError, InvalidParameterError
-from hdrrt_ros.core.ik import pose_error
-from hdrrt_ros.core.mapping import (
-    BRANCH_NAMES, Calibration, CalibrationError, continuity_bar, load_mapping_params, Mapper,
-    map_motion, MappingError, MappingParams, rotation_steps, survey_branches)
-from hdrrt_ros.core.mocap import (ArmLengths, ArmMotion, ArmPoses, load_arm_motion, MocapParams,
-                                  segment_approach, SIDES)
-from hdrrt_ros.core.robot import DualArmRobot, rpy_to_matrix
+from hdrrt_ros.robot.ur_kinematics import pose_error
+from hdrrt_ros.capture.calibration import BRANCH_NAMES, Calibration, CalibrationError, MappingError
+from hdrrt_ros.capture.mapping import (load_mapping_params, map_motion, Mapper, MappingParams,
+                                       survey_branches)
+from hdrrt_ros.capture.mapping_report import continuity_bar, rotation_steps
+from hdrrt_ros.capture.approach import segment_approach
+from hdrrt_ros.capture.bvh import SIDES
+from hdrrt_ros.capture.motion import ArmLengths, ArmMotion, ArmPoses, load_arm_motion, MocapParams
+from hdrrt_ros.robot.description import rpy_to_matrix
+from hdrrt_ros.robot.model import DualArmRobot
 
 DATA = Path(__file__).resolve().parents[3] / 'shared' / 'data' / 'mocap'
 DEMONSTRATIONS = ('62_01', '62_02', '62_23', '62_04', '62_05')
@@ -594,7 +597,7 @@ def _rotated_hands(motion, C, subject='79'):
 
 
 def test_hand_alignment_is_identity_by_default_and_round_trips(tmp_path):
-    from hdrrt_ros.core.mapping import hand_alignment  # noqa: F401 (public API)
+    from hdrrt_ros.capture.calibration import hand_alignment  # noqa: F401 (public API)
     cal = subject62()
     assert not cal.has_hand_alignment
     assert all(np.array_equal(cal.hand_alignment[s], np.eye(3)) for s in SIDES)
@@ -624,7 +627,7 @@ def test_hand_alignment_is_identity_by_default_and_round_trips(tmp_path):
 
 
 def test_aligned_hand_frames_map_like_the_reference(robot):
-    from hdrrt_ros.core.mapping import hand_alignment, hand_frame_directions
+    from hdrrt_ros.capture.calibration import hand_alignment, hand_frame_directions
     rng = np.random.default_rng(7)
     params = MappingParams()
     cal = subject62()
@@ -665,7 +668,7 @@ def test_aligned_hand_frames_map_like_the_reference(robot):
 
 
 def test_hand_alignment_bad_input():
-    from hdrrt_ros.core.mapping import hand_alignment, hand_frame_directions
+    from hdrrt_ros.capture.calibration import hand_alignment, hand_frame_directions
     with pytest.raises(CalibrationError, match='at least one'):
         hand_frame_directions([])
     arms = {s: _poses(np.zeros((3, 3)), [[0.0, 0.0, -0.3]] * 3, [[0.0, 0.0, -0.55]] * 3,

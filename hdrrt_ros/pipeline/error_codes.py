@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import enum
 
-from .errors import HdrrtError
+from ..core.errors import HdrrtError
 
 __all__ = ['ErrorCode', 'CodedError']
 
