@@ -9,7 +9,7 @@
 mapping:
   # scale = reach_fraction * robot_reach_m / mean human arm length
   # (upper arm + forearm, both sides): 0.85 * 0.85 / 0.4985 = 1.449 for CMU
-  # subject 62, 0.85 * 0.85 / 0.4675 = 1.545 for subject 79 (issue 3, fact (a)).
+  # subject 62, 0.85 * 0.85 / 0.4675 = 1.545 for subject 79.
   scale_rule: arm_length      # or 'fixed' (then `scale` is used)
   reach_fraction: 0.85
   robot_reach_m: 0.85         # UR5 data sheet
@@ -20,7 +20,7 @@ mapping:
   # all 18 shipped trials on the branch below (Nelder-Mead from the best of a
   # grid of directions) subject to |sin(wrist_2)| >= 0.25 on every sample, i.e.
   # the tool axis stays >= 14 deg away from the shoulder-lift axis (wrist
-  # singularity, issue 3 fact (c)). The rotation about the tool z axis is the
+  # singularity,). The rotation about the tool z axis is the
   # smallest one from the hand z axis (it only offsets wrist_3).
   left_hand_to_tool_rpy: [-0.0996, 0.3016, -0.0151]
   right_hand_to_tool_rpy: [-0.0066, 0.4555, -0.0015]
@@ -29,7 +29,7 @@ mapping:
   left_branch: shoulder+ elbow- wrist+
   right_branch: shoulder+ elbow- wrist+
   unreachable: hold           # or 'refine'; unreachable samples are flagged either way
-  # Bars of the mapping report (issue 3).
+  # Bars of the mapping report.
   position_tolerance_m: 0.001
   rotation_tolerance_rad: 0.008726646259971648   # 0.5 deg
   continuity_factor: 2.0

@@ -1,4 +1,4 @@
-"""Safety of inputs (issue 6): no eval, shell or pickle; bounded parsers; no paths in requests.
+"""Safety of inputs: no eval, shell or pickle; bounded parsers; no paths in requests.
 
 * The package source is parsed (``ast``, so comments and docstrings that
   mention e.g. "pickle" do not count) and every call or import that would

@@ -31,7 +31,7 @@ ur5:
   #   descriptions halve the elbow to +-pi only to help planners, we do not).
   # velocity: 3.15 rad/s for every joint (ur5_robot.urdf gives 3.15 for the
   #   three large joints, 3.2 for the wrists; the UR5 data sheet says 180 deg/s;
-  #   issue 3 fixes 3.15 for all).
+  #   3.15 for all).
   # acceleration: UR publishes none ("acceleration limits are not publicly
   #   available", Universal_Robots_ROS2_Description config/ur5/joint_limits.yaml);
   #   5.0 rad/s^2 is the value UR's own ur_moveit_config joint_limits.yaml uses
@@ -53,7 +53,7 @@ ur5:
     wrist_2_link: {mass: 1.219, com: [0.0, 0.0, 0.0], inertia: [0.111172755531, 0.111172755531, 0.21942]}
     wrist_3_link: {mass: 0.1879, com: [0.0, 0.0, 0.0], inertia: [0.0171364731454, 0.0171364731454, 0.033822]}
 
-# Shoulder mounts (issue 3, feasibility run): the base_link origin of each UR5
+# Shoulder mounts (chosen by a feasibility run of the mapping): the base_link origin of each UR5
 # (its mounting flange) sits `lateral` m to each side of the torso centre line
 # at `height` above the waist and `forward` m ahead of it. Each base is tilted
 # so that its z axis (the shoulder-pan axis) points back, out and down,

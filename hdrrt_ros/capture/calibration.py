@@ -92,7 +92,7 @@ class Calibration:
         this subject's hand frame. The mapping uses the aligned hand
         orientation R^hand R^alignᵀ (:meth:`Mapper.targets`), so that subjects
         whose motion-capture hand frames sit differently on the hand (the CMU
-        subjects 62 and 79, issue 3) share one hand-to-tool offset;
+        subjects 62 and 79) share one hand-to-tool offset;
         :func:`hand_alignment` computes it. YAML: ``hand_alignment_rpy``
         (URDF roll, pitch, yaw, R = Rz Ry Rx) per side, optional.
     """

@@ -110,7 +110,7 @@ def _rpy_field(default: tuple[float, float, float], side: str) -> Any:
 
 @dataclass(frozen=True)
 class MappingParams(ParamsBase):
-    """Parameters of the human → robot mapping (Sec. III-A of [1]; defaults: issue 3).
+    """Parameters of the human → robot mapping (Sec. III-A of [1]).
 
     The hand-to-tool offsets put the tool z axis, in the CMU hand
     (``FingerBase``) frame, along (0.297, 0.095, 0.950) on the left and
@@ -308,7 +308,7 @@ class Mapper:
     calibration : Calibration
         The subject's shoulders and arm lengths.
     params : MappingParams, optional
-        Scale rule, offsets, branches, tolerances (defaults: issue 3).
+        Scale rule, offsets, branches, tolerances.
 
     Attributes
     ----------
@@ -696,7 +696,7 @@ def map_motion(motion: ArmMotion, robot: DualArmRobot, calibration: Calibration 
         The subject's calibration; measured on ``motion`` when omitted
         (:meth:`Calibration.from_motion`).
     params : MappingParams, optional
-        Mapping parameters (defaults: issue 3, as in ``config/mapping.yaml``).
+        Mapping parameters (defaults as in ``config/mapping.yaml``).
     segment : (int, int), optional
         First and last sample to map (inclusive).
     """

@@ -41,7 +41,7 @@ def rotation_steps(rotations: np.ndarray) -> np.ndarray:
 
 def continuity_bar(hand_rotation: np.ndarray, wrist: np.ndarray, arm_length_m: float, *,
                    factor: float = 2.0, slack_rad: float = 1e-3) -> np.ndarray:
-    r"""Return the largest joint step allowed at each step by the continuity bar of issue 3.
+    r"""Return the largest joint step allowed at each step by the continuity bar.
 
     .. math::
 

@@ -25,7 +25,7 @@ topics, an error code and message in the service answer. An unexpected
 error while scoring (a bug) is answered and counted the same way, with
 FAILURE and its name. The node keeps running. Counts are logged at shutdown.
 
-Load (issue 6): every queue is bounded. Trajectory subscriptions keep the
+Load: every queue is bounded. Trajectory subscriptions keep the
 last ``queue_depth`` messages (KEEP_LAST), so under a flood the oldest
 unscored ones are dropped by the middleware rather than piling up; the
 service has rclpy's default depth; the counters are keyed by topic and error

@@ -25,9 +25,9 @@ Bad requests are answered with the codes of the table in
 :mod:`hdrrt_ros.pipeline.planning`; malformed joint states (unknown, missing or
 duplicate names, NaN, sizes) are refused first, with INVALID_ROBOT_STATE, by
 :mod:`hdrrt_ros.nodes.messages`. ``allowed_planning_time`` is used as given:
-0 is refused like any budget ≤ 0 (issue 4, "Bad input").
+0 is refused like any budget ≤ 0.
 
-Concurrency (issue 6): a MultiThreadedExecutor of
+Concurrency: a MultiThreadedExecutor of
 ``planning.max_queued_requests + 1 + 4`` threads (:func:`executor_threads`);
 the plan service, the action, reload and joint states sit in a reentrant
 callback group, parameters in the node's default group. Service and action

@@ -61,7 +61,7 @@ Why these codes (MoveIt has no code for several of these cases):
   group's configuration; an unknown one is an unknown configuration, the
   closest being INVALID_GROUP_NAME (the interface documents this use).
 * *Budget, scaling, seed.* MoveIt silently replaces a non-positive planning
-  time (and clamps scaling factors); issue 4 asks for an error instead, so
+  time (and clamps scaling factors); we raise an error instead, so
   that a client's mistake is visible. There is no request-error code, and
   INVALID_MOTION_PLAN ("the motion plan asked for is not valid") is the
   closest; the message names the field and the range expected.

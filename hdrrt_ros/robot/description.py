@@ -107,7 +107,7 @@ def mount_rotation(pan_axis: Sequence[float], pan_roll: float, side: str) -> np.
     the left arm and its mirror image (y → −y) for the right one. With
     ``pan_roll`` = 0 the base y axis (the shoulder-lift axis at
     shoulder_pan = 0) is horizontal and points outward (and forward for the
-    axes of issue 3): y = ±unit(z × z_torso), + for the left arm. ``pan_roll``
+    axes): y = ±unit(z × z_torso), + for the left arm. ``pan_roll``
     then rotates the base about its z axis (mirrored for the right arm). The
     right base is therefore the mirror image of the left one composed with a
     half turn about its pan axis: a UR5 cannot be mirrored, and the half turn

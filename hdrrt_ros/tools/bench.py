@@ -611,7 +611,7 @@ def _cost_plot(records: Sequence[RunRecord], path: Path) -> None:
 
 @dataclass(frozen=True)
 class AnytimeSummary:
-    """How the best cost of one anytime case evolves (issue 5: 10 s against 100 s).
+    """How the best cost of one anytime case evolves (10 s against 100 s).
 
     Attributes
     ----------

@@ -134,7 +134,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--out', type=Path, default=Path('bags/raw'), help='output folder')
     ap.add_argument('--rate', type=float, default=120.0,
                     help='sample rate of the bags [Hz] (the CMU data is 120 Hz; at 60 Hz the '
-                         'mapping meets the continuity bar of issue 3 on all but one step)')
+                         'mapping meets the continuity bar on all but one step)')
     ap.add_argument('--cutoff', type=float, default=6.0, help='low-pass cut-off [Hz]')
     args = ap.parse_args(argv)
     files = []

@@ -5,7 +5,7 @@ Reads a raw tracker bag (``bvh2bag``), maps the wrist poses by IK
 sensor_msgs/JointState on ``/demonstration/joint_states`` (the robot's 12
 joints, positions and finite-difference velocities). The custom data keeps
 the calibration and source of the raw bag and adds the mapping report (the
-bars of issue 3 per arm). ``--approach`` keeps only the approach phase
+mapping bars per arm). ``--approach`` keeps only the approach phase
 (rest → two-handed working pose, :func:`hdrrt_ros.capture.bvh.segment_approach`):
 the demonstrations of the assembly task.
 

@@ -1,4 +1,4 @@
-"""Report the human → robot mapping of the shipped CMU data against the bars of issue 3.
+"""Report the human → robot mapping of the shipped CMU data against its bars.
 
 Usage::
 
@@ -134,7 +134,7 @@ def _table(rows: list[dict]) -> list[str]:
 
 
 def _summary(rows: list[dict]) -> list[str]:
-    """Return one line per role: totals and whether the bars of issue 3 are met."""
+    """Return one line per role: totals and whether the mapping's bars are met."""
     lines = []
     for role, need in (('demonstration (approach)', 100.0), ('demonstration (whole trial)', 100.0),
                        ('free movement', 99.0)):
@@ -321,7 +321,7 @@ def main(argv: Sequence[str] | None = None) -> int:
               f'{wall:.1f} s')
     print(timing)
     args.out.mkdir(parents=True, exist_ok=True)
-    lines = ['# Human → robot mapping of the CMU data (issue 3, section 2)', '',
+    lines = ['# Human → robot mapping of the CMU data', '',
              *table, '', *[f'- {line}' for line in summary + [timing]]]
     if args.branches:
         survey = survey_table(mapped, robot, params)

@@ -1,4 +1,4 @@
-"""Profile HD-RRT* on the dual-arm assembly task (issue 5, section 3).
+"""Profile HD-RRT* on the dual-arm assembly task.
 
 Usage (candidate console script ``hdrrt_profile``)::
 

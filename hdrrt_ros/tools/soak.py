@@ -1,4 +1,4 @@
-"""Soak test of the planner and evaluator nodes (issue 6; not run in CI).
+"""Soak test of the planner and evaluator nodes (not run in CI).
 
 Starts ``planner`` and ``evaluator`` as child processes (``python -m``, with
 ``config/planner.yaml`` and ``config/evaluator.yaml``), then, from one client

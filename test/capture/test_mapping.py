@@ -455,7 +455,7 @@ def test_one_branch_for_every_trial(cmu):
 
 @needs_data
 def test_continuity_on_the_cmu_data(cmu):
-    # The bar of issue 3 (c = 2, ε = 1 mrad) holds on all but 2 of the 1 840 steps of
+    # The continuity bar (c = 2, ε = 1 mrad) holds on all but 2 of the 1 840 steps of
     # the approach phases, 7 of the 11 166 of the whole demonstrations and 88 of the
     # 12 486 of the free movements (both arms). The misses are smooth kinematic gains
     # above 2 (an arm near extension, or the hand moving near the shoulder-pan axis),
@@ -586,7 +586,7 @@ def test_tool_jacobians_equal_pinocchio(robot):
 
 
 # --------------------------------------------------------------------------------------------
-# Per-subject hand-frame alignment (issue 3, prototype; default off)
+# Per-subject hand-frame alignment (prototype; default off)
 # --------------------------------------------------------------------------------------------
 
 def _rotated_hands(motion, C, subject='79'):

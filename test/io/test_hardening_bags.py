@@ -1,4 +1,4 @@
-"""Bad bags through every reader (issue 6): a clear error naming the file (and the topic).
+"""Bad bags through every reader: a clear error naming the file (and the topic).
 
 Faults, each applied to a copy of a good bag: the MCAP truncated (a killed
 writer), bytes of a chunk overwritten (corruption), ``metadata.yaml`` missing,

@@ -1,4 +1,4 @@
-"""Bad configuration files stop each node at start (issue 6): file and field named, no traceback.
+"""Bad configuration files stop each node at start: file and field named, no traceback.
 
 Every case starts the node as a real process (``python -m
 hdrrt_ros.nodes.<node> --ros-args ...``) with one bad file; all processes of

@@ -1,4 +1,4 @@
-"""The evaluator under bad trajectories, internal errors and a flood (issue 6).
+"""The evaluator under bad trajectories, internal errors and a flood.
 
 Bad trajectories of every kind are answered with their code by ``~/evaluate``
 and counted; an unexpected error inside the scorer is answered FAILURE and

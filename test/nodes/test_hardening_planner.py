@@ -1,4 +1,4 @@
-"""The planner node under bad input, parallel clients and clients that go away (issue 6).
+"""The planner node under bad input, parallel clients and clients that go away.
 
 One planner process (``config/planner.yaml``: ``max_queued_requests`` 2) for
 the module, with this test process's ROS_DOMAIN_ID (conftest.py). Timing

@@ -1,4 +1,4 @@
-"""The error-code table of docs/error_codes.md, row by row and as a property (issue 6).
+"""The error-code table of docs/error_codes.md, row by row and as a property.
 
 The table is parsed from the document; every row is reproduced through the
 node's message conversion (:func:`request_from_msg`) and the planning

@@ -255,7 +255,7 @@ def test_config_errors_name_the_field(tmp_path):
 
 
 def test_queue_serves_in_order_refuses_busy_and_answers_bad_requests_at_once(pipeline):
-    """One plan runs, max_queued_requests wait (FIFO), more are refused "busy" (issue 6)."""
+    """One plan runs, max_queued_requests wait (FIFO), more are refused "busy"."""
     old = pipeline.config
     pipeline.config = dataclasses.replace(old, max_queued_requests=2)
     done: dict[str, tuple[float, object]] = {}

@@ -1,6 +1,6 @@
 """The Tables II/III benchmark runner: a tiny run end to end, resume, determinism, case f/c.
 
-The OMPL cases, the artificial path and (in the small suite of issue 5) HD-RRT* in C
+The OMPL cases, the artificial path and (in the small suite) HD-RRT* in C
 and B_k run with iteration budgets, each OMPL run in a fresh process.
 """
 
@@ -172,7 +172,7 @@ def test_ray_backend_matches_the_local_pool(tiny, monkeypatch):
 
 
 def test_small_suite_solves_a_b_and_f_with_valid_paths(tmp_path):
-    # issue 5's CI run: N = 2, short deterministic budgets (1300 iterations: 3-6 s per run
+    # The CI run: N = 2, short deterministic budgets (1300 iterations: 3-6 s per run
     # here), seeds 2 and 3; a), b) and f) must succeed and every path pass the runner's own
     # dense re-check from start to goal (dense_valid); planners that find nothing would be
     # reported in the tables, not failed
