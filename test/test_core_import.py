@@ -12,17 +12,72 @@
 # See the License for the specific language governing permissions and
 # limitations under the License.
 
-"""The package top level and its core import without loading rclpy."""
+"""The ROS-free layers import without ROS, and no layer imports one above it.
 
+Every module of each layer is imported in a fresh interpreter (this pytest
+process may already hold rclpy). After the imports, no ``rclpy``,
+``rosidl*``, ``*_msgs``/``*_srvs``/``*_interfaces`` message module and no
+module of a higher layer may be loaded. The layers, lowest first: core (the
+paper), io (files, bags), robot, capture and scenarios, pipeline.
+"""
+
+import json
+from pathlib import Path
+import pkgutil
 import subprocess
 import sys
 
-CODE = "import hdrrt_ros, hdrrt_ros.core, sys; assert 'rclpy' not in sys.modules"
+PACKAGE = Path(__file__).resolve().parents[1] / 'hdrrt_ros'
+
+#: ROS-free layers and their rank: a layer may import only layers of a lower or equal rank.
+LAYERS = {'core': 0, 'io': 1, 'robot': 2, 'capture': 3, 'scenarios': 3, 'pipeline': 4}
+#: Layers that use ROS (never imported by the ones above).
+ROS_LAYERS = ('nodes', 'tools')
+
+CHECK = r'''
+import importlib, json, sys
+layers = json.loads(sys.argv[1])        # [[layer, rank, [modules]], ...], lowest rank first
+rank = json.loads(sys.argv[2])
+for layer, mine, mods in layers:
+    for m in mods:
+        importlib.import_module(m)
+        ros = sorted(n for n in sys.modules if n.split('.')[0] == 'rclpy'
+                     or n.split('.')[0].startswith('rosidl')
+                     or n.split('.')[0].endswith(('_msgs', '_srvs', '_interfaces')))
+        up = sorted(n for n in sys.modules if n.startswith('hdrrt_ros.')
+                    and rank.get(n.split('.')[1], 99) > mine)
+        if ros or up:
+            print(json.dumps({'layer': layer, 'module': m, 'ros': ros[:5],
+                              'higher_layers': up[:5]}))
+            sys.exit(0)
+print(json.dumps(None))
+'''
 
 
-def test_core_imports_without_rclpy():
-    # A fresh interpreter: this pytest process may already have imported rclpy.
+def _modules(layer: str) -> list[str]:
+    path = PACKAGE / layer
+    names = [f'hdrrt_ros.{layer}']
+    names += [f'hdrrt_ros.{layer}.{m.name}'
+              for m in pkgutil.walk_packages([str(path)]) if not m.name.startswith('_')]
+    return sorted(names)
+
+
+def test_every_package_folder_has_a_layer():
+    folders = {p.name for p in PACKAGE.iterdir()
+               if p.is_dir() and (p / '__init__.py').exists()}
+    assert folders <= set(LAYERS) | set(ROS_LAYERS) | {'viewer'}, folders
+
+
+def test_layers_import_no_ros_and_no_higher_layer():
+    # One fresh interpreter, lowest layer first: a module of a higher layer or of ROS
+    # loaded right after importing a module of layer L was pulled in by that module.
+    layers = [[name, rank, (['hdrrt_ros'] if name == 'core' else []) + _modules(name)]
+              for name, rank in sorted(LAYERS.items(), key=lambda item: item[1])]
+    assert all(len(mods) > 1 for _, _, mods in layers), layers
+    rank = dict(LAYERS, nodes=9, tools=9, viewer=9)
     done = subprocess.run(
-        [sys.executable, '-c', CODE],
-        capture_output=True, text=True, timeout=120, check=False)
+        [sys.executable, '-c', CHECK, json.dumps(layers), json.dumps(rank)],
+        capture_output=True, text=True, timeout=300, check=False)
     assert done.returncode == 0, done.stderr
+    bad = json.loads(done.stdout.strip().splitlines()[-1])
+    assert bad is None, f'{bad["layer"]}: {bad}'

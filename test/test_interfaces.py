@@ -9,21 +9,12 @@ are skipped with that reason; under colcon a failing import is a failure.
 from __future__ import annotations
 
 import math
-import os
 
 import numpy as np
-import pytest
 
-try:
-    from hdrrt_interfaces.action import PlanPath as PlanPathAction
-    from hdrrt_interfaces.msg import HumanLikeness, MoveItErrorCodes, PlanningMetrics
-    from hdrrt_interfaces.srv import EvaluatePath, PlanPath
-except ImportError as exc:  # pragma: no cover - depends on the environment
-    if 'COLCON' in os.environ:
-        raise
-    pytest.skip(f'hdrrt_interfaces is not importable ({exc}): it is built into the colcon '
-                f'install space; run these tests with `make test` (colcon test) or after '
-                f'`. install/setup.bash`', allow_module_level=True)
+from hdrrt_interfaces.action import PlanPath as PlanPathAction
+from hdrrt_interfaces.msg import HumanLikeness, MoveItErrorCodes, PlanningMetrics
+from hdrrt_interfaces.srv import EvaluatePath, PlanPath
 
 from builtin_interfaces.msg import Duration, Time
 from rclpy.serialization import deserialize_message, serialize_message

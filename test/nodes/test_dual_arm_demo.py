@@ -18,15 +18,8 @@ import subprocess
 import sys
 
 import numpy as np
-import pytest
 
-try:
-    import hdrrt_interfaces  # noqa: F401
-except ImportError as exc:  # pragma: no cover - depends on the environment
-    if 'COLCON' in os.environ:
-        raise
-    pytest.skip(f'hdrrt_interfaces is not importable ({exc}): run with `make test` or after '
-                f'`. install/setup.bash`', allow_module_level=True)
+import hdrrt_interfaces  # noqa: F401
 
 from hdrrt_ros.robot.scene import load_assembly_task
 from hdrrt_ros.core.likeness import evaluate_likeness

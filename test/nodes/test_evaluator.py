@@ -25,15 +25,8 @@ import numpy as np
 import pytest
 import yaml
 
-try:
-    from hdrrt_interfaces.msg import HumanLikeness, MoveItErrorCodes
-    from hdrrt_interfaces.srv import EvaluatePath
-except ImportError as exc:  # pragma: no cover - depends on the environment
-    if 'COLCON' in os.environ:
-        raise
-    pytest.skip(f'hdrrt_interfaces is not importable ({exc}): it is built into the colcon '
-                f'install space; run these tests with `make test` (colcon test) or after '
-                f'`. install/setup.bash`', allow_module_level=True)
+from hdrrt_interfaces.msg import HumanLikeness, MoveItErrorCodes
+from hdrrt_interfaces.srv import EvaluatePath
 
 from builtin_interfaces.msg import Time
 from trajectory_msgs.msg import JointTrajectory

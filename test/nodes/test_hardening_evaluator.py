@@ -19,17 +19,9 @@ import sys
 import time
 
 import numpy as np
-import pytest
 
-try:
-    from hdrrt_interfaces.msg import HumanLikeness, MoveItErrorCodes
-    from hdrrt_interfaces.srv import EvaluatePath
-except ImportError as exc:  # pragma: no cover - depends on the environment
-    if 'COLCON' in os.environ:
-        raise
-    pytest.skip(f'hdrrt_interfaces is not importable ({exc}): it is built into the colcon '
-                f'install space; run these tests with `make test` (colcon test) or after '
-                f'`. install/setup.bash`', allow_module_level=True)
+from hdrrt_interfaces.msg import HumanLikeness, MoveItErrorCodes
+from hdrrt_interfaces.srv import EvaluatePath
 
 from trajectory_msgs.msg import JointTrajectory
 

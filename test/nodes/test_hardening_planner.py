@@ -8,26 +8,14 @@ the bars live in the soak script (``hdrrt_ros/tools/soak.py``).
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
-import signal
-import subprocess
-import sys
 import time
 
 from hypothesis import given, HealthCheck, settings, strategies as st
 import numpy as np
 import pytest
 
-try:
-    from hdrrt_interfaces.msg import MoveItErrorCodes
-    from hdrrt_interfaces.srv import PlanPath
-except ImportError as exc:  # pragma: no cover - depends on the environment
-    if 'COLCON' in os.environ:
-        raise
-    pytest.skip(f'hdrrt_interfaces is not importable ({exc}): it is built into the colcon '
-                f'install space; run these tests with `make test` (colcon test) or after '
-                f'`. install/setup.bash`', allow_module_level=True)
+from hdrrt_interfaces.msg import MoveItErrorCodes
+from hdrrt_interfaces.srv import PlanPath
 
 from sensor_msgs.msg import JointState
 from test_hardening_table import expected_code, pools, random_request  # noqa: F401
@@ -35,9 +23,6 @@ from test_hardening_table import expected_code, pools, random_request  # noqa: F
 from hdrrt_ros.pipeline.error_codes import ErrorCode
 from hdrrt_ros.pipeline.planning import PlanningPipeline
 
-REPO = Path(__file__).resolve().parents[2]
-PARAMS = REPO / 'config' / 'planner.yaml'
-STARTUP_TIMEOUT_S = 40.0
 #: Answers of valid requests (the planner ran): the outcome rows of docs/error_codes.md.
 PLANNED = {ErrorCode.SUCCESS, ErrorCode.TIMED_OUT, ErrorCode.PLANNING_FAILED,
            ErrorCode.INVALID_MOTION_PLAN}
@@ -49,70 +34,15 @@ def pipeline() -> PlanningPipeline:
 
 
 @pytest.fixture(scope='module')
-def node_process(tmp_path_factory):
-    env = dict(os.environ)
-    env['PYTHONPATH'] = os.pathsep.join([str(REPO), env.get('PYTHONPATH', '')])
-    log_path = tmp_path_factory.mktemp('planner') / 'planner.log'
-    log = log_path.open('w')
-    proc = subprocess.Popen([sys.executable, '-m', 'hdrrt_ros.nodes.planner_node',
-                             '--ros-args', '--params-file', str(PARAMS)],
-                            env=env, stdout=log, stderr=subprocess.STDOUT, cwd=str(REPO))
-    yield proc, log_path
-    if proc.poll() is None:
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait(timeout=5)
-    log.close()
-
-
-class Client:
-    """A client node in its own context: plan, reload and parameter services."""
-
-    def __init__(self, name: str) -> None:
-        import rclpy
-        from rcl_interfaces.srv import GetParameters, SetParameters
-        from rclpy.executors import SingleThreadedExecutor
-        from std_srvs.srv import Trigger
-        self.rclpy = rclpy
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context)
-        self.node = rclpy.create_node(name, context=self.context)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
-        self.plan = self.node.create_client(PlanPath, '/planner/plan')
-        self.reload = self.node.create_client(Trigger, '/planner/reload_demonstrations')
-        self.get_params = self.node.create_client(GetParameters, '/planner/get_parameters')
-        self.set_params = self.node.create_client(SetParameters, '/planner/set_parameters')
-
-    def wait(self, future, timeout: float):
-        deadline = time.monotonic() + timeout
-        while not future.done() and time.monotonic() < deadline:
-            self.executor.spin_once(timeout_sec=0.02)
-        assert future.done(), f'no answer within {timeout} s'
-        return future.result()
-
-    def timed(self, future, timeout: float, t0: float) -> tuple[float, object]:
-        result = self.wait(future, timeout)
-        return time.monotonic() - t0, result
-
-    def close(self) -> None:
-        self.node.destroy_node()
-        self.rclpy.shutdown(context=self.context)
+def node_process(planner_process):
+    """The planner node of this module (conftest.py)."""
+    return planner_process
 
 
 @pytest.fixture(scope='module')
-def client(node_process):
-    proc, log_path = node_process
-    c = Client('hardening_test')
-    deadline = time.monotonic() + STARTUP_TIMEOUT_S
-    while not c.plan.wait_for_service(timeout_sec=0.5):
-        assert proc.poll() is None, f'planner exited: {log_path.read_text()}'
-        assert time.monotonic() < deadline, f'no ~/plan service: {log_path.read_text()}'
-    yield c
-    c.close()
+def client(planner_client):
+    """The client node of this module (conftest.py)."""
+    return planner_client
 
 
 def request(pipeline, *, planner_id='RRTConnect', budget=5.0, seed=3, goal=None):
@@ -200,7 +130,7 @@ def test_parallel_clients_are_served_in_order_or_refused_busy(client, pipeline):
 def test_a_client_that_went_away_holds_the_queue_for_its_budget_only(client, pipeline,
                                                                      node_process):
     """Run the plan of a gone client for its budget (no way to tell), then the next one."""
-    gone = Client('hardening_gone')
+    gone = type(client)('hardening_gone')
     assert gone.plan.wait_for_service(timeout_sec=10.0)
     budget = 2.0
     t0 = time.monotonic()

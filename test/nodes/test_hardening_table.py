@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import os
 from pathlib import Path
 import re
 import threading
@@ -25,14 +24,7 @@ from hypothesis import given, HealthCheck, settings, strategies as st
 import numpy as np
 import pytest
 
-try:
-    from hdrrt_interfaces.srv import PlanPath
-except ImportError as exc:  # pragma: no cover - depends on the environment
-    if 'COLCON' in os.environ:
-        raise
-    pytest.skip(f'hdrrt_interfaces is not importable ({exc}): it is built into the colcon '
-                f'install space; run these tests with `make test` (colcon test) or after '
-                f'`. install/setup.bash`', allow_module_level=True)
+from hdrrt_interfaces.srv import PlanPath
 
 from sensor_msgs.msg import JointState
 

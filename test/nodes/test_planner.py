@@ -10,35 +10,23 @@ wait has a deadline.
 from __future__ import annotations
 
 import math
-import os
 from pathlib import Path
 import signal
-import subprocess
-import sys
 import time
 
 import numpy as np
 import pytest
 import yaml
 
-try:
-    from hdrrt_interfaces.action import PlanPath as PlanPathAction
-    from hdrrt_interfaces.msg import MoveItErrorCodes
-    from hdrrt_interfaces.srv import PlanPath
-except ImportError as exc:  # pragma: no cover - depends on the environment
-    if 'COLCON' in os.environ:
-        raise
-    pytest.skip(f'hdrrt_interfaces is not importable ({exc}): it is built into the colcon '
-                f'install space; run these tests with `make test` (colcon test) or after '
-                f'`. install/setup.bash`', allow_module_level=True)
+from hdrrt_interfaces.action import PlanPath as PlanPathAction
+from hdrrt_interfaces.msg import MoveItErrorCodes
+from hdrrt_interfaces.srv import PlanPath
 
 from hdrrt_ros.robot.scene import load_assembly_task
 from hdrrt_ros.pipeline.planning import PlanningConfig
 from hdrrt_ros.nodes.messages import duration_to_seconds
 
-REPO = Path(__file__).resolve().parents[2]
-PARAMS = REPO / 'config' / 'planner.yaml'
-STARTUP_TIMEOUT_S = 40.0
+PARAMS = Path(__file__).resolve().parents[2] / 'config' / 'planner.yaml'
 
 
 @pytest.fixture(scope='module')
@@ -47,79 +35,15 @@ def task():
 
 
 @pytest.fixture(scope='module')
-def node_process(tmp_path_factory):
-    env = dict(os.environ)
-    env['PYTHONPATH'] = os.pathsep.join([str(REPO), env.get('PYTHONPATH', '')])
-    log_path = tmp_path_factory.mktemp('planner') / 'planner.log'
-    log = log_path.open('w')
-    proc = subprocess.Popen([sys.executable, '-m', 'hdrrt_ros.nodes.planner_node',
-                             '--ros-args', '--params-file', str(PARAMS)],
-                            env=env, stdout=log, stderr=subprocess.STDOUT, cwd=str(REPO))
-    yield proc, log_path
-    if proc.poll() is None:
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait(timeout=5)
-    log.close()
-
-
-class Client:
-    """Test-side node: the plan service and action, the reload service, two topics."""
-
-    def __init__(self) -> None:
-        import rclpy
-        from rclpy.action import ActionClient
-        from rclpy.executors import SingleThreadedExecutor
-        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-        from sensor_msgs.msg import JointState
-        from std_srvs.srv import Trigger
-        from trajectory_msgs.msg import JointTrajectory
-        self.rclpy = rclpy
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context)
-        self.node = rclpy.create_node('planner_test', context=self.context)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
-        self.plan = self.node.create_client(PlanPath, '/planner/plan')
-        self.reload = self.node.create_client(Trigger, '/planner/reload_demonstrations')
-        self.action = ActionClient(self.node, PlanPathAction, '/planner/plan_path')
-        self.joint_states = self.node.create_publisher(JointState, '/joint_states', 10)
-        self.trajectories = []
-        qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self.node.create_subscription(JointTrajectory, '/planner/planned_trajectory',
-                                      self.trajectories.append, qos)
-
-    def wait(self, future, timeout: float):
-        deadline = time.monotonic() + timeout
-        while not future.done() and time.monotonic() < deadline:
-            self.executor.spin_once(timeout_sec=0.05)
-        assert future.done(), f'no answer within {timeout} s'
-        return future.result()
-
-    def call(self, request, timeout: float = 30.0):
-        return self.wait(self.plan.call_async(request), timeout)
-
-    def close(self) -> None:
-        self.action.destroy()
-        self.node.destroy_node()
-        self.rclpy.shutdown(context=self.context)
+def node_process(planner_process):
+    """The planner node of this module (conftest.py)."""
+    return planner_process
 
 
 @pytest.fixture(scope='module')
-def client(node_process):
-    proc, log_path = node_process
-    c = Client()
-    deadline = time.monotonic() + STARTUP_TIMEOUT_S
-    while not c.plan.wait_for_service(timeout_sec=0.5):
-        assert proc.poll() is None, f'planner exited: {log_path.read_text()}'
-        assert time.monotonic() < deadline, f'no ~/plan service: {log_path.read_text()}'
-    assert c.action.wait_for_server(timeout_sec=10.0)
-    yield c
-    c.close()
+def client(planner_client):
+    """The client node of this module (conftest.py)."""
+    return planner_client
 
 
 def joint_state(names, q):
