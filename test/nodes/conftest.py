@@ -124,7 +124,7 @@ class PlannerClient:
 
 @pytest.fixture(scope='module')
 def planner_client(planner_process):
-    """A :class:`PlannerClient` once the node serves ~/plan and ~/plan_path."""
+    """Yield a :class:`PlannerClient` once the node serves ~/plan and ~/plan_path."""
     proc, log_path = planner_process
     c = PlannerClient()
     deadline = time.monotonic() + STARTUP_TIMEOUT_S

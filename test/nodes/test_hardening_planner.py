@@ -35,13 +35,13 @@ def pipeline() -> PlanningPipeline:
 
 @pytest.fixture(scope='module')
 def node_process(planner_process):
-    """The planner node of this module (conftest.py)."""
+    """Return the planner node of this module (conftest.py)."""
     return planner_process
 
 
 @pytest.fixture(scope='module')
 def client(planner_client):
-    """The client node of this module (conftest.py)."""
+    """Return the client node of this module (conftest.py)."""
     return planner_client
 
 
