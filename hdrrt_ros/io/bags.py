@@ -43,14 +43,16 @@ entry per chunk.
 
 Recovery
 --------
-:func:`reindex` (``python -m hdrrt_ros.io.bags reindex BAG``) scans every MCAP
-of a bag directory record by record and keeps every complete, consistent
-record: a chunk is kept whole or not at all, a damaged chunk whose frame is
-intact is skipped, and the scan ends at the first incomplete frame (e.g.
-where a killed writer stopped). It rewrites an unfinished or damaged MCAP as
-a finalised one (the original is kept as ``*.mcap.damaged``) and rebuilds
-``metadata.yaml``, including the custom data, which :class:`BagWriter` also
-keeps in a side file ``custom_data.yaml`` while the bag is open.
+:func:`reindex` (``python -m hdrrt_ros.io.bags reindex BAG``) reads every MCAP
+of a bag directory with mcap's sequential reader
+(:class:`mcap.stream_reader.StreamReader`) record by record and keeps every
+complete, consistent record: a chunk is kept whole or not at all, a record
+that cannot be read but whose frame lies within the file is skipped, and the
+scan ends at the first record that the file ends inside (e.g. where a killed
+writer stopped). It rewrites an unfinished or damaged MCAP as a finalised one
+(the original is kept as ``*.mcap.damaged``) and rebuilds ``metadata.yaml``,
+including the custom data, which :class:`BagWriter` also keeps in a side file
+``custom_data.yaml`` while the bag is open.
 
 References
 ----------
@@ -65,6 +67,7 @@ from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 import functools
+import io
 import logging
 import math
 import operator
@@ -76,8 +79,12 @@ import struct
 import sys
 import threading
 from typing import Any, Callable, NamedTuple
-import zlib
 
+from mcap.data_stream import ReadDataStream
+from mcap.exceptions import EndOfFile, McapError
+from mcap.opcode import Opcode
+from mcap.records import Channel, Chunk, Footer, McapRecord, Message, Metadata, Schema
+from mcap.stream_reader import get_chunk_data_stream, MAGIC_SIZE, read_magic, StreamReader
 import numpy as np
 from rosbags.interfaces import (Connection, Qos, QosDurability, QosHistory, QosLiveliness,
                                 QosReliability, QosTime)
@@ -1290,64 +1297,8 @@ def custom_yaml_mapping(path: str | os.PathLike[str], custom: Mapping[str, str],
 # Recovery: scan an MCAP record by record, rewrite it, rebuild metadata.yaml
 # --------------------------------------------------------------------------------------------
 
-_OP_NAMES = {0x01: 'header', 0x02: 'footer', 0x03: 'schema', 0x04: 'channel', 0x05: 'message',
-             0x06: 'chunk', 0x07: 'message index', 0x08: 'chunk index', 0x09: 'attachment',
-             0x0A: 'attachment index', 0x0B: 'statistics', 0x0C: 'metadata',
-             0x0D: 'metadata index', 0x0E: 'summary offset', 0x0F: 'data end'}
-
-
 class _Damaged(Exception):
     """A record is internally inconsistent (raised and caught inside the scanner)."""
-
-
-class _Cursor:
-    """Bounds-checked little-endian reader of one record body."""
-
-    def __init__(self, data: bytes | memoryview) -> None:
-        self.data = data
-        self.pos = 0
-
-    def take(self, n: int) -> bytes | memoryview:
-        if n < 0 or self.pos + n > len(self.data):
-            raise _Damaged(f'field of {n} bytes runs past the record end')
-        out = self.data[self.pos:self.pos + n]
-        self.pos += n
-        return out
-
-    def u16(self) -> int:
-        return struct.unpack('<H', self.take(2))[0]
-
-    def u32(self) -> int:
-        return struct.unpack('<I', self.take(4))[0]
-
-    def u64(self) -> int:
-        return struct.unpack('<Q', self.take(8))[0]
-
-    def string(self) -> str:
-        return bytes(self.take(self.u32())).decode('utf-8')
-
-    def string_map(self) -> dict[str, str]:
-        end = self.u32() + self.pos
-        out = {}
-        while self.pos < end:
-            key = self.string()
-            out[key] = self.string()
-        if self.pos != end:
-            raise _Damaged('string map runs past its length')
-        return out
-
-
-class _Schema(NamedTuple):
-    name: str
-    encoding: str
-    data: str
-
-
-class _Channel(NamedTuple):
-    schema_id: int
-    topic: str
-    encoding: str
-    metadata: dict[str, str]
 
 
 @dataclass
@@ -1360,8 +1311,8 @@ class _McapScan:
     complete: bool = False
     problems: list[str] = field(default_factory=list)
     dropped_bytes: int = 0
-    schemas: dict[int, _Schema] = field(default_factory=dict)
-    channels: dict[int, _Channel] = field(default_factory=dict)
+    schemas: dict[int, Schema] = field(default_factory=dict)
+    channels: dict[int, Channel] = field(default_factory=dict)
     counts: dict[int, int] = field(default_factory=dict)
     start_ns: int | None = None
     end_ns: int | None = None
@@ -1372,93 +1323,73 @@ class _McapScan:
         return sum(self.counts.values())
 
 
-def _decompress(compression: str, data: bytes | memoryview) -> bytes:
-    # The codecs are rosbags' own dependencies, imported only for compressed chunks.
-    if compression == '':
-        return bytes(data)
-    if compression == 'zstd':
-        if sys.version_info >= (3, 14):  # pragma: no cover
-            from compression import zstd
-        else:
-            from backports import zstd
-        return zstd.decompress(bytes(data))
-    if compression == 'lz4':
-        import lz4.frame
-        return lz4.frame.decompress(bytes(data))
-    raise _Damaged(f'unknown chunk compression {compression!r}')
-
-
-def _iter_records(buf: bytes | memoryview, start: int,
-                  within: str = '') -> Iterator[tuple[int, int, int, Any]]:
-    """Yield (offset, opcode, end, body); stop with _Damaged at an incomplete record."""
-    pos, size = start, len(buf)
-    while pos < size:
-        if size - pos < 9:
-            raise _Damaged(f'incomplete record header at byte {pos}{within}')
-        op = buf[pos]
-        length = struct.unpack_from('<Q', buf, pos + 1)[0]
-        end = pos + 9 + length
-        if end > size:
-            raise _Damaged(f'incomplete {_OP_NAMES.get(op, f"opcode {op:#x}")} record at byte '
-                           f'{pos}{within}: {length} bytes announced, {size - pos - 9} '
-                           f'present')
-        yield pos, op, end, buf[pos + 9:end]
-        pos = end
-
-
-def _parse_schema(body: Any) -> tuple[int, _Schema]:
-    c = _Cursor(body)
-    sid = c.u16()
-    return sid, _Schema(c.string(), c.string(), bytes(c.take(c.u32())).decode('utf-8'))
-
-
-def _parse_channel(body: Any) -> tuple[int, _Channel]:
-    c = _Cursor(body)
-    cid = c.u16()
-    return cid, _Channel(c.u16(), c.string(), c.string(), c.string_map())
-
-
-def _parse_message(body: Any) -> tuple[int, int, bytes]:
-    c = _Cursor(body)
-    cid = c.u16()
-    c.u32()  # sequence
-    log_time = c.u64()
-    c.u64()  # publish time
-    return cid, log_time, bytes(body[c.pos:])
-
-
 MessageSink = Callable[[int, int, bytes], None]
+# What mcap's StreamReader raises on a record it cannot read: EndOfFile, InvalidMagic,
+# RecordLengthLimitExceeded (McapError); struct.error (a cut field); UnicodeDecodeError.
+_UNREADABLE = (McapError, struct.error, ValueError)
 
 
-def _scan_mcap(path: Path, on_message: MessageSink | None = None) -> _McapScan:
-    """Scan an MCAP file, keeping every complete record; never raises on bad content.
+def _chunk_records(chunk: Chunk) -> list[McapRecord]:
+    """Return the records of a chunk, all of them or none (``_Damaged``).
 
-    A chunk is kept only when it is complete and consistent (all-or-nothing).
-    ``on_message(channel_id, log_time_ns, data)`` receives the kept messages in
-    file order. The file is read into memory once (bags here are megabytes).
+    The chunk's data is read with the same sequential reader as the file; it
+    must hold whole records up to its last byte (rosbags writes no CRC, so
+    this is what detects a damaged chunk).
     """
-    scan = _McapScan(path)
+    stream, size = get_chunk_data_stream(chunk, validate_crc=True)
+    if size != chunk.uncompressed_size:
+        raise _Damaged(f'chunk holds {size} bytes, its header says {chunk.uncompressed_size}')
+    data = io.BytesIO(stream.read(size))
+    records, end = [], 0
     try:
-        buf = path.read_bytes()
-    except OSError as err:
-        scan.problems.append(f'unreadable: {err}')
-        return scan
-    scan.size = len(buf)
-    if scan.size < len(_MCAP_MAGIC):
-        scan.problems.append(f'{scan.size} bytes: no MCAP header (killed before any flush?)')
-        scan.dropped_bytes = scan.size
-        return scan
-    _scan_buffer(memoryview(buf), scan, on_message)
-    return scan
+        for record in StreamReader(data, skip_magic=True, record_size_limit=size).records:
+            records.append(record)
+            end = data.tell()
+    except EndOfFile:
+        if end == size:
+            return records
+    except _UNREADABLE as err:
+        raise _Damaged(f'{_what(err)} at byte {end} of the chunk data') from err
+    raise _Damaged(f'incomplete record at byte {end} of the chunk data')
+
+
+def _record_events(record: McapRecord) -> list[tuple[str, Any]]:
+    if isinstance(record, Schema):
+        record.data.decode('utf-8')
+        return [('schema', record)]
+    if isinstance(record, Channel):
+        return [('channel', record)]
+    if isinstance(record, Message):
+        return [('message', (record.channel_id, record.log_time, record.data))]
+    if isinstance(record, Metadata):
+        if record.name == 'rosbag2' and 'serialized_metadata' in record.metadata:
+            return [('metadata', record.metadata['serialized_metadata'])]
+        return []
+    if isinstance(record, Chunk):
+        return [event for inner in _chunk_records(record) for event in _record_events(inner)]
+    return []  # index, statistics, summary records: rebuilt, not needed
+
+
+def _check_events(scan: _McapScan, events: list[tuple[str, Any]]) -> None:
+    schemas, channels = set(scan.schemas), set(scan.channels)
+    for kind, value in events:
+        if kind == 'schema':
+            schemas.add(value.id)
+        elif kind == 'channel':
+            if value.schema_id and value.schema_id not in schemas:
+                raise _Damaged(f'channel {value.id} refers to unknown schema {value.schema_id}')
+            channels.add(value.id)
+        elif kind == 'message' and value[0] not in channels:
+            raise _Damaged(f'message on unknown channel {value[0]}')
 
 
 def _commit(scan: _McapScan, events: list[tuple[str, Any]],
             on_message: MessageSink | None) -> None:
     for kind, value in events:
         if kind == 'schema':
-            scan.schemas[value[0]] = value[1]
+            scan.schemas[value.id] = value
         elif kind == 'channel':
-            scan.channels[value[0]] = value[1]
+            scan.channels[value.id] = value
         elif kind == 'message':
             cid, t, data = value
             scan.counts[cid] = scan.counts.get(cid, 0) + 1
@@ -1470,102 +1401,105 @@ def _commit(scan: _McapScan, events: list[tuple[str, Any]],
             scan.serialized_metadata = value
 
 
-def _record_events(op: int, body: Any, scan: _McapScan) -> list[tuple[str, Any]]:
-    if op == 0x03:
-        return [('schema', _parse_schema(body))]
-    if op == 0x04:
-        cid, channel = _parse_channel(body)
-        return [('channel', (cid, channel))]
-    if op == 0x05:
-        cid, t, data = _parse_message(body)
-        return [('message', (cid, t, data))]
-    if op == 0x0C:
-        c = _Cursor(body)
-        name = c.string()
-        meta = c.string_map()
-        if name == 'rosbag2' and 'serialized_metadata' in meta:
-            return [('metadata', meta['serialized_metadata'])]
-        return []
-    if op == 0x06:
-        c = _Cursor(body)
-        c.u64()  # message start time
-        c.u64()  # message end time
-        usize = c.u64()
-        crc = c.u32()
-        compression = c.string()
-        raw = _decompress(compression, c.take(c.u64()))
-        if len(raw) != usize:
-            raise _Damaged(f'chunk holds {len(raw)} bytes, its header says {usize}')
-        if crc and zlib.crc32(raw) != crc:
-            raise _Damaged('chunk CRC mismatch')
-        events: list[tuple[str, Any]] = []
-        for _, inner_op, _, inner in _iter_records(raw, 0, ' of the chunk data'):
-            if inner_op == 0x06:
-                raise _Damaged('nested chunk')
-            events.extend(_record_events(inner_op, inner, scan))
-        return events
-    return []  # index, statistics, summary records: rebuilt, not needed
+def _what(err: BaseException) -> str:
+    return str(err) if isinstance(err, _Damaged) else f'{type(err).__name__}: {err}'
 
 
-def _check_events(scan: _McapScan, events: list[tuple[str, Any]]) -> None:
-    schemas, channels = set(scan.schemas), set(scan.channels)
-    for kind, value in events:
-        if kind == 'schema':
-            schemas.add(value[0])
-        elif kind == 'channel':
-            if value[1].schema_id and value[1].schema_id not in schemas:
-                raise _Damaged(f'channel {value[0]} refers to unknown schema '
-                               f'{value[1].schema_id}')
-            channels.add(value[0])
-        elif kind == 'message' and value[0] not in channels:
-            raise _Damaged(f'message on unknown channel {value[0]}')
+def _scan_mcap(path: Path, on_message: MessageSink | None = None) -> _McapScan:
+    """Scan an MCAP file with mcap's sequential reader, keeping every complete record.
 
-
-def _scan_buffer(buf: memoryview, scan: _McapScan, on_message: MessageSink | None) -> None:
-    """Keep every complete, consistent record of ``buf``.
-
-    A record whose frame (opcode, length) is intact but whose content is
-    inconsistent (e.g. a damaged chunk) is skipped and the scan goes on; an
-    incomplete frame ends the scan (nothing after it can be delimited).
+    Never raises on bad content. A chunk is kept only when it is complete and
+    consistent (all-or-nothing); a record that the reader delimits but whose
+    content is inconsistent is skipped and the scan goes on; the first record
+    the reader cannot read (cut, or a damaged length) ends the scan.
+    ``on_message(channel_id, log_time_ns, data)`` receives the kept messages
+    in file order.
     """
-    if bytes(buf[:8]) != _MCAP_MAGIC:
-        scan.problems.append('no MCAP magic at the start: not an MCAP file')
-        scan.dropped_bytes = len(buf)
+    scan = _McapScan(path)
+    try:
+        with path.open('rb') as fh:
+            scan.size = os.fstat(fh.fileno()).st_size
+            _scan_file(fh, scan, on_message)
+    except OSError as err:
+        scan.problems.append(f'unreadable: {err}')
+    return scan
+
+
+def _frame_end(fh: Any, start: int, size: int) -> tuple[str, int | None]:
+    """Return the kind of the record framed at ``start`` and its end (None: past the file)."""
+    fh.seek(start)
+    frame = ReadDataStream(fh)
+    try:
+        opcode = frame.read1()
+        end = start + 9 + frame.read8()
+    except _UNREADABLE:
+        return 'record', None
+    try:
+        kind = f'{Opcode(opcode).name.lower().replace("_", " ")} record'
+    except ValueError:
+        kind = f'record of opcode {opcode:#x}'
+    return kind, (end if end <= size else None)
+
+
+def _scan_file(fh: Any, scan: _McapScan, on_message: MessageSink | None) -> None:
+    try:
+        read_magic(ReadDataStream(fh))
+    except _UNREADABLE:
+        scan.problems.append(f'{scan.size} bytes and no MCAP magic at the start: not an MCAP '
+                             f'file (or killed before any flush)')
+        scan.dropped_bytes = scan.size
         return
-    scan.good_bytes = 8
-    records = _iter_records(buf, 8)
-    while True:
+    scan.good_bytes = start = MAGIC_SIZE
+    record = None
+    while True:  # one reader per stretch of readable records
+        reader = StreamReader(fh, skip_magic=True, emit_chunks=True,
+                              record_size_limit=scan.size)
         try:
-            item = next(records, None)
-        except _Damaged as err:
-            scan.problems.append(str(err))
-            scan.dropped_bytes += len(buf) - scan.good_bytes
-            return
-        if item is None:
+            for record in reader.records:  # up to the footer and the end magic after it
+                end = fh.tell()
+                _keep(scan, record, start, end, on_message)
+                scan.good_bytes = start = end
             break
-        pos, op, end, body = item
-        try:
-            events = _record_events(op, body, scan)
-            _check_events(scan, events)
-        except Exception as err:  # noqa: BLE001 - any inconsistency drops the record
-            what = str(err) if isinstance(err, _Damaged) else f'{type(err).__name__}: {err}'
-            name = _OP_NAMES.get(op, f'opcode {op:#x}')
-            scan.problems.append(f'{name} record at byte {pos} ({end - pos} bytes) skipped: '
-                                 f'{what}')
-            scan.dropped_bytes += end - pos
-            scan.good_bytes = end
-            continue
-        _commit(scan, events, on_message)
-        scan.good_bytes = end
-        if op == 0x02:  # footer: the magic must follow and end the file
-            if bytes(buf[end:end + 8]) == _MCAP_MAGIC and end + 8 == len(buf):
-                scan.complete = not scan.problems
-                scan.good_bytes = len(buf)
-            else:
-                scan.problems.append(f'footer at byte {pos} not followed by the end magic')
-                scan.dropped_bytes += len(buf) - end
-            return
-    scan.problems.append('no summary or footer: the writer did not finish the file (killed?)')
+        except _UNREADABLE as err:
+            kind, end = ('footer', None) if isinstance(record, Footer) else \
+                _frame_end(fh, start, scan.size)
+            if end is None:
+                scan.dropped_bytes += scan.size - start
+                scan.problems.append(_end_problem(start, scan.size, kind))
+                return
+            scan.problems.append(f'{kind} at byte {start} ({end - start} bytes) skipped: '
+                                 f'{_what(err)}')
+            scan.dropped_bytes += end - start
+            fh.seek(end)
+            scan.good_bytes = start = end
+    if fh.tell() != scan.size:
+        scan.problems.append(f'{scan.size - fh.tell()} bytes after the end magic')
+        scan.dropped_bytes += scan.size - fh.tell()
+    scan.complete = not scan.problems
+    scan.good_bytes = scan.size if scan.complete else scan.good_bytes
+
+
+def _end_problem(start: int, size: int, kind: str) -> str:
+    if kind == 'footer':
+        return f'footer not followed by the end magic at byte {start}'
+    if start == size:
+        return 'no summary or footer: the writer did not finish the file (killed?)'
+    return f'incomplete {kind} at byte {start}: the file ends {size - start} bytes into it'
+
+
+def _keep(scan: _McapScan, record: McapRecord, start: int, end: int,
+          on_message: MessageSink | None) -> None:
+    """Commit the content of one read record, or skip it (noted) if it is inconsistent."""
+    try:
+        events = _record_events(record)
+        _check_events(scan, events)
+    except Exception as err:  # noqa: BLE001 - any inconsistency drops the record
+        name = re.sub(r'(?<!^)(?=[A-Z])', ' ', type(record).__name__).lower()
+        scan.problems.append(f'{name} record at byte {start} ({end - start} bytes) skipped: '
+                             f'{_what(err)}')
+        scan.dropped_bytes += end - start
+        return
+    _commit(scan, events, on_message)
 
 
 def _type_hash(msgtype: str, msgdef: str) -> str:
@@ -1582,7 +1516,7 @@ def _type_hash(msgtype: str, msgdef: str) -> str:
         return ''
 
 
-def _channel_qos(channel: _Channel) -> list[Qos]:
+def _channel_qos(channel: Channel) -> list[Qos]:
     try:
         return parse_qos(channel.metadata.get('offered_qos_profiles', '') or [])
     except Exception:  # noqa: BLE001 - unreadable QoS: play falls back to defaults
@@ -1604,8 +1538,9 @@ def _scan_topics(scan: _McapScan) -> dict[int, _Topic]:
         schema = scan.schemas.get(ch.schema_id)
         if schema is None:
             continue  # schemaless channel: cannot be described in rosbag2 metadata
-        out[cid] = _Topic(ch.topic, schema.name, ch.encoding, tuple(_channel_qos(ch)),
-                          schema.data, _type_hash(schema.name, schema.data))
+        msgdef = schema.data.decode('utf-8')
+        out[cid] = _Topic(ch.topic, schema.name, ch.message_encoding, tuple(_channel_qos(ch)),
+                          msgdef, _type_hash(schema.name, msgdef))
     return out
 
 
