@@ -47,7 +47,7 @@ setup(
         'console_scripts': [
             'conceptual = hdrrt_ros.tools.conceptual:main',
             'mocap_report = hdrrt_ros.tools.mocap_report:main',
-            'hdrrt_bag = hdrrt_ros.io.bags:main',
+            'hdrrt_bag = hdrrt_ros.io.bags.cli:main',
             'bvh2bag = hdrrt_ros.tools.bvh2bag:main',
             'map_bag = hdrrt_ros.tools.map_bag:main',
             'mapping_report = hdrrt_ros.tools.mapping_report:main',

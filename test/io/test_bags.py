@@ -66,7 +66,7 @@ def _metadata(path):
 
 def _mcap_decoded(path):
     """Decode every message with the mcap package's reader and the Jazzy typestore."""
-    store = bags._typestore()
+    store = bags.typestore()
     out = {}
     with open(Path(path) / f'{Path(path).name}.mcap', 'rb') as fh:
         reader = make_reader(fh)
@@ -160,7 +160,7 @@ def test_metadata_yaml_has_the_fields_ros2_bag_expects(demo_bag):
         assert topics[name]['message_count'] == t_ns.size
         assert meta['type'] == msgtype
         assert meta['serialization_format'] == 'cdr'
-        assert meta['type_description_hash'] == bags._typestore().hash_rihs01(msgtype)
+        assert meta['type_description_hash'] == bags.typestore().hash_rihs01(msgtype)
         [qos] = meta['offered_qos_profiles']  # Jazzy (v9): a list of profiles, names in text
         assert (qos['reliability'], qos['durability'], qos['history'], qos['depth']) == \
             ('reliable', 'volatile', 'keep_last', 10)
@@ -181,7 +181,7 @@ def test_type_hashes_match_the_installed_jazzy_interfaces():
             continue
         hashes = json.loads(desc.read_text())['type_hashes']
         expected = next(h['hash_string'] for h in hashes if h['type_name'] == msgtype)
-        assert bags._typestore().hash_rihs01(msgtype) == expected
+        assert bags.typestore().hash_rihs01(msgtype) == expected
         checked += 1
     if not checked:
         pytest.skip('no Jazzy interface descriptions (share/*/msg/*.json) installed')
@@ -575,7 +575,7 @@ def test_damaged_chunk_is_skipped_and_later_chunks_recovered(tmp_path):
 
 def test_reindex_recovers_zstd_compressed_chunks(tmp_path):
     from rosbags.rosbag2 import CompressionFormat, CompressionMode, StoragePlugin, Writer
-    store = bags._typestore()
+    store = bags.typestore()
     path = tmp_path / 'zstd'
     writer = Writer(path, version=9, storage_plugin=StoragePlugin.MCAP)
     writer.set_compression(CompressionMode.STORAGE, CompressionFormat.ZSTD)
