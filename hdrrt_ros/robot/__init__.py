@@ -4,6 +4,7 @@ Rooms of this layer (it imports :mod:`hdrrt_ros.core` and :mod:`hdrrt_ros.io`,
 never ROS):
 
 - :mod:`~hdrrt_ros.robot.description`: ``config/robot/dual_ur5.yaml``, shapes, rotations;
+- :mod:`~hdrrt_ros.robot.urdf`: the URDF generated from the description;
 - :mod:`~hdrrt_ros.robot.model`: :class:`~hdrrt_ros.robot.model.DualArmRobot` (pinocchio + coal);
 - :mod:`~hdrrt_ros.robot.scene`: the collision scene that feeds the field of [1]
   (:class:`~hdrrt_ros.robot.scene.DualArmScene`, the assembly task);

@@ -621,6 +621,12 @@ def test_command_line(demo_bag, tmp_path, capsys):
     assert 'error: ' in capsys.readouterr().err
 
 
+def test_help_names_the_command(capsys):
+    with pytest.raises(SystemExit):
+        bags.main(['--help'])
+    assert capsys.readouterr().out.startswith('usage: hdrrt_bag ')
+
+
 def test_io_layer_imports_without_rclpy():
     code = ("import sys, hdrrt_ros.io, hdrrt_ros.io.bags; "
             "assert 'rclpy' not in sys.modules, 'rclpy loaded'")

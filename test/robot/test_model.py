@@ -14,7 +14,8 @@ import pytest
 from hdrrt_ros.robot.description import (ARM_JOINTS, matrix_to_rpy, mount_rotation,
                                          RobotDescription, RobotDescriptionError, rpy_to_matrix)
 from hdrrt_ros.robot.model import DualArmRobot
-from hdrrt_ros.tools.urdf_gen import generate_urdf, main as urdf_gen_main
+from hdrrt_ros.robot.urdf import generate_urdf
+from hdrrt_ros.tools.urdf_gen import main as urdf_gen_main
 
 ROOT = Path(__file__).resolve().parents[2]
 URDF = ROOT / 'urdf' / 'dual_ur5.urdf'
