@@ -32,6 +32,29 @@
       <geometry><sphere radius="0.11"/></geometry>
       <material name="torso_grey"/>
     </visual>
+    <collision name="torso">
+      <origin xyz="0 0 0.23" rpy="0 0 0"/>
+      <geometry><box size="0.24 0.22 0.46"/></geometry>
+    </collision>
+    <collision name="neck">
+      <origin xyz="0 0 0.58" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.23999999999999994"/></geometry>
+    </collision>
+    <collision name="neck_end_a">
+      <origin xyz="0 0 0.45999999999999996" rpy="0 0 0"/>
+      <geometry><sphere radius="0.05"/></geometry>
+    </collision>
+    <collision name="neck_end_b">
+      <origin xyz="0 0 0.7" rpy="0 0 0"/>
+      <geometry><sphere radius="0.05"/></geometry>
+    </collision>
+    <collision name="head">
+      <origin xyz="0 0 0.8" rpy="0 0 0"/>
+      <geometry><sphere radius="0.11"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="neck"/>
+    </collision_checking>
     <visual>
       <origin xyz="0 0.195 0.55" rpy="-1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.03" length="0.15000000000000002"/></geometry>
@@ -64,6 +87,21 @@
       <geometry><sphere radius="0.075"/></geometry>
       <material name="ur_blue"/>
     </visual>
+    <collision name="left_base">
+      <origin xyz="0 0 0.02" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.075" length="0.04"/></geometry>
+    </collision>
+    <collision name="left_base_end_a">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.075"/></geometry>
+    </collision>
+    <collision name="left_base_end_b">
+      <origin xyz="0 0 0.04" rpy="0 0 0"/>
+      <geometry><sphere radius="0.075"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="left_base"/>
+    </collision_checking>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="4"/>
@@ -86,6 +124,21 @@
       <geometry><sphere radius="0.06"/></geometry>
       <material name="ur_blue"/>
     </visual>
+    <collision name="left_shoulder">
+      <origin xyz="0 0.0675 0" rpy="-1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.135"/></geometry>
+    </collision>
+    <collision name="left_shoulder_end_a">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.06"/></geometry>
+    </collision>
+    <collision name="left_shoulder_end_b">
+      <origin xyz="0 0.135 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.06"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="left_shoulder"/>
+    </collision_checking>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3.7"/>
@@ -108,6 +161,21 @@
       <geometry><sphere radius="0.055"/></geometry>
       <material name="ur_grey"/>
     </visual>
+    <collision name="left_upper_arm">
+      <origin xyz="0 0 0.2125" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.055" length="0.425"/></geometry>
+    </collision>
+    <collision name="left_upper_arm_end_a">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.055"/></geometry>
+    </collision>
+    <collision name="left_upper_arm_end_b">
+      <origin xyz="0 0 0.425" rpy="0 0 0"/>
+      <geometry><sphere radius="0.055"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="left_upper_arm"/>
+    </collision_checking>
     <inertial>
       <origin xyz="0 0 0.28" rpy="0 0 0"/>
       <mass value="8.393"/>
@@ -130,6 +198,21 @@
       <geometry><sphere radius="0.045"/></geometry>
       <material name="ur_grey"/>
     </visual>
+    <collision name="left_forearm">
+      <origin xyz="0 0.01 0.196125" rpy="0.05094377366112413 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.39275954794250384"/></geometry>
+    </collision>
+    <collision name="left_forearm_end_a">
+      <origin xyz="0 0.02 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.045"/></geometry>
+    </collision>
+    <collision name="left_forearm_end_b">
+      <origin xyz="0 0 0.39225" rpy="0 0 0"/>
+      <geometry><sphere radius="0.045"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="left_forearm"/>
+    </collision_checking>
     <inertial>
       <origin xyz="0 0 0.25" rpy="0 0 0"/>
       <mass value="2.275"/>
@@ -152,6 +235,21 @@
       <geometry><sphere radius="0.04"/></geometry>
       <material name="ur_blue"/>
     </visual>
+    <collision name="left_wrist_1">
+      <origin xyz="0 0.0465 0" rpy="-1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.093"/></geometry>
+    </collision>
+    <collision name="left_wrist_1_end_a">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
+    <collision name="left_wrist_1_end_b">
+      <origin xyz="0 0.093 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="left_wrist_1"/>
+    </collision_checking>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="1.219"/>
@@ -174,6 +272,21 @@
       <geometry><sphere radius="0.04"/></geometry>
       <material name="ur_grey"/>
     </visual>
+    <collision name="left_wrist_2">
+      <origin xyz="0 0 0.047325" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.09465"/></geometry>
+    </collision>
+    <collision name="left_wrist_2_end_a">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
+    <collision name="left_wrist_2_end_b">
+      <origin xyz="0 0 0.09465" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="left_wrist_2"/>
+    </collision_checking>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="1.219"/>
@@ -196,6 +309,21 @@
       <geometry><sphere radius="0.04"/></geometry>
       <material name="ur_blue"/>
     </visual>
+    <collision name="left_wrist_3">
+      <origin xyz="0 0.03 0" rpy="-1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.06"/></geometry>
+    </collision>
+    <collision name="left_wrist_3_end_a">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
+    <collision name="left_wrist_3_end_b">
+      <origin xyz="0 0.06 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="left_wrist_3"/>
+    </collision_checking>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.1879"/>
@@ -218,6 +346,21 @@
       <geometry><sphere radius="0.05"/></geometry>
       <material name="hand_black"/>
     </visual>
+    <collision name="left_hand">
+      <origin xyz="0 0 0.08" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.07999999999999999"/></geometry>
+    </collision>
+    <collision name="left_hand_end_a">
+      <origin xyz="0 0 0.04000000000000001" rpy="0 0 0"/>
+      <geometry><sphere radius="0.05"/></geometry>
+    </collision>
+    <collision name="left_hand_end_b">
+      <origin xyz="0 0 0.12" rpy="0 0 0"/>
+      <geometry><sphere radius="0.05"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="left_hand"/>
+    </collision_checking>
   </link>
   <joint name="left_shoulder_pan_joint" type="revolute">
     <parent link="left_base_link"/>
@@ -293,6 +436,21 @@
       <geometry><sphere radius="0.075"/></geometry>
       <material name="ur_blue"/>
     </visual>
+    <collision name="right_base">
+      <origin xyz="0 0 0.02" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.075" length="0.04"/></geometry>
+    </collision>
+    <collision name="right_base_end_a">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.075"/></geometry>
+    </collision>
+    <collision name="right_base_end_b">
+      <origin xyz="0 0 0.04" rpy="0 0 0"/>
+      <geometry><sphere radius="0.075"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="right_base"/>
+    </collision_checking>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="4"/>
@@ -315,6 +473,21 @@
       <geometry><sphere radius="0.06"/></geometry>
       <material name="ur_blue"/>
     </visual>
+    <collision name="right_shoulder">
+      <origin xyz="0 0.0675 0" rpy="-1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.135"/></geometry>
+    </collision>
+    <collision name="right_shoulder_end_a">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.06"/></geometry>
+    </collision>
+    <collision name="right_shoulder_end_b">
+      <origin xyz="0 0.135 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.06"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="right_shoulder"/>
+    </collision_checking>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="3.7"/>
@@ -337,6 +510,21 @@
       <geometry><sphere radius="0.055"/></geometry>
       <material name="ur_grey"/>
     </visual>
+    <collision name="right_upper_arm">
+      <origin xyz="0 0 0.2125" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.055" length="0.425"/></geometry>
+    </collision>
+    <collision name="right_upper_arm_end_a">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.055"/></geometry>
+    </collision>
+    <collision name="right_upper_arm_end_b">
+      <origin xyz="0 0 0.425" rpy="0 0 0"/>
+      <geometry><sphere radius="0.055"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="right_upper_arm"/>
+    </collision_checking>
     <inertial>
       <origin xyz="0 0 0.28" rpy="0 0 0"/>
       <mass value="8.393"/>
@@ -359,6 +547,21 @@
       <geometry><sphere radius="0.045"/></geometry>
       <material name="ur_grey"/>
     </visual>
+    <collision name="right_forearm">
+      <origin xyz="0 0.01 0.196125" rpy="0.05094377366112413 0 0"/>
+      <geometry><cylinder radius="0.045" length="0.39275954794250384"/></geometry>
+    </collision>
+    <collision name="right_forearm_end_a">
+      <origin xyz="0 0.02 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.045"/></geometry>
+    </collision>
+    <collision name="right_forearm_end_b">
+      <origin xyz="0 0 0.39225" rpy="0 0 0"/>
+      <geometry><sphere radius="0.045"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="right_forearm"/>
+    </collision_checking>
     <inertial>
       <origin xyz="0 0 0.25" rpy="0 0 0"/>
       <mass value="2.275"/>
@@ -381,6 +584,21 @@
       <geometry><sphere radius="0.04"/></geometry>
       <material name="ur_blue"/>
     </visual>
+    <collision name="right_wrist_1">
+      <origin xyz="0 0.0465 0" rpy="-1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.093"/></geometry>
+    </collision>
+    <collision name="right_wrist_1_end_a">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
+    <collision name="right_wrist_1_end_b">
+      <origin xyz="0 0.093 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="right_wrist_1"/>
+    </collision_checking>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="1.219"/>
@@ -403,6 +621,21 @@
       <geometry><sphere radius="0.04"/></geometry>
       <material name="ur_grey"/>
     </visual>
+    <collision name="right_wrist_2">
+      <origin xyz="0 0 0.047325" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.09465"/></geometry>
+    </collision>
+    <collision name="right_wrist_2_end_a">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
+    <collision name="right_wrist_2_end_b">
+      <origin xyz="0 0 0.09465" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="right_wrist_2"/>
+    </collision_checking>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="1.219"/>
@@ -425,6 +658,21 @@
       <geometry><sphere radius="0.04"/></geometry>
       <material name="ur_blue"/>
     </visual>
+    <collision name="right_wrist_3">
+      <origin xyz="0 0.03 0" rpy="-1.5707963267948966 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.06"/></geometry>
+    </collision>
+    <collision name="right_wrist_3_end_a">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
+    <collision name="right_wrist_3_end_b">
+      <origin xyz="0 0.06 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="right_wrist_3"/>
+    </collision_checking>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0.1879"/>
@@ -447,6 +695,21 @@
       <geometry><sphere radius="0.05"/></geometry>
       <material name="hand_black"/>
     </visual>
+    <collision name="right_hand">
+      <origin xyz="0 0 0.08" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.05" length="0.07999999999999999"/></geometry>
+    </collision>
+    <collision name="right_hand_end_a">
+      <origin xyz="0 0 0.04000000000000001" rpy="0 0 0"/>
+      <geometry><sphere radius="0.05"/></geometry>
+    </collision>
+    <collision name="right_hand_end_b">
+      <origin xyz="0 0 0.12" rpy="0 0 0"/>
+      <geometry><sphere radius="0.05"/></geometry>
+    </collision>
+    <collision_checking>
+      <capsule name="right_hand"/>
+    </collision_checking>
   </link>
   <joint name="right_shoulder_pan_joint" type="revolute">
     <parent link="right_base_link"/>

@@ -3,12 +3,17 @@
 The YAML is the single source of the dual-UR5 robot of [1] (Fig. 1): UR5
 numbers, limits, shoulder mounts and the collision primitives.
 :func:`generate_urdf` writes the kinematics, the position/velocity/effort
-limits, the UR5 inertials and simple visuals (cylinders, spheres, boxes) that
-draw exactly the collision capsules, so that RViz shows what the planner
-checks. Only standard URDF elements are used (robot_state_publisher,
-check_urdf, pinocchio). Acceleration limits cannot be expressed in URDF: they
-stay in the YAML. The command ``urdf_gen`` (:mod:`hdrrt_ros.tools.urdf_gen`)
-writes or checks ``urdf/dual_ur5.urdf``.
+limits, the UR5 inertials, simple visuals (cylinders, spheres, boxes) that
+draw exactly the collision capsules, and ``<collision>`` elements that are the
+planner's collision model (:class:`~hdrrt_ros.robot.model.DualArmRobot`): the
+same primitives in the same links and placements. URDF has no capsule: a
+capsule is a cylinder that pinocchio reads as a capsule (listed under the
+link's ``<collision_checking>``, an element other readers ignore) plus a
+sphere at each end, so cylinder ∪ spheres is the capsule for MoveIt and RViz
+too. Objects held in the hands are not in the URDF: they belong to the task
+scene and are attached to the tool frames (docs/urdf.md). Acceleration limits
+cannot be expressed in URDF: they stay in the YAML. The command ``urdf_gen``
+(:mod:`hdrrt_ros.tools.urdf_gen`) writes or checks ``urdf/dual_ur5.urdf``.
 
 References
 ----------
@@ -17,8 +22,9 @@ References
 
 from __future__ import annotations
 
+import functools
 import math
-from typing import Sequence
+from typing import Callable, Sequence
 
 import numpy as np
 
@@ -78,6 +84,63 @@ def _visuals(shape: ShapeSpec, material: str, indent: str) -> list[str]:
     return out
 
 
+def _collisions(shape: ShapeSpec, indent: str) -> tuple[list[str], list[str]]:
+    """Return the URDF <collision> elements of a shape and the capsule names among them.
+
+    A capsule is a ``<cylinder>`` named after the shape, which pinocchio reads
+    as a coal capsule when the link lists it under ``<collision_checking>``,
+    plus a sphere at each end (``<name>_end_a``, ``<name>_end_b``): their
+    union is the capsule for a URDF reader that ignores that element (MoveIt,
+    RViz); for pinocchio the spheres lie inside the capsule and change no
+    distance.
+    """
+    t = shape.placement
+    xyz, rpy = t[:3, 3], matrix_to_rpy(t[:3, :3])
+    out: list[str] = []
+
+    def collision(name: str, origin: str, geometry: str) -> None:
+        out.extend([f'{indent}<collision name="{name}">', f'{indent}  {origin}',
+                    f'{indent}  <geometry>{geometry}</geometry>', f'{indent}</collision>'])
+
+    s = shape.size
+    if shape.kind == 'sphere' or (shape.kind == 'capsule' and s[1] == 0):
+        collision(shape.name, _origin(xyz), f'<sphere radius="{_fmt(s[0])}"/>')
+        return out, []
+    if shape.kind == 'box':
+        collision(shape.name, _origin(xyz, rpy), f'<box size="{_vec(s)}"/>')
+        return out, []
+    if shape.kind == 'cylinder':
+        collision(shape.name, _origin(xyz, rpy),
+                  f'<cylinder radius="{_fmt(s[0])}" length="{_fmt(s[1])}"/>')
+        return out, []
+    if shape.kind == 'capsule':
+        a, b, r = shape.segment()
+        collision(shape.name, _origin(xyz, rpy),
+                  f'<cylinder radius="{_fmt(r)}" length="{_fmt(s[1])}"/>')
+        for suffix, end in (('a', a), ('b', b)):
+            collision(f'{shape.name}_end_{suffix}', _origin(end), f'<sphere radius="{_fmt(r)}"/>')
+        return out, [shape.name]
+    raise RobotDescriptionError(f'shape {shape.name!r}: a {shape.kind} has no URDF collision')
+
+
+def _shape_elements(shapes: Sequence[ShapeSpec], material: Callable[[ShapeSpec], str],
+                    indent: str) -> list[str]:
+    """Return the visuals and the collision elements of one link's shapes."""
+    lines: list[str] = []
+    capsules: list[str] = []
+    for s in shapes:
+        lines += _visuals(s, material(s), indent)
+    for s in shapes:
+        elements, names = _collisions(s, indent)
+        lines += elements
+        capsules += names
+    if capsules:
+        lines.append(f'{indent}<collision_checking>')
+        lines += [f'{indent}  <capsule name="{name}"/>' for name in capsules]
+        lines.append(f'{indent}</collision_checking>')
+    return lines
+
+
 def _inertial(node: dict | None, indent: str) -> list[str]:
     if not node:
         return []
@@ -107,6 +170,13 @@ def _arm_joints(d: RobotDescription) -> list[tuple[str, str, str, tuple, tuple, 
     ]
 
 
+def _arm_material(link: str, side: str, shape: ShapeSpec) -> str:
+    if link == 'tool0':
+        return 'hand_black'
+    short = shape.name[len(side) + 1:]
+    return 'ur_blue' if short in ('base', 'shoulder', 'wrist_1', 'wrist_3') else 'ur_grey'
+
+
 def generate_urdf(description: RobotDescription) -> str:
     """Return the URDF text of the dual-UR5 robot described by the YAML.
 
@@ -114,7 +184,10 @@ def generate_urdf(description: RobotDescription) -> str:
     … ``{side}_wrist_3_link``, ``{side}_tool0`` (tool flange, ur_description's
     tool0) and ``{side}_base`` (the UR controller's base frame, base_link
     turned by π about z); joints ``{side}_shoulder_pan_joint`` … and the
-    fixed ``{side}_mount_joint`` (torso → base_link).
+    fixed ``{side}_mount_joint`` (torso → base_link). Collision elements
+    are named after the description's shapes (``left_upper_arm``, ``neck``;
+    a capsule's end spheres ``<name>_end_a``/``<name>_end_b``) and come after
+    the link's visuals, in the description's order.
     """
     d = description
     lim = d.position_limit
@@ -127,8 +200,7 @@ def generate_urdf(description: RobotDescription) -> str:
         lines.append(f'{ind}<material name="{name}"><color rgba="{rgba}"/></material>')
     # torso with the torso/head shapes and a visual-only bracket to each shoulder mount
     lines.append(f'{ind}<link name="torso">')
-    for s in d.torso_shapes:
-        lines += _visuals(s, 'torso_grey', ind * 2)
+    lines += _shape_elements(d.torso_shapes, lambda s: 'torso_grey', ind * 2)
     for side in SIDES:
         mount = d.mount_placement(side)[:3, 3]
         inner = np.array([mount[0], math.copysign(0.12, mount[1]), mount[2]])
@@ -154,11 +226,10 @@ def generate_urdf(description: RobotDescription) -> str:
         links = ['base_link'] + [j[2] for j in _arm_joints(d)] + ['tool0']
         for link in links:
             lines.append(f'{ind}<link name="{side}_{link}">')
-            for s in arm_shapes.get(link, []):
-                material = 'hand_black' if link == 'tool0' else (
-                    'ur_blue' if s.name in ('base', 'shoulder', 'wrist_1', 'wrist_3')
-                    else 'ur_grey')
-                lines += _visuals(s, material, ind * 2)
+            shapes = [s.with_frame(f'{side}_{s.name}', f'{side}_{s.frame}')
+                      for s in arm_shapes.get(link, [])]
+            lines += _shape_elements(shapes, functools.partial(_arm_material, link, side),
+                                     ind * 2)
             lines += _inertial(d.inertial.get(link), ind * 2)
             lines.append(f'{ind}</link>')
         for k, (joint, parent, child, xyz, rpy, axis) in enumerate(_arm_joints(d)):
