@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Measure candidate libraries against our code on the shipped data (docs/dependencies.md).
+r"""Measure candidate libraries against our code on the shipped data (docs/dependencies.md).
 
 The candidates are not dependencies: install them next to the package first::
 
