@@ -57,8 +57,8 @@ print(json.dumps(None))
 def _modules(layer: str) -> list[str]:
     path = PACKAGE / layer
     names = [f'hdrrt_ros.{layer}']
-    names += [f'hdrrt_ros.{layer}.{m.name}'
-              for m in pkgutil.walk_packages([str(path)]) if not m.name.startswith('_')]
+    names += [m.name for m in pkgutil.walk_packages([str(path)], prefix=f'hdrrt_ros.{layer}.')
+              if not m.name.rsplit('.', 1)[-1].startswith('_')]
     return sorted(names)
 
 
