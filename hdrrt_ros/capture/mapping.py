@@ -35,7 +35,11 @@ recorder):
 4. **IK.** :meth:`hdrrt_ros.robot.ur_arm.UrKinematics.solve_trajectory`: the
    closed-form UR5 solutions of ONE branch per arm for every trial
    (demonstrations and free movements alike), each sample taking the
-   2π-equivalent nearest the previous one (joint range ±2π). Samples without
+   2π-equivalent nearest the previous one (joint range ±2π). A joint never
+   jumps by 2π: a motion that would run past a limit starts from the other
+   equivalent of its first sample, and one that cannot fit the range is
+   refused (:class:`~hdrrt_ros.robot.ur_arm.JointLimitError`, naming the
+   sample and the joint). Samples without
    an exact solution are flagged and counted (``reachable``), never silently
    replaced: they hold the previous q (or its damped-least-squares refinement
    with ``unreachable = 'refine'``) and keep their residuals.
@@ -580,7 +584,9 @@ class Mapper:
         """Map one pair of wrist poses, continuing from the previous joint values.
 
         The IK of each arm keeps the branch of :class:`MappingParams` and
-        takes the 2π-equivalent nearest ``q_previous``; an unreachable
+        takes the 2π-equivalent nearest ``q_previous`` (or raises
+        :class:`~hdrrt_ros.robot.ur_arm.JointLimitError` when that one is
+        beyond a joint limit: never a 2π jump); an unreachable
         sample is flagged and gets the previous q (``'hold'``) or its
         refinement (``'refine'``), exactly as in :meth:`map_motion`.
 

@@ -24,7 +24,48 @@ from .ur_kinematics import (_ALPHA, _BRANCH_TABLE, _check_joints, _check_limits,
                             IkSolutions, nearest_equivalent, NotUrLikeError, pose_error, UR5,
                             UrIkParams)
 
-__all__ = ['BranchIk', 'IkTrajectory', 'solve_trajectory', 'UrKinematics']
+__all__ = ['BranchIk', 'IkTrajectory', 'JointLimitError', 'solve_trajectory', 'UrKinematics']
+
+
+class JointLimitError(IkError):
+    """A continuous joint trajectory would leave the joint limits: a 2π jump is refused.
+
+    Attributes
+    ----------
+    sample : int
+        Index of the refused sample.
+    joint : str
+        Name of the joint.
+    """
+
+    def __init__(self, message: str, *, sample: int, joint: str) -> None:
+        super().__init__(message)
+        self.sample = sample
+        self.joint = joint
+
+
+class _LimitWrap(Exception):
+    """Internal: the nearest equivalent of a joint left the limits at one sample."""
+
+    def __init__(self, sample: int, joint: int, previous: float, wrapped: float) -> None:
+        super().__init__(sample, joint)
+        self.sample, self.joint = sample, joint
+        self.previous, self.wrapped = previous, wrapped
+        # the equivalent nearest the previous value (outside the limits)
+        self.continuous = wrapped + _TWO_PI * round((previous - wrapped) / _TWO_PI)
+        self.direction = 1 if self.continuous > wrapped else -1
+
+
+def _check_no_wrap(sample: int, q: np.ndarray, q_prev: np.ndarray) -> None:
+    """Raise :class:`_LimitWrap` if a joint of q is not the equivalent nearest q_prev.
+
+    The nearest 2π-equivalent is never more than π away; a larger step means
+    the limits forced the other one.
+    """
+    step = np.abs(q - q_prev)
+    if np.any(step > math.pi + 1e-9):
+        j = int(np.argmax(step))
+        raise _LimitWrap(sample, j, float(q_prev[j]), float(q[j]))
 
 
 # --------------------------------------------------------------------------------------------
@@ -288,6 +329,13 @@ class UrKinematics:
         with ``switch_branches`` the nearest of all eight instead, and every
         change of branch is counted.
 
+        A joint never jumps by 2π. When the equivalent nearest the previous q
+        lies beyond a joint limit (a wrist turning past +2π), the trajectory
+        is solved again from the other equivalent of its first sample (start
+        2π lower or higher on that joint), so that the whole motion fits in
+        the range; a motion that needs more than the range, or that continues
+        from ``q_seed``, is refused with :class:`JointLimitError`.
+
         Parameters
         ----------
         T_targets : array-like of shape (n_samples, 4, 4)
@@ -307,6 +355,12 @@ class UrKinematics:
         -------
         IkTrajectory
             Joint values, flags, residuals (FK of q against the target) and steps.
+
+        Raises
+        ------
+        JointLimitError
+            Naming the sample and the joint where the continuous motion would
+            leave the joint limits and no start within the limits avoids it.
 
         Notes
         -----
@@ -332,7 +386,52 @@ class UrKinematics:
         Tb = self.tool_to_flange_pose(T_)
         theta_all, valid_all, sing_all = _ik_dh(Tb, self.dh, None, self.params)
         q_all = self.from_dh(theta_all)
+        # The first sample takes the equivalents nearest start_ref (zeros). When the
+        # continuous motion later leaves the limits of joint j, the whole trajectory is
+        # solved again with start_ref[j] moved by 2π away from that limit; a motion
+        # that leaves both ends of a joint's range is refused.
+        start_ref = np.zeros(6)
+        moved: set[tuple[int, int]] = set()
+        while True:
+            try:
+                return self._follow(T_, Tb, q_all, valid_all, sing_all, wanted, seed,
+                                    start_ref, switch_branches, unreachable)
+            except _LimitWrap as wrap:
+                key = (wrap.joint, wrap.direction)
+                if seed is not None or (wrap.joint, -wrap.direction) in moved or key in moved:
+                    raise self._wrap_error(wrap, seed is not None) from None
+                moved.add(key)
+                start_ref = start_ref.copy()
+                start_ref[wrap.joint] -= wrap.direction * _TWO_PI
 
+    def _wrap_error(self, wrap: '_LimitWrap', seeded: bool) -> 'JointLimitError':
+        """Return the error refusing a 2π jump at one sample and joint."""
+        j = wrap.joint
+        name = self.joint_names[j]
+        limit = self.upper[j] if wrap.direction > 0 else self.lower[j]
+        why = ('the trajectory continues from q_seed, so it cannot be moved by 2π'
+               if seeded else 'the motion turns this joint across both ends of its range '
+                              f'[{self.lower[j]:.4f}, {self.upper[j]:.4f}] rad')
+        return JointLimitError(
+            f'sample {wrap.sample}: joint {name} would leave its limit {limit:.4f} rad '
+            f'(continuing from {wrap.previous:.4f} rad, the nearest equivalent is '
+            f'{wrap.continuous:.4f} rad); the equivalent within the limits, {wrap.wrapped:.4f} '
+            f'rad, is a jump of {abs(wrap.wrapped - wrap.previous):.3f} rad, so the sample is '
+            f'refused: {why}', sample=wrap.sample, joint=name)
+
+    def _follow(self, T_: np.ndarray, Tb: np.ndarray, q_all: np.ndarray,
+                valid_all: np.ndarray, sing_all: np.ndarray, wanted: Branch | None,
+                seed: np.ndarray | None, start_ref: np.ndarray, switch_branches: bool,
+                unreachable: str) -> IkTrajectory:
+        """Follow the closed-form solutions sample by sample (:meth:`solve_trajectory`).
+
+        Raises
+        ------
+        _LimitWrap
+            At the first sample whose nearest equivalent leaves the limits, so that the
+            only equivalent within them is a jump of more than π on some joint.
+        """
+        n = T_.shape[0]
         q_out = np.zeros((n, 6))
         labels = np.zeros((n, 3), dtype=int)
         reachable = np.zeros(n, dtype=bool)
@@ -344,11 +443,11 @@ class UrKinematics:
         for k in range(n):
             if q_prev is None:
                 # no reference yet: principal values, followed branch only
-                cand, within = nearest_equivalent(q_all[k, row], np.zeros(6), self.lower,
+                cand, within = nearest_equivalent(q_all[k, row], start_ref, self.lower,
                                                   self.upper)
                 ok = valid_all[k, row] and within
                 if ok and sing_all[k, row]:
-                    cand, ok = self._resolve_singular(Tb[k], row, np.zeros(6))
+                    cand, ok = self._resolve_singular(Tb[k], row, start_ref)
                 if not ok:
                     pending.append(k)
                     continue
@@ -369,6 +468,7 @@ class UrKinematics:
                     if not good:
                         ok[:] = False
                 if np.any(ok):
+                    _check_no_wrap(k, best, q_prev)
                     if row is None:
                         row = best_row
                     q_out[k], labels[k], reachable[k] = best, _BRANCH_TABLE[best_row], True
@@ -536,8 +636,9 @@ class BranchIk:
     numpy batch path costs ~1 ms per pose in array set-up; this one ~30 µs.
 
     :meth:`solve` returns None whenever the batch path would do more than
-    this: the pose is out of reach of the branch or has no equivalent within
-    the limits (``hold``/``refine`` handling), the wrist is singular (θ6
+    this: the pose is out of reach of the branch or its equivalent nearest
+    ``q_previous`` is beyond a limit (``hold``/``refine`` handling, or the
+    :class:`JointLimitError` of a 2π jump), the wrist is singular (θ6
     taken from the reference), or an input is not finite. The caller then
     runs :meth:`UrKinematics.solve_trajectory` on that sample, so the result
     is the same q in every case (a test asserts it on whole trials).
@@ -661,12 +762,10 @@ class BranchIk:
                                                self._upper):
             v = s * ((theta + math.pi) % _TWO_PI - math.pi - o)
             v += _TWO_PI * round((ref - v) / _TWO_PI)
-            if v > high + 1e-12:
-                v -= _TWO_PI * math.ceil((v - high - 1e-12) / _TWO_PI)
-            if v < low - 1e-12:
-                v += _TWO_PI * math.ceil((low - 1e-12 - v) / _TWO_PI)
             if not low - 1e-12 <= v <= high + 1e-12:
-                return None                           # no equivalent within the limits
+                # the nearest equivalent is beyond a limit: the batch path refuses it
+                # (JointLimitError) rather than jump by 2π
+                return None
             q.append(v)
         pos, rot = self._residual(q, Tb)
         return q, pos, rot

@@ -9,7 +9,7 @@ import pinocchio as pin
 import pytest
 from scipy.optimize import brentq
 
-from hdrrt_ros.robot.ur_arm import BranchIk, solve_trajectory, UrKinematics
+from hdrrt_ros.robot.ur_arm import BranchIk, JointLimitError, solve_trajectory, UrKinematics
 from hdrrt_ros.robot.ur_kinematics import (Branch, branch_of, BRANCHES, IkError,
                                            nearest_equivalent, NotUrLikeError, pose_error, UR10,
                                            UR3, UR5, ur5_fk, ur5_ik, ur_fk, ur_ik, ur_jacobian)
@@ -285,6 +285,30 @@ def test_first_sample_without_seed_and_seed_without_branch(rng):
         solve_trajectory(ur5_fk(path), branch=None)
 
 
+def test_wrist_turning_past_two_pi_starts_from_the_other_equivalent(rng):
+    # θ6 turns from 3 rad to 7 rad: from the principal start (3 rad) it would pass +2π;
+    # the trajectory starts from 3 − 2π instead and stays continuous, no 2π jump
+    path = smooth_path(rng, np.array([0.4, -1.1, 1.3, -0.7, 1.2, 0.0]), n=300, amplitude=0.1)
+    path[:, 5] = np.linspace(3.0, 7.0, 300)
+    traj = solve_trajectory(ur5_fk(path), branch=Branch(*branch_of(path[0])))
+    np.testing.assert_allclose(traj.q, path - np.array([0, 0, 0, 0, 0, TWO_PI]), atol=1e-9)
+    assert traj.max_step_rad < 0.1 and traj.n_unreachable == 0
+
+
+def test_a_turn_wider_than_the_joint_range_is_refused_naming_sample_and_joint(rng):
+    path = smooth_path(rng, np.array([0.4, -1.1, 1.3, -0.7, 1.2, 0.0]), n=400, amplitude=0.1)
+    path[:, 5] = np.linspace(-6.0, 7.0, 400)           # 13 rad > the 4π range
+    T = ur5_fk(path)
+    with pytest.raises(JointLimitError, match=r'sample \d+: joint joint_6 would leave') as err:
+        solve_trajectory(T, branch=Branch(*branch_of(path[0])))
+    assert err.value.joint == 'joint_6' and 0 < err.value.sample < 400
+    # continuing from a seed cannot move the start: refused where the limit is crossed
+    path[:, 5] = np.linspace(6.0, 6.6, 400)
+    with pytest.raises(JointLimitError, match='q_seed') as err:
+        solve_trajectory(ur5_fk(path), branch=Branch(*branch_of(path[0])), q_seed=path[0])
+    assert err.value.sample == int(np.argmax(path[:, 5] > TWO_PI))
+
+
 def test_path_touching_the_wrist_singularity_has_no_jump(rng):
     n = 401
     path = smooth_path(rng, np.array([0.4, -1.1, 1.3, -0.7, 0.5, 0.3]), n=n, amplitude=0.2)
@@ -478,7 +502,8 @@ def test_branch_ik_gives_the_trajectory_solution_of_every_branch(rng):
         q0 = kin.ik(pin_pose(model, data, np.array([0.5, -1.4, 1.7, -0.9, 1.1, -0.6]))).q[
             branch.index]
         path = smooth_path(rng, q0, n=60, amplitude=0.3)
-        path[:, 5] += np.linspace(0.0, 7.0, 60)         # θ6 winds past ±π: equivalents matter
+        # θ6 winds past ±π (equivalents matter) and stays within ±2π (|q0| ≤ π)
+        path[:, 5] += np.linspace(-2.5, 2.5, 60)
         T = np.array([pin_pose(model, data, qk) for qk in path])
         traj = kin.solve_trajectory(T, branch=branch, q_seed=path[0])
         fast = BranchIk(kin, branch)
@@ -512,3 +537,8 @@ def test_branch_ik_leaves_every_special_case_to_the_batch_path():
     # no 2π-equivalent within narrow limits
     narrow = BranchIk(UrKinematics(lower=np.full(6, -0.5), upper=np.full(6, 0.5)), branch)
     assert narrow.solve(T[:3, :3].tolist(), T[:3, 3].tolist(), q) is None
+    # the equivalent nearest q_previous is beyond +2π: None, never the 2π-lower one
+    q_wound = [0.3, -1.2, 1.5, -1.0, 1.2, 0.4 + TWO_PI]
+    assert fast.solve(T[:3, :3].tolist(), T[:3, 3].tolist(), q_wound) is None
+    with pytest.raises(JointLimitError, match='sample 0: joint joint_6'):
+        solve_trajectory(T[None], branch=branch, q_seed=q_wound)
