@@ -29,7 +29,7 @@ setup(
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
-    ] + tree('config') + tree('bags') + tree('launch') + tree('urdf'),
+    ] + tree('config') + tree('bags') + tree('data') + tree('launch') + tree('urdf'),
     install_requires=['setuptools'],
     zip_safe=True,
     maintainer='hdrrt_ros maintainers',

@@ -4,7 +4,11 @@ The human demonstrations of [1] (Sec. III-A) are the CMU motion capture files
 shipped in ``data/mocap`` (BVH, MotionBuilder-friendly conversion, 120 Hz).
 
 1. :func:`load_bvh` parses a BVH file (hierarchy, channels, motion) with
-   bounded sizes and errors that name the file and line.
+   bounded sizes and errors that name the file and line; a gzip-compressed
+   file (``.bvh.gz``, as shipped in ``data/mocap``) reads as its content.
+   :func:`bvh_files` lists the trials of a folder, :func:`bvh_name` gives the
+   name of the uncompressed file (``62_01.bvh``), the one that manifests and
+   checksums refer to.
 2. :func:`forward_kinematics` computes the world pose of every joint for all
    frames at once: a joint's rotation channels compose in the order written
    (``Zrotation Yrotation Xrotation`` gives R = R_z R_y R_x, degrees), lengths
@@ -27,25 +31,30 @@ References
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+import gzip
 import math
 from pathlib import Path
 import re
 from types import MappingProxyType
-from typing import Iterable, Mapping
+from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
-from ..core.errors import InvalidParameterError, InvalidProblemError
+from ..core.errors import HdrrtError, InvalidParameterError, InvalidProblemError
+from ..io.resources import find_share_dir
 
-__all__ = ['ARM_JOINTS', 'BVH_UNIT_M', 'BvhJoint', 'BvhMotion', 'BvhPoses', 'forward_kinematics',
-           'load_bvh', 'MAX_BVH_BYTES', 'MAX_BVH_DEPTH', 'MAX_BVH_FRAMES', 'MAX_BVH_JOINTS',
+__all__ = ['ARM_JOINTS', 'BVH_SUFFIXES', 'BVH_UNIT_M', 'bvh_files', 'bvh_name', 'BvhJoint',
+           'BvhMotion', 'BvhPoses', 'default_mocap_dir', 'forward_kinematics', 'load_bvh',
+           'MAX_BVH_BYTES', 'MAX_BVH_DEPTH', 'MAX_BVH_FRAMES', 'MAX_BVH_JOINTS',
            'MocapError', 'SIDES', 'THORAX_FROM_SPINE1', 'THORAX_JOINT']
 
 
 #: Length of one BVH unit of the CMU conversion [m] (SOURCES.md).
 BVH_UNIT_M = 0.0254 / 0.45
-#: Largest BVH file accepted [bytes].
+#: Largest BVH file accepted [bytes] (of the uncompressed content for ``.bvh.gz``).
 MAX_BVH_BYTES = 64 * 1024 * 1024
+#: File names read as BVH: plain and gzip-compressed.
+BVH_SUFFIXES = ('.bvh', '.bvh.gz')
 #: Largest number of motion frames accepted.
 MAX_BVH_FRAMES = 1_000_000
 #: Deepest joint nesting and largest joint count accepted.
@@ -290,13 +299,104 @@ def _header_value(lines: _Lines, label: str) -> tuple[str, int]:
     return tokens[-1], line
 
 
+def default_mocap_dir() -> Path:
+    """Return the shipped motion capture folder ``data/mocap`` (install space, else source tree).
+
+    Raises
+    ------
+    MocapError
+        If neither has it (the message lists the places searched).
+    """
+    try:
+        return find_share_dir('data/mocap')
+    except HdrrtError as err:
+        raise MocapError('data/mocap', f'the shipped motion capture is missing: {err}') from err
+
+
+def bvh_name(path: str | Path) -> str:
+    """Return the name of the uncompressed BVH file: ``62_01.bvh`` for ``…/62_01.bvh.gz``.
+
+    Manifests (``manifest.csv``) and checksums (``SHA256SUMS``) name the
+    uncompressed files; so do the bags made from them.
+    """
+    name = Path(path).name
+    return name[:-3] if name.lower().endswith('.bvh.gz') else name
+
+
+def bvh_files(paths: str | Path | Sequence[str | Path]) -> list[Path]:
+    """Return the BVH files given: files as they are, folders expanded to their trials.
+
+    A folder yields its ``*.bvh`` and ``*.bvh.gz`` files, sorted by
+    :func:`bvh_name`.
+
+    Raises
+    ------
+    MocapError
+        A folder holding both ``X.bvh`` and ``X.bvh.gz`` (which one is the
+        trial is ambiguous), or a path that is neither a folder nor a file.
+    """
+    if isinstance(paths, (str, Path)):
+        paths = [paths]
+    out: list[Path] = []
+    for p in (Path(x) for x in paths):
+        if p.is_dir():
+            found: dict[str, Path] = {}
+            for f in sorted(p.iterdir()):
+                if not (f.is_file() and f.name.lower().endswith(BVH_SUFFIXES)):
+                    continue
+                name = bvh_name(f)
+                if name in found:
+                    raise MocapError(f, f'the folder also holds {found[name].name}: keep one '
+                                        f'of {found[name].name} and {f.name}')
+                found[name] = f
+            out.extend(found[n] for n in sorted(found))
+        elif p.is_file():
+            out.append(p)
+        else:
+            raise MocapError(p, 'no such file or folder')
+    return out
+
+
+def read_bvh_bytes(path: str | Path) -> bytes:
+    """Return the BVH text of a file as bytes, decompressing a ``.bvh.gz`` file.
+
+    Raises
+    ------
+    MocapError
+        A missing or unreadable file, a corrupt gzip stream, or more than
+        :data:`MAX_BVH_BYTES` bytes (of the uncompressed content).
+    """
+    path = Path(path)
+    compressed = path.name.lower().endswith('.gz')
+    try:
+        if compressed:
+            with gzip.open(path, 'rb') as fh:
+                data = fh.read(MAX_BVH_BYTES + 1)
+        else:
+            size = path.stat().st_size
+            if size > MAX_BVH_BYTES:
+                raise MocapError(path, f'file has {size} bytes; at most {MAX_BVH_BYTES} are '
+                                       'accepted')
+            data = path.read_bytes()
+    except (gzip.BadGzipFile, EOFError) as err:
+        raise MocapError(path, f'not a valid gzip file ({err}); expected a gzip-compressed '
+                               'BVH file (.bvh.gz)') from err
+    except OSError as err:
+        raise MocapError(path, f'cannot read the file ({err.strerror or err})') from err
+    if len(data) > MAX_BVH_BYTES:
+        raise MocapError(path, f'the uncompressed content has more than {MAX_BVH_BYTES} '
+                               'bytes; at most that many are accepted')
+    return data
+
+
 def load_bvh(path: str | Path, *, required_joints: Iterable[str] = ()) -> BvhMotion:
     """Parse a BVH file: hierarchy, frame time and the motion of every channel.
 
     Parameters
     ----------
     path : str or Path
-        BVH file, at most :data:`MAX_BVH_BYTES` bytes and :data:`MAX_BVH_FRAMES` frames.
+        BVH file (``.bvh``, or gzip-compressed ``.bvh.gz``), at most
+        :data:`MAX_BVH_BYTES` bytes of BVH text and :data:`MAX_BVH_FRAMES` frames.
     required_joints : iterable of str
         Joints that must be in the hierarchy (e.g. ``ARM_JOINTS``).
 
@@ -308,24 +408,17 @@ def load_bvh(path: str | Path, *, required_joints: Iterable[str] = ()) -> BvhMot
     Raises
     ------
     MocapError
-        Naming the file and line: a missing or oversized file, a malformed
+        Naming the file and line: a missing, oversized or corrupt
+        (not gzip) file, a malformed
         hierarchy, a bad ``Frames:``/``Frame Time:`` header, a motion row with
         the wrong number of values, a truncated motion section, a non-finite
         (NaN, inf) value, or a missing required joint.
     """
     path = Path(path)
     try:
-        size = path.stat().st_size
-    except OSError as err:
-        raise MocapError(path, f'cannot read the file ({err.strerror})') from err
-    if size > MAX_BVH_BYTES:
-        raise MocapError(path, f'file has {size} bytes; at most {MAX_BVH_BYTES} are accepted')
-    try:
-        text = path.read_bytes().decode('utf-8')
+        text = read_bvh_bytes(path).decode('utf-8')
     except UnicodeDecodeError as err:
         raise MocapError(path, f'not a text file (byte {err.start} is not UTF-8)') from err
-    except OSError as err:
-        raise MocapError(path, f'cannot read the file ({err.strerror})') from err
     lines = _Lines(str(path), text.replace('\r', ''))
     joints = _parse_hierarchy(lines)
     n_channels = sum(len(j.channels) for j in joints)

@@ -48,8 +48,8 @@ from scipy.spatial.transform import Rotation
 
 from ..core.errors import InvalidParameterError, InvalidProblemError
 from ..core.params import param, ParamsBase
-from .bvh import (_TRIAL_RE, ARM_JOINTS, BVH_UNIT_M, BvhMotion, forward_kinematics, load_bvh,
-                  MocapError, SIDES, THORAX_FROM_SPINE1, THORAX_JOINT)
+from .bvh import (_TRIAL_RE, ARM_JOINTS, BVH_UNIT_M, bvh_name, BvhMotion, forward_kinematics,
+                  load_bvh, MocapError, SIDES, THORAX_FROM_SPINE1, THORAX_JOINT)
 
 __all__ = ['arm_motion', 'ArmLengths', 'ArmMotion', 'ArmPoses', 'hand_flip_partner',
            'load_arm_motion', 'lowpass', 'lowpass_rotations', 'MocapParams', 'remove_hand_flips']
@@ -357,7 +357,7 @@ def _frozen(a: np.ndarray) -> np.ndarray:
 
 
 def _trial_id(path: str) -> tuple[str, str | None]:
-    stem = Path(path).stem
+    stem = Path(bvh_name(path)).stem
     match = _TRIAL_RE.match(stem)
     if match is None:
         return stem, None

@@ -1,4 +1,4 @@
-"""Files shipped in the package share (config/, urdf/, bags/): one lookup for all.
+"""Files shipped in the package share (config/, urdf/, bags/, data/): one lookup for all.
 
 The install space comes first (``<prefix>/share/hdrrt_ros/…`` for every
 prefix of ``AMENT_PREFIX_PATH``, as ``ros2 run`` sees it), then the source
@@ -12,7 +12,7 @@ from pathlib import Path
 
 from ..core.errors import HdrrtError
 
-__all__ = ['share_file_candidates', 'find_share_file']
+__all__ = ['find_share_dir', 'find_share_file', 'share_file_candidates']
 
 
 def share_file_candidates(relative: str) -> list[Path]:
@@ -38,3 +38,22 @@ def find_share_file(relative: str, error: type[HdrrtError] = HdrrtError) -> Path
         if c.is_file():
             return c
     raise error(f'{relative!r} not found in {[str(c) for c in candidates]}')
+
+
+def find_share_dir(relative: str, error: type[HdrrtError] = HdrrtError) -> Path:
+    """Locate the folder ``relative`` (e.g. ``'data/mocap'``) in the package share.
+
+    Searched like :func:`find_share_file`: the install space of every prefix,
+    then the source tree.
+
+    Raises
+    ------
+    HdrrtError
+        (or the given subclass) if no candidate is a folder; the message
+        lists the places searched.
+    """
+    candidates = share_file_candidates(relative)
+    for c in candidates:
+        if c.is_dir():
+            return c
+    raise error(f'folder {relative!r} not found in {[str(c) for c in candidates]}')

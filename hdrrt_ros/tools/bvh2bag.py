@@ -18,9 +18,13 @@ The subject calibration (shoulder positions, arm lengths) and the source
 Positions are low-passed (zero phase, 6 Hz) before an optional decimation to
 ``--rate`` (default: the native 120 Hz).
 
+BVH files may be gzip-compressed (``.bvh.gz``, as shipped in ``data/mocap``);
+the bag names the uncompressed file and the SHA-256 of its content, as
+``SHA256SUMS`` and ``manifest.csv`` do.
+
 Usage::
 
-    bvh2bag ../shared/data/mocap/*.bvh --out bags/raw
+    bvh2bag [BVH or folder ...] --out bags/raw      # default input: the shipped data/mocap
 """
 
 from __future__ import annotations
@@ -38,7 +42,7 @@ import yaml
 
 from ..core.errors import HdrrtError
 from ..capture.calibration import Calibration
-from ..capture.bvh import SIDES
+from ..capture.bvh import bvh_files, bvh_name, default_mocap_dir, read_bvh_bytes, SIDES
 from ..capture.motion import ArmMotion, load_arm_motion, MocapParams
 from ..io.bags import BagWriter
 
@@ -84,16 +88,21 @@ def _empty_joint_state(bag: BagWriter, t_ns: int):
 
 def write_tracker_bag(bvh: Path, out: Path, rate_hz: float,
                       params: MocapParams | None = None) -> tuple[Path, int]:
-    """Write one raw tracker bag ``out/<trial>`` for a BVH file; return it and its samples."""
+    """Write one raw tracker bag ``out/<trial>`` for a BVH file; return it and its samples.
+
+    ``bvh`` may be gzip-compressed (``.bvh.gz``); its role and description
+    come from the ``manifest.csv`` beside it, if any.
+    """
     motion = load_arm_motion(bvh, params)
+    name = bvh_name(bvh)
     step = max(1, int(round(1.0 / (rate_hz * motion.frame_time))))
     idx = np.arange(0, motion.n_samples, step)
     t_ns = TIME_BASE_NS + np.round(motion.times[idx] * 1e9).astype(np.int64)
-    row = _manifest(bvh.parent).get(bvh.name, {})
+    row = _manifest(bvh.parent).get(name, {})
     custom = {
         'hdrrt_ros/calibration': yaml.safe_dump(calibration_of(motion), sort_keys=False),
         'hdrrt_ros/source': yaml.safe_dump({
-            'file': bvh.name, 'sha256': hashlib.sha256(bvh.read_bytes()).hexdigest(),
+            'file': name, 'sha256': hashlib.sha256(read_bvh_bytes(bvh)).hexdigest(),
             'trial': motion.trial, 'role': row.get('role', 'unknown'),
             'description': row.get('cmu_description', ''),
             'database': 'CMU Graphics Lab Motion Capture Database (mocap.cs.cmu.edu)',
@@ -130,18 +139,23 @@ def write_tracker_bag(bvh: Path, out: Path, rate_hz: float,
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``bvh2bag`` console script."""
     ap = argparse.ArgumentParser(prog='bvh2bag', description=__doc__.split('\n\n')[0])
-    ap.add_argument('bvh', nargs='+', type=Path, help='BVH files (or folders of them)')
+    ap.add_argument('bvh', nargs='*', type=Path,
+                    help='BVH files (.bvh, .bvh.gz) or folders of them (default: the shipped '
+                         'data/mocap)')
     ap.add_argument('--out', type=Path, default=Path('bags/raw'), help='output folder')
     ap.add_argument('--rate', type=float, default=120.0,
                     help='sample rate of the bags [Hz] (the CMU data is 120 Hz; at 60 Hz the '
                          'mapping meets the continuity bar on all but one step)')
     ap.add_argument('--cutoff', type=float, default=6.0, help='low-pass cut-off [Hz]')
     args = ap.parse_args(argv)
-    files = []
-    for p in args.bvh:
-        files.extend(sorted(p.glob('*.bvh')) if p.is_dir() else [p])
+    try:
+        files = bvh_files(args.bvh or [default_mocap_dir()])
+    except HdrrtError as err:
+        print(f'bvh2bag: {err}', file=sys.stderr)
+        return 2
     if not files:
-        print('bvh2bag: no BVH files given', file=sys.stderr)
+        print(f'bvh2bag: no .bvh or .bvh.gz file in {[str(p) for p in args.bvh]}',
+              file=sys.stderr)
         return 2
     try:
         params = MocapParams(cutoff_hz=args.cutoff)

@@ -5,8 +5,8 @@ Usage::
     mapping_report [--data DIR] [--out DIR] [--config YAML] [--demo TRIAL]
                    [--branches] [--no-plot]
 
-Every BVH file of ``--data`` (default: ``../shared/data/mocap`` beside the
-repository) is mapped onto the dual-UR5 robot with the parameters of
+Every BVH file of ``--data`` (default: the shipped ``data/mocap``;
+``.bvh`` and ``.bvh.gz``) is mapped onto the dual-UR5 robot with the parameters of
 ``--config`` (default: the shipped ``config/mapping.yaml``) and a calibration
 measured on the file itself (:meth:`Calibration.from_motion`; the files of
 one CMU subject share one skeleton, hence one calibration). The five bolt and
@@ -45,7 +45,7 @@ from ..capture.mapping import (load_mapping_params, MappedMotion, Mapper, Mappin
                                survey_branches)
 from ..capture.mapping_report import MappingReport
 from ..capture.approach import segment_approach
-from ..capture.bvh import SIDES
+from ..capture.bvh import bvh_files, default_mocap_dir, SIDES
 from ..capture.motion import ArmMotion, load_arm_motion
 from ..robot.model import DualArmRobot
 from .dual_arm_figures import robot_sticks
@@ -54,7 +54,6 @@ __all__ = ['DEMONSTRATIONS', 'main', 'map_all', 'plot_demonstration', 'survey_ta
 
 #: The bolt and screwing trials whose approach phases are our 5 demonstrations.
 DEMONSTRATIONS = ('62_01', '62_02', '62_23', '62_04', '62_05')
-DEFAULT_DATA = Path(__file__).resolve().parents[3] / 'shared' / 'data' / 'mocap'
 _COLUMNS = [
     ('trial', '{}'), ('role', '{}'), ('side', '{}'), ('samples', '{}'), ('within_pct', '{:.2f}'),
     ('misses', '{}'), ('unreachable', '{}'), ('branch_switches', '{}'),
@@ -277,7 +276,8 @@ def plot_demonstration(motion: ArmMotion, whole: MappedMotion, approach: MappedM
 def main(argv: Sequence[str] | None = None) -> int:
     """Print the mapping report; return the exit status (0 also when a bar is not met)."""
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    parser.add_argument('--data', type=Path, default=DEFAULT_DATA, help='BVH directory')
+    parser.add_argument('--data', type=Path, default=None,
+                        help='BVH directory (default: the shipped data/mocap)')
     parser.add_argument('--out', type=Path, default=Path('results/mapping'),
                         help='directory of the markdown, CSV and PNG outputs')
     parser.add_argument('--config', type=Path, default=None,
@@ -287,9 +287,14 @@ def main(argv: Sequence[str] | None = None) -> int:
                         help='also survey the eight IK branches (about 8x the mapping time)')
     parser.add_argument('--no-plot', action='store_true', help='skip the figure')
     args = parser.parse_args(argv)
-    paths = sorted(args.data.glob('*.bvh'))
+    try:
+        args.data = args.data if args.data is not None else default_mocap_dir()
+        paths = bvh_files(args.data)
+    except HdrrtError as err:
+        print(f'mapping_report: {err}', file=sys.stderr)
+        return 2
     if not paths:
-        print(f'mapping_report: no .bvh file in {args.data}', file=sys.stderr)
+        print(f'mapping_report: no .bvh or .bvh.gz file in {args.data}', file=sys.stderr)
         return 2
     try:
         params = load_mapping_params(args.config)

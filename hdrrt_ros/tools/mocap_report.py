@@ -4,8 +4,8 @@ Usage::
 
     mocap_report [--data DIR] [--out DIR] [--no-plot]
 
-For every BVH file of ``--data`` (default: ``../shared/data/mocap`` beside
-the repository) it prints the duration, the hand-frame flips found per side,
+For every BVH file of ``--data`` (default: the shipped ``data/mocap``;
+``.bvh`` and ``.bvh.gz``) it prints the duration, the hand-frame flips found per side,
 the largest frame-to-frame hand rotation after unflipping, the maximum wrist
 speed (filtered and raw), the measured segment lengths and the time taken by
 parsing, forward kinematics and filtering. It then segments the approach
@@ -26,12 +26,12 @@ import numpy as np
 
 from ..core.errors import HdrrtError
 from ..capture.approach import segment_approach
-from ..capture.bvh import forward_kinematics, load_bvh, SIDES
+from ..capture.bvh import (bvh_files, bvh_name, default_mocap_dir, forward_kinematics,
+                           load_bvh, SIDES)
 from ..capture.motion import arm_motion, ArmMotion, MocapParams
 
 #: The bolt and screwing trials whose approach phases are our 5 demonstrations.
 DEMONSTRATIONS = ('62_01', '62_02', '62_23', '62_04', '62_05')
-DEFAULT_DATA = Path(__file__).resolve().parents[3] / 'shared' / 'data' / 'mocap'
 
 
 def _rotation_steps(rotations: np.ndarray) -> np.ndarray:
@@ -127,20 +127,27 @@ def plot_segments(motions: dict[str, ArmMotion], rows: list[dict], out: Path) ->
 def main(argv: Sequence[str] | None = None) -> int:
     """Print the motion capture report; return the exit status."""
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    parser.add_argument('--data', type=Path, default=DEFAULT_DATA, help='BVH directory')
+    parser.add_argument('--data', type=Path, default=None,
+                        help='BVH directory (default: the shipped data/mocap)')
     parser.add_argument('--out', type=Path, default=Path('results/mocap'),
                         help='directory of the PNG')
     parser.add_argument('--no-plot', action='store_true', help='skip the figure')
     args = parser.parse_args(argv)
-    paths = sorted(args.data.glob('*.bvh'))
+    try:
+        args.data = args.data if args.data is not None else default_mocap_dir()
+        paths = bvh_files(args.data)
+    except HdrrtError as err:
+        print(f'mocap_report: {err}', file=sys.stderr)
+        return 2
     if not paths:
-        print(f'mocap_report: no .bvh file in {args.data}', file=sys.stderr)
+        print(f'mocap_report: no .bvh or .bvh.gz file in {args.data}', file=sys.stderr)
         return 2
     params = MocapParams()
     try:
         rows = file_rows(paths, params)
-        motions = {trial: arm_motion(load_bvh(args.data / f'{trial}.bvh'), params)
-                   for trial in DEMONSTRATIONS if (args.data / f'{trial}.bvh').exists()}
+        by_trial = {Path(bvh_name(p)).stem: p for p in paths}
+        motions = {trial: arm_motion(load_bvh(by_trial[trial]), params)
+                   for trial in DEMONSTRATIONS if trial in by_trial}
         segments = approach_rows(motions)
     except HdrrtError as err:
         print(f'mocap_report: {err}', file=sys.stderr)

@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import csv
 from functools import lru_cache
+import gzip
+import hashlib
+import re
 from pathlib import Path
 import time
 
@@ -15,14 +18,13 @@ from scipy.spatial.transform import Rotation
 from hdrrt_ros.capture import bvh as mocap
 from hdrrt_ros.core.errors import HdrrtError, InvalidParameterError
 from hdrrt_ros.capture.approach import ApproachParams, segment_approach
-from hdrrt_ros.capture.bvh import forward_kinematics, load_bvh, MocapError, SIDES
+from hdrrt_ros.capture.bvh import (bvh_files, bvh_name, forward_kinematics, load_bvh,
+                                   MocapError, read_bvh_bytes, SIDES)
 from hdrrt_ros.capture.motion import (arm_motion, hand_flip_partner, load_arm_motion, lowpass,
                                       lowpass_rotations, MocapParams, remove_hand_flips)
 
-DATA = Path(__file__).resolve().parents[3] / 'shared' / 'data' / 'mocap'
-needs_data = pytest.mark.skipif(
-    not (DATA / 'manifest.csv').is_file(),
-    reason=f'CMU motion capture not found at {DATA} (the ../shared directory beside the clone)')
+#: The CMU motion capture shipped with the package (gzip-compressed BVH files).
+DATA = Path(__file__).resolve().parents[2] / 'data' / 'mocap'
 
 DEMONSTRATIONS = ('62_01', '62_02', '62_23', '62_04', '62_05')
 #: (start, end) samples of the approach, as reported by tools/mocap_report.py.
@@ -41,7 +43,7 @@ def _manifest() -> list[dict]:
 
 @lru_cache(maxsize=None)
 def _bvh(trial: str) -> mocap.BvhMotion:
-    return load_bvh(DATA / f'{trial}.bvh')
+    return load_bvh(DATA / f'{trial}.bvh.gz')
 
 
 @lru_cache(maxsize=None)
@@ -116,7 +118,6 @@ def _arm_file(tmp_path: Path, rng: np.random.Generator, n: int = 60) -> Path:
 # Parsing and forward kinematics
 # --------------------------------------------------------------------------------------------
 
-@needs_data
 def test_parse_62_01_hierarchy_and_motion():
     bvh = _bvh('62_01')
     assert len(bvh.joints) == 31 and bvh.n_channels == 96
@@ -170,7 +171,6 @@ def test_position_channels_translate_whatever_their_place(tmp_path, rng):
         'ZXY', motion[:, :3], degrees=True).as_matrix(), atol=1e-12)
 
 
-@needs_data
 def test_segment_lengths_match_the_manifest_over_all_frames():
     rows = _manifest()
     assert len(rows) >= 18  # every file of the manifest is checked
@@ -195,7 +195,6 @@ def test_segment_lengths_match_the_manifest_over_all_frames():
         assert np.abs(length('RightHand', 'RightForeArm') - fore).max() < 1e-5, trial
 
 
-@needs_data
 def test_arm_motion_identifies_the_trial_and_skips_the_t_pose():
     bvh = _bvh('62_01')
     motion = _motion('62_01')
@@ -216,7 +215,6 @@ def test_arm_motion_identifies_the_trial_and_skips_the_t_pose():
         assert motion.raw[side].wrist[0, 2] < -0.3
 
 
-@needs_data
 def test_thorax_frame_is_x_forward_y_left_z_up():
     for row in _manifest():
         motion = _motion(row['trial'], filtered=False)
@@ -247,7 +245,6 @@ def test_thorax_frame_is_x_forward_y_left_z_up():
 # Flips and filtering
 # --------------------------------------------------------------------------------------------
 
-@needs_data
 def test_hand_flip_partner_is_the_channel_flip_of_the_conversion():
     bvh = _bvh('62_01')
     hand = bvh.joints[bvh.index('RightFingerBase')]
@@ -267,7 +264,6 @@ def test_hand_flip_partner_is_the_channel_flip_of_the_conversion():
                                np.pi, atol=1e-6)
 
 
-@needs_data
 def test_flips_are_found_and_removed_in_every_file():
     worst = {}
     for row in _manifest():
@@ -332,7 +328,6 @@ def test_lowpass_rotations_crosses_the_quaternion_sign_change(rng):
                                np.broadcast_to(np.eye(3), out.shape), atol=1e-12)
 
 
-@needs_data
 def test_filtering_does_not_shift_the_motion():
     motion = _motion('62_04')
     for side in SIDES:
@@ -366,7 +361,6 @@ def test_filtering_does_not_shift_the_motion():
 # Approach phase
 # --------------------------------------------------------------------------------------------
 
-@needs_data
 @pytest.mark.parametrize('trial', DEMONSTRATIONS)
 def test_segment_approach_of_the_demonstrations(trial):
     motion = _motion(trial)
@@ -386,7 +380,6 @@ def test_segment_approach_of_the_demonstrations(trial):
     assert 0.25 < np.linalg.norm(left[end] - right[end]) < 0.4
 
 
-@needs_data
 def test_segment_approach_rejects_a_trial_without_working_pose():
     with pytest.raises(MocapError, match='not in front'):
         segment_approach(_motion('62_22'))          # dynamic calibration
@@ -421,9 +414,7 @@ def test_synthetic_arms_load(tmp_path, rng):
 
 @pytest.fixture()
 def real_text() -> str:
-    if not (DATA / '62_01.bvh').is_file():
-        pytest.skip(f'CMU motion capture not found at {DATA}')
-    return (DATA / '62_01.bvh').read_bytes().decode()
+    return read_bvh_bytes(DATA / '62_01.bvh.gz').decode()
 
 
 def _lines(text: str) -> list[str]:
@@ -516,11 +507,61 @@ def test_params_are_validated():
 # Performance
 # --------------------------------------------------------------------------------------------
 
-@needs_data
 def test_one_trial_converts():
     # the conversion time is reported by mocap_report / mapping_report, not asserted here
     start = time.perf_counter()
-    motion = load_arm_motion(DATA / '62_04.bvh')          # 1354 frames
+    motion = load_arm_motion(DATA / '62_04.bvh.gz')          # 1354 frames
     elapsed = time.perf_counter() - start
     assert motion.n_samples == 1353
     print(f'\n62_04.bvh (1354 frames) parsed, filtered and segmented in {elapsed:.3f} s')
+
+
+# ------------------------------------------------------------------------------------------
+# The shipped data: data/mocap
+# ------------------------------------------------------------------------------------------
+
+def test_shipped_files_are_the_checksummed_originals():
+    sums = dict(reversed(line.split()) for line in
+                (DATA / 'SHA256SUMS').read_text().splitlines() if line.strip())
+    files = bvh_files(DATA)
+    assert sorted(bvh_name(f) for f in files) == sorted(sums) and len(files) == 27
+    assert {row['file'] for row in _manifest()} == set(sums)
+    for f in files:
+        digest = hashlib.sha256(read_bvh_bytes(f)).hexdigest()
+        assert digest == sums[bvh_name(f)], f'{f.name} differs from its SHA256SUMS entry'
+    for name in ('SOURCES.md', 'CMU-trial-index.md'):
+        assert (DATA / name).is_file(), name
+    assert 'mocap.cs.cmu.edu' in (DATA / 'SOURCES.md').read_text()
+
+
+def test_gzip_files_read_as_their_content(tmp_path):
+    plain = tmp_path / '62_01.bvh'
+    plain.write_bytes(read_bvh_bytes(DATA / '62_01.bvh.gz'))
+    a, b = load_bvh(plain), _bvh('62_01')
+    np.testing.assert_array_equal(a.motion, b.motion)
+    assert a.channel_names == b.channel_names
+    assert bvh_name(DATA / '62_01.bvh.gz') == '62_01.bvh'
+    assert load_arm_motion(DATA / '62_01.bvh.gz').trial == '62_01'
+    # X.bvh beside X.bvh.gz is ambiguous
+    with gzip.open(tmp_path / '62_01.bvh.gz', 'wb') as fh:
+        fh.write(plain.read_bytes())
+    with pytest.raises(MocapError, match='keep one of 62_01.bvh and 62_01.bvh.gz'):
+        bvh_files(tmp_path)
+    # a corrupt .gz is named as such
+    bad = tmp_path / 'bad.bvh.gz'
+    bad.write_bytes(b'BVH? not gzip')
+    with pytest.raises(MocapError, match='bad.bvh.gz: not a valid gzip file'):
+        load_bvh(bad)
+
+
+def test_no_product_or_test_file_refers_to_data_outside_the_repository():
+    # the data used to live in a folder beside the clone (named "shared")
+    root = Path(__file__).resolve().parents[2]
+    outside = re.compile('shared' + r"""['"]?\s*/\s*['"]?data""")   # not matching this file
+    where = [root / d for d in ('hdrrt_ros', 'test', 'config', 'bags', 'launch', 'data')]
+    files = [f for d in where for f in sorted(d.rglob('*'))
+             if f.is_file() and f.suffix in ('.py', '.yaml', '.md', '.csv', '.xml', '.txt')]
+    files += [root / n for n in ('setup.py', 'Makefile', 'package.xml')]
+    offenders = [str(f.relative_to(root)) for f in files
+                 if outside.search(f.read_text(errors='replace'))]
+    assert not offenders, offenders

@@ -23,7 +23,8 @@ from hdrrt_ros.capture.motion import ArmLengths, ArmMotion, ArmPoses, load_arm_m
 from hdrrt_ros.robot.description import rpy_to_matrix
 from hdrrt_ros.robot.model import DualArmRobot
 
-DATA = Path(__file__).resolve().parents[3] / 'shared' / 'data' / 'mocap'
+#: The CMU motion capture shipped with the package (gzip-compressed BVH files).
+DATA = Path(__file__).resolve().parents[2] / 'data' / 'mocap'
 DEMONSTRATIONS = ('62_01', '62_02', '62_23', '62_04', '62_05')
 FREE = ('62_22', '79_69', '79_02', '79_08', '79_95', '79_71', '79_91', '79_92')
 TWO_PI = 2.0 * math.pi
@@ -406,17 +407,12 @@ def test_bad_input_raises_specific_errors(robot):
 # Bars on the shipped CMU data
 # --------------------------------------------------------------------------------------------
 
-needs_data = pytest.mark.skipif(
-    not all((DATA / f'{t}.bvh').is_file() for t in DEMONSTRATIONS + FREE),
-    reason=f'the CMU motion capture files are not in {DATA} (../shared/data/mocap)')
-
-
 @pytest.fixture(scope='module')
 def cmu(robot):
     """Map the 5 demonstrations (whole and approach phase) and the 8 free movements."""
     out = {}
     for trial in DEMONSTRATIONS + FREE:
-        motion = load_arm_motion(DATA / f'{trial}.bvh')
+        motion = load_arm_motion(DATA / f'{trial}.bvh.gz')
         out[trial] = map_motion(motion, robot).report
         if trial in DEMONSTRATIONS:
             out[f'{trial} approach'] = map_motion(motion, robot,
@@ -424,7 +420,6 @@ def cmu(robot):
     return out
 
 
-@needs_data
 def test_demonstrations_are_mapped_exactly(cmu):
     for trial in DEMONSTRATIONS:
         for key in (trial, f'{trial} approach'):
@@ -436,7 +431,6 @@ def test_demonstrations_are_mapped_exactly(cmu):
                 assert r.branch_switches == 0, where
 
 
-@needs_data
 def test_free_movements_are_mapped_with_every_miss_counted(cmu):
     for trial in FREE:
         for side, r in cmu[trial].sides.items():
@@ -445,7 +439,6 @@ def test_free_movements_are_mapped_with_every_miss_counted(cmu):
             assert r.branch_switches == 0, f'{trial} {side}'
 
 
-@needs_data
 def test_one_branch_for_every_trial(cmu):
     params = MappingParams()
     for report in cmu.values():
@@ -453,7 +446,6 @@ def test_one_branch_for_every_trial(cmu):
             assert r.branch == getattr(params, f'{side}_branch')
 
 
-@needs_data
 def test_continuity_on_the_cmu_data(cmu):
     # The continuity bar (c = 2, ε = 1 mrad) holds on all but 2 of the 1 840 steps of
     # the approach phases, 7 of the 11 166 of the whole demonstrations and 88 of the
@@ -480,7 +472,6 @@ def test_continuity_on_the_cmu_data(cmu):
             assert r.continuous and r.kinematic_step_error < 0.01, f'{key} {side}'
 
 
-@needs_data
 def test_anthropomorphism_and_speed_are_reported(cmu):
     for key, report in cmu.items():
         for side, r in report.sides.items():
@@ -493,9 +484,8 @@ def test_anthropomorphism_and_speed_are_reported(cmu):
                for report in cmu.values())
 
 
-@needs_data
 def test_branch_survey_puts_the_chosen_branch_among_the_elbow_down_ones(robot):
-    motion = load_arm_motion(DATA / '62_01.bvh')
+    motion = load_arm_motion(DATA / '62_01.bvh.gz')
     survey = survey_branches(motion, robot, segment=segment_approach(motion))
     for side in SIDES:
         angles = {name: r.elbow_angle_mean_deg for name, r in survey[side].items()}
@@ -536,9 +526,8 @@ def _map_live(mapper, motion):
     return np.array(q), np.array(reachable)
 
 
-@needs_data
 def test_live_mapping_of_a_whole_trial_equals_map_motion(robot):
-    motion = load_arm_motion(DATA / '62_01.bvh')
+    motion = load_arm_motion(DATA / '62_01.bvh.gz')
     mapper = Mapper(robot, Calibration.from_motion(motion))
     batch = mapper.map_motion(motion)
     q, reachable = _map_live(mapper, motion)

@@ -26,7 +26,8 @@ from hdrrt_ros.nodes.recorder_node import (check_output_dir, check_pose, DEMONST
                                            parse_joint_state_cdr, parse_pose_cdr, RecorderError,
                                            RecorderParams, REJECTION_REASONS, StampSynchronizer)
 
-DATA = Path(__file__).resolve().parents[3] / 'shared' / 'data' / 'mocap'
+#: The CMU motion capture shipped with the package (gzip-compressed BVH files).
+DATA = Path(__file__).resolve().parents[2] / 'data' / 'mocap'
 REPO = Path(__file__).resolve().parents[2]
 TRIAL = '79_08'
 SIDES = ('left', 'right')
@@ -197,8 +198,6 @@ def test_parameters_and_output_dir_are_checked(tmp_path):
 # End to end (real processes)
 # --------------------------------------------------------------------------------------------
 
-needs_data = pytest.mark.skipif(not (DATA / f'{TRIAL}.bvh').is_file(),
-                                reason=f'CMU motion capture not found at {DATA}')
 
 
 @pytest.fixture(scope='module')
@@ -207,7 +206,7 @@ def trial(tmp_path_factory):
     from hdrrt_ros.tools.bvh2bag import write_tracker_bag
     from hdrrt_ros.tools.recorder_load import load_trial
     out = tmp_path_factory.mktemp('raw')
-    bag, _ = write_tracker_bag(DATA / f'{TRIAL}.bvh', out, 120.0)
+    bag, _ = write_tracker_bag(DATA / f'{TRIAL}.bvh.gz', out, 120.0)
     tracker = load_trial(bag)
     calibration = tracker.write_calibration(out / 'calibration.yaml')
     from hdrrt_ros.io.bags import read_poses
@@ -221,7 +220,7 @@ def _offline(calibration: Path, last: int) -> np.ndarray:
     from hdrrt_ros.capture.motion import load_arm_motion
     from hdrrt_ros.nodes.recorder_node import LiveMapper
     live = LiveMapper(str(calibration))
-    mapped = map_motion(load_arm_motion(DATA / f'{TRIAL}.bvh'), live.robot, live.calibration,
+    mapped = map_motion(load_arm_motion(DATA / f'{TRIAL}.bvh.gz'), live.robot, live.calibration,
                         live.params, segment=(0, last))
     assert all(mapped.report.sides[s].unreachable == 0 for s in SIDES)
     return np.asarray(mapped.q)
@@ -341,7 +340,6 @@ def _stamp_ns(msg) -> int:
     return msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec
 
 
-@needs_data
 def test_maps_publishes_records_and_survives_bad_input(ros_context, trial, tmp_path):
     from hdrrt_ros.io.bags import bag_topics, read_custom_metadata, read_joint_states
     from hdrrt_ros.io.demonstrations import load_trial as load_demonstration
@@ -443,7 +441,6 @@ def test_maps_publishes_records_and_survives_bad_input(ros_context, trial, tmp_p
         recorder.kill()
 
 
-@needs_data
 def test_sigterm_finalises_the_bag(ros_context, trial, tmp_path):
     from hdrrt_ros.io.bags import bag_topics, read_joint_states
     tracker, calibration, stamps = trial
@@ -505,7 +502,6 @@ def test_bad_configuration_fails_at_start(tmp_path, case):
     assert expected in text and 'Traceback' not in text, text
 
 
-@needs_data
 def test_sigkill_loses_at_most_the_last_second_and_reindex_recovers(ros_context, trial,
                                                                     tmp_path):
     from hdrrt_ros.io.bags import bag_topics, read_custom_metadata, reindex
@@ -534,7 +530,6 @@ def test_sigkill_loses_at_most_the_last_second_and_reindex_recovers(ros_context,
         recorder.kill()
 
 
-@needs_data
 def test_runtime_parameters_are_validated(ros_context, trial, tmp_path):
     from rclpy.parameter import Parameter
     from hdrrt_ros.nodes.recorder_node import RecorderNode

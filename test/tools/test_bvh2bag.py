@@ -14,18 +14,17 @@ from hdrrt_ros.capture.motion import load_arm_motion
 from hdrrt_ros.io.bags import bag_topics, read_custom_metadata, read_poses
 from hdrrt_ros.tools.bvh2bag import TIME_BASE_NS, main
 
-DATA = Path(__file__).resolve().parents[3] / 'shared' / 'data' / 'mocap'
-pytestmark = pytest.mark.skipif(not (DATA / '79_08.bvh').is_file(),
-                                reason=f'CMU motion capture not found at {DATA}')
+#: The CMU motion capture shipped with the package (gzip-compressed BVH files).
+DATA = Path(__file__).resolve().parents[2] / 'data' / 'mocap'
 
 
 def test_raw_tracker_bag_round_trip(tmp_path):
-    assert main([str(DATA / '79_08.bvh'), '--out', str(tmp_path), '--rate', '60']) == 0
+    assert main([str(DATA / '79_08.bvh.gz'), '--out', str(tmp_path), '--rate', '60']) == 0
     bag = tmp_path / '79_08'
     topics = bag_topics(bag)
     assert set(topics) == {f'/tracker/{s}_{j}' for s in ('left', 'right')
                            for j in ('wrist', 'elbow')} | {'/glove/left', '/glove/right'}
-    motion = load_arm_motion(DATA / '79_08.bvh')
+    motion = load_arm_motion(DATA / '79_08.bvh.gz')
     wrist = read_poses(bag, '/tracker/left_wrist', expected_frame_id='thorax')
     n = (motion.n_samples + 1) // 2                      # 120 Hz → 60 Hz
     assert wrist.positions.shape == (n, 3) and topics['/glove/left'][1] == n

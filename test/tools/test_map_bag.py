@@ -17,16 +17,15 @@ from hdrrt_ros.io.demonstrations import load_trial
 from hdrrt_ros.capture.trackers import arm_motion_from_bag
 from hdrrt_ros.tools import bvh2bag, map_bag
 
-DATA = Path(__file__).resolve().parents[3] / 'shared' / 'data' / 'mocap'
-pytestmark = pytest.mark.skipif(not (DATA / '62_04.bvh').is_file(),
-                                reason=f'CMU motion capture not found at {DATA}')
+#: The CMU motion capture shipped with the package (gzip-compressed BVH files).
+DATA = Path(__file__).resolve().parents[2] / 'data' / 'mocap'
 
 
 def test_bag_mapping_equals_bvh_mapping(tmp_path):
-    assert bvh2bag.main([str(DATA / '62_04.bvh'), '--out', str(tmp_path / 'raw')]) == 0
+    assert bvh2bag.main([str(DATA / '62_04.bvh.gz'), '--out', str(tmp_path / 'raw')]) == 0
     raw = tmp_path / 'raw' / '62_04'
     from_bag = arm_motion_from_bag(raw)
-    from_bvh = load_arm_motion(DATA / '62_04.bvh')
+    from_bvh = load_arm_motion(DATA / '62_04.bvh.gz')
     np.testing.assert_allclose(from_bag.arms['right'].wrist, from_bvh.arms['right'].wrist,
                                atol=1e-12)
     robot = DualArmRobot()
