@@ -38,3 +38,7 @@ mapping:
   # when it equals the first-order response J(q_mid)^-1 dx to the target motion
   # within this fraction of its largest joint step (report: discontinuous_steps).
   kinematic_step_tolerance: 0.05
+  # A right mapping has no joint step above this between two samples (a 2π
+  # wrap or a branch flip is far above it; 120 Hz human motion stays below
+  # 0.5 rad).
+  max_joint_step_rad: 1.0

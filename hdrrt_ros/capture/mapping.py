@@ -156,6 +156,9 @@ class MappingParams(ParamsBase):
         0.05, 0.0, 1.0, 'a step is a continuous motion of the arm when it differs from the '
                         'first-order prediction J(q_mid)⁻¹ Δx by at most this fraction of '
                         'its largest joint step')
+    max_joint_step_rad: float = param(1.0, 1e-6, 2.0 * math.pi,
+                                      'largest joint step between two samples of a right '
+                                      'mapping [rad]')
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -485,9 +488,13 @@ class Mapper:
             limits = self.robot.velocity_limit[6 * SIDES.index(side):6 * SIDES.index(side) + 6]
             slowdown = max(1.0, float(np.max(speed.max(axis=0) / limits)))
             speed_joint = self.joint_names[6 * SIDES.index(side) + int(j)]
+            largest = steps.max(axis=1)
+            max_step, max_step_index = float(largest.max()), int(np.argmax(largest)) + 1
+            jumps = int(np.count_nonzero(largest > p.max_joint_step_rad))
         else:
             violations, worst_ratio, worst_step = 0, 0.0, 0
             max_speed, slowdown, speed_joint = 0.0, 1.0, ''
+            max_step, max_step_index, jumps = 0.0, 0, 0
         # anthropomorphism: robot vs human shoulder → elbow directions
         human = _unit(arm.elbow[window] - arm.shoulder[window])
         robot = _unit(elbow - shoulder)
@@ -505,6 +512,7 @@ class Mapper:
             kinematic_step_error=float(step_error.max()) if len(step_error) else 0.0,
             discontinuous_steps=int(np.count_nonzero(
                 step_error > p.kinematic_step_tolerance)),
+            max_joint_step_rad=max_step, max_step_index=max_step_index, joint_jumps=jumps,
             elbow_angle_mean_deg=float(angle.mean()) if n else 0.0,
             elbow_angle_max_deg=float(angle.max()) if n else 0.0,
             max_joint_speed_rad_s=max_speed, max_speed_joint=speed_joint,

@@ -128,6 +128,13 @@ class SideReport:
     discontinuous_steps : int
         Steps whose deviation exceeds ``kinematic_step_tolerance``: jumps of
         the mapping, whatever the bar says.
+    max_joint_step_rad : float
+        Largest |θ_{k,j} − θ_{k−1,j}| over the trial [rad].
+    max_step_index : int
+        k of that step (from sample k − 1 to k; 0 for a single sample).
+    joint_jumps : int
+        Steps with max_j |Δθ_{k,j}| above ``max_joint_step_rad`` of the
+        mapping parameters.
     elbow_angle_mean_deg, elbow_angle_max_deg : float
         Angle between the robot's shoulder → elbow direction (frames
         ``shoulder_link`` → ``forearm_link``) and the human's [deg].
@@ -157,6 +164,9 @@ class SideReport:
     continuity_worst_step: int
     kinematic_step_error: float
     discontinuous_steps: int
+    max_joint_step_rad: float
+    max_step_index: int
+    joint_jumps: int
     elbow_angle_mean_deg: float
     elbow_angle_max_deg: float
     max_joint_speed_rad_s: float
@@ -170,10 +180,36 @@ class SideReport:
         """Return the fraction of samples within tolerance."""
         return self.within_tolerance / self.n_samples if self.n_samples else 1.0
 
+    def failed_bars(self, min_fraction: float = 1.0) -> tuple[str, ...]:
+        """Return one line per bar this arm misses (empty when it meets them all).
+
+        The bars of a right mapping: at least ``min_fraction`` of the samples
+        within tolerance, no IK branch switch, no discontinuous step (every
+        step within ``kinematic_step_tolerance`` of J⁻¹Δx) and no joint step
+        above ``max_joint_step_rad``. The continuity bar c·max(Δφ, ‖Δw‖/L) + ε
+        is reported (:attr:`continuity_violations`) but is no bar: a step
+        above it that equals J⁻¹Δx is the arm's own Jacobian gain, not a jump.
+        """
+        out = []
+        if self.within_fraction < min_fraction:
+            out.append(f'{self.side} accuracy: {100.0 * self.within_fraction:.2f} % of the '
+                       f'samples within tolerance ({self.unreachable} unreachable), expected '
+                       f'>= {100.0 * min_fraction:g} %')
+        if self.branch_switches:
+            out.append(f'{self.side} branch: {self.branch_switches} IK branch switch(es), '
+                       'expected none')
+        if self.discontinuous_steps:
+            out.append(f'{self.side} continuity: {self.discontinuous_steps} step(s) deviate from '
+                       f'J⁻¹Δx (worst {100.0 * self.kinematic_step_error:.1f} %), expected none')
+        if self.joint_jumps:
+            out.append(f'{self.side} joint steps: {self.joint_jumps} step(s) above the largest '
+                       f'joint step allowed, the worst {self.max_joint_step_rad:.3f} rad at '
+                       f'sample {self.max_step_index}')
+        return tuple(out)
+
     def meets(self, min_fraction: float = 1.0) -> bool:
-        """Tell whether this arm meets the bars: accuracy, no branch switch, continuity."""
-        return (self.within_fraction >= min_fraction and self.branch_switches == 0
-                and self.continuity_violations == 0)
+        """Tell whether this arm meets the bars (:meth:`failed_bars` is empty)."""
+        return not self.failed_bars(min_fraction)
 
     @property
     def continuous(self) -> bool:
@@ -219,9 +255,13 @@ class MappingReport:
         """Return the slow-down factor of the dual-arm motion (the larger of the two arms)."""
         return max(r.slowdown_factor for r in self.sides.values())
 
+    def failed_bars(self, min_fraction: float = 1.0) -> tuple[str, ...]:
+        """Return the bars missed by either arm (:meth:`SideReport.failed_bars`)."""
+        return tuple(line for r in self.sides.values() for line in r.failed_bars(min_fraction))
+
     def meets(self, min_fraction: float = 1.0) -> bool:
         """Tell whether both arms meet the bars (:meth:`SideReport.meets`)."""
-        return all(r.meets(min_fraction) for r in self.sides.values())
+        return not self.failed_bars(min_fraction)
 
     def rows(self) -> list[dict]:
         """Return one flat dict per arm (for CSV and markdown tables)."""
@@ -240,6 +280,8 @@ class MappingReport:
                    'continuity_worst_ratio': r.continuity_worst_ratio,
                    'kinematic_step_error': r.kinematic_step_error,
                    'discontinuous_steps': r.discontinuous_steps,
+                   'max_joint_step_rad': r.max_joint_step_rad,
+                   'max_step_index': r.max_step_index, 'joint_jumps': r.joint_jumps,
                    'elbow_mean_deg': r.elbow_angle_mean_deg,
                    'elbow_max_deg': r.elbow_angle_max_deg,
                    'max_joint_speed_rad_s': r.max_joint_speed_rad_s,

@@ -1783,7 +1783,7 @@ def _compose_metadata(scans: list[_McapScan], custom: dict[str, str],
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``info`` or ``reindex`` command on a bag directory; return the exit code."""
     parser = argparse.ArgumentParser(
-        prog='python -m hdrrt_ros.io.bags',
+        prog='hdrrt_bag',
         description='Inspect or recover rosbag2 (MCAP) bags without ROS.')
     sub = parser.add_subparsers(dest='command', required=True)
     sub.add_parser('info', help='topics, message counts and custom metadata keys').add_argument(

@@ -59,13 +59,14 @@ _COLUMNS = [
     ('misses', '{}'), ('unreachable', '{}'), ('branch_switches', '{}'),
     ('continuity_violations', '{}'), ('continuity_worst_ratio', '{:.2f}'),
     ('kinematic_step_error', '{:.1e}'), ('discontinuous_steps', '{}'),
+    ('max_joint_step_rad', '{:.3f}'),
     ('elbow_mean_deg', '{:.1f}'), ('elbow_max_deg', '{:.1f}'),
     ('max_joint_speed_rad_s', '{:.2f}'), ('slowdown', '{:.2f}'),
     ('min_abs_sin_wrist', '{:.2f}'), ('min_abs_sin_elbow', '{:.2f}'),
     ('max_pos_residual_mm', '{:.1e}'), ('realtime_x', '{:.0f}')]
 _HEADERS = ['trial', 'role', 'arm', 'samples', 'within 1 mm/0.5° [%]', 'misses', 'unreachable',
             'branch switches', 'continuity violations', 'worst ratio',
-            'step vs J⁻¹Δx', 'jumps', 'elbow mean [°]',
+            'step vs J⁻¹Δx', 'jumps', 'max step [rad]', 'elbow mean [°]',
             'elbow max [°]', 'max speed [rad/s]', 'slow-down', 'min |sin θ5|', 'min |sin θ3|',
             'max residual [mm]', '× real time']
 
@@ -85,7 +86,8 @@ def _role(trial: str, roles: dict[str, str], approach: bool) -> str:
     if trial in DEMONSTRATIONS:
         return 'demonstration (whole trial)'
     role = roles.get(trial, '')
-    return 'free movement' if role == 'free' else (role or 'other')
+    return {'free': 'free movement', 'free_same_subject': 'free movement (task operator)'}.get(
+        role, role or 'other')
 
 
 def map_all(paths: Sequence[Path], robot: DualArmRobot, params: MappingParams,
@@ -136,7 +138,7 @@ def _summary(rows: list[dict]) -> list[str]:
     """Return one line per role: totals and whether the mapping's bars are met."""
     lines = []
     for role, need in (('demonstration (approach)', 100.0), ('demonstration (whole trial)', 100.0),
-                       ('free movement', 99.0)):
+                       ('free movement', 99.0), ('free movement (task operator)', 99.0)):
         group = [r for r in rows if r['role'] == role]
         if not group:
             continue
@@ -149,19 +151,21 @@ def _summary(rows: list[dict]) -> list[str]:
         worst = max(r['continuity_worst_ratio'] for r in group)
         jumps = sum(r['discontinuous_steps'] for r in group)
         deviation = max(r['kinematic_step_error'] for r in group)
+        largest = max(r['max_joint_step_rad'] for r in group)
         accuracy = all(r['within_pct'] >= need for r in group)
         lines.append(
             f'{role}: {len(group) // 2} trials, {samples} arm-samples, '
             f'{100.0 * within / samples:.3f} % within 1 mm / 0.5° (bar {need:g} % per trial: '
             f'{"met" if accuracy else "NOT met"}; {misses} misses), {switches} branch switches '
-            f'({"met" if switches == 0 else "NOT met"}), continuity bar violated on '
-            f'{violations} of {steps} steps ({100.0 * violations / max(steps, 1):.2f} %, worst '
-            f'ratio {worst:.2f}: {"met" if violations == 0 else "NOT met"}); {jumps} '
-            f'discontinuous steps (every step within {100.0 * deviation:.2f} % of the arm\'s '
-            f'first-order response J⁻¹Δx)')
+            f'({"met" if switches == 0 else "NOT met"}), {jumps} discontinuous steps (worst '
+            f'{100.0 * deviation:.2f} % off the arm\'s first-order response J⁻¹Δx: '
+            f'{"met" if jumps == 0 else "NOT met"}), largest joint step {largest:.3f} rad; '
+            f'continuity bar c·max(Δφ, ‖Δw‖/L) + ε (reported, no bar) above on {violations} of '
+            f'{steps} steps ({100.0 * violations / max(steps, 1):.2f} %, worst ratio {worst:.2f})')
     others = [r for r in rows if r['role'] not in ('demonstration (approach)',
                                                    'demonstration (whole trial)',
-                                                   'free movement')]
+                                                   'free movement',
+                                                   'free movement (task operator)')]
     if others:
         violations = sum(r['continuity_violations'] for r in others)
         lines.append(f'other task trials: {len(others) // 2} trials, '

@@ -366,6 +366,11 @@ def test_a_wrist_singularity_crossing_shows_as_a_continuity_violation(robot):
     # the half-turn is no motion of the arm's kinematics: a discontinuous step
     assert r.discontinuous_steps == 1 and r.kinematic_step_error > 0.3
     assert not r.continuous
+    # the failed bars are named: continuity and the half-turn's joint step
+    failed = mapped.report.failed_bars()
+    assert len(failed) == 2 and failed[0].startswith('left continuity: 1 step(s) deviate')
+    assert failed[1].startswith('left joint steps: 1 step(s) above') and 'sample 60' in failed[1]
+    assert r.joint_jumps == 1 and r.max_step_index == 60
     assert abs(abs(mapped.q[60, 5] - mapped.q[59, 5]) - math.pi) < 0.05
     assert r.min_abs_sin_wrist < 0.01
     assert mapped.report.sides['right'].continuity_violations == 0

@@ -39,8 +39,31 @@ def test_bag_mapping_equals_bvh_mapping(tmp_path):
                             ['hdrrt_ros/mapping_report'])
     assert report['samples'] == len(trial.q)
     assert all(a['within_pct'] == 100.0 for a in report['arms'])
-    assert rc == (0 if report['meets_bars'] else 1)
+    assert all('kinematic_step_error' in a and 'max_joint_step_rad' in a
+               for a in report['arms'])
+    # a shipped trial is mapped right: exit 0, no failed bar
+    assert rc == 0 and report['meets_bars'] and report['failed_bars'] == []
     # the approach phase alone: the assembly demonstrations
-    map_bag.main([str(raw), '--approach', '--out', str(tmp_path / 'demos')])
+    assert map_bag.main([str(raw), '--approach', '--out', str(tmp_path / 'demos')]) == 0
     demo = load_trial(tmp_path / 'demos' / '62_04_approach')
     assert demo.role == 'demonstration' and 50 < len(demo.q) < len(trial.q)
+
+
+def test_a_batch_reports_every_trial_and_fails_at_the_end(tmp_path, capsys):
+    # 79_91 (football, a free movement) has a rest → hands-forward phase, but is no task
+    assert bvh2bag.main([str(DATA / '79_91.bvh.gz'), str(DATA / '62_18.bvh.gz'),
+                         '--out', str(tmp_path / 'raw')]) == 0
+    capsys.readouterr()
+    batch = [str(tmp_path / 'raw' / '79_91'), str(tmp_path / 'missing'),
+             str(tmp_path / 'raw' / '62_18')]
+    rc = map_bag.main(batch + ['--approach', '--out', str(tmp_path / 'demos')])
+    out, err = capsys.readouterr()
+    assert rc == 1
+    lines = out.splitlines()
+    assert lines[0].startswith('[1/3]') and "role 'free' is no task trial" in lines[0]
+    assert 'no bag written' in lines[0]
+    assert lines[1].startswith('[2/3]') and 'FAILED' in lines[1]
+    assert any(line.startswith('[3/3]') and 'bars met' in line for line in lines)
+    assert '2 of 3 trial(s) failed: 79_91, missing' in err
+    assert sorted(p.name for p in (tmp_path / 'demos').iterdir()) == ['62_18_approach']
+
