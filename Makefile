@@ -3,6 +3,10 @@
 #   make demo    venv + colcon build, then the dual-arm demo (planner and
 #                evaluator nodes on the assembly task) and the conceptual example
 #   make test    venv + colcon build, then colcon test (pytest + ament linters)
+#   make regenerate
+#                venv + colcon build, then hdrrt_regenerate: every product of the
+#                motion capture in data/mocap (bags/raw, bags/mapped,
+#                bags/demonstrations, config/cells, docs tables; docs/data.md)
 #
 # Needs python3 (with venv, pip and its C headers), git, make, and cmake with a
 # C/C++ compiler for the interface package interfaces/hdrrt_interfaces.
@@ -36,7 +40,7 @@ BUILD_STAMP := build/.hdrrt_ros.stamp
 
 # Build inputs: a change to any of them triggers `colcon build`.
 BUILD_INPUTS := package.xml setup.py setup.cfg resource/hdrrt_ros \
-	$(shell find hdrrt_ros config bags launch urdf interfaces -type f \
+	$(shell find hdrrt_ros config bags data launch urdf interfaces -type f \
 		-not -path '*/__pycache__/*' -not -name '*.pyc' 2>/dev/null)
 
 PIP_INSTALL := "$(VPY)" -m pip install --quiet --progress-bar off
@@ -60,7 +64,7 @@ COLCON_TEST_ARGS := $(COLCON_BASE_PATHS) --packages-select hdrrt_ros \
 DUAL_ARM_DEMO_ARGS ?=
 DEMO_ARGS ?= demo
 
-.PHONY: venv build demo test clean distclean constraints
+.PHONY: venv build demo test regenerate clean distclean constraints
 
 venv: $(VENV_STAMP)
 
@@ -122,6 +126,13 @@ demo: $(BUILD_STAMP)
 	echo; echo "+ $$prefix/lib/hdrrt_ros/conceptual $(DEMO_ARGS)"; \
 	"$$prefix/lib/hdrrt_ros/conceptual" $(DEMO_ARGS) || rc=$$?; \
 	exit $$rc
+
+# Rewrites this clone's bags, cells and docs tables from data/mocap (the same
+# tool as `hdrrt_regenerate`); `make regenerate REGENERATE_ARGS=--check` only
+# compares a fresh regeneration with them.
+REGENERATE_ARGS ?=
+regenerate: $(BUILD_STAMP)
+	@. install/setup.bash; hdrrt_regenerate --out "$(CURDIR)" $(REGENERATE_ARGS)
 
 # The optional Ray backend of hdrrt-bench (setup.py extra 'ray') is installed
 # beside the venv, not into it, so that the runtime set stays the pinned one;

@@ -50,6 +50,7 @@ setup(
             'hdrrt_bag = hdrrt_ros.io.bags:main',
             'bvh2bag = hdrrt_ros.tools.bvh2bag:main',
             'map_bag = hdrrt_ros.tools.map_bag:main',
+            'hdrrt_regenerate = hdrrt_ros.tools.regenerate:main',
             'mapping_report = hdrrt_ros.tools.mapping_report:main',
             'synergy_report = hdrrt_ros.tools.synergy_report:main',
             'recorder = hdrrt_ros.nodes.recorder_node:main',

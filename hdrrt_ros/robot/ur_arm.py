@@ -382,7 +382,6 @@ class UrKinematics:
         wanted = None if branch is None else Branch.coerce(branch)
         if wanted is None and seed is None:
             raise IkError('solve_trajectory: give a branch, a q_seed or both')
-        n = T_.shape[0]
         Tb = self.tool_to_flange_pose(T_)
         theta_all, valid_all, sing_all = _ik_dh(Tb, self.dh, None, self.params)
         q_all = self.from_dh(theta_all)

@@ -65,7 +65,7 @@ def calibration_of(motion: ArmMotion) -> dict:
     mapping of a bag equals that of its BVH file.
     """
     data = Calibration.from_motion(motion).to_mapping()
-    data['source'] = f'{Path(str(motion.source)).name} (bvh2bag: mean shoulders, lengths)'
+    data['source'] = f'{bvh_name(str(motion.source))} (bvh2bag: mean shoulders, lengths)'
     return data
 
 

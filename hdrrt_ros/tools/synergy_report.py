@@ -29,7 +29,12 @@ from ..core.synergies import (CellParams, SynergyCells, ZeroOrderSynergies,
                               finite_difference_velocities)
 from ..io.demonstrations import Trial, load_trials
 
-__all__ = ['main', 'fit_free_movement_cells']
+__all__ = ['CELL_COUNT_ROWS', 'main', 'fit_free_movement_cells']
+
+#: Rows of the cell-count table: (max depth or None for the default, min samples per
+#: dim, split angle [deg]). The first row is one cell: the tree is not split.
+CELL_COUNT_ROWS = ((0, 10, 40.0), (None, 80, 40.0), (None, 40, 40.0), (None, 20, 40.0),
+                   (None, 10, 40.0), (None, 10, 20.0), (None, 5, 20.0))
 
 
 def fit_free_movement_cells(trials: Sequence[Trial],
@@ -108,21 +113,22 @@ def main(argv: Sequence[str] | None = None) -> int:
             inside = float(np.mean(cells.zero_order_.in_box(t.q)))
             lines.append(f'| {t.name} | {t.role} | {len(t.q)} | {100 * inside:.1f} % | '
                          f'{human_likeness(t.q, cells):.3f} |')
-        lines += ['', 'Q_P of the task trials against the cell count (min samples per cell '
-                  'and split angle varied; everything else default):', '',
-                  '| min samples per dim | split angle [deg] | cells | mean Q_P of the task '
-                  'trials |', '|---|---|---|---|']
-        for per_dim, angle in ((100_000, 40.0), (80, 40.0), (40, 40.0), (20, 40.0),
-                               (10, 40.0), (10, 20.0), (5, 20.0)):
+        lines += ['', 'Q_P of the task trials against the cell count (tree depth, min '
+                  'samples per cell and split angle varied; everything else default; depth 0 '
+                  'is the single cell B(⁰S_G)):', '',
+                  '| max depth | min samples per dim | split angle [deg] | cells | mean Q_P of '
+                  'the task trials |', '|---|---|---|---|---|']
+        for depth, per_dim, angle in CELL_COUNT_ROWS:
             p = dataclasses.replace(cells.params, min_samples_per_dim=per_dim,
-                                    split_angle_deg=angle)
+                                    split_angle_deg=angle,
+                                    max_depth=cells.params.max_depth if depth is None else depth)
             try:
                 c = fit_free_movement_cells(free, p)
             except HdrrtError as err:
-                lines.append(f'| {per_dim} | {angle:g} | – | {err} |')
+                lines.append(f'| {p.max_depth} | {per_dim} | {angle:g} | – | {err} |')
                 continue
             qp = np.mean([human_likeness(t.q, c) for t in tasks]) if tasks else float('nan')
-            lines.append(f'| {per_dim} | {angle:g} | {c.n_cells_} | {qp:.3f} |')
+            lines.append(f'| {p.max_depth} | {per_dim} | {angle:g} | {c.n_cells_} | {qp:.3f} |')
         md = '\n'.join(lines) + '\n'
         (args.out / 'synergies.md').write_text(md)
         print(md)

@@ -199,7 +199,6 @@ def test_parameters_and_output_dir_are_checked(tmp_path):
 # --------------------------------------------------------------------------------------------
 
 
-
 @pytest.fixture(scope='module')
 def trial(tmp_path_factory):
     """Write the raw tracker bag of the trial at 120 Hz and load it, with its calibration."""

@@ -5,7 +5,6 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import pytest
 import yaml
 
 from hdrrt_ros.capture.calibration import Calibration
@@ -66,4 +65,3 @@ def test_a_batch_reports_every_trial_and_fails_at_the_end(tmp_path, capsys):
     assert any(line.startswith('[3/3]') and 'bars met' in line for line in lines)
     assert '2 of 3 trial(s) failed: 79_91, missing' in err
     assert sorted(p.name for p in (tmp_path / 'demos').iterdir()) == ['62_18_approach']
-

@@ -2,40 +2,47 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_04.bvh (bvh2bag:\
-      \ mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;\
-      \ origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n\
-      \  - 0.012035\n  - 0.183543\n  - -0.003763\n  upper_arm_m: 0.297998\n  forearm_m:\
-      \ 0.199533\nright:\n  shoulder:\n  - -0.012035\n  - -0.183543\n  - 0.003763\n\
-      \  upper_arm_m: 0.296353\n  forearm_m: 0.20257\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_04.bvh (bvh2bag:
+      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
+      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
+      0.012035366666666351\n  - 0.1835426577777712\n  - -0.0037634333333333284\n \
+      \ upper_arm_m: 0.29799844444444445\n  forearm_m: 0.19953336888888887\nright:\n\
+      \  shoulder:\n  - -0.012035366666666355\n  - -0.1835426577777712\n  - 0.0037634333333333284\n\
+      \  upper_arm_m: 0.2963530888888889\n  forearm_m: 0.20257007999999996\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
     hdrrt_ros/mapping_report: "trial: '62_04'\nsegment:\n- 166\n- 279\nsamples: 114\n\
-      duration_s: 0.95\nscale: 1.450142\nmeets_bars: true\nslowdown_factor: 2.82\n\
+      duration_s: 0.9499855041503906\nscale: 1.4501407748270423\nmeets_bars: true\n\
+      min_within_fraction: 1.0\nfailed_bars: []\nslowdown_factor: 2.8199576109281357\n\
       arms:\n- trial: '62_04'\n  segment: 166-279\n  side: left\n  samples: 114\n\
-      \  duration_s: 0.949986\n  scale: 1.450142\n  within_pct: 100.0\n  misses: 0\n\
-      \  unreachable: 0\n  max_pos_residual_mm: 0.0\n  max_rot_residual_deg: 0.0\n\
-      \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:\
-      \ 0\n  continuity_worst_ratio: 0.75426\n  elbow_mean_deg: 29.428283\n  elbow_max_deg:\
-      \ 31.689934\n  max_joint_speed_rad_s: 8.882864\n  max_speed_joint: left_wrist_3_joint\n\
-      \  slowdown: 2.819957\n  min_abs_sin_wrist: 0.639154\n  min_abs_sin_elbow: 0.939575\n\
-      \  elapsed_ms: 12.674481\n  realtime_x: 74.952616\n- trial: '62_04'\n  segment:\
-      \ 166-279\n  side: right\n  samples: 114\n  duration_s: 0.949986\n  scale: 1.450142\n\
-      \  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:\
-      \ 0.0\n  max_rot_residual_deg: 0.0\n  branch: shoulder+ elbow- wrist+\n  branch_switches:\
-      \ 0\n  continuity_violations: 0\n  continuity_worst_ratio: 0.866794\n  elbow_mean_deg:\
-      \ 19.928724\n  elbow_max_deg: 35.252684\n  max_joint_speed_rad_s: 4.952468\n\
-      \  max_speed_joint: right_wrist_1_joint\n  slowdown: 1.572212\n  min_abs_sin_wrist:\
-      \ 0.86846\n  min_abs_sin_elbow: 0.747777\n  elapsed_ms: 12.674481\n  realtime_x:\
-      \ 74.952616\n"
+      \  duration_s: 0.9499855041503906\n  scale: 1.4501407748270423\n  within_pct:
+      100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm: 6.50074748046076e-13\n\
+      \  max_rot_residual_deg: 1.0932596491841637e-13\n  branch: shoulder+ elbow-
+      wrist+\n  branch_switches: 0\n  continuity_violations: 0\n  continuity_worst_ratio:
+      0.7542622124236102\n  kinematic_step_error: 0.00029912068774411925\n  discontinuous_steps:
+      0\n  max_joint_step_rad: 0.07402275777198186\n  max_step_index: 3\n  joint_jumps:
+      0\n  elbow_mean_deg: 29.428360433233518\n  elbow_max_deg: 31.69001289402375\n\
+      \  max_joint_speed_rad_s: 8.882866474423627\n  max_speed_joint: left_wrist_3_joint\n\
+      \  slowdown: 2.8199576109281357\n  min_abs_sin_wrist: 0.6391539316997258\n \
+      \ min_abs_sin_elbow: 0.9395730768410433\n- trial: '62_04'\n  segment: 166-279\n\
+      \  side: right\n  samples: 114\n  duration_s: 0.9499855041503906\n  scale: 1.4501407748270423\n\
+      \  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:
+      7.243420912108399e-13\n  max_rot_residual_deg: 1.0232912613548495e-13\n  branch:
+      shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 0\n\
+      \  continuity_worst_ratio: 0.8667940943368069\n  kinematic_step_error: 0.0002358178556625614\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.041270023578219295\n  max_step_index:
+      26\n  joint_jumps: 0\n  elbow_mean_deg: 19.928724224149093\n  elbow_max_deg:
+      35.252719573627424\n  max_joint_speed_rad_s: 4.95247839820953\n  max_speed_joint:
+      right_wrist_1_joint\n  slowdown: 1.572215364510962\n  min_abs_sin_wrist: 0.86845990110275\n\
+      \  min_abs_sin_elbow: 0.7477756232497146\n"
     hdrrt_ros/raw_bag: '62_04'
     hdrrt_ros/source: "file: 62_04.bvh\nsha256: f4d67354ee362d5b6dacfe4a79ae955aaee492bacd061aa1def435837ead5d96\n\
-      trial: '62_04'\nrole: demonstration\ndescription: screwing\ndatabase: CMU Graphics\
-      \ Lab Motion Capture Database (mocap.cs.cmu.edu)\nrate_hz: 120.00048000192001\n\
-      source_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz: 6.0\n  filter_order:\
-      \ 2\n  filter: true\n  remove_flips: true\n  skip_frames: 1\n  unit_m: 0.05644444444444444\n\
-      hand_flips_removed:\n  left: 0\n  right: 0\ntask: assembly (approach phase of\
-      \ a bimanual bolt/screwing trial)\nsegment_samples:\n- 166\n- 279\n"
+      trial: '62_04'\nrole: demonstration\ndescription: screwing\ndatabase: CMU Graphics
+      Lab Motion Capture Database (mocap.cs.cmu.edu)\nrate_hz: 120.00048000192001\n\
+      source_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz: 6.0\n  filter_order:
+      2\n  filter: true\n  remove_flips: true\n  skip_frames: 1\n  unit_m: 0.05644444444444444\n\
+      hand_flips_removed:\n  left: 0\n  right: 0\ntask: assembly (approach phase of
+      a bimanual bolt/screwing trial)\nsegment_samples:\n- 166\n- 279\n"
   duration:
     nanoseconds: 941662788
   files:
@@ -74,5 +81,6 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: sensor_msgs/msg/JointState
-      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+      type_description_hash: 
+        RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
   version: 9

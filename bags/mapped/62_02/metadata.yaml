@@ -2,39 +2,45 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_02.bvh (bvh2bag:\
-      \ mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;\
-      \ origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n\
-      \  - 0.012035\n  - 0.183543\n  - -0.003763\n  upper_arm_m: 0.297998\n  forearm_m:\
-      \ 0.199533\nright:\n  shoulder:\n  - -0.012035\n  - -0.183543\n  - 0.003763\n\
-      \  upper_arm_m: 0.296353\n  forearm_m: 0.20257\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_02.bvh (bvh2bag:
+      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
+      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
+      0.012035366666666472\n  - 0.18354265777777343\n  - -0.003763433333333358\n \
+      \ upper_arm_m: 0.29799844444444445\n  forearm_m: 0.19953336888888892\nright:\n\
+      \  shoulder:\n  - -0.012035366666666472\n  - -0.18354265777777343\n  - 0.0037634333333333575\n\
+      \  upper_arm_m: 0.2963530888888889\n  forearm_m: 0.20257008\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
-    hdrrt_ros/mapping_report: "trial: '62_02'\nsegment: null\nsamples: 1040\nduration_s:\
-      \ 8.6665\nscale: 1.450142\nmeets_bars: false\nslowdown_factor: 2.0932\narms:\n\
-      - trial: '62_02'\n  segment: ''\n  side: left\n  samples: 1040\n  duration_s:\
-      \ 8.666534\n  scale: 1.450142\n  within_pct: 100.0\n  misses: 0\n  unreachable:\
-      \ 0\n  max_pos_residual_mm: 0.0\n  max_rot_residual_deg: 0.0\n  branch: shoulder+\
-      \ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 2\n  continuity_worst_ratio:\
-      \ 1.173335\n  elbow_mean_deg: 32.566524\n  elbow_max_deg: 38.044189\n  max_joint_speed_rad_s:\
-      \ 6.430099\n  max_speed_joint: left_wrist_3_joint\n  slowdown: 2.041301\n  min_abs_sin_wrist:\
-      \ 0.519649\n  min_abs_sin_elbow: 0.883121\n  elapsed_ms: 150.916097\n  realtime_x:\
-      \ 57.426177\n- trial: '62_02'\n  segment: ''\n  side: right\n  samples: 1040\n\
-      \  duration_s: 8.666534\n  scale: 1.450142\n  within_pct: 100.0\n  misses: 0\n\
-      \  unreachable: 0\n  max_pos_residual_mm: 0.0\n  max_rot_residual_deg: 0.0\n\
-      \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:\
-      \ 1\n  continuity_worst_ratio: 1.031338\n  elbow_mean_deg: 17.752431\n  elbow_max_deg:\
-      \ 34.935757\n  max_joint_speed_rad_s: 6.593697\n  max_speed_joint: right_wrist_1_joint\n\
-      \  slowdown: 2.093237\n  min_abs_sin_wrist: 0.861088\n  min_abs_sin_elbow: 0.798546\n\
-      \  elapsed_ms: 150.916097\n  realtime_x: 57.426177\n"
+    hdrrt_ros/mapping_report: "trial: '62_02'\nsegment: null\nsamples: 1040\nduration_s:
+      8.666534423828125\nscale: 1.450140774827042\nmeets_bars: true\nmin_within_fraction:
+      0.99\nfailed_bars: []\nslowdown_factor: 2.0932375063023567\narms:\n- trial:
+      '62_02'\n  segment: ''\n  side: left\n  samples: 1040\n  duration_s: 8.666534423828125\n\
+      \  scale: 1.450140774827042\n  within_pct: 100.0\n  misses: 0\n  unreachable:
+      0\n  max_pos_residual_mm: 7.473417450352271e-13\n  max_rot_residual_deg: 1.2669431275224478e-13\n\
+      \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:
+      2\n  continuity_worst_ratio: 1.1733363805780168\n  kinematic_step_error: 0.0002577662945340872\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.05358333078536859\n  max_step_index:
+      242\n  joint_jumps: 0\n  elbow_mean_deg: 32.56660323765956\n  elbow_max_deg:
+      38.04426667361428\n  max_joint_speed_rad_s: 6.430097809750361\n  max_speed_joint:
+      left_wrist_3_joint\n  slowdown: 2.0413008919842417\n  min_abs_sin_wrist: 0.519648987764813\n\
+      \  min_abs_sin_elbow: 0.8831185810714514\n- trial: '62_02'\n  segment: ''\n\
+      \  side: right\n  samples: 1040\n  duration_s: 8.666534423828125\n  scale: 1.450140774827042\n\
+      \  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:
+      8.256992190338329e-13\n  max_rot_residual_deg: 1.1084415591643208e-13\n  branch:
+      shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 1\n\
+      \  continuity_worst_ratio: 1.031338094022249\n  kinematic_step_error: 0.00013881170449899058\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.05494664610836075\n  max_step_index:
+      457\n  joint_jumps: 0\n  elbow_mean_deg: 17.75242179572524\n  elbow_max_deg:
+      34.935761518658865\n  max_joint_speed_rad_s: 6.593698144852424\n  max_speed_joint:
+      right_wrist_1_joint\n  slowdown: 2.0932375063023567\n  min_abs_sin_wrist: 0.861087955795653\n\
+      \  min_abs_sin_elbow: 0.7985450058439699\n"
     hdrrt_ros/raw_bag: '62_02'
     hdrrt_ros/source: "file: 62_02.bvh\nsha256: d45a6b0891a93bba7c45cb357fb8789bf65f7572b545b356f36484ef299c34dc\n\
       trial: '62_02'\nrole: task_bolt_wrench\ndescription: bolt tightening, wrench\n\
-      database: CMU Graphics Lab Motion Capture Database (mocap.cs.cmu.edu)\nrate_hz:\
-      \ 120.00048000192001\nsource_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz:\
-      \ 6.0\n  filter_order: 2\n  filter: true\n  remove_flips: true\n  skip_frames:\
-      \ 1\n  unit_m: 0.05644444444444444\nhand_flips_removed:\n  left: 0\n  right:\
-      \ 0\n"
+      database: CMU Graphics Lab Motion Capture Database (mocap.cs.cmu.edu)\nrate_hz:
+      120.00048000192001\nsource_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz:
+      6.0\n  filter_order: 2\n  filter: true\n  remove_flips: true\n  skip_frames:
+      1\n  unit_m: 0.05644444444444444\nhand_flips_removed:\n  left: 0\n  right: 0\n"
   duration:
     nanoseconds: 8658298731
   files:
@@ -73,5 +79,6 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: sensor_msgs/msg/JointState
-      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+      type_description_hash: 
+        RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
   version: 9

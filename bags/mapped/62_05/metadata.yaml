@@ -2,37 +2,44 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_05.bvh (bvh2bag:\
-      \ mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;\
-      \ origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n\
-      \  - 0.012035\n  - 0.183543\n  - -0.003763\n  upper_arm_m: 0.297998\n  forearm_m:\
-      \ 0.199533\nright:\n  shoulder:\n  - -0.012035\n  - -0.183543\n  - 0.003763\n\
-      \  upper_arm_m: 0.296353\n  forearm_m: 0.20257\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_05.bvh (bvh2bag:
+      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
+      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
+      0.012035366666666427\n  - 0.18354265777777246\n  - -0.003763433333333343\n \
+      \ upper_arm_m: 0.2979984444444445\n  forearm_m: 0.1995333688888889\nright:\n\
+      \  shoulder:\n  - -0.012035366666666429\n  - -0.18354265777777246\n  - 0.003763433333333348\n\
+      \  upper_arm_m: 0.2963530888888889\n  forearm_m: 0.20257007999999999\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
-    hdrrt_ros/mapping_report: "trial: '62_05'\nsegment: null\nsamples: 1158\nduration_s:\
-      \ 9.6499\nscale: 1.450142\nmeets_bars: false\nslowdown_factor: 2.8648\narms:\n\
-      - trial: '62_05'\n  segment: ''\n  side: left\n  samples: 1158\n  duration_s:\
-      \ 9.649853\n  scale: 1.450142\n  within_pct: 100.0\n  misses: 0\n  unreachable:\
-      \ 0\n  max_pos_residual_mm: 0.0\n  max_rot_residual_deg: 0.0\n  branch: shoulder+\
-      \ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 0\n  continuity_worst_ratio:\
-      \ 0.800985\n  elbow_mean_deg: 30.472864\n  elbow_max_deg: 32.254157\n  max_joint_speed_rad_s:\
-      \ 5.958758\n  max_speed_joint: left_wrist_3_joint\n  slowdown: 1.891669\n  min_abs_sin_wrist:\
-      \ 0.621367\n  min_abs_sin_elbow: 0.940178\n  elapsed_ms: 106.991241\n  realtime_x:\
-      \ 90.192923\n- trial: '62_05'\n  segment: ''\n  side: right\n  samples: 1158\n\
-      \  duration_s: 9.649853\n  scale: 1.450142\n  within_pct: 100.0\n  misses: 0\n\
-      \  unreachable: 0\n  max_pos_residual_mm: 0.0\n  max_rot_residual_deg: 0.0\n\
-      \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:\
-      \ 2\n  continuity_worst_ratio: 1.027974\n  elbow_mean_deg: 22.079596\n  elbow_max_deg:\
-      \ 31.58583\n  max_joint_speed_rad_s: 9.024038\n  max_speed_joint: right_wrist_1_joint\n\
-      \  slowdown: 2.864774\n  min_abs_sin_wrist: 0.877859\n  min_abs_sin_elbow: 0.745629\n\
-      \  elapsed_ms: 106.991241\n  realtime_x: 90.192923\n"
+    hdrrt_ros/mapping_report: "trial: '62_05'\nsegment: null\nsamples: 1158\nduration_s:
+      9.649852752685547\nscale: 1.450140774827042\nmeets_bars: true\nmin_within_fraction:
+      0.99\nfailed_bars: []\nslowdown_factor: 2.864774108127966\narms:\n- trial: '62_05'\n\
+      \  segment: ''\n  side: left\n  samples: 1158\n  duration_s: 9.649852752685547\n\
+      \  scale: 1.450140774827042\n  within_pct: 100.0\n  misses: 0\n  unreachable:
+      0\n  max_pos_residual_mm: 8.386594157882082e-13\n  max_rot_residual_deg: 1.4026142470327765e-13\n\
+      \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:
+      0\n  continuity_worst_ratio: 0.8009851986893162\n  kinematic_step_error: 0.0001501321990383114\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.04965556307258501\n  max_step_index:
+      81\n  joint_jumps: 0\n  elbow_mean_deg: 30.47296151534541\n  elbow_max_deg:
+      32.2542670905751\n  max_joint_speed_rad_s: 5.958758492149107\n  max_speed_joint:
+      left_wrist_3_joint\n  slowdown: 1.891669362587018\n  min_abs_sin_wrist: 0.6213666963004025\n\
+      \  min_abs_sin_elbow: 0.9401762945623477\n- trial: '62_05'\n  segment: ''\n\
+      \  side: right\n  samples: 1158\n  duration_s: 9.649852752685547\n  scale: 1.450140774827042\n\
+      \  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:
+      8.856812442120027e-13\n  max_rot_residual_deg: 1.1962081061861e-13\n  branch:
+      shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 2\n\
+      \  continuity_worst_ratio: 1.027974947154242\n  kinematic_step_error: 0.0003970943511963686\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.07519917287253364\n  max_step_index:
+      661\n  joint_jumps: 0\n  elbow_mean_deg: 22.07958795300824\n  elbow_max_deg:
+      31.58583223533889\n  max_joint_speed_rad_s: 9.024038440603093\n  max_speed_joint:
+      right_wrist_1_joint\n  slowdown: 2.864774108127966\n  min_abs_sin_wrist: 0.8778588511991151\n\
+      \  min_abs_sin_elbow: 0.7456282590701825\n"
     hdrrt_ros/raw_bag: '62_05'
     hdrrt_ros/source: "file: 62_05.bvh\nsha256: 4589aa09549e1908c090e643bd115e9ad2e58794353a039c07f726faae331500\n\
-      trial: '62_05'\nrole: extra_screwing\ndescription: screwing\ndatabase: CMU Graphics\
-      \ Lab Motion Capture Database (mocap.cs.cmu.edu)\nrate_hz: 120.00048000192001\n\
-      source_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz: 6.0\n  filter_order:\
-      \ 2\n  filter: true\n  remove_flips: true\n  skip_frames: 1\n  unit_m: 0.05644444444444444\n\
+      trial: '62_05'\nrole: extra_screwing\ndescription: screwing\ndatabase: CMU Graphics
+      Lab Motion Capture Database (mocap.cs.cmu.edu)\nrate_hz: 120.00048000192001\n\
+      source_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz: 6.0\n  filter_order:
+      2\n  filter: true\n  remove_flips: true\n  skip_frames: 1\n  unit_m: 0.05644444444444444\n\
       hand_flips_removed:\n  left: 0\n  right: 0\n"
   duration:
     nanoseconds: 9641628265
@@ -72,5 +79,6 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: sensor_msgs/msg/JointState
-      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+      type_description_hash: 
+        RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
   version: 9

@@ -2,37 +2,44 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_15.bvh (bvh2bag:\
-      \ mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;\
-      \ origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n\
-      \  - 0.012035\n  - 0.183543\n  - -0.003763\n  upper_arm_m: 0.297998\n  forearm_m:\
-      \ 0.199533\nright:\n  shoulder:\n  - -0.012035\n  - -0.183543\n  - 0.003763\n\
-      \  upper_arm_m: 0.296353\n  forearm_m: 0.20257\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_15.bvh (bvh2bag:
+      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
+      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
+      0.012035366666666759\n  - 0.1835426577777781\n  - -0.0037634333333333445\n \
+      \ upper_arm_m: 0.2979984444444444\n  forearm_m: 0.19953336888888887\nright:\n\
+      \  shoulder:\n  - -0.012035366666666757\n  - -0.1835426577777781\n  - 0.0037634333333333397\n\
+      \  upper_arm_m: 0.2963530888888889\n  forearm_m: 0.20257007999999999\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
-    hdrrt_ros/mapping_report: "trial: '62_15'\nsegment: null\nsamples: 680\nduration_s:\
-      \ 5.6666\nscale: 1.450142\nmeets_bars: false\nslowdown_factor: 2.4343\narms:\n\
-      - trial: '62_15'\n  segment: ''\n  side: left\n  samples: 680\n  duration_s:\
-      \ 5.66658\n  scale: 1.450142\n  within_pct: 100.0\n  misses: 0\n  unreachable:\
-      \ 0\n  max_pos_residual_mm: 0.0\n  max_rot_residual_deg: 0.0\n  branch: shoulder+\
-      \ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 0\n  continuity_worst_ratio:\
-      \ 0.700475\n  elbow_mean_deg: 27.878769\n  elbow_max_deg: 30.297704\n  max_joint_speed_rad_s:\
-      \ 3.490231\n  max_speed_joint: left_wrist_3_joint\n  slowdown: 1.10801\n  min_abs_sin_wrist:\
-      \ 0.629029\n  min_abs_sin_elbow: 0.9053\n  elapsed_ms: 62.436967\n  realtime_x:\
-      \ 90.756814\n- trial: '62_15'\n  segment: ''\n  side: right\n  samples: 680\n\
-      \  duration_s: 5.66658\n  scale: 1.450142\n  within_pct: 100.0\n  misses: 0\n\
-      \  unreachable: 0\n  max_pos_residual_mm: 0.0\n  max_rot_residual_deg: 0.0\n\
-      \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:\
-      \ 28\n  continuity_worst_ratio: 1.334764\n  elbow_mean_deg: 29.61703\n  elbow_max_deg:\
-      \ 52.025071\n  max_joint_speed_rad_s: 7.667972\n  max_speed_joint: right_wrist_3_joint\n\
-      \  slowdown: 2.434277\n  min_abs_sin_wrist: 0.742092\n  min_abs_sin_elbow: 0.770782\n\
-      \  elapsed_ms: 62.436967\n  realtime_x: 90.756814\n"
+    hdrrt_ros/mapping_report: "trial: '62_15'\nsegment: null\nsamples: 680\nduration_s:
+      5.6665802001953125\nscale: 1.4501407748270423\nmeets_bars: true\nmin_within_fraction:
+      0.99\nfailed_bars: []\nslowdown_factor: 2.4342776364261582\narms:\n- trial:
+      '62_15'\n  segment: ''\n  side: left\n  samples: 680\n  duration_s: 5.6665802001953125\n\
+      \  scale: 1.4501407748270423\n  within_pct: 100.0\n  misses: 0\n  unreachable:
+      0\n  max_pos_residual_mm: 7.963722312378281e-13\n  max_rot_residual_deg: 1.4293046127804137e-13\n\
+      \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:
+      0\n  continuity_worst_ratio: 0.7004748088794092\n  kinematic_step_error: 4.5740887508689484e-05\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.029084829757916264\n  max_step_index:
+      39\n  joint_jumps: 0\n  elbow_mean_deg: 27.878841551610506\n  elbow_max_deg:
+      30.297769643495155\n  max_joint_speed_rad_s: 3.490232827676448\n  max_speed_joint:
+      left_wrist_3_joint\n  slowdown: 1.1080104214845867\n  min_abs_sin_wrist: 0.6290292612877034\n\
+      \  min_abs_sin_elbow: 0.9052979065757338\n- trial: '62_15'\n  segment: ''\n\
+      \  side: right\n  samples: 680\n  duration_s: 5.6665802001953125\n  scale: 1.4501407748270423\n\
+      \  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:
+      7.510691584075473e-13\n  max_rot_residual_deg: 1.0195933795698764e-13\n  branch:
+      shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 28\n\
+      \  continuity_worst_ratio: 1.334760973459949\n  kinematic_step_error: 0.0011998008744774607\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.06389881292280108\n  max_step_index:
+      32\n  joint_jumps: 0\n  elbow_mean_deg: 29.617002986546268\n  elbow_max_deg:
+      52.02495521745443\n  max_joint_speed_rad_s: 7.667974554742398\n  max_speed_joint:
+      right_wrist_3_joint\n  slowdown: 2.4342776364261582\n  min_abs_sin_wrist: 0.7420921691506547\n\
+      \  min_abs_sin_elbow: 0.7707817098104266\n"
     hdrrt_ros/raw_bag: '62_15'
     hdrrt_ros/source: "file: 62_15.bvh\nsha256: 338a751295b15239337f6e2525c764d6c3074bfb05129a6ab02e891f98ce8088\n\
-      trial: '62_15'\nrole: task_umbrella\ndescription: opening umbrella\ndatabase:\
-      \ CMU Graphics Lab Motion Capture Database (mocap.cs.cmu.edu)\nrate_hz: 120.00048000192001\n\
-      source_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz: 6.0\n  filter_order:\
-      \ 2\n  filter: true\n  remove_flips: true\n  skip_frames: 1\n  unit_m: 0.05644444444444444\n\
+      trial: '62_15'\nrole: task_umbrella\ndescription: opening umbrella\ndatabase:
+      CMU Graphics Lab Motion Capture Database (mocap.cs.cmu.edu)\nrate_hz: 120.00048000192001\n\
+      source_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz: 6.0\n  filter_order:
+      2\n  filter: true\n  remove_flips: true\n  skip_frames: 1\n  unit_m: 0.05644444444444444\n\
       hand_flips_removed:\n  left: 0\n  right: 0\n"
   duration:
     nanoseconds: 5658310652
@@ -72,5 +79,6 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: sensor_msgs/msg/JointState
-      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+      type_description_hash: 
+        RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
   version: 9

@@ -2,37 +2,44 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '79'\nsource: '79_71.bvh (bvh2bag:\
-      \ mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;\
-      \ origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n\
-      \  - -0.005832\n  - 0.191584\n  - -0.002777\n  upper_arm_m: 0.269858\n  forearm_m:\
-      \ 0.202418\nright:\n  shoulder:\n  - 0.005832\n  - -0.191584\n  - 0.002777\n\
-      \  upper_arm_m: 0.253386\n  forearm_m: 0.209132\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '79'\nsource: '79_71.bvh (bvh2bag:
+      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
+      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
+      -0.005832122222222317\n  - 0.19158401555555082\n  - -0.00277706666666667\n \
+      \ upper_arm_m: 0.2698580666666667\n  forearm_m: 0.20241824444444442\nright:\n\
+      \  shoulder:\n  - 0.0058321222222223155\n  - -0.19158401555555085\n  - 0.0027770666666666736\n\
+      \  upper_arm_m: 0.2533864488888889\n  forearm_m: 0.20913231111111108\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
-    hdrrt_ros/mapping_report: "trial: '79_71'\nsegment: null\nsamples: 1079\nduration_s:\
-      \ 8.9915\nscale: 1.545795\nmeets_bars: true\nslowdown_factor: 1.6647\narms:\n\
-      - trial: '79_71'\n  segment: ''\n  side: left\n  samples: 1079\n  duration_s:\
-      \ 8.991529\n  scale: 1.545795\n  within_pct: 100.0\n  misses: 0\n  unreachable:\
-      \ 0\n  max_pos_residual_mm: 0.0\n  max_rot_residual_deg: 0.0\n  branch: shoulder+\
-      \ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 0\n  continuity_worst_ratio:\
-      \ 0.769459\n  elbow_mean_deg: 24.834046\n  elbow_max_deg: 37.716801\n  max_joint_speed_rad_s:\
-      \ 5.008647\n  max_speed_joint: left_wrist_3_joint\n  slowdown: 1.590047\n  min_abs_sin_wrist:\
-      \ 0.830031\n  min_abs_sin_elbow: 0.955262\n  elapsed_ms: 101.053862\n  realtime_x:\
-      \ 88.977594\n- trial: '79_71'\n  segment: ''\n  side: right\n  samples: 1079\n\
-      \  duration_s: 8.991529\n  scale: 1.545795\n  within_pct: 100.0\n  misses: 0\n\
-      \  unreachable: 0\n  max_pos_residual_mm: 0.0\n  max_rot_residual_deg: 0.0\n\
-      \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:\
-      \ 0\n  continuity_worst_ratio: 0.76795\n  elbow_mean_deg: 33.857732\n  elbow_max_deg:\
-      \ 43.034516\n  max_joint_speed_rad_s: 5.243945\n  max_speed_joint: right_wrist_1_joint\n\
-      \  slowdown: 1.664744\n  min_abs_sin_wrist: 0.671237\n  min_abs_sin_elbow: 0.663097\n\
-      \  elapsed_ms: 101.053862\n  realtime_x: 88.977594\n"
+    hdrrt_ros/mapping_report: "trial: '79_71'\nsegment: null\nsamples: 1079\nduration_s:
+      8.99152946472168\nscale: 1.5457933451472436\nmeets_bars: true\nmin_within_fraction:
+      0.99\nfailed_bars: []\nslowdown_factor: 1.664745413586838\narms:\n- trial: '79_71'\n\
+      \  segment: ''\n  side: left\n  samples: 1079\n  duration_s: 8.99152946472168\n\
+      \  scale: 1.5457933451472436\n  within_pct: 100.0\n  misses: 0\n  unreachable:
+      0\n  max_pos_residual_mm: 6.207886773064453e-13\n  max_rot_residual_deg: 1.1757638381338773e-13\n\
+      \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:
+      0\n  continuity_worst_ratio: 0.7694591989212085\n  kinematic_step_error: 5.283480150540867e-05\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.04173808783098054\n  max_step_index:
+      937\n  joint_jumps: 0\n  elbow_mean_deg: 24.83413287716041\n  elbow_max_deg:
+      37.71691384654398\n  max_joint_speed_rad_s: 5.008646965605202\n  max_speed_joint:
+      left_wrist_3_joint\n  slowdown: 1.5900466557476831\n  min_abs_sin_wrist: 0.830030879976624\n\
+      \  min_abs_sin_elbow: 0.955260986521551\n- trial: '79_71'\n  segment: ''\n \
+      \ side: right\n  samples: 1079\n  duration_s: 8.99152946472168\n  scale: 1.5457933451472436\n\
+      \  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:
+      7.243088545993919e-13\n  max_rot_residual_deg: 1.2150020699094234e-13\n  branch:
+      shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 0\n\
+      \  continuity_worst_ratio: 0.7679512348359611\n  kinematic_step_error: 0.0003718362648836829\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.04369890030417789\n  max_step_index:
+      409\n  joint_jumps: 0\n  elbow_mean_deg: 33.85777925920434\n  elbow_max_deg:
+      43.03457261611033\n  max_joint_speed_rad_s: 5.243948052798539\n  max_speed_joint:
+      right_wrist_1_joint\n  slowdown: 1.664745413586838\n  min_abs_sin_wrist: 0.6712367661974037\n\
+      \  min_abs_sin_elbow: 0.6630965192441977\n"
     hdrrt_ros/raw_bag: '79_71'
     hdrrt_ros/source: "file: 79_71.bvh\nsha256: a74d9effc9cfc947225b2274a0641b681b4a3b63de0132256d15115d5fce8c04\n\
-      trial: '79_71'\nrole: free\ndescription: sad\ndatabase: CMU Graphics Lab Motion\
-      \ Capture Database (mocap.cs.cmu.edu)\nrate_hz: 120.00048000192001\nsource_rate_hz:\
-      \ 120.00048000192001\nmocap_params:\n  cutoff_hz: 6.0\n  filter_order: 2\n \
-      \ filter: true\n  remove_flips: true\n  skip_frames: 1\n  unit_m: 0.05644444444444444\n\
+      trial: '79_71'\nrole: free\ndescription: sad\ndatabase: CMU Graphics Lab Motion
+      Capture Database (mocap.cs.cmu.edu)\nrate_hz: 120.00048000192001\nsource_rate_hz:
+      120.00048000192001\nmocap_params:\n  cutoff_hz: 6.0\n  filter_order: 2\n  filter:
+      true\n  remove_flips: true\n  skip_frames: 1\n  unit_m: 0.05644444444444444\n\
       hand_flips_removed:\n  left: 0\n  right: 0\n"
   duration:
     nanoseconds: 8983297348
@@ -72,5 +79,6 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: sensor_msgs/msg/JointState
-      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+      type_description_hash: 
+        RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
   version: 9

@@ -2,21 +2,21 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_01.bvh (bvh2bag:\
-      \ mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;\
-      \ origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n\
-      \  - 0.012035\n  - 0.183543\n  - -0.003763\n  upper_arm_m: 0.297998\n  forearm_m:\
-      \ 0.199533\nright:\n  shoulder:\n  - -0.012035\n  - -0.183543\n  - 0.003763\n\
-      \  upper_arm_m: 0.296353\n  forearm_m: 0.20257\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_01.bvh (bvh2bag:
+      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
+      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
+      0.012035366666666452\n  - 0.18354265777777304\n  - -0.0037634333333333614\n\
+      \  upper_arm_m: 0.2979984444444444\n  forearm_m: 0.19953336888888887\nright:\n\
+      \  shoulder:\n  - -0.012035366666666452\n  - -0.18354265777777304\n  - 0.003763433333333355\n\
+      \  upper_arm_m: 0.2963530888888889\n  forearm_m: 0.20257008\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
     hdrrt_ros/source: "file: 62_01.bvh\nsha256: 63f9aad21ac5ba6ff387b071d5388f8e9bf6695a04810d8c49247c0702d063eb\n\
       trial: '62_01'\nrole: task_bolt_wrench\ndescription: bolt loosening, wrench\n\
-      database: CMU Graphics Lab Motion Capture Database (mocap.cs.cmu.edu)\nrate_hz:\
-      \ 120.00048000192001\nsource_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz:\
-      \ 6.0\n  filter_order: 2\n  filter: true\n  remove_flips: true\n  skip_frames:\
-      \ 1\n  unit_m: 0.05644444444444444\nhand_flips_removed:\n  left: 0\n  right:\
-      \ 12\n"
+      database: CMU Graphics Lab Motion Capture Database (mocap.cs.cmu.edu)\nrate_hz:
+      120.00048000192001\nsource_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz:
+      6.0\n  filter_order: 2\n  filter: true\n  remove_flips: true\n  skip_frames:
+      1\n  unit_m: 0.05644444444444444\nhand_flips_removed:\n  left: 0\n  right: 12\n"
   duration:
     nanoseconds: 9008297300
   files:
@@ -55,7 +55,8 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: geometry_msgs/msg/PoseStamped
-      type_description_hash: RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
+      type_description_hash: 
+        RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
   - message_count: 1082
     topic_metadata:
       name: /tracker/left_elbow
@@ -77,7 +78,8 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: geometry_msgs/msg/PoseStamped
-      type_description_hash: RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
+      type_description_hash: 
+        RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
   - message_count: 1082
     topic_metadata:
       name: /glove/left
@@ -99,7 +101,8 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: sensor_msgs/msg/JointState
-      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+      type_description_hash: 
+        RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
   - message_count: 1082
     topic_metadata:
       name: /tracker/right_wrist
@@ -121,7 +124,8 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: geometry_msgs/msg/PoseStamped
-      type_description_hash: RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
+      type_description_hash: 
+        RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
   - message_count: 1082
     topic_metadata:
       name: /tracker/right_elbow
@@ -143,7 +147,8 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: geometry_msgs/msg/PoseStamped
-      type_description_hash: RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
+      type_description_hash: 
+        RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
   - message_count: 1082
     topic_metadata:
       name: /glove/right
@@ -165,5 +170,6 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: sensor_msgs/msg/JointState
-      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+      type_description_hash: 
+        RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
   version: 9

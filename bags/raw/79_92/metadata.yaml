@@ -2,19 +2,20 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '79'\nsource: '79_92.bvh (bvh2bag:\
-      \ mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;\
-      \ origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n\
-      \  - -0.005832\n  - 0.191584\n  - -0.002777\n  upper_arm_m: 0.269858\n  forearm_m:\
-      \ 0.202418\nright:\n  shoulder:\n  - 0.005832\n  - -0.191584\n  - 0.002777\n\
-      \  upper_arm_m: 0.253386\n  forearm_m: 0.209132\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '79'\nsource: '79_92.bvh (bvh2bag:
+      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
+      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
+      -0.005832122222222274\n  - 0.19158401555555235\n  - -0.002777066666666664\n\
+      \  upper_arm_m: 0.2698580666666666\n  forearm_m: 0.20241824444444445\nright:\n\
+      \  shoulder:\n  - 0.005832122222222279\n  - -0.19158401555555235\n  - 0.002777066666666669\n\
+      \  upper_arm_m: 0.25338644888888895\n  forearm_m: 0.2091323111111111\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
     hdrrt_ros/source: "file: 79_92.bvh\nsha256: a822f9a6cb7bc78b5c2295ee96a10081190db18c64202edee0ae5df87f023e29\n\
-      trial: '79_92'\nrole: free\ndescription: frisbee\ndatabase: CMU Graphics Lab\
-      \ Motion Capture Database (mocap.cs.cmu.edu)\nrate_hz: 120.00048000192001\n\
-      source_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz: 6.0\n  filter_order:\
-      \ 2\n  filter: true\n  remove_flips: true\n  skip_frames: 1\n  unit_m: 0.05644444444444444\n\
+      trial: '79_92'\nrole: free\ndescription: frisbee\ndatabase: CMU Graphics Lab
+      Motion Capture Database (mocap.cs.cmu.edu)\nrate_hz: 120.00048000192001\nsource_rate_hz:
+      120.00048000192001\nmocap_params:\n  cutoff_hz: 6.0\n  filter_order: 2\n  filter:
+      true\n  remove_flips: true\n  skip_frames: 1\n  unit_m: 0.05644444444444444\n\
       hand_flips_removed:\n  left: 0\n  right: 0\n"
   duration:
     nanoseconds: 5308312100
@@ -54,7 +55,8 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: geometry_msgs/msg/PoseStamped
-      type_description_hash: RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
+      type_description_hash: 
+        RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
   - message_count: 638
     topic_metadata:
       name: /tracker/left_elbow
@@ -76,7 +78,8 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: geometry_msgs/msg/PoseStamped
-      type_description_hash: RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
+      type_description_hash: 
+        RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
   - message_count: 638
     topic_metadata:
       name: /glove/left
@@ -98,7 +101,8 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: sensor_msgs/msg/JointState
-      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+      type_description_hash: 
+        RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
   - message_count: 638
     topic_metadata:
       name: /tracker/right_wrist
@@ -120,7 +124,8 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: geometry_msgs/msg/PoseStamped
-      type_description_hash: RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
+      type_description_hash: 
+        RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
   - message_count: 638
     topic_metadata:
       name: /tracker/right_elbow
@@ -142,7 +147,8 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: geometry_msgs/msg/PoseStamped
-      type_description_hash: RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
+      type_description_hash: 
+        RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
   - message_count: 638
     topic_metadata:
       name: /glove/right
@@ -164,5 +170,6 @@ rosbag2_bagfile_information:
         reliability: reliable
       serialization_format: cdr
       type: sensor_msgs/msg/JointState
-      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+      type_description_hash: 
+        RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
   version: 9

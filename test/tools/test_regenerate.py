@@ -1,0 +1,63 @@
+"""The committed bags, cells and tables equal a fresh regeneration from data/mocap."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+from hdrrt_ros.capture.bvh import bvh_files, bvh_name
+from hdrrt_ros.io.bags import read_custom_metadata
+from hdrrt_ros.tools import regenerate
+from hdrrt_ros.tools.regenerate import compare_trees, DEMONSTRATIONS
+
+ROOT = Path(__file__).resolve().parents[2]
+DATA = ROOT / 'data' / 'mocap'
+#: Regenerated in full by the test (the whole data set takes minutes): a demonstration
+#: (whole trial and approach), the free movement of subject 62, a same-operator free
+#: movement and a subject-79 free movement.
+SUBSET = ('62_04', '62_22', '62_12', '79_08')
+BAG_STEPS = ('raw', 'mapped', 'demonstrations')
+
+
+def _trials() -> list[str]:
+    return sorted(Path(bvh_name(f)).stem for f in bvh_files(DATA))
+
+
+def test_committed_bags_of_a_subset_equal_a_fresh_regeneration(tmp_path):
+    (tmp_path / 'bags').mkdir()
+    failures = regenerate.regenerate(DATA, tmp_path, trials=SUBSET, steps=BAG_STEPS,
+                                     log=lambda line: None)
+    assert failures == []
+    assert sorted(p.name for p in (tmp_path / 'bags' / 'demonstrations').iterdir()) == \
+        ['62_04_approach']
+    assert compare_trees(ROOT, tmp_path, steps=BAG_STEPS, trials=SUBSET) == []
+
+
+def test_committed_cells_and_synergy_tables_equal_a_fresh_fit(capsys):
+    # synergy_report on the committed bags, as hdrrt_regenerate runs it
+    assert regenerate.main(['--check', '--steps', 'cells']) == 0, capsys.readouterr().err
+    # the first cell-count row is the single cell B(⁰S_G)
+    table = (ROOT / 'docs' / 'synergies' / 'synergies.md').read_text()
+    first = next(line for line in table.splitlines() if line.startswith('| 0 | '))
+    assert first.split('|')[4].strip() == '1'
+
+
+def test_every_trial_of_the_data_has_its_bags_and_they_meet_the_bars():
+    trials = _trials()
+    sums = dict(reversed(line.split()) for line in
+                (DATA / 'SHA256SUMS').read_text().splitlines() if line.strip())
+    bags = ROOT / 'bags'
+    assert sorted(p.name for p in (bags / 'raw').iterdir() if p.is_dir()) == trials
+    assert sorted(p.name for p in (bags / 'mapped').iterdir() if p.is_dir()) == trials
+    assert sorted(p.name for p in (bags / 'demonstrations').iterdir() if p.is_dir()) == \
+        sorted(f'{t}_approach' for t in DEMONSTRATIONS)
+    for trial in trials:
+        source = yaml.safe_load(read_custom_metadata(bags / 'raw' / trial)['hdrrt_ros/source'])
+        assert source['sha256'] == sums[f'{trial}.bvh'], trial
+        report = yaml.safe_load(
+            read_custom_metadata(bags / 'mapped' / trial)['hdrrt_ros/mapping_report'])
+        assert report['meets_bars'] and report['failed_bars'] == [], trial
+        for arm in report['arms']:
+            assert arm['kinematic_step_error'] < 0.05 and arm['max_joint_step_rad'] < 1.0
+            assert arm['branch_switches'] == 0
