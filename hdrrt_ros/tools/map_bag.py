@@ -16,9 +16,11 @@ first-order response J⁻¹Δx, no joint step above ``max_joint_step_rad``.
 A trial that misses a bar, cannot be mapped (a joint that would jump by 2π)
 or, with ``--approach``, is no task trial or has no rest → two-handed
 approach, is reported with the reason and gets no bag (``--keep-failed``
-writes the bag of a trial that misses a bar anyway). Every trial is tried;
-the exit status is 0 when all of them are mapped right, 1 otherwise, 2 on a
-usage error.
+writes the bag of a trial that misses a bar anyway). Every trial is tried:
+one line per trial, on stdout when it is mapped right, on stderr (with each
+failed bar or the error) when not, then a summary line on stderr. The exit
+status is 0 when all trials are mapped right, 1 otherwise, 2 on a usage
+error.
 
 Usage::
 
@@ -197,7 +199,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                 write_demonstration_bag(args.out / path.name, mapped, custom)
         except (HdrrtError, OSError) as err:
             failed.append(Path(raw).name)
-            print(f'{head}: FAILED, no bag written: {err}', flush=True)
+            print(f'{head}: FAILED, no bag written: {err}', file=sys.stderr, flush=True)
             continue
         within = ', '.join(f'{s} {100 * x.within_fraction:.2f} %' for s, x in r.sides.items())
         step = max(x.max_joint_step_rad for x in r.sides.values())
@@ -207,9 +209,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             failed.append(Path(raw).name)
             written = f'written to {args.out / path.name}' if args.keep_failed else \
                 'no bag written'
-            print(f'{head}: bars NOT met ({written}): {summary}', flush=True)
+            print(f'{head}: bars NOT met ({written}): {summary}', file=sys.stderr, flush=True)
             for line in misses:
-                print(f'    failed bar: {line}', flush=True)
+                print(f'    failed bar: {line}', file=sys.stderr, flush=True)
         else:
             print(f'{head} -> {args.out / path.name}: bars met: {summary}', flush=True)
     if failed:

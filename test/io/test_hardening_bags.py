@@ -214,9 +214,11 @@ def test_raw_tracker_bag_faults_in_arm_motion_and_map_bag(tmp_path, fault, capsy
     with pytest.raises(BagError, match=match) as info:
         arm_motion_from_bag(bag)
     assert str(bag) in str(info.value)
-    assert map_bag([str(bag), '--out', str(tmp_path / 'out')]) == 2
+    # the trial fails with the reason; the batch exits 1 at the end
+    assert map_bag([str(bag), '--out', str(tmp_path / 'out')]) == 1
     err = capsys.readouterr().err
-    assert err.startswith('map_bag: ') and str(bag) in err and 'Traceback' not in err
+    assert err.startswith(f'[1/1] {bag}: FAILED, no bag written: ') and match in err
+    assert 'Traceback' not in err and err.endswith('map_bag: 1 of 1 trial(s) failed: 62_01\n')
     assert not (tmp_path / 'out' / RAW_BAG.name).exists()     # nothing half-written
 
 

@@ -58,10 +58,10 @@ def test_a_batch_reports_every_trial_and_fails_at_the_end(tmp_path, capsys):
     rc = map_bag.main(batch + ['--approach', '--out', str(tmp_path / 'demos')])
     out, err = capsys.readouterr()
     assert rc == 1
-    lines = out.splitlines()
+    lines = err.splitlines()
     assert lines[0].startswith('[1/3]') and "role 'free' is no task trial" in lines[0]
     assert 'no bag written' in lines[0]
     assert lines[1].startswith('[2/3]') and 'FAILED' in lines[1]
-    assert any(line.startswith('[3/3]') and 'bars met' in line for line in lines)
-    assert '2 of 3 trial(s) failed: 79_91, missing' in err
+    assert lines[2] == 'map_bag: 2 of 3 trial(s) failed: 79_91, missing'
+    assert out.startswith('[3/3]') and 'bars met' in out
     assert sorted(p.name for p in (tmp_path / 'demos').iterdir()) == ['62_18_approach']
