@@ -29,7 +29,7 @@ setup(
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
-    ] + tree('config') + tree('bags') + tree('launch') + tree('urdf'),
+    ] + tree('config') + tree('bags') + tree('data') + tree('launch') + tree('urdf'),
     install_requires=['setuptools'],
     zip_safe=True,
     maintainer='hdrrt_ros maintainers',
@@ -50,6 +50,7 @@ setup(
             'hdrrt_bag = hdrrt_ros.io.bags.cli:main',
             'bvh2bag = hdrrt_ros.tools.bvh2bag:main',
             'map_bag = hdrrt_ros.tools.map_bag:main',
+            'hdrrt_regenerate = hdrrt_ros.tools.regenerate:main',
             'mapping_report = hdrrt_ros.tools.mapping_report:main',
             'synergy_report = hdrrt_ros.tools.synergy_report:main',
             'recorder = hdrrt_ros.nodes.recorder_node:main',
