@@ -62,6 +62,7 @@ setup(
             'hdrrt-bench = hdrrt_ros.tools.bench:main',
             'hdrrt_profile = hdrrt_ros.tools.profile_planner:main',
             'hdrrt_soak = hdrrt_ros.tools.soak:main',
+            'hdrrt_calibrate = hdrrt_ros.tools.calibrate:main',
         ],
     },
 )

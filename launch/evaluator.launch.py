@@ -28,5 +28,5 @@ def generate_launch_description() -> LaunchDescription:
     evaluator = Node(
         package='hdrrt_ros', executable='evaluator', name='evaluator', output='screen',
         parameters=[LaunchConfiguration('params_file'),
-                    {'cells_file': LaunchConfiguration('cells_file')}])
+                    {'evaluation.cells_file': LaunchConfiguration('cells_file')}])
     return LaunchDescription(arguments + [evaluator])

@@ -52,8 +52,8 @@ def generate_launch_description() -> LaunchDescription:
              parameters=[LaunchConfiguration('evaluator_params')], sigterm_timeout='10'),
         Node(package='hdrrt_ros', executable='recorder', name='recorder', output='screen',
              parameters=[LaunchConfiguration('recorder_params'), {
-                 'calibration_file': LaunchConfiguration('calibration_file'),
-                 'output_dir': LaunchConfiguration('output_dir')}],
+                 'recording.calibration_file': LaunchConfiguration('calibration_file'),
+                 'recording.output_dir': LaunchConfiguration('output_dir')}],
              condition=IfCondition(with_recorder), sigterm_timeout='10'),
     ]
     return LaunchDescription(arguments + nodes)

@@ -35,9 +35,9 @@ def generate_launch_description() -> LaunchDescription:
     recorder = Node(
         package='hdrrt_ros', executable='recorder', name='recorder', output='screen',
         parameters=[LaunchConfiguration('params_file'), {
-            'calibration_file': LaunchConfiguration('calibration_file'),
-            'output_dir': LaunchConfiguration('output_dir'),
-            'role': LaunchConfiguration('role'),
+            'recording.calibration_file': LaunchConfiguration('calibration_file'),
+            'recording.output_dir': LaunchConfiguration('output_dir'),
+            'recording.role': LaunchConfiguration('role'),
         }],
         sigterm_timeout='10')
     return LaunchDescription(arguments + [recorder])

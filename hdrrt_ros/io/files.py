@@ -10,15 +10,17 @@ are raised as the caller's own error class, naming the file.
 from __future__ import annotations
 
 import hashlib
+import os
 from pathlib import Path
+import tempfile
 from typing import Any
 
 import yaml
 
 from ..core.errors import HdrrtError
 
-__all__ = ['ConfigFileError', 'MAX_YAML_BYTES', 'read_bounded', 'parse_yaml', 'load_yaml_file',
-           'load_yaml_mapping']
+__all__ = ['ConfigFileError', 'MAX_YAML_BYTES', 'check_writable_dir', 'read_bounded', 'parse_yaml',
+           'load_yaml_file', 'load_yaml_mapping']
 
 MAX_YAML_BYTES = 4 * 1024 * 1024
 """Largest YAML configuration file accepted by :func:`load_yaml_file` (4 MiB)."""
@@ -122,3 +124,41 @@ def load_yaml_mapping(path: str | Path, *, error: type[HdrrtError] | None = None
     if not isinstance(data, dict):
         raise error(f'{path}: expected a mapping at the top level')
     return data, hashlib.sha256(raw).hexdigest()
+
+
+def check_writable_dir(path: str | Path, *, what: str = 'directory',
+                       error: type[HdrrtError] | None = None) -> Path:
+    """Create ``path`` (``~`` expanded) if needed and check that a file can be written in it.
+
+    Parameters
+    ----------
+    path : str or Path
+        The directory.
+    what : str
+        What the directory is (the parameter name, ``'recording.output_dir'``),
+        for the message.
+    error : type of HdrrtError, optional
+        Exception raised; :class:`ConfigFileError` by default.
+
+    Returns
+    -------
+    Path
+        The absolute directory.
+
+    Raises
+    ------
+    HdrrtError
+        Of class ``error``, naming the path and the OS error.
+    """
+    error = error or ConfigFileError
+    out = Path(os.path.expanduser(path)).absolute()
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        fd, probe = tempfile.mkstemp(prefix='.write-probe-', dir=out)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as err:
+        raise error(f'{what} {str(out)!r} is not a writable directory '
+                    f'({err.strerror or err}); set {what} to a directory this process may '
+                    f'write to') from err
+    return out

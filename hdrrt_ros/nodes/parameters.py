@@ -7,21 +7,27 @@ them from there, under a namespace (``hdrrt_star.step_size``, …), with
 instance (``dataclasses.replace``): the dataclass's own validation is the
 single source of truth, and its message becomes the ``reason`` of a refused
 change.
+
+Parameters that are read once at start are declared ``read_only`` (rclpy then
+refuses a change itself). Parameters renamed when a node's parameters got
+their namespace are refused at start by :func:`refuse_renamed`, naming the new
+names (the mapping is in ``docs/migration.md``).
 """
 
 from __future__ import annotations
 
 import dataclasses
-from typing import Any, Callable
+from typing import Any, Callable, Collection, Mapping
 
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
+from rclpy.exceptions import ParameterException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
-from ..core.errors import HdrrtError
+from ..core.errors import HdrrtError, InvalidParameterError
 
-__all__ = ['descriptor_for', 'declare_params', 'ParamsBinding']
+__all__ = ['descriptor_for', 'declare_params', 'ParamsBinding', 'refuse_renamed']
 
 _BIG = 1e300
 _BIG_INT = 2 ** 62
@@ -48,11 +54,53 @@ def descriptor_for(f: dataclasses.Field) -> ParameterDescriptor:
     return d
 
 
-def declare_params(node: Node, namespace: str, params: Any) -> None:
-    """Declare every field of a parameter dataclass instance as ``namespace.field``."""
-    node.declare_parameters(namespace, [
-        (f.name, getattr(params, f.name), descriptor_for(f))
-        for f in dataclasses.fields(params)])
+def _ros_value(value: Any) -> Any:
+    return list(value) if isinstance(value, tuple) else value
+
+
+def declare_params(node: Node, namespace: str, params: Any,
+                   read_only: Collection[str] = ()) -> None:
+    """Declare every field of a parameter dataclass instance as ``namespace.field``.
+
+    Fields named in ``read_only`` get read-only descriptors. An override of a
+    wrong type (``-p ns.x:=text`` for a number) is an :class:`InvalidParameterError`
+    naming the parameter.
+    """
+    declared = []
+    for f in dataclasses.fields(params):
+        descriptor = descriptor_for(f)
+        descriptor.read_only = f.name in read_only
+        declared.append((f.name, _ros_value(getattr(params, f.name)), descriptor))
+    try:
+        node.declare_parameters(namespace, declared)
+    except ParameterException as err:
+        raise InvalidParameterError(f'{node.get_name()}: invalid parameter override: {err}') \
+            from err
+
+
+def refuse_renamed(node: Node, renamed: Mapping[str, str]) -> None:
+    """Refuse overrides (``--params-file``, ``-p``) of parameters known by an old name.
+
+    Parameters
+    ----------
+    node : rclpy.node.Node
+        The node, before its parameters are declared.
+    renamed : mapping of str to str
+        Old name → new name.
+
+    Raises
+    ------
+    InvalidParameterError
+        Naming each old parameter given and its new name.
+    """
+    # rclpy keeps the overrides of undeclared parameters only in this attribute
+    overrides = getattr(node, '_parameter_overrides', {}) or {}
+    old = sorted(name for name in overrides if name in renamed)
+    if old:
+        pairs = ', '.join(f'{name} -> {renamed[name]}' for name in old)
+        raise InvalidParameterError(
+            f'{node.get_name()}: parameter(s) {old} were renamed; use {pairs} (the whole '
+            f'mapping is in docs/migration.md)')
 
 
 class ParamsBinding:
@@ -69,6 +117,8 @@ class ParamsBinding:
         system, or the dataclass defaults).
     on_change : callable, optional
         Called with the new instance after an accepted change.
+    read_only : collection of str, optional
+        Fields read once at start (read-only ROS parameters).
 
     Attributes
     ----------
@@ -77,11 +127,12 @@ class ParamsBinding:
     """
 
     def __init__(self, node: Node, namespace: str, params: Any,
-                 on_change: Callable[[Any], None] | None = None) -> None:
+                 on_change: Callable[[Any], None] | None = None, *,
+                 read_only: Collection[str] = ()) -> None:
         self._node = node
         self._prefix = namespace + '.'
         self._names = {f.name for f in dataclasses.fields(params)}
-        declare_params(node, namespace, params)
+        declare_params(node, namespace, params, read_only)
         # the values ROS holds now (overrides from YAML/launch applied)
         current = {n: node.get_parameter(self._prefix + n).value for n in self._names}
         try:

@@ -8,7 +8,7 @@ Usage::
 
 On start the node builds a :class:`~hdrrt_ros.pipeline.planning.PlanningPipeline`
 from its parameters (robot, scene, demonstration bags, B_k; a configuration
-error ends the process with exit code 1 and the file or field named) and
+error ends the process with exit code 2, the file or field named) and
 offers:
 
 * ``~/plan`` (hdrrt_interfaces/srv/PlanPath) and ``~/plan_path``
@@ -359,9 +359,10 @@ class PlannerNode(Node):
 def main(args: Sequence[str] | None = None) -> int:
     """Run the planner node until SIGINT/SIGTERM; return the exit code.
 
-    As the recorder: SIGINT/SIGTERM set a flag that ends the spin loop (and
-    cancel running plans); a configuration error ends the process with exit
-    code 1 and a message naming the file or field (:func:`~.runtime.run_node`).
+    As every node: SIGINT/SIGTERM set a flag that ends the spin loop (and
+    cancel running plans); a configuration error ends the process with
+    :data:`~.runtime.EXIT_CONFIGURATION_ERROR` and a message naming the file
+    or field (:func:`~.runtime.run_node`).
     """
     def cancel(node: PlannerNode, executor: Any) -> None:
         node.cancel_all()
@@ -369,7 +370,7 @@ def main(args: Sequence[str] | None = None) -> int:
     return run_node('planner', PlannerNode,
                     lambda node: MultiThreadedExecutor(
                         num_threads=executor_threads(node.pipeline.config)),
-                    args=args, configuration_exit_code=1, before_shutdown=cancel)
+                    args=args, before_shutdown=cancel)
 
 
 if __name__ == '__main__':

@@ -1,18 +1,29 @@
-"""The lifecycle that the planner and evaluator console scripts share.
+"""The lifecycle that every node's console script shares, and a log throttle.
 
 rclpy is initialised without its own signal handlers: SIGINT and SIGTERM set a
 flag that ends the spin loop between two callbacks (within 0.1 s), so a node
-shuts down through its own code (cancel running plans, log its counts) and
-exits 0. Configuration errors (a ``--params-file`` rcl cannot parse, or an
-:class:`~hdrrt_ros.core.errors.HdrrtError` while the node is built: a missing
-file, a bad field) are one FATAL line naming the file or field and the node's
-configuration exit code, never a traceback.
+shuts down through its own code (cancel running plans, finalise a bag, log its
+counts) and exits 0. Further signals are ignored while it shuts down, so
+finalising is never interrupted. rclpy's own SIGINT handler would raise
+``KeyboardInterrupt`` wherever the main thread is (e.g. between publishing a
+mapped state and writing it to the bag).
+
+Exit codes (every node: planner, evaluator, recorder):
+
+* :data:`EXIT_OK` (0): stopped by SIGINT/SIGTERM;
+* :data:`EXIT_CONFIGURATION_ERROR` (2): bad configuration, one FATAL line
+  naming the file or parameter, never a traceback: a ``--params-file`` rcl
+  cannot parse, or an :class:`~hdrrt_ros.core.errors.HdrrtError` while the
+  node is built (a missing file, a bad field, a parameter of an old name).
+  2 is also what argparse and ``hdrrt_replay`` use for bad input.
 """
 
 from __future__ import annotations
 
+from collections import Counter
 import signal
 import threading
+import time
 from typing import Any, Callable, Sequence
 
 import rclpy
@@ -22,12 +33,46 @@ from rclpy.signals import SignalHandlerOptions
 
 from ..core.errors import HdrrtError
 
-__all__ = ['run_node']
+__all__ = ['EXIT_CONFIGURATION_ERROR', 'EXIT_OK', 'Throttle', 'run_node']
+
+EXIT_OK = 0
+"""Exit code of a node stopped by SIGINT/SIGTERM."""
+EXIT_CONFIGURATION_ERROR = 2
+"""Exit code of a node that cannot start: bad parameters or configuration files."""
+
+
+class Throttle:
+    """Allow one log line per key and period; count the lines it suppressed.
+
+    Parameters
+    ----------
+    period_s : float
+        Shortest time between two lines of one key [s]; 0 lets every line through.
+    clock : callable, optional
+        Monotonic time [s] (``time.monotonic``).
+    """
+
+    def __init__(self, period_s: float, clock: Callable[[], float] = time.monotonic) -> None:
+        self.period_s = period_s
+        self._clock = clock
+        self._last: dict[str, float] = {}
+        self._suppressed: Counter[str] = Counter()
+
+    def __call__(self, key: str) -> int | None:
+        """Return None to suppress, else the number of lines suppressed since the last one."""
+        now = self._clock()
+        last = self._last.get(key)
+        if last is not None and now - last < self.period_s:
+            self._suppressed[key] += 1
+            return None
+        self._last[key] = now
+        return self._suppressed.pop(key, 0)
 
 
 def run_node(name: str, make_node: Callable[[], Node],
              make_executor: Callable[[Node], Executor], *,
-             args: Sequence[str] | None = None, configuration_exit_code: int = 1,
+             args: Sequence[str] | None = None,
+             configuration_exit_code: int = EXIT_CONFIGURATION_ERROR,
              before_shutdown: Callable[[Node, Executor | None], None] | None = None) -> int:
     """Build a node, spin it until SIGINT/SIGTERM, shut it down; return the exit code.
 
@@ -52,8 +97,8 @@ def run_node(name: str, make_node: Callable[[], Node],
     Returns
     -------
     int
-        0 after a signal, ``configuration_exit_code`` after a configuration
-        error.
+        :data:`EXIT_OK` after a signal, ``configuration_exit_code`` after a
+        configuration error.
     """
     try:
         rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
@@ -67,7 +112,7 @@ def run_node(name: str, make_node: Callable[[], Node],
 
     previous = {sig: signal.signal(sig, request_stop) for sig in (signal.SIGINT, signal.SIGTERM)}
     node = executor = None
-    code = 0
+    code = EXIT_OK
     try:
         node = make_node()
         executor = make_executor(node)
@@ -80,13 +125,17 @@ def run_node(name: str, make_node: Callable[[], Node],
         rclpy.logging.get_logger(name).fatal(str(err))
         code = configuration_exit_code
     finally:
-        for sig, handler in previous.items():
-            signal.signal(sig, handler)
-        if node is not None and before_shutdown is not None:
-            before_shutdown(node, executor)
-        if executor is not None:
-            executor.shutdown(timeout_sec=5.0)
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+        for sig in previous:
+            signal.signal(sig, signal.SIG_IGN)   # shutting down (a bag) must not be interrupted
+        try:
+            if node is not None and before_shutdown is not None:
+                before_shutdown(node, executor)
+            if executor is not None:
+                executor.shutdown(timeout_sec=5.0)
+            if node is not None:
+                node.destroy_node()
+            rclpy.try_shutdown()
+        finally:
+            for sig, handler in previous.items():
+                signal.signal(sig, handler)
     return code

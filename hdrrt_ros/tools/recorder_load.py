@@ -423,12 +423,13 @@ def start_recorder(calibration_file: str | os.PathLike[str],
                    stdout: Any = None, stderr: Any = None) -> subprocess.Popen:
     """Start ``python -m hdrrt_ros.nodes.recorder_node`` as a child process.
 
-    The command is ``… --ros-args [--params-file F] -p calibration_file:=…
-    -p output_dir:=… extra_args…`` (``-p`` overrides the parameter file).
+    The command is ``… --ros-args [--params-file F] -p recording.calibration_file:=…
+    -p recording.output_dir:=… extra_args…`` (``-p`` overrides the parameter file).
     """
     cmd = [sys.executable, '-m', 'hdrrt_ros.nodes.recorder_node', '--ros-args',
            *(['--params-file', str(params_file)] if params_file is not None else []),
-           '-p', f'calibration_file:={calibration_file}', '-p', f'output_dir:={output_dir}',
+           '-p', f'recording.calibration_file:={calibration_file}',
+           '-p', f'recording.output_dir:={output_dir}',
            *extra_args]
     return subprocess.Popen(cmd, env=env if env is not None else dict(os.environ),
                             stdout=stdout, stderr=stderr)

@@ -3,7 +3,7 @@
 Every case starts the node as a real process (``python -m
 hdrrt_ros.nodes.<node> --ros-args ...``) with one bad file; all processes of
 the module start at once and each exits within a few seconds. Expected: the
-node's configuration exit code (planner and recorder 1, evaluator 2), exactly
+node's configuration exit code (the same for every node, see docs/nodes.md), exactly
 one FATAL line naming the file and the field or what is wrong, no Python
 traceback. (rcl itself adds an ``[ERROR] [rcl]`` line for an unparsable
 ``--params-file``.)
@@ -27,12 +27,14 @@ except ImportError as exc:  # pragma: no cover - depends on the environment
     pytest.skip(f'rclpy is not importable ({exc}); source install/setup.bash',
                 allow_module_level=True)
 
+from hdrrt_ros.nodes.runtime import EXIT_CONFIGURATION_ERROR  # noqa: E402 - after the skip
+
 REPO = Path(__file__).resolve().parents[2]
 TIMEOUT_S = 60.0      # generous: the machine is shared; a failing node exits in ~1-2 s
 MODULES = {'planner': 'hdrrt_ros.nodes.planner_node',
            'evaluator': 'hdrrt_ros.nodes.evaluator_node',
            'recorder': 'hdrrt_ros.nodes.recorder_node'}
-EXIT_CODES = {'planner': 1, 'evaluator': 2, 'recorder': 1}
+EXIT_CODES = {node: EXIT_CONFIGURATION_ERROR for node in MODULES}
 CALIBRATION = {'format_version': 1,
                'left': {'shoulder': [0.0, 0.18, 0.0], 'upper_arm_m': 0.3, 'forearm_m': 0.2},
                'right': {'shoulder': [0.0, -0.18, 0.0], 'upper_arm_m': 0.3, 'forearm_m': 0.2}}
@@ -101,23 +103,27 @@ CASES = {
                                 'reindex']),
     'evaluator-params_file': ('evaluator', lambda f: ['--params-file', f['params']],
                               ["Couldn't parse params file", 'params.yaml']),
-    'evaluator-cells': ('evaluator', lambda f: ['-p', f'cells_file:={f["cells"]}'],
+    'evaluator-cells': ('evaluator', lambda f: ['-p', f'evaluation.cells_file:={f["cells"]}'],
                         ['cells.npz', 'not a readable cells file']),
+    'evaluator-old_name': ('evaluator', lambda f: ['-p', 'resample_step:=0.02'],
+                           ['resample_step -> evaluation.resample_step', 'docs/migration.md']),
+    'recorder-old_name': ('recorder', lambda f: ['-p', 'output_dir:=/tmp'],
+                          ['output_dir -> recording.output_dir', 'docs/migration.md']),
     'recorder-params_file': ('recorder', lambda f: ['--params-file', f['params']],
                              ["Couldn't parse params file", 'params.yaml']),
     'recorder-calibration_field': (
-        'recorder', lambda f: ['-p', f'calibration_file:={f["bad_calibration"]}'],
+        'recorder', lambda f: ['-p', f'recording.calibration_file:={f["bad_calibration"]}'],
         ['bad_calibration.yaml', 'left', 'upper_arm_m']),
     'recorder-calibration_nested': (
-        'recorder', lambda f: ['-p', f'calibration_file:={f["deep_calibration"]}'],
+        'recorder', lambda f: ['-p', f'recording.calibration_file:={f["deep_calibration"]}'],
         ['deep_calibration.yaml', 'nested too deeply']),
     'recorder-mapping_file': (
-        'recorder', lambda f: ['-p', f'calibration_file:={f["calibration"]}',
-                               '-p', f'mapping_file:={f["mapping"]}'],
+        'recorder', lambda f: ['-p', f'recording.calibration_file:={f["calibration"]}',
+                               '-p', f'recording.mapping_file:={f["mapping"]}'],
         ['mapping.yaml', 'no_such_parameter']),
     'recorder-output_dir': (
-        'recorder', lambda f: ['-p', f'calibration_file:={f["calibration"]}',
-                               '-p', 'output_dir:=/proc/hdrrt_ros_bags'],
+        'recorder', lambda f: ['-p', f'recording.calibration_file:={f["calibration"]}',
+                               '-p', 'recording.output_dir:=/proc/hdrrt_ros_bags'],
         ["output_dir '/proc/hdrrt_ros_bags' is not a writable directory"]),
 }
 

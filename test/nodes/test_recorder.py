@@ -1,18 +1,20 @@
-"""Recorder node: synchroniser, input checks and end-to-end runs with real rclpy processes.
+"""Recorder node: end-to-end runs with real rclpy processes, parameters and signals.
 
 The end-to-end tests start ``python -m hdrrt_ros.nodes.recorder_node`` as a child
 process (with this test process's ROS_DOMAIN_ID, see conftest.py), publish the
 tracker poses of a real CMU trial (a raw tracker bag written by bvh2bag), call
 the Trigger services and check the published joint states against the offline
-mapping of the same samples and the recorded bag. Every wait has a deadline.
+mapping of the same samples and the recorded bag. Every wait is on an event, with a
+generous deadline: the tests assert behaviour, never timing (the ROS-free parts are
+tested in test/capture/test_live.py).
 """
 
 from __future__ import annotations
 
-from dataclasses import fields
 import math
 import os
 from pathlib import Path
+import shutil
 import signal
 import subprocess
 import time
@@ -21,176 +23,21 @@ import numpy as np
 import pytest
 import yaml
 
-from hdrrt_ros.core.errors import InvalidParameterError
-from hdrrt_ros.nodes.recorder_node import (check_output_dir, check_pose, DEMONSTRATION_TOPIC,
-                                           parse_joint_state_cdr, parse_pose_cdr, RecorderError,
-                                           RecorderParams, REJECTION_REASONS, StampSynchronizer)
+from hdrrt_ros.capture.live import RecorderError
+from hdrrt_ros.core.errors import HdrrtError
+from hdrrt_ros.nodes.recorder_node import DEMONSTRATION_TOPIC
+from hdrrt_ros.nodes.runtime import EXIT_CONFIGURATION_ERROR
 
-DATA = Path(__file__).resolve().parents[3] / 'shared' / 'data' / 'mocap'
+#: CMU motion capture (the repository's sibling shared/data/mocap; HDRRT_MOCAP_DIR overrides)
+DATA = Path(os.environ.get('HDRRT_MOCAP_DIR', '')
+            or Path(__file__).resolve().parents[3] / 'shared' / 'data' / 'mocap')
 REPO = Path(__file__).resolve().parents[2]
 TRIAL = '79_08'
 SIDES = ('left', 'right')
 MS = 1_000_000
 STARTUP_TIMEOUT_S = 30.0
 EXIT_TIMEOUT_S = 20.0
-
-
-# --------------------------------------------------------------------------------------------
-# Synchroniser and checks (no ROS)
-# --------------------------------------------------------------------------------------------
-
-def _sync(optional=(), **kw):
-    kw = {'tolerance_ns': 2 * MS, 'max_wait_ns': 100 * MS, 'optional_timeout_ns': 500 * MS,
-          **kw}
-    return StampSynchronizer(['l', 'r'], optional, **kw)
-
-
-def test_pairs_by_stamp_within_the_tolerance():
-    sync = _sync()
-    assert sync.add('l', 100 * MS, 'l0', 0) == []
-    out = sync.add('r', 101 * MS, 'r0', 1)
-    assert [(s.stamp_ns, s.items) for s in out] == [(100 * MS, {'l': 'l0', 'r': 'r0'})]
-    # 3 ms apart: no pair; when the right passes the left's stamp, the left is unmatched
-    assert sync.add('l', 200 * MS, 'l1', 2) == []
-    assert sync.add('r', 203 * MS, 'r1', 3) == []
-    assert sync.unmatched == {'l': 1}
-    out = sync.add('l', 204 * MS, 'l2', 4)
-    assert [s.items for s in out] == [{'l': 'l2', 'r': 'r1'}] and sync.n_open == 0
-
-
-def test_emits_in_stamp_order_and_drops_late_items():
-    sync = _sync()
-    sync.add('l', 10 * MS, 'a', 0)
-    sync.add('l', 20 * MS, 'b', 0)          # left runs ahead of right
-    out = sync.add('r', 10 * MS, 'c', 0)
-    assert [s.stamp_ns for s in out] == [10 * MS]
-    out = sync.add('r', 20 * MS, 'd', 0)
-    assert [s.stamp_ns for s in out] == [20 * MS]
-    assert sync.add('r', 5 * MS, 'old', 0) == [] and sync.late == {'r': 1}
-
-
-def test_optional_sources_are_awaited_while_present():
-    sync = _sync(optional=('e',))
-    # never seen: not awaited
-    assert len(sync.add('l', 10 * MS, 1, 0)) == 0
-    assert [s.items for s in sync.add('r', 10 * MS, 2, 0)] == [{'l': 1, 'r': 2}]
-    # seen: the wrist pair waits for its elbow ...
-    sync.add('e', 20 * MS, 'e1', 1 * MS)
-    sync.add('l', 20 * MS, 3, 2 * MS)
-    sync.add('r', 30 * MS, 5, 3 * MS)
-    assert sync.add('r', 20 * MS, 4, 3 * MS) == []  # r is not in order: late for nothing yet
-    # ... a pair whose elbow was skipped is emitted once the elbow passes its stamp
-    sync = _sync(optional=('e',))
-    sync.add('e', 10 * MS, 'e0', 0)
-    sync.add('l', 10 * MS, 1, 0)
-    assert sync.add('r', 10 * MS, 2, 0)[0].items == {'l': 1, 'r': 2, 'e': 'e0'}
-    sync.add('l', 20 * MS, 3, 1 * MS)
-    assert sync.add('r', 20 * MS, 4, 1 * MS) == []        # waits for e at 20 ms
-    out = sync.add('e', 30 * MS, 'e2', 2 * MS)
-    assert [s.items for s in out] == [{'l': 3, 'r': 4}]
-    # ... and after max_wait (wall time) without it
-    sync.add('l', 40 * MS, 5, 3 * MS)
-    sync.add('r', 40 * MS, 6, 3 * MS)
-    assert sync.expire(50 * MS) == []
-    assert [s.items for s in sync.expire(104 * MS)] == [{'l': 5, 'r': 6}]
-    # an optional source silent for longer than its timeout is no longer awaited
-    sync.add('l', 50 * MS, 7, 700 * MS)
-    assert [s.items for s in sync.add('r', 50 * MS, 8, 700 * MS)] == [{'l': 7, 'r': 8}]
-
-
-def test_incomplete_groups_expire_as_unmatched():
-    sync = _sync()
-    sync.add('l', 10 * MS, 1, 0)
-    assert sync.expire(50 * MS) == [] and sync.n_open == 1
-    assert sync.expire(101 * MS) == [] and sync.n_open == 0 and sync.unmatched == {'l': 1}
-    with pytest.raises(InvalidParameterError, match="unknown source 'x'"):
-        sync.add('x', 0, 0, 0)
-
-
-class _Pose:
-    """Minimal stand-in of a geometry_msgs/PoseStamped (attribute access only)."""
-
-    def __init__(self, frame='thorax', p=(0.1, 0.2, 0.3), q=(0.0, 0.0, 0.0, 1.0)):
-        ns = type('NS', (), {})
-        self.header = ns()
-        self.header.frame_id = frame
-        self.pose = ns()
-        self.pose.position = ns()
-        self.pose.orientation = ns()
-        self.pose.position.x, self.pose.position.y, self.pose.position.z = p
-        o = self.pose.orientation
-        o.x, o.y, o.z, o.w = q
-
-
-def test_check_pose_reasons():
-    sample, reason, _ = check_pose(_Pose(), 'thorax')
-    assert reason == '' and np.allclose(sample.position, [0.1, 0.2, 0.3])
-    assert check_pose(_Pose(frame='world'), 'thorax')[1:] == (
-        'frame_id', "frame_id 'world', expected 'thorax'")
-    assert check_pose(_Pose(p=(math.nan, 0, 0)), 'thorax')[1] == 'non_finite'
-    assert check_pose(_Pose(q=(0, 0, 0, math.inf)), 'thorax')[1] == 'non_finite'
-    assert check_pose(_Pose(q=(0, 0, 0, 0.5)), 'thorax')[1] == 'quaternion'
-    assert set(REJECTION_REASONS) >= {'non_finite', 'frame_id', 'quaternion', 'unmatched'}
-
-
-@pytest.mark.parametrize('frame', ['thorax', 'th', 'a_longer_frame_name', ''])
-def test_cdr_pose_reader_agrees_with_check_pose(frame):
-    from geometry_msgs.msg import PoseStamped
-    from rclpy.serialization import serialize_message
-    msg = PoseStamped()
-    msg.header.stamp.sec, msg.header.stamp.nanosec = 12, 345
-    msg.header.frame_id = frame
-    p, o = msg.pose.position, msg.pose.orientation
-    p.x, p.y, p.z = 0.1, -0.2, 0.3
-    o.x, o.y, o.z, o.w = 0.0, 0.6, 0.0, 0.8
-    for case in ('good', 'nan', 'norm'):
-        if case == 'nan':
-            p.y = math.nan
-        if case == 'norm':
-            p.y, o.w = -0.2, 0.5
-        stamp, sample, reason, detail = parse_pose_cdr(serialize_message(msg), 'thorax')
-        expected = check_pose(msg, 'thorax')
-        assert stamp == 12 * 10**9 + 345
-        assert (reason, detail) == expected[1:]
-        if expected[0] is not None:
-            np.testing.assert_array_equal(sample.position, expected[0].position)
-            np.testing.assert_array_equal(sample.quaternion_xyzw, expected[0].quaternion_xyzw)
-    assert parse_pose_cdr(b'\x00\x01\x00\x00xyz', 'thorax')[2] == 'malformed'
-
-
-def test_cdr_joint_state_reader_checks_every_value():
-    from rclpy.serialization import serialize_message
-    from sensor_msgs.msg import JointState
-    cases = [([], [], [], ''), (['a', 'bcd', 'efghi'], [1.0, 2.0, 3.0], [0.5], ''),
-             (['a'], [math.nan], [], 'non_finite'), (['x' * 7], [], [math.inf], 'non_finite')]
-    for names, position, velocity, reason in cases:
-        msg = JointState()
-        msg.header.stamp.sec = 3
-        msg.name, msg.position, msg.velocity = names, position, velocity
-        assert parse_joint_state_cdr(serialize_message(msg)) == (3 * 10**9, reason), names
-    assert parse_joint_state_cdr(b'\x00\x01\x00\x00')[1] == 'malformed'
-
-
-def test_parameter_file_holds_the_defaults():
-    doc = yaml.safe_load((REPO / 'config' / 'recorder.yaml').read_text())
-    values = doc['recorder']['ros__parameters']
-    defaults = RecorderParams()
-    assert set(values) == {f.name for f in fields(RecorderParams)}
-    assert {k: getattr(defaults, k) for k in values} == values
-
-
-def test_parameters_and_output_dir_are_checked(tmp_path):
-    with pytest.raises(InvalidParameterError, match='left_wrist_topic'):
-        RecorderParams(left_wrist_topic='bad topic')
-    with pytest.raises(InvalidParameterError, match='bag_prefix'):
-        RecorderParams(bag_prefix='a/b')
-    with pytest.raises(InvalidParameterError, match='tracker_reliability'):
-        RecorderParams(tracker_reliability='sometimes')
-    assert check_output_dir(str(tmp_path / 'new' / 'dir')).is_dir()
-    blocker = tmp_path / 'file'
-    blocker.write_text('x')
-    with pytest.raises(RecorderError, match=str(blocker / 'sub')):
-        check_output_dir(str(blocker / 'sub'))
+EVENT_TIMEOUT_S = 120.0   # generous: the machine is shared; a wait ends at its event
 
 
 # --------------------------------------------------------------------------------------------
@@ -219,7 +66,7 @@ def _offline(calibration: Path, last: int) -> np.ndarray:
     """Map samples 0..last of the trial offline (the whole-trajectory mapping)."""
     from hdrrt_ros.capture.mapping import map_motion
     from hdrrt_ros.capture.motion import load_arm_motion
-    from hdrrt_ros.nodes.recorder_node import LiveMapper
+    from hdrrt_ros.capture.live import LiveMapper
     live = LiveMapper(str(calibration))
     mapped = map_motion(load_arm_motion(DATA / f'{TRIAL}.bvh'), live.robot, live.calibration,
                         live.params, segment=(0, last))
@@ -377,7 +224,7 @@ def test_maps_publishes_records_and_survives_bad_input(ros_context, trial, tmp_p
         glove.header.stamp.sec, glove.header.stamp.nanosec = divmod(t[4] - dt // 2, 10**9)
         client.gloves['left'].publish(glove)
         client.publish_sample(tracker, n, t[4])               # good again: still alive
-        client.spin_until(lambda: len(client.received) >= n + 1, 20.0,
+        client.spin_until(lambda: len(client.received) >= n + 1, EVENT_TIMEOUT_S,
                           f'{n + 1} mapped joint states')
         stopped = client.call(client.stop)
         assert stopped.success, stopped.message
@@ -430,7 +277,8 @@ def test_maps_publishes_records_and_survives_bad_input(ros_context, trial, tmp_p
         bag2 = Path(started.message.split('recording to ', 1)[1])
         m = 30
         client.play(tracker, range(n + 1, n + 1 + m), stamps[n + 1:n + 1 + m] + 4 * dt)
-        client.spin_until(lambda: len(client.received) >= n + 1 + m, 20.0, 'the second part')
+        client.spin_until(lambda: len(client.received) >= n + 1 + m, EVENT_TIMEOUT_S,
+                          'the second part')
         assert recorder.stop(signal.SIGINT) == 0
         assert (bag2 / 'metadata.yaml').is_file() and not (bag2 / 'custom_data.yaml').exists()
         assert bag_topics(bag2)[DEMONSTRATION_TOPIC][1] == m
@@ -447,8 +295,8 @@ def test_maps_publishes_records_and_survives_bad_input(ros_context, trial, tmp_p
 def test_sigterm_finalises_the_bag(ros_context, trial, tmp_path):
     from hdrrt_ros.io.bags import bag_topics, read_joint_states
     tracker, calibration, stamps = trial
-    recorder = Recorder(tmp_path, calibration, '-p', 'bag_prefix:=term',
-                        '-p', 'executor:=single_threaded',
+    recorder = Recorder(tmp_path, calibration, '-p', 'recording.bag_prefix:=term',
+                        '-p', 'recording.executor:=single_threaded',
                         params_file=REPO / 'config' / 'recorder.yaml')
     client = Client(ros_context)
     try:
@@ -459,7 +307,8 @@ def test_sigterm_finalises_the_bag(ros_context, trial, tmp_path):
         assert bag.name.startswith('term_')
         m = 40
         client.play(tracker, range(m), stamps[:m])
-        client.spin_until(lambda: len(client.received) >= m, 20.0, f'{m} mapped joint states')
+        client.spin_until(lambda: len(client.received) >= m, EVENT_TIMEOUT_S,
+                          f'{m} mapped joint states')
         assert recorder.stop(signal.SIGTERM) == 0
         topics = bag_topics(bag)                 # metadata.yaml written, MCAP finalised
         assert topics[DEMONSTRATION_TOPIC][1] == m and topics['/tracker/right_wrist'][1] == m
@@ -480,7 +329,7 @@ def test_sigterm_finalises_the_bag(ros_context, trial, tmp_path):
         recorder.kill()
 
 
-@pytest.mark.parametrize('case', ['output_dir', 'calibration', 'parameter'])
+@pytest.mark.parametrize('case', ['output_dir', 'calibration', 'parameter', 'old_name'])
 def test_bad_configuration_fails_at_start(tmp_path, case):
     blocker = tmp_path / 'not_a_dir'
     blocker.write_text('x')
@@ -490,9 +339,12 @@ def test_bad_configuration_fails_at_start(tmp_path, case):
         'left': {'shoulder': [0.0, 0.18, 0.0], 'upper_arm_m': 0.3, 'forearm_m': 0.2},
         'right': {'shoulder': [0.0, -0.18, 0.0], 'upper_arm_m': 0.3, 'forearm_m': 0.2}}))
     args, expected = {
-        'output_dir': (['-p', f'output_dir:={blocker / "bags"}'], str(blocker / 'bags')),
+        'output_dir': (['-p', f'recording.output_dir:={blocker / "bags"}'],
+                       str(blocker / 'bags')),
         'calibration': ([], str(tmp_path / 'missing.yaml')),
-        'parameter': (['-p', 'sync_tolerance_s:=-1.0'], 'sync_tolerance_s'),
+        'parameter': (['-p', 'recording.sync_tolerance_s:=-1.0'], 'sync_tolerance_s'),
+        'old_name': (['-p', 'sync_tolerance_s:=0.002'],
+                     'sync_tolerance_s -> recording.sync_tolerance_s'),
     }[case]
     recorder = Recorder(tmp_path, tmp_path / 'missing.yaml' if case == 'calibration'
                         else calibration, *args)
@@ -501,13 +353,12 @@ def test_bad_configuration_fails_at_start(tmp_path, case):
     finally:
         recorder.kill()
     text = recorder.text()
-    assert code != 0, text
+    assert code == EXIT_CONFIGURATION_ERROR, text
     assert expected in text and 'Traceback' not in text, text
 
 
 @needs_data
-def test_sigkill_loses_at_most_the_last_second_and_reindex_recovers(ros_context, trial,
-                                                                    tmp_path):
+def test_sigkill_keeps_what_was_flushed_and_reindex_recovers(ros_context, trial, tmp_path):
     from hdrrt_ros.io.bags import bag_topics, read_custom_metadata, reindex
     tracker, calibration, stamps = trial
     recorder = Recorder(tmp_path, calibration)
@@ -519,14 +370,27 @@ def test_sigkill_loses_at_most_the_last_second_and_reindex_recovers(ros_context,
         bag = Path(started.message.split('recording to ', 1)[1])
         m = 300                                                  # 2.5 s at 120 Hz
         client.play(tracker, range(m), stamps[:m])
-        client.spin_until(lambda: len(client.received) >= m, 20.0, f'{m} mapped joint states')
+        client.spin_until(lambda: len(client.received) >= m, EVENT_TIMEOUT_S,
+                          f'{m} mapped joint states')
+        # every state was written to the bag before it was published: wait (the event) until
+        # a flush has put all of them in the file, as a copy of it recovers them
+
+        def flushed() -> bool:
+            probe = tmp_path / 'probe'
+            shutil.rmtree(probe, ignore_errors=True)
+            shutil.copytree(bag, probe)
+            time.sleep(0.2)
+            try:
+                return reindex(probe).message_counts.get(DEMONSTRATION_TOPIC, 0) >= m
+            except HdrrtError:
+                return False
+        client.spin_until(flushed, EVENT_TIMEOUT_S, 'a flush of the bag after the last state')
         recorder.proc.send_signal(signal.SIGKILL)
         assert recorder.wait() == -signal.SIGKILL
         assert not (bag / 'metadata.yaml').exists()
         report = reindex(bag)                      # python -m hdrrt_ros.io.bags reindex BAG
-        kept = report.message_counts[DEMONSTRATION_TOPIC]
-        assert m - 120 - 12 <= kept <= m            # at most ~1 s (+ the timer's jitter) lost
-        assert bag_topics(bag)['/tracker/left_wrist'][1] >= m - 132
+        assert report.message_counts[DEMONSTRATION_TOPIC] == m
+        assert bag_topics(bag)['/tracker/left_wrist'][1] == m
         assert read_custom_metadata(bag)['hdrrt_ros/calibration_file'] == \
             calibration.read_text()
     finally:
@@ -540,17 +404,19 @@ def test_runtime_parameters_are_validated(ros_context, trial, tmp_path):
     from hdrrt_ros.nodes.recorder_node import RecorderNode
     _, calibration, _ = trial
     node = RecorderNode(context=ros_context, parameter_overrides=[
-        Parameter('calibration_file', value=str(calibration)),
-        Parameter('output_dir', value=str(tmp_path / 'bags'))])
+        Parameter('recording.calibration_file', value=str(calibration)),
+        Parameter('recording.output_dir', value=str(tmp_path / 'bags'))])
     try:
-        desc = node.describe_parameter('sync_tolerance_s')
+        desc = node.describe_parameter('recording.sync_tolerance_s')
         assert desc.floating_point_range[0].to_value == 1.0 and not desc.read_only
-        assert node.describe_parameter('output_dir').read_only
-        ok = node.set_parameters([Parameter('sync_tolerance_s', value=0.002)])[0]
+        assert node.describe_parameter('recording.output_dir').read_only
+        ok = node.set_parameters([Parameter('recording.sync_tolerance_s', value=0.002)])[0]
         assert ok.successful and node.params.sync_tolerance_s == 0.002
         assert node._sync.tolerance_ns == 2 * MS
-        assert not node.set_parameters([Parameter('output_dir', value='/')])[0].successful
-        assert not node.set_parameters([Parameter('max_wait_s', value=-1.0)])[0].successful
+        assert not node.set_parameters([Parameter('recording.output_dir',
+                                                  value='/')])[0].successful
+        assert not node.set_parameters([Parameter('recording.max_wait_s',
+                                                  value=-1.0)])[0].successful
         assert node.params.max_wait_s == 0.1
         with pytest.raises(RecorderError, match='not recording'):
             node.stop_recording()
