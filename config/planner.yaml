@@ -63,6 +63,10 @@ planner:
       # has no busy code, docs/error_codes.md). Read at start: the node sizes its executor
       # threads from it.
       max_queued_requests: 2
+      # Planned trajectories ~/planned_trajectory keeps (transient local) for subscribers that
+      # join later: a restarted evaluator scores up to this many plans made while it was down
+      # (evaluation.queue_depth bounds what it takes). Read at start.
+      trajectory_history: 100
     # HD-RRT* (Sec. IV-B of [1]): epsilon (task dependent: 1.0 rad measured best on the
     # assembly task), alpha, beta, gamma (the paper's), ...
     hdrrt_star:

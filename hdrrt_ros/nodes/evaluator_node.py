@@ -1,42 +1,39 @@
-r"""Human-likeness evaluator: Q_P of joint trajectories (Eqs. 7–13 of [1]) over ROS 2.
+r"""Human-likeness evaluator node: Q_P of joint trajectories (Eqs. 7–13 of [1]) over ROS 2.
 
-The node loads the first-order synergy cells fitted on the human free
-movements (``config/cells/free_movements.npz`` by default) and scores the
-**geometric path** of every ``trajectory_msgs/JointTrajectory`` it gets: the
-points' positions, matched to the cells' joints **by name**, resampled at
-δ_Q (``resample_step``, 0.01 rad: the metric definition of
-:func:`hdrrt_ros.core.likeness.evaluate_likeness`; ``raw_vertices`` scores
-Eq. (13) on the points themselves). Velocities, accelerations and times are
-never scored (times are only checked to be strictly increasing).
+The ROS side of :mod:`hdrrt_ros.pipeline.evaluation`. The node loads the
+first-order synergy cells fitted on the human free movements
+(``config/cells/free_movements.npz`` by default) and scores the **geometric
+path** of every ``trajectory_msgs/JointTrajectory`` it gets: the points'
+positions, matched to the cells' joints **by name**
+(:func:`~hdrrt_ros.nodes.messages.path_from_trajectory`), resampled at δ_Q
+(``evaluation.resample_step``). Velocities, accelerations and times are never
+scored (times are only checked to be strictly increasing).
 
-* Subscribes to every topic of ``trajectory_topics`` (default the planner's
-  ``/planner/planned_trajectory``), reliable and transient-local by default,
-  so an evaluator started after the planner still gets the last plan, and
-  publishes one ``hdrrt_interfaces/HumanLikeness`` per scored trajectory on
-  ``~/human_likeness``.
+* Subscribes to every topic of ``evaluation.trajectory_topics`` (default the
+  planner's ``/planner/planned_trajectory``), reliable and transient-local by
+  default: an evaluator (re)started after the planner gets the trajectories
+  the planner's topic still holds (``planning.trajectory_history``, at most
+  ``evaluation.queue_depth``), so plans made while it was down are scored
+  late rather than lost. It publishes one ``hdrrt_interfaces/HumanLikeness``
+  per scored trajectory on ``~/human_likeness``.
 * Serves ``~/evaluate`` (``hdrrt_interfaces/EvaluatePath``): the same
-  numbers, or an error code and a message.
+  numbers, or an error code and a message. The service queue holds
+  ``evaluation.service_queue_depth`` requests, so a burst up to that size is
+  answered in full, in arrival order.
 
-Bad trajectories (no points, a single point, unknown/missing/duplicate joint
-names, NaN/inf, non-increasing ``time_from_start``, more than ``max_points``)
-are refused with a MoveIt error code (:mod:`hdrrt_ros.nodes.messages`): a
-counted rejection logged at most once per ``log_throttle_s`` and topic on
-topics, an error code and message in the service answer. An unexpected
-error while scoring (a bug) is answered and counted the same way, with
-FAILURE and its name. The node keeps running. Counts are logged at shutdown.
-
-Load: every queue is bounded. Trajectory subscriptions keep the
-last ``queue_depth`` messages (KEEP_LAST), so under a flood the oldest
-unscored ones are dropped by the middleware rather than piling up; the
-service has rclpy's default depth; the counters are keyed by topic and error
-code only. Scoring a 200-point trajectory takes about 3 ms, so a flood of
-100 trajectories/s is scored in full on an idle core (figures:
-``hdrrt_ros/tools/soak.py``). A missing or corrupt cells file ends
-the console script at start with exit code 2 and a message naming the file.
+Every input is bounded before it is converted (names, points, resampled
+points: :class:`~hdrrt_ros.pipeline.evaluation.TrajectoryScorer`); a refused
+trajectory is a counted rejection with its code, logged at most once per
+``evaluation.log_throttle_s`` and topic, or an error code and message in the
+service answer; the node keeps running. Counts are logged at shutdown. A
+missing or corrupt cells file, a bad parameter or a parameter of its old flat
+name ends the process at start with
+:data:`~hdrrt_ros.nodes.runtime.EXIT_CONFIGURATION_ERROR` and a message naming
+the file or parameter.
 
 Usage::
 
-    ros2 run hdrrt_ros evaluator --ros-args --params-file config/evaluator.yaml
+    evaluator --ros-args --params-file config/evaluator.yaml
     ros2 topic echo /evaluator/human_likeness
 
 References
@@ -48,235 +45,35 @@ References
 from __future__ import annotations
 
 from collections import Counter
-from dataclasses import dataclass, fields, replace
+from dataclasses import fields
 import math
-import os
-from pathlib import Path
 import sys
 import threading
-import time
 from typing import Any, Callable, Sequence
-import zipfile
 
 from hdrrt_interfaces.msg import HumanLikeness, MoveItErrorCodes
 from hdrrt_interfaces.srv import EvaluatePath
-import numpy as np
-from rcl_interfaces.msg import SetParametersResult
 import rclpy
 from rclpy.event_handler import SubscriptionEventCallbacks
-from rclpy.exceptions import ParameterException
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
-from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from trajectory_msgs.msg import JointTrajectory
 
+from ..core.likeness import LikenessReport
 from ..pipeline.error_codes import CodedError, ErrorCode
-from ..core.errors import HdrrtError, InvalidParameterError
-from ..core.likeness import DEFAULT_STEP, evaluate_likeness, LikenessReport
-from ..core.params import param, ParamsBase
-from ..io.resources import find_share_file
-from ..core.synergies import SynergyCells
-from .messages import MessageError, path_from_trajectory
-from .parameters import descriptor_for
-from .runtime import run_node
+from ..pipeline.evaluation import (EvaluatorParams, load_cells, RUNTIME_PARAMETERS,
+                                   TrajectoryScorer)
+from .messages import path_from_trajectory
+from .parameters import ParamsBinding, refuse_renamed
+from .runtime import run_node, Throttle
 
-__all__ = [
-    'DEFAULT_CELLS_FILE',
-    'DEFAULT_JOINT_NAMES',
-    'EvaluatorError',
-    'EvaluatorNode',
-    'EvaluatorParams',
-    'TrajectoryScorer',
-    'load_cells',
-    'main',
-]
+__all__ = ['EvaluatorNode', 'NAMESPACE', 'RENAMED_PARAMETERS', 'main']
 
-DEFAULT_CELLS_FILE = 'config/cells/free_movements.npz'
-"""Cells shipped with the package (31 cells of the 8 mapped free movements), share-relative."""
-DEFAULT_JOINT_NAMES = tuple(f'{side}_{joint}_joint' for side in ('left', 'right') for joint in (
-    'shoulder_pan', 'shoulder_lift', 'elbow', 'wrist_1', 'wrist_2', 'wrist_3'))
-"""The 12 joints of :class:`~hdrrt_ros.robot.model.DualArmRobot`, in its order (a test checks)."""
-EXIT_CONFIGURATION_ERROR = 2
-"""Exit code of :func:`main` when the node cannot start (parameters, cells file)."""
-
-_RUNTIME = frozenset({'resample_step', 'raw_vertices', 'max_points', 'log_throttle_s'})
-"""Parameters that may change while the node runs (all others are read-only)."""
-
-
-class EvaluatorError(HdrrtError):
-    """The evaluator cannot start: invalid parameters or an unusable cells file."""
-
-
-# --------------------------------------------------------------------------------------------
-# Parameters
-# --------------------------------------------------------------------------------------------
-
-@dataclass(frozen=True)
-class EvaluatorParams(ParamsBase):
-    """Parameters of the evaluator node (ROS parameters of the same names)."""
-
-    cells_file: str = param('', None, None,
-                            'first-order synergy cells (.npz of SynergyCells.save, format '
-                            "version 1); '' for the shipped " + DEFAULT_CELLS_FILE)
-    joint_names: tuple[str, ...] = param(DEFAULT_JOINT_NAMES, None, None,
-                                         'joints of the cells, in their column order; '
-                                         'incoming joints are matched by name')
-    trajectory_topics: tuple[str, ...] = param(('/planner/planned_trajectory',), None, None,
-                                               'trajectory_msgs/JointTrajectory topics to '
-                                               'score')
-    durability: str = param('transient_local', None, None,
-                            'durability of the trajectory subscriptions: transient_local '
-                            'gets the last plan of a transient-local publisher started '
-                            'earlier (volatile publishers need volatile)',
-                            choices=('transient_local', 'volatile'))
-    resample_step: float = param(DEFAULT_STEP, 1e-6, 10.0,
-                                 'δ_Q: step at which the geometric path is resampled before '
-                                 'Eq. (13) [rad]')
-    raw_vertices: bool = param(False, None, None,
-                               'score Eq. (13) on the trajectory points as they are (no '
-                               'resampling; resample_step ignored)')
-    queue_depth: int = param(10, 1, 10_000,
-                             'depth of the trajectory subscriptions and of ~/human_likeness')
-    max_points: int = param(100_000, 1, 10_000_000,
-                            'trajectories with more points are refused (bounds the work per '
-                            'message)')
-    log_throttle_s: float = param(1.0, 0.0, 3600.0,
-                                  'at most one rejection log line per topic in this time [s]')
-
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        for name in ('joint_names', 'trajectory_topics'):
-            value = getattr(self, name)
-            if isinstance(value, str) or not all(isinstance(v, str) for v in value):
-                raise InvalidParameterError(f'EvaluatorParams.{name}={value!r}: expected a '
-                                            f'list of strings')
-            object.__setattr__(self, name, tuple(value))
-        names = self.joint_names
-        if not names or len(set(names)) != len(names) or not all(names):
-            raise InvalidParameterError(f'EvaluatorParams.joint_names={list(names)}: expected '
-                                        f'distinct non-empty joint names')
-        for topic in self.trajectory_topics:
-            if not topic or topic.endswith('/') or any(c.isspace() for c in topic):
-                raise InvalidParameterError(
-                    f'EvaluatorParams.trajectory_topics: {topic!r} is not a ROS topic name; '
-                    f"expected e.g. '/planner/planned_trajectory'")
-        if len(set(self.trajectory_topics)) != len(self.trajectory_topics):
-            raise InvalidParameterError(f'EvaluatorParams.trajectory_topics='
-                                        f'{list(self.trajectory_topics)}: duplicate topics')
-
-    @property
-    def step(self) -> float | None:
-        """Return δ_Q for :func:`~hdrrt_ros.core.likeness.evaluate_likeness` (None: raw)."""
-        return None if self.raw_vertices else self.resample_step
-
-
-# --------------------------------------------------------------------------------------------
-# Scoring (no ROS entities: testable and reusable)
-# --------------------------------------------------------------------------------------------
-
-def load_cells(cells_file: str, n_joints: int) -> tuple[SynergyCells, Path]:
-    """Load the synergy cells of ``cells_file`` ('' = the shipped ones); return (cells, path).
-
-    Raises
-    ------
-    EvaluatorError
-        The file does not exist, is not a cells file, or describes another
-        number of joints than ``n_joints``; the message names the file.
-    """
-    if cells_file:
-        path = Path(os.path.expanduser(cells_file))
-        if not path.is_file():
-            raise EvaluatorError(f'cells_file {str(path)!r}: no such file; expected a .npz '
-                                 f'written by SynergyCells.save (synergy_report --cells)')
-    else:
-        path = find_share_file(DEFAULT_CELLS_FILE, EvaluatorError)
-    try:
-        cells = SynergyCells.load(path)
-    except HdrrtError as err:
-        raise EvaluatorError(f'cells_file {str(path)!r}: {err}') from err
-    except (zipfile.BadZipFile, EOFError, KeyError, OSError, ValueError) as err:
-        # SynergyCells.load lets zipfile's errors of a corrupt/truncated .npz through
-        raise EvaluatorError(f'cells_file {str(path)!r}: not a readable cells file '
-                             f'({type(err).__name__}: {err}); expected a .npz written by '
-                             f'SynergyCells.save (synergy_report --cells)') from err
-    if cells.n_joints != n_joints:
-        raise EvaluatorError(f'cells_file {str(path)!r}: cells of {cells.n_joints} joints; '
-                             f'expected {n_joints} (one per joint_names entry)')
-    return cells, path
-
-
-class TrajectoryScorer:
-    """Q_P of the geometric path of a ``JointTrajectory``, or a coded refusal.
-
-    Parameters
-    ----------
-    cells : SynergyCells
-        First-order synergy cells (FOSBASIS of Alg. 2 of [1]).
-    joint_names : sequence of str
-        Joints of the cells' columns; trajectories are matched by name.
-    step : float or None
-        δ_Q [rad]; None scores Eq. (13) on the raw points.
-    max_points : int
-        Trajectories with more points are refused.
-    """
-
-    def __init__(self, cells: SynergyCells, joint_names: Sequence[str], *,
-                 step: float | None = DEFAULT_STEP, max_points: int = 100_000) -> None:
-        self.cells = cells
-        self.joint_names = tuple(joint_names)
-        self.step = step
-        self.max_points = max_points
-
-    def score(self, msg: JointTrajectory) -> tuple[LikenessReport, np.ndarray]:
-        """Score one trajectory; return the report and the path (p, n) that was scored.
-
-        Raises
-        ------
-        MessageError
-            Malformed trajectory (see :func:`~hdrrt_ros.nodes.messages.path_from_trajectory`);
-            more than ``max_points`` points or a path of length 0 (a single
-            point, or all points equal: Q_P of Eq. (13) divides by L) with
-            ``INVALID_MOTION_PLAN``.
-        """
-        if len(msg.points) > self.max_points:
-            raise MessageError(f'trajectory has {len(msg.points)} points; expected at most '
-                               f'max_points={self.max_points}', ErrorCode.INVALID_MOTION_PLAN)
-        _, path = path_from_trajectory(msg, self.joint_names)
-        if path.shape[0] < 2 or not np.any(path[1:] != path[:-1]):
-            raise MessageError(f'trajectory has {path.shape[0]} point(s) and path length 0: '
-                               f'Q_P is undefined (Eq. (13) of [1] divides by the length); '
-                               f'expected a path through at least two distinct configurations',
-                               ErrorCode.INVALID_MOTION_PLAN)
-        try:
-            return evaluate_likeness(path, self.cells, step=self.step), path
-        except HdrrtError as err:
-            raise MessageError(f'trajectory cannot be scored: {err}',
-                               ErrorCode.FAILURE) from err
-
-
-# --------------------------------------------------------------------------------------------
-# Node
-# --------------------------------------------------------------------------------------------
-
-class _Throttle:
-    """One log line per key and period; counts the lines it suppressed."""
-
-    def __init__(self, period_s: float, clock: Callable[[], float] = time.monotonic) -> None:
-        self.period_s = period_s
-        self._clock = clock
-        self._last: dict[str, float] = {}
-        self._suppressed: Counter[str] = Counter()
-
-    def __call__(self, key: str) -> int | None:
-        """Return None to suppress, else the number of lines suppressed since the last one."""
-        now = self._clock()
-        last = self._last.get(key)
-        if last is not None and now - last < self.period_s:
-            self._suppressed[key] += 1
-            return None
-        self._last[key] = now
-        return self._suppressed.pop(key, 0)
+NAMESPACE = 'evaluation'
+"""Namespace of the evaluator's ROS parameters (``evaluation.resample_step``, …)."""
+RENAMED_PARAMETERS = {f.name: f'{NAMESPACE}.{f.name}' for f in fields(EvaluatorParams)}
+"""Old (flat) parameter name → new name; an old name given at start is refused."""
 
 
 class EvaluatorNode(Node):
@@ -293,23 +90,34 @@ class EvaluatorNode(Node):
     ----------
     counts : dict of str to Counter
         ``received`` and ``scored`` per source (topic or ``~/evaluate``),
-        ``rejected`` per error code name.
+        ``rejected`` per error code name, ``from_history`` per topic: the
+        trajectories stamped before the node started (a publisher's
+        transient-local history: plans made while the evaluator was down).
 
     Raises
     ------
-    EvaluatorError
-        At construction: invalid parameters or an unusable cells file.
+    HdrrtError
+        At construction: invalid parameters (or of their old names) or an
+        unusable cells file.
     """
 
     def __init__(self, node_name: str = 'evaluator', **kwargs: Any) -> None:
         super().__init__(node_name, **kwargs)
-        self.params = p = self._declare_parameters()
+        refuse_renamed(self, RENAMED_PARAMETERS)
+        self._params = ParamsBinding(
+            self, NAMESPACE, EvaluatorParams(), on_change=self._params_changed,
+            read_only=[f.name for f in fields(EvaluatorParams)
+                       if f.name not in RUNTIME_PARAMETERS])
+        self.params: EvaluatorParams = self._params.value
+        p = self.params
         cells, self.cells_path = load_cells(p.cells_file, len(p.joint_names))
-        self.scorer = TrajectoryScorer(cells, p.joint_names, step=p.step,
-                                       max_points=p.max_points)
+        self.joint_names = p.joint_names
+        self.scorer = TrajectoryScorer.from_params(cells, p)
         self.counts: dict[str, Counter[str]] = {
-            'received': Counter(), 'scored': Counter(), 'rejected': Counter()}
-        self._throttle = _Throttle(p.log_throttle_s)
+            'received': Counter(), 'scored': Counter(), 'rejected': Counter(),
+            'from_history': Counter()}
+        self._started_ns = self.get_clock().now().nanoseconds
+        self._throttle = Throttle(p.log_throttle_s)
         self._lock = threading.Lock()
         reliable = ReliabilityPolicy.RELIABLE
         out_qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=p.queue_depth,
@@ -327,9 +135,12 @@ class EvaluatorNode(Node):
                 event_callbacks=SubscriptionEventCallbacks(
                     incompatible_qos=self._make_incompatible_qos_callback(topic)))
             self._trajectory_subscriptions.append(sub)
-        self._service = self.create_service(EvaluatePath, '~/evaluate', self._evaluate_callback)
-        self.add_on_set_parameters_callback(self._validate_parameters)
-        self.add_post_set_parameters_callback(self._apply_parameters)
+        # requests wait in the middleware's queue while one is scored (no request is dropped
+        # below service_queue_depth): reliable, keep last service_queue_depth
+        service_qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=p.service_queue_depth,
+                                 reliability=reliable, durability=DurabilityPolicy.VOLATILE)
+        self._service = self.create_service(EvaluatePath, '~/evaluate', self._evaluate_callback,
+                                            qos_profile=service_qos)
         self.get_logger().info(
             f'scoring {list(p.trajectory_topics)} ({p.durability}) with the '
             f'{cells.n_cells_} cells of {self.cells_path} over {len(p.joint_names)} joints, '
@@ -339,44 +150,12 @@ class EvaluatorNode(Node):
 
     # -- parameters --------------------------------------------------------------------------
 
-    def _declare_parameters(self) -> EvaluatorParams:
-        defaults = EvaluatorParams()
-        declared = []
-        for f in fields(EvaluatorParams):
-            descriptor = descriptor_for(f)
-            descriptor.read_only = f.name not in _RUNTIME
-            value = getattr(defaults, f.name)
-            declared.append((f.name, list(value) if isinstance(value, tuple) else value,
-                             descriptor))
-        try:
-            self.declare_parameters('', declared)
-        except ParameterException as err:
-            raise EvaluatorError(f'{self.get_name()}: invalid parameter override: {err}') \
-                from err
-        values = {f.name: self.get_parameter(f.name).value for f in fields(EvaluatorParams)}
-        try:
-            return EvaluatorParams(**values)
-        except (InvalidParameterError, TypeError) as err:
-            raise EvaluatorError(f'{self.get_name()}: invalid parameter: {err}') from err
-
-    def _validate_parameters(self, parameters: list[Parameter]) -> SetParametersResult:
-        changes = {q.name: q.value for q in parameters if q.name in _RUNTIME}
-        if not changes:
-            return SetParametersResult(successful=True)
-        try:
-            replace(self.params, **changes)
-        except (HdrrtError, TypeError) as err:
-            return SetParametersResult(successful=False, reason=str(err))
-        return SetParametersResult(successful=True)
-
-    def _apply_parameters(self, parameters: list[Parameter]) -> None:
-        changes = {q.name: q.value for q in parameters if q.name in _RUNTIME}
-        if not changes:
-            return
+    def _params_changed(self, params: EvaluatorParams) -> None:
+        """Apply accepted run-time changes (the others are read-only)."""
         with self._lock:
-            self.params = p = replace(self.params, **changes)
-            self.scorer.step, self.scorer.max_points = p.step, p.max_points
-            self._throttle.period_s = p.log_throttle_s
+            self.params = params
+            self.scorer = TrajectoryScorer.from_params(self.scorer.cells, params)
+            self._throttle.period_s = params.log_throttle_s
 
     # -- scoring -----------------------------------------------------------------------------
 
@@ -385,7 +164,9 @@ class EvaluatorNode(Node):
         with self._lock:
             self.counts['received'][source] += 1
             try:
-                report, _ = self.scorer.score(msg)
+                self.scorer.check_size(len(msg.joint_names), len(msg.points))
+                _, path = path_from_trajectory(msg, self.joint_names)
+                report = self.scorer.score(path)
             except CodedError as err:
                 self.counts['rejected'][err.code.name] += 1
                 raise
@@ -402,6 +183,14 @@ class EvaluatorNode(Node):
         return trajectory_callback
 
     def _trajectory_callback(self, topic: str, msg: JointTrajectory) -> None:
+        stamp = msg.header.stamp
+        if stamp.sec * 1_000_000_000 + stamp.nanosec < self._started_ns:
+            with self._lock:
+                self.counts['from_history'][topic] += 1
+                first = self.counts['from_history'][topic] == 1
+            if first:
+                self.get_logger().info(f'{topic}: scoring trajectories planned before this '
+                                       f'evaluator started (the publisher\'s history)')
         try:
             report = self._score(msg, topic)
         except CodedError as err:
@@ -428,7 +217,7 @@ class EvaluatorNode(Node):
                 f'a publisher on {topic} has QoS incompatible with this subscription '
                 f'(reliable, {self.params.durability}; policy {event.last_policy_kind}): its '
                 f'trajectories are not received; for a volatile publisher set '
-                f'durability:=volatile')
+                f'{NAMESPACE}.durability:=volatile')
         return incompatible_qos_callback
 
     def _evaluate_callback(self, request: EvaluatePath.Request,
@@ -458,24 +247,24 @@ class EvaluatorNode(Node):
         """Return the counts as one line (logged at shutdown)."""
         c = self.counts
         return (f'received {dict(c["received"]) or 0}, scored {dict(c["scored"]) or 0}, '
-                f'rejected {dict(c["rejected"]) or 0}')
+                f'rejected {dict(c["rejected"]) or 0}, from history '
+                f'{dict(c["from_history"]) or 0}')
 
 
 def main(args: Sequence[str] | None = None) -> int:
     """Run the evaluator node until SIGINT/SIGTERM; return the exit code.
 
-    SIGINT and SIGTERM set a flag that ends the spin loop between two
-    callbacks (within 0.1 s); the counts are then logged. A configuration
-    error (parameters, cells file) is logged as one FATAL line naming the file
-    or field, and the exit code is 2 (no traceback; :func:`~.runtime.run_node`).
+    SIGINT and SIGTERM end the spin loop between two callbacks; the counts are
+    then logged. A configuration error (parameters, cells file) is one FATAL
+    line naming the file or parameter and
+    :data:`~.runtime.EXIT_CONFIGURATION_ERROR` (:func:`~.runtime.run_node`).
     """
     def log_counts(node: EvaluatorNode, executor: Any) -> None:
         rclpy.logging.get_logger('evaluator').info(f'shutdown: {node.summary()}')
 
     return run_node('evaluator', EvaluatorNode,
                     lambda node: SingleThreadedExecutor(context=node.context),
-                    args=args, configuration_exit_code=EXIT_CONFIGURATION_ERROR,
-                    before_shutdown=log_counts)
+                    args=args, before_shutdown=log_counts)
 
 
 if __name__ == '__main__':

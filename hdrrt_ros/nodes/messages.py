@@ -89,14 +89,16 @@ def _expected(joint_names: Sequence[str]) -> str:
 
 def _index(names: Sequence[str], joint_names: Sequence[str], *, what: str,
            code: ErrorCode) -> np.ndarray:
-    """Return, for each of ``joint_names``, its index in ``names``; check the names."""
+    """Return, for each of ``joint_names``, its index in ``names``; check the names.
+
+    O(len(names) + len(joint_names)): one pass with dictionaries and sets.
+    """
     names = [str(n) for n in names]
     seen: dict[str, int] = {}
-    duplicates: list[str] = []
+    duplicates: dict[str, None] = {}          # a dict: O(1) membership, first-seen order
     for i, name in enumerate(names):
         if name in seen:
-            if name not in duplicates:
-                duplicates.append(name)
+            duplicates[name] = None
         else:
             seen[name] = i
     if duplicates:

@@ -19,7 +19,8 @@ offers:
 * a subscription to ``/joint_states``: the start of requests whose start is
   empty (none received → START_STATE_INVALID, saying so);
 * ``~/planned_trajectory`` (trajectory_msgs/JointTrajectory, reliable,
-  transient local): every successful plan.
+  transient local, the last ``planning.trajectory_history`` kept for late
+  subscribers such as a restarted evaluator): every successful plan.
 
 Bad requests are answered with the codes of the table in
 :mod:`hdrrt_ros.pipeline.planning`; malformed joint states (unknown, missing or
@@ -87,7 +88,7 @@ __all__ = ['PlannerNode', 'SPARE_THREADS', 'executor_threads', 'request_from_msg
 
 #: Parameters read once at start (files): changing them needs a restart.
 _READ_ONLY = ('scene_file', 'urdf_file', 'robot_description_file', 'joint_limits_file',
-              'cells_file', 'max_queued_requests')
+              'cells_file', 'max_queued_requests', 'trajectory_history')
 #: Executor threads beyond those a full plan queue blocks (parameters, reload, refusals).
 SPARE_THREADS = 4
 _NO_JOINT_STATES = ('the request\'s start is empty and no /joint_states message has been '
@@ -191,7 +192,8 @@ class PlannerNode(Node):
         # plans wait in the pipeline's bounded queue, not in the middleware's: a
         # reentrant group lets every request reach it (answered or refused "busy")
         self._reentrant = ReentrantCallbackGroup()
-        qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+        qos = QoSProfile(depth=self._config.value.trajectory_history,
+                         reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self._trajectory_pub = self.create_publisher(JointTrajectory, '~/planned_trajectory',
                                                      qos)

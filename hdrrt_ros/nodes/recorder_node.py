@@ -71,10 +71,11 @@ from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
 import yaml
 
-from ..capture.live import (AngleStats, build_mapper, DEMONSTRATION_TOPIC, joint_state_from_cdr, pose_from_cdr,
-                            read_calibration_text, RecorderCounts, RecorderError,
-                            RecorderParams, resolve_calibration_file, RUNTIME_PARAMETERS,
-                            StampSynchronizer, SyncedSample, TrackerSample)
+from ..capture.live import (AngleStats, build_mapper, DEMONSTRATION_TOPIC,
+                            joint_state_from_cdr, pose_from_cdr, read_calibration_text,
+                            RecorderCounts, RecorderError, RecorderParams,
+                            resolve_calibration_file, RUNTIME_PARAMETERS, StampSynchronizer,
+                            SyncedSample, TrackerSample)
 from ..core.errors import HdrrtError
 from ..io.bags import BagWriter, JOINT_STATE, POSE_STAMPED
 from ..io.files import check_writable_dir

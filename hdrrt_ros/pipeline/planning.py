@@ -213,6 +213,11 @@ class PlanningConfig(ParamsBase):
     max_queued_requests: int = param(2, 0, 64,
                                      'valid plan requests waiting behind the running one; '
                                      'more are refused with FAILURE "busy: ..."')
+    trajectory_history: int = param(100, 1, 10_000,
+                                    'planned trajectories ~/planned_trajectory keeps for '
+                                    'subscribers that join later (transient local): an '
+                                    'evaluator restarted after a crash scores the plans made '
+                                    'while it was down, up to this many')
 
     def __post_init__(self) -> None:
         super().__post_init__()

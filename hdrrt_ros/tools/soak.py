@@ -104,7 +104,7 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
 
     from ..robot.scene import load_assembly_task
     from ..pipeline.error_codes import ErrorCode
-    from ..nodes.evaluator_node import DEFAULT_JOINT_NAMES
+    from ..pipeline.evaluation import DEFAULT_JOINT_NAMES
     from ..nodes.messages import trajectory_to_msg
 
     args.log_dir.mkdir(parents=True, exist_ok=True)

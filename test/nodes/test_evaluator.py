@@ -1,4 +1,4 @@
-"""Evaluator node: parameters, refusals, and end-to-end runs with a real evaluator process.
+"""Evaluator node: refusals, bursts and end-to-end runs with a real evaluator process.
 
 The end-to-end test publishes a real demonstration (``bags/demonstrations``) as
 a ``JointTrajectory`` with its joints in shuffled order *before* the evaluator
@@ -7,12 +7,12 @@ starts (transient local: a late evaluator still gets the last plan), starts
 process's ROS_DOMAIN_ID, see conftest.py) and checks the published
 HumanLikeness and the ``~/evaluate`` answers against
 :func:`hdrrt_ros.core.likeness.evaluate_likeness` of the same path computed
-here. Every wait has a deadline.
+here. Every wait is on an event with a generous deadline; no timing is asserted. The
+ROS-free parts (parameters, the scorer and its bounds) are in test/pipeline/test_evaluation.py.
 """
 
 from __future__ import annotations
 
-from dataclasses import fields
 import math
 import os
 from pathlib import Path
@@ -23,7 +23,6 @@ import time
 
 import numpy as np
 import pytest
-import yaml
 
 try:
     from hdrrt_interfaces.msg import HumanLikeness, MoveItErrorCodes
@@ -38,19 +37,19 @@ except ImportError as exc:  # pragma: no cover - depends on the environment
 from builtin_interfaces.msg import Time
 from trajectory_msgs.msg import JointTrajectory
 
-from hdrrt_ros.pipeline.error_codes import ErrorCode
-from hdrrt_ros.core.errors import InvalidParameterError
 from hdrrt_ros.core.likeness import evaluate_likeness
 from hdrrt_ros.core.synergies import SynergyCells
-from hdrrt_ros.nodes.evaluator_node import (DEFAULT_JOINT_NAMES, EvaluatorParams, load_cells,
-                                            TrajectoryScorer)
-from hdrrt_ros.nodes.messages import MessageError, trajectory_to_msg
+from hdrrt_ros.nodes.messages import trajectory_to_msg
+from hdrrt_ros.nodes.runtime import EXIT_CONFIGURATION_ERROR
+from hdrrt_ros.pipeline.error_codes import ErrorCode
+from hdrrt_ros.pipeline.evaluation import DEFAULT_JOINT_NAMES, load_cells
 
 REPO = Path(__file__).resolve().parents[2]
 DEMONSTRATION = REPO / 'bags' / 'demonstrations' / '62_04_approach'
 TOPIC = '/planner/planned_trajectory'
-STARTUP_TIMEOUT_S = 30.0
+STARTUP_TIMEOUT_S = 60.0
 EXIT_TIMEOUT_S = 20.0
+EVENT_TIMEOUT_S = 60.0     # generous: the machine is shared; a wait ends at its event
 
 
 @pytest.fixture(scope='module')
@@ -75,50 +74,6 @@ def _shuffled_msg(rng, times, q, stamp_sec: int) -> JointTrajectory:
 
 
 # --------------------------------------------------------------------------------------------
-# Parameters and scoring (no processes)
-# --------------------------------------------------------------------------------------------
-
-def test_parameter_file_holds_the_defaults():
-    from hdrrt_ros.robot.description import ARM_JOINTS, SIDES
-    doc = yaml.safe_load((REPO / 'config' / 'evaluator.yaml').read_text())
-    values = doc['evaluator']['ros__parameters']
-    defaults = EvaluatorParams()
-    assert set(values) == {f.name for f in fields(EvaluatorParams)}
-    assert EvaluatorParams(**values) == defaults
-    assert DEFAULT_JOINT_NAMES == tuple(f'{s}_{j}' for s in SIDES for j in ARM_JOINTS)
-
-
-def test_parameters_are_checked():
-    with pytest.raises(InvalidParameterError, match='trajectory_topics'):
-        EvaluatorParams(trajectory_topics=['bad topic'])
-    with pytest.raises(InvalidParameterError, match='joint_names'):
-        EvaluatorParams(joint_names=['a', 'a'])
-    with pytest.raises(InvalidParameterError, match='resample_step'):
-        EvaluatorParams(resample_step=0.0)
-    assert EvaluatorParams(raw_vertices=True).step is None
-
-
-def test_scorer_scores_the_path_and_refuses_what_it_cannot(cells, demonstration):
-    rng = np.random.default_rng(7)
-    times, q = demonstration
-    scorer = TrajectoryScorer(cells, DEFAULT_JOINT_NAMES)
-    report, path = scorer.score(_shuffled_msg(rng, times, q, 1))
-    np.testing.assert_array_equal(path, q)
-    expected = evaluate_likeness(q, cells)
-    assert 0.0 <= report.q_p <= 1.0 and report.q_p == expected.q_p
-    # the timing is not scored: the same path at another speed has the same Q_P
-    assert scorer.score(_shuffled_msg(rng, 3.0 * times, q, 1))[0].q_p == expected.q_p
-    for msg, match in [(_shuffled_msg(rng, times[:1], q[:1], 1), r'1 point\(s\) and path '),
-                       (_shuffled_msg(rng, times[:3], q[[0, 0, 0]], 1), 'path length 0')]:
-        with pytest.raises(MessageError, match=match) as info:
-            scorer.score(msg)
-        assert info.value.code is ErrorCode.INVALID_MOTION_PLAN
-    scorer.max_points = 10
-    with pytest.raises(MessageError, match='at most max_points=10'):
-        scorer.score(_shuffled_msg(rng, times, q, 1))
-
-
-# --------------------------------------------------------------------------------------------
 # Real processes
 # --------------------------------------------------------------------------------------------
 
@@ -132,13 +87,13 @@ def _start(log: Path, *params: str) -> subprocess.Popen:
     args = [sys.executable, '-m', 'hdrrt_ros.nodes.evaluator_node', '--ros-args',
             '--params-file', str(REPO / 'config' / 'evaluator.yaml')]
     for p in params:
-        args += ['-p', p]
+        args += ['-p', f'evaluation.{p}']
     with log.open('w') as out:
         return subprocess.Popen(args, cwd=REPO, env=_env(), stdout=out,
                                 stderr=subprocess.STDOUT)
 
 
-def test_unusable_cells_files_stop_the_node_with_exit_code_2(tmp_path):
+def test_unusable_cells_files_stop_the_node_at_start(tmp_path):
     corrupt = tmp_path / 'corrupt.npz'
     corrupt.write_bytes(b'PK\x03\x04 not a zip file')
     truncated = tmp_path / 'truncated.npz'
@@ -150,7 +105,7 @@ def test_unusable_cells_files_stop_the_node_with_exit_code_2(tmp_path):
              'joints': ("joint_names:=['a','b']", 'free_movements.npz', 'cells of 12 joints')}
     procs = {k: _start(tmp_path / f'{k}.log', p) for k, (p, _, _) in cases.items()}
     for key, proc in procs.items():
-        assert proc.wait(timeout=STARTUP_TIMEOUT_S) == 2, key
+        assert proc.wait(timeout=STARTUP_TIMEOUT_S) == EXIT_CONFIGURATION_ERROR, key
         text = (tmp_path / f'{key}.log').read_text()
         _, name, reason = cases[key]
         assert 'FATAL' in text and name in text and reason in text, text
@@ -187,18 +142,19 @@ class Client:
 
     def call(self, msg: JointTrajectory) -> EvaluatePath.Response:
         future = self.evaluate.call_async(EvaluatePath.Request(trajectory=msg))
-        self.spin_until(future.done, 10.0, '~/evaluate')
+        self.spin_until(future.done, EVENT_TIMEOUT_S, '~/evaluate')
         return future.result()
 
     def set_parameters(self, **values):
         from rcl_interfaces.srv import SetParameters
         from rclpy.parameter import Parameter
         client = self.node.create_client(SetParameters, '/evaluator/set_parameters')
-        self.spin_until(client.service_is_ready, 10.0, 'set_parameters')
+        self.spin_until(client.service_is_ready, EVENT_TIMEOUT_S, 'set_parameters')
         request = SetParameters.Request(parameters=[
-            Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
+            Parameter(f'evaluation.{k}', value=v).to_parameter_msg()
+            for k, v in values.items()])
         future = client.call_async(request)
-        self.spin_until(future.done, 10.0, 'set_parameters')
+        self.spin_until(future.done, EVENT_TIMEOUT_S, 'set_parameters')
         return future.result().results
 
     def close(self) -> None:
@@ -251,7 +207,13 @@ def test_scores_topics_and_requests_and_survives_bad_trajectories(
         backwards.points[4].time_from_start = backwards.points[3].time_from_start
         empty = JointTrajectory(joint_names=list(DEFAULT_JOINT_NAMES))
         single = _shuffled_msg(rng, times[:1], q[:1], 104)
-        cases = [(unknown, ErrorCode.INVALID_ROBOT_STATE, "unknown joint name(s) "
+        names = JointTrajectory(joint_names=[f'j{i}' for i in range(80_000)])
+        far = trajectory_to_msg(DEFAULT_JOINT_NAMES, [0.0, 1.0],
+                                np.vstack([np.zeros(12), np.r_[1e6, np.zeros(11)]]),
+                                stamp=Time(sec=106))
+        cases = [(names, ErrorCode.INVALID_ROBOT_STATE, 'at most max_joint_names=64'),
+                 (far, ErrorCode.INVALID_MOTION_PLAN, 'at most max_samples=100000'),
+                 (unknown, ErrorCode.INVALID_ROBOT_STATE, "unknown joint name(s) "
                   "['left_gripper_joint']"),
                  (nan, ErrorCode.INVALID_ROBOT_STATE, 'trajectory point 5: non-finite'),
                  (backwards, ErrorCode.INVALID_MOTION_PLAN, 'point 4'),
@@ -268,8 +230,8 @@ def test_scores_topics_and_requests_and_survives_bad_trajectories(
             client.pub.publish(bad)
         again = _shuffled_msg(rng, times, q, 105)
         client.pub.publish(again)
-        client.spin_until(lambda: len(client.received) >= 2, 10.0, 'the next HumanLikeness',
-                          proc, log)
+        client.spin_until(lambda: len(client.received) >= 2, EVENT_TIMEOUT_S,
+                          'the next HumanLikeness', proc, log)
         assert [m.trajectory_stamp.sec for m in client.received] == [100, 105]
         _assert_same(client.received[1].human_likeness, client.received[1].misalignment,
                      client.received[1].path_length, client.received[1].outside_fraction,
@@ -288,7 +250,7 @@ def test_scores_topics_and_requests_and_survives_bad_trajectories(
         # a volatile publisher cannot reach the transient-local subscription: a warning says so
         from rclpy.qos import QoSProfile
         client.node.create_publisher(JointTrajectory, TOPIC, QoSProfile(depth=1))
-        client.spin_until(lambda: 'durability:=volatile' in log.read_text(), 10.0,
+        client.spin_until(lambda: 'durability:=volatile' in log.read_text(), EVENT_TIMEOUT_S,
                           'the incompatible-QoS warning', proc, log)
     finally:
         client.close()
@@ -299,5 +261,48 @@ def test_scores_topics_and_requests_and_survives_bad_trajectories(
     assert code == 0, text
     assert f'rejected trajectory on {TOPIC}' in text, text     # throttled: one line in 1 s
     assert text.count('rejected trajectory on') == 1, text
-    assert "rejected {'INVALID_ROBOT_STATE': 4, 'INVALID_MOTION_PLAN': 6}" in text, text
+    assert "rejected {'INVALID_ROBOT_STATE': 6, 'INVALID_MOTION_PLAN': 8}" in text, text
+    # every trajectory of this test is stamped in 1970, before the evaluator started
+    assert f"from history {{'{TOPIC}': 9}}" in text, text
     assert 'Traceback' not in text, text
+
+
+def test_every_request_of_a_burst_is_answered(ros_context, tmp_path, demonstration):
+    """Bursts of 1 x 40 and 4 x 20 ~/evaluate requests, sent at once: all answered."""
+    import threading
+    times, q = demonstration
+    rng = np.random.default_rng(13)
+    good = _shuffled_msg(rng, times, q, 1)
+    bad = JointTrajectory(joint_names=[f'j{i}' for i in range(1000)])
+    log = tmp_path / 'evaluator.log'
+    proc = _start(log)
+    clients = [Client(ros_context) for _ in range(4)]
+    try:
+        for c in clients:
+            c.spin_until(c.evaluate.service_is_ready, STARTUP_TIMEOUT_S, 'the evaluator',
+                         proc, log)
+        answers: list[list] = [[] for _ in clients]
+
+        def burst(k: int, n: int) -> None:
+            c = clients[k]
+            futures = [c.evaluate.call_async(EvaluatePath.Request(
+                trajectory=good if i % 2 else bad)) for i in range(n)]
+            c.spin_until(lambda: all(f.done() for f in futures), EVENT_TIMEOUT_S,
+                         f'{n} answers', proc, log)
+            answers[k] = [f.result().error_code.val for f in futures]
+
+        burst(0, 40)
+        assert answers[0] == [ErrorCode.INVALID_ROBOT_STATE, ErrorCode.SUCCESS] * 20
+        threads = [threading.Thread(target=burst, args=(k, 20)) for k in range(4)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        assert answers == [[ErrorCode.INVALID_ROBOT_STATE, ErrorCode.SUCCESS] * 10] * 4
+    finally:
+        for c in clients:
+            c.close()
+        if proc.poll() is None:
+            proc.send_signal(signal.SIGINT)
+        code = proc.wait(timeout=EXIT_TIMEOUT_S)
+    assert code == 0, log.read_text()

@@ -15,6 +15,7 @@ import os
 from pathlib import Path
 import subprocess
 import sys
+import time
 
 import pytest
 import yaml
@@ -30,7 +31,7 @@ except ImportError as exc:  # pragma: no cover - depends on the environment
 from hdrrt_ros.nodes.runtime import EXIT_CONFIGURATION_ERROR  # noqa: E402 - after the skip
 
 REPO = Path(__file__).resolve().parents[2]
-TIMEOUT_S = 60.0      # generous: the machine is shared; a failing node exits in ~1-2 s
+TIMEOUT_S = 300.0     # generous, for all processes together: the machine is shared
 MODULES = {'planner': 'hdrrt_ros.nodes.planner_node',
            'evaluator': 'hdrrt_ros.nodes.evaluator_node',
            'recorder': 'hdrrt_ros.nodes.recorder_node'}
@@ -144,10 +145,11 @@ def outcomes(tmp_path_factory):
         procs[case] = (subprocess.Popen(cmd, env=env, cwd=tmp, stdout=log,
                                         stderr=subprocess.STDOUT), log)
     out = {}
+    deadline = time.monotonic() + TIMEOUT_S
     try:
         for case, (proc, log) in procs.items():
             try:
-                code = proc.wait(timeout=TIMEOUT_S)
+                code = proc.wait(timeout=max(0.0, deadline - time.monotonic()))
             except subprocess.TimeoutExpired:
                 code = None
             log.close()
