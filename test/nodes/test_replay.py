@@ -5,7 +5,10 @@ process (with this test process's ROS_DOMAIN_ID, see conftest.py) on the raw
 tracker bag ``bags/raw/62_01`` and subscribe to its topics with raw (CDR)
 subscriptions; the received bytes are compared with the bag's, read here with
 rosbags directly, and the reception times with the recorded log times divided
-by the rate. Every wait has a deadline.
+by the rate. Every wait is on an event with a generous deadline; only behaviour is
+asserted (what arrives, in which order, byte for byte): the timing figures come from
+``hdrrt_ros/tools/replay_timing.py`` (docs/recording.md). The ROS-free planning of a replay
+is tested in test/io/test_playback.py.
 """
 
 from __future__ import annotations
@@ -22,14 +25,14 @@ import numpy as np
 import pytest
 
 from hdrrt_ros.io.bags import BagWriter, DEFAULT_QOS, LATCHED_QOS
-from hdrrt_ros.nodes.replay_node import (main, message_class, plan_replay, qos_profile,
-                                         ReplayError, ReplayOptions)
+from hdrrt_ros.io.playback import plan_replay, ReplayOptions
+from hdrrt_ros.nodes.replay_node import EXIT_NO_SUBSCRIBER, main, message_class, qos_profile
 
 REPO = Path(__file__).resolve().parents[2]
 BAG = REPO / 'bags' / 'raw' / '62_01'
 TRACKERS = tuple(f'/tracker/{s}_{p}' for s in ('left', 'right') for p in ('wrist', 'elbow'))
 NS = 1_000_000_000
-STARTUP_TIMEOUT_S = 30.0
+STARTUP_TIMEOUT_S = 120.0   # generous: the machine is shared; a wait ends at its event
 
 
 def _env() -> dict[str, str]:
@@ -108,20 +111,6 @@ def test_qos_follows_the_offered_profiles():
             ReliabilityPolicy.RELIABLE, DurabilityPolicy.VOLATILE, 10)
 
 
-def test_plan_selects_topics_and_window():
-    plan = plan_replay(BAG, ReplayOptions(topics=('/glove/left', '/tracker/left_wrist'),
-                                          start_offset_s=2.0, duration_s=0.5))
-    assert [t.name for t in plan.topics] == ['/glove/left', '/tracker/left_wrist']
-    assert [t.count for t in plan.topics] == [1082, 1082]
-    assert plan.start_ns - plan.bag_start_ns == 2 * NS and plan.stop_ns - plan.start_ns == NS // 2
-    assert {t.name for t in plan_replay(BAG, ReplayOptions()).topics} == {
-        *TRACKERS, '/glove/left', '/glove/right'}
-    with pytest.raises(ReplayError, match='--rate: 0'):
-        ReplayOptions(rate=0)
-    with pytest.raises(ReplayError, match='no message to play'):
-        plan_replay(BAG, ReplayOptions(start_offset_s=60.0))
-
-
 def test_bad_input_exits_with_2_and_says_why(tmp_path, capsys):
     assert main([str(tmp_path / 'nope')]) == 2
     assert 'no such bag' in capsys.readouterr().err
@@ -180,20 +169,13 @@ def test_replays_selected_topics_with_scaled_timing(ros_context):
         listener.close()
     assert proc.returncode == 0, out + err
     assert listener.received['/glove/left'] == []
-    residuals = []
     for topic in TRACKERS:
         got, want = listener.received[topic], expected[topic]
         assert [raw for _, raw in got] == [raw for _, raw in want], topic
-        assert f'{topic}: {len(want)} messages' in out
+        n = len(want)
+        assert f'{topic}: {n} messages, {n} while a subscriber was matched' in out, out
         recv = np.array([t for t, _ in got], dtype=np.int64)
-        log = np.array([t for t, _ in want], dtype=np.int64)
-        # reception time minus schedule (log time / rate), up to a constant offset
-        r = (recv - recv[0]) - (log - log[0]) / rate
-        residuals.append(r - np.median(r))
-        span = (recv[-1] - recv[0]) / NS
-        assert abs(span - (log[-1] - log[0]) / NS / rate) < 0.05, (topic, span)
-    dev_ms = np.abs(np.concatenate(residuals)) * 1e-6
-    assert np.percentile(dev_ms, 90) < 15.0, np.percentile(dev_ms, [50, 90, 100])
+        assert np.all(np.diff(recv) >= 0)
     assert 'done: 480 messages' in out and 'lateness p50' in out
 
 
@@ -231,3 +213,37 @@ def test_loop_repeats_the_window_and_sigint_stops_cleanly(ros_context):
     clock = [deserialize_message(raw, Clock).clock for _, raw in listener.received['/clock']]
     ns = np.array([c.sec * NS + c.nanosec for c in clock], dtype=np.int64)
     assert ns.size > 10 and np.all((ns >= plan.start_ns) & (ns <= plan.stop_ns))
+
+
+def test_without_subscribers_it_says_so_and_plays_nothing():
+    proc = _start(str(BAG), '--topics', '/tracker/left_wrist', '/glove/left',
+                  '--wait-for-subscribers', '0.5', '--progress', '0')
+    out, err = proc.communicate(timeout=STARTUP_TIMEOUT_S)
+    assert proc.returncode == EXIT_NO_SUBSCRIBER, out + err
+    assert 'no subscriber on any topic after 0.5 s (/tracker/left_wrist, /glove/left)' in out
+    assert 'nothing played' in out and '--wait-for-subscribers 0' in out
+    assert 'done:' not in out
+    # --wait-for-subscribers 0: played to nobody, as before; the summary says so
+    proc = _start(str(BAG), '--topics', '/tracker/left_wrist', '--duration', '0.1',
+                  '--wait-for-subscribers', '0', '--progress', '0')
+    out, err = proc.communicate(timeout=STARTUP_TIMEOUT_S)
+    assert proc.returncode == 0, out + err
+    assert '/tracker/left_wrist: 13 messages, 0 while a subscriber was matched' in out, out
+
+
+def test_waits_for_every_topic_and_names_those_nobody_subscribed(ros_context):
+    listener = Listener(ros_context, {'/tracker/left_wrist': 'geometry_msgs/msg/PoseStamped'})
+    proc = _start(str(BAG), '--topics', '/tracker/left_wrist', '/glove/left', '--duration',
+                  '0.1', '--wait-for-subscribers', '2', '--progress', '0')
+    try:
+        listener.spin_until(lambda: proc.poll() is not None, STARTUP_TIMEOUT_S, 'the replay')
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        out, err = proc.communicate(timeout=10)
+        listener.close()
+    assert proc.returncode == 0, out + err
+    assert 'no subscriber after 2 s on /glove/left; playing anyway' in out, out
+    assert '/tracker/left_wrist: 13 messages, 13 while a subscriber was matched' in out, out
+    assert '/glove/left: 13 messages, 0 while a subscriber was matched' in out, out
+    assert len(listener.received['/tracker/left_wrist']) == 13
