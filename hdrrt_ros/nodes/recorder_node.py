@@ -88,6 +88,7 @@ __all__ = [
     'NAMESPACE',
     'RENAMED_PARAMETERS',
     'RecorderNode',
+    'drain',
     'main',
     'make_executor',
 ]
@@ -611,18 +612,43 @@ def make_executor(node: RecorderNode) -> Any:
     return SingleThreadedExecutor(context=node.context)
 
 
+DRAIN_TIMEOUT_S = 2.0
+"""Longest time the recorder spends at shutdown on messages already delivered to it [s]."""
+
+
+def drain(node: RecorderNode, executor: Any, timeout_s: float = DRAIN_TIMEOUT_S) -> None:
+    """Process the messages already delivered to the node (at most ``timeout_s``).
+
+    Called at shutdown, before the bag is finalised: a Ctrl-C right after the
+    last tracker message (e.g. when a replay ends) still records it. Ends when
+    no message arrived for 0.1 s.
+    """
+    if executor is None:
+        return
+    deadline = time.monotonic() + timeout_s
+    last, idle_since = -1, time.monotonic()
+    while time.monotonic() < deadline:
+        executor.spin_once(timeout_sec=0.02)
+        received = sum(node.counts.received.values())
+        if received != last:
+            last, idle_since = received, time.monotonic()
+        elif time.monotonic() - idle_since > 0.1:
+            return
+
+
 def main(args: Sequence[str] | None = None) -> int:
     """Run the recorder node until SIGINT/SIGTERM; return the exit code.
 
     :func:`~.runtime.run_node`: SIGINT/SIGTERM end the spin loop between two
-    callbacks, and the open bag is then finalised with further signals
-    ignored, so nothing recorded is lost (rclpy's own SIGINT handler lost 1
+    callbacks; the messages already delivered are then processed
+    (:func:`drain`) and the open bag is finalised, with further signals
+    ignored, so nothing received is lost (rclpy's own SIGINT handler lost 1
     sample of 30 between publishing and writing to the bag). A configuration
-    error ends the process with
-    :data:`~.runtime.EXIT_CONFIGURATION_ERROR` and a message naming the file
-    or parameter.
+    error ends the process with :data:`~.runtime.EXIT_CONFIGURATION_ERROR`
+    and a message naming the file or parameter.
     """
-    return run_node('recorder', RecorderNode, make_executor, args=args)
+    return run_node('recorder', RecorderNode, make_executor, args=args,
+                    before_shutdown=drain)
 
 
 if __name__ == '__main__':
