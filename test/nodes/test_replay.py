@@ -22,7 +22,6 @@ import sys
 import time
 
 import numpy as np
-import pytest
 
 from hdrrt_ros.io.bags import BagWriter, DEFAULT_QOS, LATCHED_QOS
 from hdrrt_ros.io.playback import plan_replay, ReplayOptions
