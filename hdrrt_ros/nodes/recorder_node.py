@@ -234,9 +234,9 @@ class RecorderNode(Node):
     def _warm_up(self) -> None:
         """Run the per-sample code once so the first real sample pays no set-up cost.
 
-        Measured here: the first ``serialize_message`` takes ~80 ms (type
-        support loading); a first sample that paid 0.3 s of such costs left a
-        backlog that delayed the next ~70 pairs of a 120 Hz stream.
+        The first ``serialize_message`` loads the type support, and the first
+        mapping builds its work buffers: paid by a real sample, these costs
+        leave a backlog behind it (figures in ``docs/nodes.md``).
         """
         sample = TrackerSample(np.array([0.25, 0.0, -0.25]), np.array([0.0, 0.0, 0.0, 1.0]))
         try:
@@ -563,8 +563,8 @@ class RecorderNode(Node):
             if bag is None:
                 return
             try:
-                # only the flush: rewriting the custom data (~5 ms of YAML) each second
-                # delayed the samples queued behind it; the counts are stored at stop
+                # only the flush: rewriting the custom data (YAML) each period delays the
+                # samples queued behind it; the counts are stored at stop
                 bag.flush()
             except HdrrtError as err:
                 self._bag_failed(err)
