@@ -75,6 +75,9 @@ def _files(tmp: Path) -> dict[str, Path]:
     f['bad_calibration'].write_text(yaml.safe_dump(bad))
     f['deep_calibration'] = tmp / 'deep_calibration.yaml'
     f['deep_calibration'].write_text('[' * 5000 + ']' * 5000)
+    f['old_params'] = tmp / 'old_params.yaml'
+    f['old_params'].write_text(yaml.safe_dump({'recorder': {'ros__parameters': {
+        'calibration_file': str(f['calibration'])}}}))
     f['mapping'] = tmp / 'mapping.yaml'
     f['mapping'].write_text('mapping:\n  no_such_parameter: 1\n')
     return f
@@ -108,6 +111,8 @@ CASES = {
                         ['cells.npz', 'not a readable cells file']),
     'evaluator-old_name': ('evaluator', lambda f: ['-p', 'resample_step:=0.02'],
                            ['resample_step -> evaluation.resample_step', 'docs/migration.md']),
+    'recorder-old_params_file': ('recorder', lambda f: ['--params-file', f['old_params']],
+                                 ['calibration_file -> recording.calibration_file']),
     'recorder-old_name': ('recorder', lambda f: ['-p', 'output_dir:=/tmp'],
                           ['output_dir -> recording.output_dir', 'docs/migration.md']),
     'recorder-params_file': ('recorder', lambda f: ['--params-file', f['params']],
