@@ -6,7 +6,11 @@ Rooms of this layer (it imports :mod:`hdrrt_ros.core`, :mod:`hdrrt_ros.io` and
 - :mod:`~hdrrt_ros.capture.bvh`: BVH reading, forward kinematics, arm motions,
   approach-phase segmentation;
 - :mod:`~hdrrt_ros.capture.mapping`: subject calibration and the human → robot mapping;
-- :mod:`~hdrrt_ros.capture.trackers`: tracker bags ↔ arm motions.
+- :mod:`~hdrrt_ros.capture.trackers`: tracker bags ↔ arm motions;
+- :mod:`~hdrrt_ros.capture.calibrate`: calibration files from a raw bag or a BVH
+  motion (``hdrrt_calibrate``);
+- :mod:`~hdrrt_ros.capture.live`: the live mapping the recorder node runs
+  (parameters, stamp synchroniser, input checks, one pair at a time).
 
 References
 ----------

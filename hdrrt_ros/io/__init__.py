@@ -20,6 +20,10 @@ read_custom_metadata(path) -> {key: text}
     Validating readers.
 reindex(path) -> ReindexReport
     Rebuild metadata.yaml and repair an unfinished MCAP (killed recorder).
+
+Modules beside the bags: :mod:`~hdrrt_ros.io.cdr` (fast CDR field readers of
+the recorder), :mod:`~hdrrt_ros.io.playback` (what ``hdrrt_replay`` plays),
+:mod:`~hdrrt_ros.io.files` (bounded YAML reader, writable-directory check).
 """
 
 from __future__ import annotations
