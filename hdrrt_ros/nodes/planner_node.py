@@ -8,7 +8,7 @@ Usage::
 
 On start the node builds a :class:`~hdrrt_ros.pipeline.planning.PlanningPipeline`
 from its parameters (robot, scene, demonstration bags, B_k; a configuration
-error ends the process with exit code 1 and the file or field named) and
+error ends the process with exit code 2, the file or field named) and
 offers:
 
 * ``~/plan`` (hdrrt_interfaces/srv/PlanPath) and ``~/plan_path``
@@ -19,7 +19,8 @@ offers:
 * a subscription to ``/joint_states``: the start of requests whose start is
   empty (none received → START_STATE_INVALID, saying so);
 * ``~/planned_trajectory`` (trajectory_msgs/JointTrajectory, reliable,
-  transient local): every successful plan.
+  transient local, the last ``planning.trajectory_history`` kept for late
+  subscribers such as a restarted evaluator): every successful plan.
 
 Bad requests are answered with the codes of the table in
 :mod:`hdrrt_ros.pipeline.planning`; malformed joint states (unknown, missing or
@@ -87,7 +88,7 @@ __all__ = ['PlannerNode', 'SPARE_THREADS', 'executor_threads', 'request_from_msg
 
 #: Parameters read once at start (files): changing them needs a restart.
 _READ_ONLY = ('scene_file', 'urdf_file', 'robot_description_file', 'joint_limits_file',
-              'cells_file', 'max_queued_requests')
+              'cells_file', 'max_queued_requests', 'trajectory_history')
 #: Executor threads beyond those a full plan queue blocks (parameters, reload, refusals).
 SPARE_THREADS = 4
 _NO_JOINT_STATES = ('the request\'s start is empty and no /joint_states message has been '
@@ -191,7 +192,8 @@ class PlannerNode(Node):
         # plans wait in the pipeline's bounded queue, not in the middleware's: a
         # reentrant group lets every request reach it (answered or refused "busy")
         self._reentrant = ReentrantCallbackGroup()
-        qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+        qos = QoSProfile(depth=self._config.value.trajectory_history,
+                         reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self._trajectory_pub = self.create_publisher(JointTrajectory, '~/planned_trajectory',
                                                      qos)
@@ -359,9 +361,10 @@ class PlannerNode(Node):
 def main(args: Sequence[str] | None = None) -> int:
     """Run the planner node until SIGINT/SIGTERM; return the exit code.
 
-    As the recorder: SIGINT/SIGTERM set a flag that ends the spin loop (and
-    cancel running plans); a configuration error ends the process with exit
-    code 1 and a message naming the file or field (:func:`~.runtime.run_node`).
+    As every node: SIGINT/SIGTERM set a flag that ends the spin loop (and
+    cancel running plans); a configuration error ends the process with
+    :data:`~.runtime.EXIT_CONFIGURATION_ERROR` and a message naming the file
+    or field (:func:`~.runtime.run_node`).
     """
     def cancel(node: PlannerNode, executor: Any) -> None:
         node.cancel_all()
@@ -369,7 +372,7 @@ def main(args: Sequence[str] | None = None) -> int:
     return run_node('planner', PlannerNode,
                     lambda node: MultiThreadedExecutor(
                         num_threads=executor_threads(node.pipeline.config)),
-                    args=args, configuration_exit_code=1, before_shutdown=cancel)
+                    args=args, before_shutdown=cancel)
 
 
 if __name__ == '__main__':
