@@ -64,22 +64,22 @@ def calibration_from_bvh(bvh: str | os.PathLike[str],
 
 
 def calibrate(source: str | os.PathLike[str]) -> Calibration:
-    """Return the calibration of a bag directory or a ``.bvh`` file.
+    """Return the calibration of a bag directory or a ``.bvh`` or ``.bvh.gz`` file.
 
     Raises
     ------
     CalibrationError
-        ``source`` is neither a directory nor a ``.bvh`` file.
+        ``source`` is neither a directory nor a ``.bvh``/``.bvh.gz`` file.
     HdrrtError
         From :func:`calibration_from_bag` or :func:`calibration_from_bvh`.
     """
     path = Path(source)
     if path.is_dir():
         return calibration_from_bag(path)
-    if path.suffix.lower() == '.bvh':
+    if path.name.lower().endswith(('.bvh', '.bvh.gz')):
         return calibration_from_bvh(path)
     raise CalibrationError(f'{path}: expected a raw tracker bag directory (metadata.yaml + '
-                           f'.mcap) or a .bvh file')
+                           f'.mcap) or a .bvh or .bvh.gz file')
 
 
 def write_calibration(source: str | os.PathLike[str], output: str | os.PathLike[str], *,

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
@@ -14,8 +13,7 @@ from hdrrt_ros.core.errors import HdrrtError
 from hdrrt_ros.tools.calibrate import main
 
 REPO = Path(__file__).resolve().parents[2]
-DATA = Path(os.environ.get('HDRRT_MOCAP_DIR', '')
-            or REPO.parent / 'shared' / 'data' / 'mocap')
+DATA = REPO / 'data' / 'mocap'
 
 
 @pytest.mark.parametrize('subject, trial', [('62', '62_01'), ('79', '79_02')])
@@ -27,9 +25,8 @@ def test_shipped_files_are_what_the_raw_bags_hold(tmp_path, subject, trial):
     assert Calibration.from_yaml(shipped).subject == subject
 
 
-@pytest.mark.skipif(not (DATA / '62_01.bvh').is_file(), reason=f'no CMU data in {DATA}')
 def test_a_bvh_motion_gives_the_raw_bags_calibration_unrounded():
-    from_bvh = calibrate(DATA / '62_01.bvh')
+    from_bvh = calibrate(DATA / '62_01.bvh.gz')
     from_bag = calibrate(REPO / 'bags' / 'raw' / '62_01')
     for side in ('left', 'right'):
         np.testing.assert_allclose(from_bvh.shoulder[side], from_bag.shoulder[side], atol=1e-6)
