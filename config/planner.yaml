@@ -63,6 +63,17 @@ planner:
       # has no busy code, docs/error_codes.md). Read at start: the node sizes its executor
       # threads from it.
       max_queued_requests: 2
+      # Size bounds of a request, checked before anything else reads it: names, positions,
+      # velocities or efforts of a start or goal, and the length of every string. Beyond
+      # them a request is refused at once (INVALID_ROBOT_STATE / INVALID_GROUP_NAME).
+      max_request_joints: 64
+      max_string_length: 256
+      # Most points of a planned trajectory: a long one (small scaling factors) is sampled
+      # with a period above trajectory_sample_period.
+      max_trajectory_points: 10000
+      # Requests the middleware keeps for ~/plan and ~/plan_path until the node takes them
+      # (QoS history depth; the default service QoS keeps 10). Read at start.
+      request_queue_depth: 1000
     # HD-RRT* (Sec. IV-B of [1]): epsilon (task dependent: 1.0 rad measured best on the
     # assembly task), alpha, beta, gamma (the paper's), ...
     hdrrt_star:

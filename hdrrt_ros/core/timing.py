@@ -389,15 +389,23 @@ class _ConstantAccelerationProfile:
         return q, qd, qdd
 
 
-def _sample_times(duration: float, sample_period: float) -> np.ndarray:
-    """Uniform times from 0 to duration with a period ≤ sample_period (both ends included)."""
+def _sample_times(duration: float, sample_period: float,
+                  max_points: int | None = None) -> np.ndarray:
+    """Uniform times from 0 to duration with a period ≤ sample_period (both ends included).
+
+    With ``max_points``, at most that many times: the period then grows to
+    duration / (max_points - 1) for a long duration.
+    """
     n = max(1, math.ceil(duration / sample_period - 1e-9))
+    if max_points is not None:
+        n = min(n, max_points - 1)
     times = np.linspace(0.0, duration, n + 1)
     return times
 
 
 def _parameterize(geo: _GeometricPath, limits: JointLimits, sample_period: float | None,
-                  repair_rounds: int = 0, added: int = 0) -> TimedTrajectory:
+                  repair_rounds: int = 0, added: int = 0,
+                  max_points: int | None = None) -> TimedTrajectory:
     n = limits.n_joints
     if geo.spline is None:
         zero = np.zeros((1, n))
@@ -425,7 +433,7 @@ def _parameterize(geo: _GeometricPath, limits: JointLimits, sample_period: float
         if sample_period is None:
             times = wp_tau * stretch
         else:
-            times = _sample_times(total, sample_period)
+            times = _sample_times(total, sample_period, max_points)
         times[-1] = total
         positions, velocities, accelerations = profile(times / stretch)
         velocities /= stretch
@@ -448,6 +456,16 @@ def _parameterize(geo: _GeometricPath, limits: JointLimits, sample_period: float
                            added)
 
 
+def _check_max_points(max_points: int | None) -> int | None:
+    if max_points is None:
+        return None
+    if isinstance(max_points, bool) or not isinstance(max_points, (int, np.integer)) or \
+            max_points < 2:
+        raise InvalidParameterError(f'max_points={max_points!r}: expected an integer >= 2, '
+                                    'or None for no bound')
+    return int(max_points)
+
+
 def _check_period(sample_period: float | None) -> float | None:
     if sample_period is None:
         return None
@@ -460,7 +478,8 @@ def _check_period(sample_period: float | None) -> float | None:
 
 def time_parameterize(path: np.ndarray, limits: JointLimits, velocity_scaling: float = 1.0,
                       acceleration_scaling: float = 1.0,
-                      sample_period: float | None = 0.01) -> TimedTrajectory:
+                      sample_period: float | None = 0.01,
+                      max_points: int | None = None) -> TimedTrajectory:
     """Time-parameterise a geometric path with TOPP-RA under scaled joint limits.
 
     The waypoints are interpolated by a clamped cubic spline (see the module
@@ -480,6 +499,10 @@ def time_parameterize(path: np.ndarray, limits: JointLimits, velocity_scaling: f
     sample_period : float or None
         Output period [s]: uniform samples from 0 to the duration with a period
         ≤ this (both ends included); ``None`` samples at the waypoints.
+    max_points : int or None
+        Most samples of the trajectory (≥ 2): when duration / sample_period
+        would give more, the period grows to duration / (max_points - 1).
+        ``None``: no bound.
 
     Returns
     -------
@@ -496,8 +519,9 @@ def time_parameterize(path: np.ndarray, limits: JointLimits, velocity_scaling: f
     """
     scaled = limits.scaled(velocity_scaling, acceleration_scaling)
     period = _check_period(sample_period)
+    points = _check_max_points(max_points)
     waypoints = _dedup(_check_path(path, limits.n_joints))
-    return _parameterize(_geometric_path(waypoints), scaled, period)
+    return _parameterize(_geometric_path(waypoints), scaled, period, max_points=points)
 
 
 def _validity_function(validity: Validity, space: ConfigurationSpace | None
@@ -527,7 +551,8 @@ def time_parameterize_checked(path: np.ndarray, limits: JointLimits, validity: V
                               velocity_scaling: float = 1.0, acceleration_scaling: float = 1.0,
                               sample_period: float | None = 0.01, resolution: float = 0.01,
                               max_rounds: int = 8,
-                              space: ConfigurationSpace | None = None) -> TimedTrajectory:
+                              space: ConfigurationSpace | None = None,
+                              max_points: int | None = None) -> TimedTrajectory:
     """Time-parameterise a path and repair it where the spline leaves free space.
 
     The geometric spline (the configurations the trajectory visits) is
@@ -546,7 +571,7 @@ def time_parameterize_checked(path: np.ndarray, limits: JointLimits, validity: V
     validity : Scene or callable
         ``Scene.query(q).valid`` (e.g. :class:`DualArmScene`) or a function
         (m, n) → (m,) bool, True where collision-free.
-    velocity_scaling, acceleration_scaling, sample_period
+    velocity_scaling, acceleration_scaling, sample_period, max_points
         As in :func:`time_parameterize`.
     resolution : float
         Maximum joint step of the dense check [rad].
@@ -570,6 +595,7 @@ def time_parameterize_checked(path: np.ndarray, limits: JointLimits, validity: V
     """
     scaled = limits.scaled(velocity_scaling, acceleration_scaling)
     period = _check_period(sample_period)
+    points = _check_max_points(max_points)
     if not (isinstance(resolution, (int, float)) and math.isfinite(resolution)
             and resolution > 0):
         raise InvalidParameterError(f'resolution={resolution!r}: expected a positive number '
@@ -607,4 +633,4 @@ def time_parameterize_checked(path: np.ndarray, limits: JointLimits, validity: V
                 f'{np.round(q[colliding[0]], 4).tolist()}')
         mids = 0.5 * (waypoints[segments] + waypoints[segments + 1])
         waypoints = np.insert(waypoints, segments + 1, mids, axis=0)
-    return _parameterize(geo, scaled, period, round_, len(waypoints) - n_input)
+    return _parameterize(geo, scaled, period, round_, len(waypoints) - n_input, points)

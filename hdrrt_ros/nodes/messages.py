@@ -92,11 +92,10 @@ def _index(names: Sequence[str], joint_names: Sequence[str], *, what: str,
     """Return, for each of ``joint_names``, its index in ``names``; check the names."""
     names = [str(n) for n in names]
     seen: dict[str, int] = {}
-    duplicates: list[str] = []
+    duplicates: dict[str, None] = {}    # insertion-ordered set: O(1) membership
     for i, name in enumerate(names):
         if name in seen:
-            if name not in duplicates:
-                duplicates.append(name)
+            duplicates[name] = None
         else:
             seen[name] = i
     if duplicates:

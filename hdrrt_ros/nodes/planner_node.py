@@ -22,10 +22,19 @@ offers:
   transient local): every successful plan.
 
 Bad requests are answered with the codes of the table in
-:mod:`hdrrt_ros.pipeline.planning`; malformed joint states (unknown, missing or
+:mod:`hdrrt_ros.pipeline.requests`; malformed joint states (unknown, missing or
 duplicate names, NaN, sizes) are refused first, with INVALID_ROBOT_STATE, by
 :mod:`hdrrt_ros.nodes.messages`. ``allowed_planning_time`` is used as given:
 0 is refused like any budget ≤ 0.
+
+Every request gets an answer: planned, queued, or refused at once. The plan
+service and the action's goal, cancel and result services keep up to
+``planning.request_queue_depth`` requests in the middleware
+(:func:`request_qos`; the default service QoS keeps the last 10 and drops
+the oldest of a larger burst silently), and the executor takes them as fast
+as its spare threads answer them. Requests beyond the size bounds
+(``planning.max_request_joints``, ``planning.max_string_length``) are
+refused before their states are read.
 
 Concurrency: a MultiThreadedExecutor of
 ``planning.max_queued_requests + 1 + 4`` threads (:func:`executor_threads`);
@@ -67,27 +76,29 @@ from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory
 
-from ..pipeline.error_codes import ErrorCode
+from ..pipeline.error_codes import CodedError, ErrorCode
 from ..core.errors import HdrrtError
 from ..core.field import PotentialFieldParams
 from ..core.planners.hdrrt_star import HdrrtStarParams
-from ..pipeline.planning import (PlanningConfig, PlanningPipeline, PlanOutcome, PlanProgress,
-                                 PlanRequest, TASK_FIELD, TASK_HDRRT_STAR)
-from .messages import MessageError, positions_from_joint_state, trajectory_to_msg
+from ..pipeline.config import PlanningConfig, TASK_FIELD, TASK_HDRRT_STAR
+from ..pipeline.outcome import PlanOutcome, PlanProgress
+from ..pipeline.planning import PlanningPipeline
+from ..pipeline.requests import check_request_size, PlanRequest
+from .messages import positions_from_joint_state, trajectory_to_msg
 from .parameters import ParamsBinding
 from .runtime import run_node
 
 __all__ = ['PlannerNode', 'SPARE_THREADS', 'executor_threads', 'request_from_msg',
-           'fill_response', 'main']
+           'request_qos', 'fill_response', 'main']
 
 #: Parameters read once at start (files): changing them needs a restart.
 _READ_ONLY = ('scene_file', 'urdf_file', 'robot_description_file', 'joint_limits_file',
-              'cells_file', 'max_queued_requests')
+              'cells_file', 'max_queued_requests', 'request_queue_depth')
 #: Executor threads beyond those a full plan queue blocks (parameters, reload, refusals).
 SPARE_THREADS = 4
 _NO_JOINT_STATES = ('the request\'s start is empty and no /joint_states message has been '
@@ -99,19 +110,46 @@ def executor_threads(config: PlanningConfig) -> int:
     return config.max_queued_requests + 1 + SPARE_THREADS
 
 
+def request_qos(config: PlanningConfig) -> QoSProfile:
+    """Return the QoS of the plan service and the action's services.
+
+    Reliable, volatile, with a history of ``request_queue_depth``: requests
+    wait in the middleware until an executor thread takes them, and the
+    default service QoS (keep last 10) drops the oldest of a burst of more
+    than 10 without a trace. The same depth bounds the responses a writer
+    keeps for a client that has not read them yet.
+    """
+    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=config.request_queue_depth,
+                      reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.VOLATILE)
+
+
+_DEFAULT_CONFIG = PlanningConfig()
+
+
 def _is_empty(msg: JointState) -> bool:
     return not msg.name and not msg.position
 
 
 def request_from_msg(request: Any, joint_names: Sequence[str],
-                     last_joint_state: JointState | None) -> PlanRequest:
+                     last_joint_state: JointState | None,
+                     config: PlanningConfig | None = None) -> PlanRequest:
     """Build a core :class:`PlanRequest` from a PlanPath request (service or action goal).
+
+    The sizes are checked first (:func:`~hdrrt_ros.pipeline.requests.check_request_size`
+    with the bounds of ``config``, the defaults when None), then the states.
 
     Raises
     ------
+    CodedError
+        For a request beyond the size bounds.
     MessageError
         For a malformed start or goal JointState (INVALID_ROBOT_STATE).
     """
+    check_request_size({'start': request.start, 'goal': request.goal},
+                       {'planner_id': request.planner_id,
+                        'planning_space': request.planning_space},
+                       config if config is not None else _DEFAULT_CONFIG)
     q_start = None
     reason = 'the request has no start state'
     if not _is_empty(request.start):
@@ -198,7 +236,9 @@ class PlannerNode(Node):
         self._joint_state_sub = self.create_subscription(
             JointState, '/joint_states', self._joint_state_callback, 10,
             callback_group=self._reentrant)
+        requests = request_qos(self.pipeline.config)
         self._plan_service = self.create_service(PlanPath, '~/plan', self._plan_callback,
+                                                 qos_profile=requests,
                                                  callback_group=self._reentrant)
         self._reload_service = self.create_service(Trigger, '~/reload_demonstrations',
                                                    self._reload_callback,
@@ -207,6 +247,9 @@ class PlannerNode(Node):
                                     execute_callback=self._execute_callback,
                                     goal_callback=self._goal_callback,
                                     cancel_callback=self._cancel_callback,
+                                    goal_service_qos_profile=requests,
+                                    result_service_qos_profile=requests,
+                                    cancel_service_qos_profile=requests,
                                     callback_group=self._reentrant)
         p = self.pipeline
         self.get_logger().info(
@@ -244,7 +287,7 @@ class PlannerNode(Node):
     def _core_request(self, request: Any) -> PlanRequest:
         with self._lock:
             last = self._last_joint_state
-        return request_from_msg(request, self.joint_names, last)
+        return request_from_msg(request, self.joint_names, last, self.pipeline.config)
 
     def _run(self, plan_request: PlanRequest) -> tuple[PlanOutcome, JointTrajectory | None]:
         """Plan with a cancel event that shutdown can set; return the published trajectory."""
@@ -278,7 +321,7 @@ class PlannerNode(Node):
             plan_request.cancel = cancel
             plan_request.progress_callback = feedback
             return self._run(plan_request)
-        except MessageError as err:
+        except CodedError as err:    # refused by the size bounds or the message checks
             self.get_logger().warning(f'{err.code.name}: {err}')
             return PlanOutcome(err.code, str(err)), None
         except Exception as err:   # noqa: BLE001 - the node keeps serving

@@ -141,8 +141,26 @@ def _state(which: str, kind: str):
     return change
 
 
+def _oversize(kind: str):
+    def change(msg, p):
+        if kind == 'too-many-joints':       # the goal's names repeated past the bound
+            n = 80_000
+            msg.goal = JointState(name=(list(p.names) * (n // len(p.names) + 1))[:n],
+                                  position=[0.0] * n)
+        elif kind == 'name-too-long':       # on the start: checked after every count
+            names = list(p.names)
+            names[3] = 'x' * 1000
+            msg.start = joint_state(names, p.q_start)
+        else:
+            msg.planner_id = 'RRT' * 1000
+    return change
+
+
 #: case -> (field the defect touches, how to make it from a valid request)
 DEFECTS = {
+    'request-too-many-joints': ('goal', _oversize('too-many-joints')),
+    'request-name-too-long': ('start', _oversize('name-too-long')),
+    'request-string-too-long': ('planner_id', _oversize('string-too-long')),
     **{f'{w}-{k}': (w, _state(w, k)) for w in ('start', 'goal')
        for k in ('length-mismatch', 'duplicate-joint', 'unknown-joint', 'missing-joint',
                  'not-finite', 'outside-limits', 'in-collision')},
@@ -176,10 +194,10 @@ def test_the_document_lists_every_case_once_with_moveit_values():
     assert set(cases) == set(DEFECTS) | {'iterations-zero'} | set(OUTCOMES)
     for _, case, _, name, value in ROWS:
         assert int(ErrorCode[name]) == value, case
-    # the planning module's docstring table has the same codes
-    from hdrrt_ros.pipeline import planning
+    # the request module's docstring table has the same codes
+    from hdrrt_ros.pipeline import requests
     for name in {r[3] for r in ROWS} - {'FAILURE'}:
-        assert name in planning.__doc__, name
+        assert name in requests.__doc__, name
 
 
 @pytest.mark.parametrize('case', sorted(DEFECTS, key=ORDER.get))
@@ -190,8 +208,8 @@ def test_each_row_gets_its_code_and_says_what_was_expected(pipeline, pools, case
     assert code is CODE[case], text
     try:
         request = request_from_msg(msg, pipeline.joint_names, None)
-    except MessageError:
-        request = None                      # rows 1-10: refused before the pipeline
+    except CodedError:
+        request = None                      # rows 1-13: refused before the pipeline
     if request is not None:                 # plan() answers the same, without planning
         outcome = pipeline.plan(request)
         assert outcome.code is CODE[case] and outcome.path is None

@@ -114,7 +114,7 @@ def test_artificial_path_leaves_the_box_and_is_collision_free(pipeline):
     assert cost.path(found.path).valid                     # certified motions
     assert dense_path_valid(found.path, cost.states_valid, 0.005)
     # the case-f record: the same path again (deterministic search), scored
-    record = bench._run_artificial({'case': 'f', 'run': 0}, pipeline)
+    record = bench.run_artificial({'case': 'f', 'run': 0}, pipeline)
     assert record.solved and record.dense_valid and record.waypoints == 3
     assert record.path_length == path_length(found.path)
     assert record.outside_box > 0 and 0 <= record.human_likeness <= 1
