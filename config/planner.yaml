@@ -70,7 +70,7 @@ planner:
       max_string_length: 256
       # Most points of a planned trajectory: a long one (small scaling factors) is sampled
       # with a period above trajectory_sample_period.
-      max_trajectory_points: 10000
+      max_trajectory_points: 2000
       # Requests the middleware keeps for ~/plan and ~/plan_path until the node takes them
       # (QoS history depth; the default service QoS keeps 10). Read at start.
       request_queue_depth: 1000

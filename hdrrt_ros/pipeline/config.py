@@ -121,7 +121,7 @@ class PlanningConfig(ParamsBase):
     max_string_length: int = param(256, 16, 100_000,
                                    'longest joint name, planner id, planning space or frame '
                                    'id of a request [characters]; longer are refused at once')
-    max_trajectory_points: int = param(10_000, 2, 10_000_000,
+    max_trajectory_points: int = param(2000, 2, 10_000_000,
                                        'most points of a planned trajectory: a long one '
                                        '(small scaling factors) is sampled with a period '
                                        'above trajectory_sample_period to stay within it')

@@ -1,0 +1,478 @@
+"""Probe a running planner node with bursts and oversize requests; print the figures.
+
+Usage::
+
+    hdrrt_probe --start                  # start a planner (config/planner.yaml), probe it
+    hdrrt_probe --pid 12345              # probe the running /planner (its RSS from /proc)
+    hdrrt_probe --quick                  # smaller counts (what the test suite runs)
+
+Every client is a node of its own (own context and executor, in its own
+thread), with a request QoS deep enough for its burst, so a lost answer is
+the server's. The probe sends:
+
+1. **Bursts** of valid HD-RRT* requests (budget ``--budget``) to
+   ``~/plan``: 1 client × 40, 4 × 5 and 4 × 20 at once (``--quick``: 1 × 12,
+   4 × 5), and one burst of action goals to ``~/plan_path``. Each must get an
+   answer: planned (SUCCESS, TIMED_OUT), or refused FAILURE "busy: …".
+2. **Refusals while a plan runs and oversize requests arrive:** one client
+   keeps a long plan running, another sends requests of ``--oversize-names``
+   joint names, and a third sends ``--refusals`` requests with an unknown
+   planner id one after the other; their round trips give the p99.
+3. **Oversize:** the round trip of one request with ``--oversize-names``
+   names (refused INVALID_ROBOT_STATE by the size bound).
+4. **Tiny scaling:** an RRTConnect request with velocity and acceleration
+   scaling 1e-6: its code, trajectory points, the time from the end of
+   planning to the answer, and the planner's RSS growth (with ``--pid`` or
+   ``--start``).
+
+Exit code 0 when every request got an answer with an expected code, 1 when
+not, 2 when the planner could not be reached. Times are printed, not judged:
+they depend on the machine's load.
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections import Counter
+from dataclasses import dataclass, field
+import math
+import os
+from pathlib import Path
+import signal
+import subprocess
+import sys
+import threading
+import time
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+__all__ = ['BurstResult', 'ProbeClient', 'burst', 'main', 'oversize_request', 'plan_request',
+           'refusal_round_trips', 'rss_mb']
+
+REPO = Path(__file__).resolve().parents[2]
+#: Codes a valid request may get in a burst: planned, or refused busy.
+BURST_CODES = ('SUCCESS', 'TIMED_OUT', 'FAILURE')
+
+
+def rss_mb(pid: int | None) -> float:
+    """Return the resident set size of process ``pid`` [MB]; NaN if unknown or gone."""
+    if pid is None:
+        return math.nan
+    try:
+        for line in Path(f'/proc/{pid}/status').read_text().splitlines():
+            if line.startswith('VmRSS:'):
+                return int(line.split()[1]) / 1024
+    except OSError:
+        pass
+    return math.nan
+
+
+class ProbeClient:
+    """A client node of its own: plan service and action, deep request QoS.
+
+    Parameters
+    ----------
+    name : str
+        Node name.
+    planner : str
+        The planner node's fully qualified name (``/planner``).
+    depth : int
+        History depth of the client's request and response QoS.
+    """
+
+    def __init__(self, name: str, planner: str = '/planner', depth: int = 1000) -> None:
+        import rclpy
+        from rclpy.action import ActionClient
+        from rclpy.executors import SingleThreadedExecutor
+        from rclpy.qos import QoSProfile, ReliabilityPolicy
+
+        from hdrrt_interfaces.action import PlanPath as PlanPathAction
+        from hdrrt_interfaces.srv import PlanPath
+
+        self._rclpy = rclpy
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context)
+        self.node = rclpy.create_node(name, context=self.context)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        qos = QoSProfile(depth=depth, reliability=ReliabilityPolicy.RELIABLE)
+        self.plan = self.node.create_client(PlanPath, f'{planner}/plan', qos_profile=qos)
+        self.action = ActionClient(self.node, PlanPathAction, f'{planner}/plan_path',
+                                   goal_service_qos_profile=qos,
+                                   result_service_qos_profile=qos,
+                                   cancel_service_qos_profile=qos)
+
+    def wait_ready(self, timeout_s: float) -> bool:
+        """Wait for the plan service and the action server; tell whether both are up."""
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            if self.plan.service_is_ready() and self.action.server_is_ready():
+                return True
+            self.executor.spin_once(timeout_sec=0.1)
+        return False
+
+    def spin_until(self, done: Callable[[], bool], timeout_s: float) -> bool:
+        """Spin until ``done()`` or the timeout; tell whether ``done()`` became true."""
+        deadline = time.monotonic() + timeout_s
+        while not done():
+            if time.monotonic() > deadline:
+                return False
+            self.executor.spin_once(timeout_sec=0.02)
+        return True
+
+    def call(self, request: Any, timeout_s: float) -> tuple[Any, float]:
+        """Send one plan request; return (response or None, round trip [s])."""
+        t0 = time.perf_counter()
+        future = self.plan.call_async(request)
+        self.spin_until(future.done, timeout_s)
+        return (future.result() if future.done() else None), time.perf_counter() - t0
+
+    def close(self) -> None:
+        """Destroy the node and shut its context down."""
+        self.action.destroy()
+        self.node.destroy_node()
+        self._rclpy.shutdown(context=self.context)
+
+
+@dataclass
+class BurstResult:
+    """Answers of one burst.
+
+    Attributes
+    ----------
+    label : str
+    sent, answered : int
+    codes : Counter
+        Answers by error-code name (``FAILURE`` answers all start ``busy:``
+        when ``unexpected`` is empty).
+    unexpected : list of str
+        Answers with a code outside :data:`BURST_CODES`, or a FAILURE that
+        is not "busy".
+    seconds : float
+        From the first request sent to the last answer [s].
+    """
+
+    label: str
+    sent: int = 0
+    answered: int = 0
+    codes: Counter = field(default_factory=Counter)
+    unexpected: list = field(default_factory=list)
+    seconds: float = 0.0
+
+    @property
+    def ok(self) -> bool:
+        """Tell whether every request got an expected answer."""
+        return self.answered == self.sent and not self.unexpected
+
+    def line(self) -> str:
+        """Return the burst's figures on one line."""
+        codes = ', '.join(f'{k} {v}' for k, v in sorted(self.codes.items()))
+        return (f'{self.label}: {self.answered}/{self.sent} answered '
+                f'({100 * self.answered / max(1, self.sent):.0f} %) in {self.seconds:.1f} s; '
+                f'{codes}' + (f'; UNEXPECTED {self.unexpected[:3]}' if self.unexpected else ''))
+
+
+def _names_and_task():
+    from ..robot.scene import load_assembly_task
+    task = load_assembly_task()
+    return list(task.scene.robot.joint_names), task
+
+
+def _joint_state(names: Sequence[str], q: np.ndarray):
+    from sensor_msgs.msg import JointState
+    return JointState(name=list(names), position=[float(x) for x in q])
+
+
+def plan_request(names: Sequence[str], q_start: np.ndarray, q_goal: np.ndarray, *,
+                 planner_id: str = 'HDRRTstar', budget_s: float = 0.5, seed: int = 1,
+                 scaling: float = 0.0):
+    """Return a PlanPath request from q_start to q_goal."""
+    from hdrrt_interfaces.srv import PlanPath
+    request = PlanPath.Request()
+    request.start = _joint_state(names, q_start)
+    request.goal = _joint_state(names, q_goal)
+    request.planner_id = planner_id
+    request.allowed_planning_time = float(budget_s)
+    request.seed = int(seed)
+    request.max_velocity_scaling_factor = float(scaling)
+    request.max_acceleration_scaling_factor = float(scaling)
+    return request
+
+
+def oversize_request(names: Sequence[str], q_start: np.ndarray, n_names: int):
+    """Return a request whose goal has ``n_names`` joint names (the robot's, repeated)."""
+    from sensor_msgs.msg import JointState
+    request = plan_request(names, q_start, q_start)
+    repeated = (list(names) * (n_names // len(names) + 1))[:n_names]
+    request.goal = JointState(name=repeated, position=[0.0] * n_names)
+    return request
+
+
+def _check(response: Any, result: BurstResult, expected: Sequence[str]) -> None:
+    from ..pipeline.error_codes import ErrorCode
+    result.answered += 1
+    try:
+        name = ErrorCode(response.error_code.val).name
+    except ValueError:
+        name = str(response.error_code.val)
+    result.codes[name] += 1
+    if name not in expected or (name == 'FAILURE' and not response.message.startswith('busy:')):
+        result.unexpected.append(f'{name}: {response.message[:80]}')
+
+
+def burst(clients: Sequence[ProbeClient], per_client: int, make_request: Callable[[int], Any],
+          *, label: str, timeout_s: float, action: bool = False,
+          expected: Sequence[str] = BURST_CODES) -> BurstResult:
+    """Send ``per_client`` requests from every client at once; collect every answer.
+
+    Each client sends its requests without waiting (``call_async``, or
+    ``send_goal_async`` then ``get_result_async`` with ``action``) from its
+    own thread, then spins until all are answered or ``timeout_s`` passed.
+    """
+    result = BurstResult(label, sent=len(clients) * per_client)
+    lock = threading.Lock()
+    t0 = time.perf_counter()
+
+    def run(k: int, client: ProbeClient) -> None:
+        answers: list[Any] = []
+        pending: list[Any] = []
+        for i in range(per_client):
+            request = make_request(k * per_client + i)
+            if action:
+                pending.append(client.action.send_goal_async(_goal(request)))
+            else:
+                future = client.plan.call_async(request)
+                future.add_done_callback(lambda f: answers.append(f.result()))
+        if action:
+            results: list[Any] = []
+
+            def accepted() -> bool:
+                return all(f.done() for f in pending)
+            client.spin_until(accepted, timeout_s)
+            for f in pending:
+                handle = f.result() if f.done() else None
+                if handle is not None and handle.accepted:
+                    handle.get_result_async().add_done_callback(
+                        lambda r: results.append(r.result().result))
+            client.spin_until(lambda: len(results) == per_client, timeout_s)
+            answers = results
+        else:
+            client.spin_until(lambda: len(answers) == per_client, timeout_s)
+        with lock:
+            for response in answers:
+                _check(response, result, expected)
+
+    threads = [threading.Thread(target=run, args=(k, c)) for k, c in enumerate(clients)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    result.seconds = time.perf_counter() - t0
+    return result
+
+
+def refusal_round_trips(refuser: ProbeClient, make_refused: Callable[[], Any], n: int, *,
+                        expected: str, timeout_s: float = 10.0) -> tuple[list[float], list[str]]:
+    """Send ``n`` refused requests one after the other; return round trips and wrong codes."""
+    from ..pipeline.error_codes import ErrorCode
+    times, wrong = [], []
+    for _ in range(n):
+        response, dt = refuser.call(make_refused(), timeout_s)
+        if response is None:
+            wrong.append('no answer')
+            continue
+        times.append(dt)
+        if ErrorCode(response.error_code.val).name != expected:
+            wrong.append(f'{response.error_code.val}: {response.message[:80]}')
+    return times, wrong
+
+
+def _goal(request: Any):
+    """Return the action goal with the fields of a PlanPath service request."""
+    from hdrrt_interfaces.action import PlanPath as PlanPathAction
+    goal = PlanPathAction.Goal()
+    for slot in request.get_fields_and_field_types():
+        setattr(goal, slot, getattr(request, slot))
+    return goal
+
+
+class _LongPlan:
+    """A long action plan on its own client, spun in a thread, cancelled by :meth:`stop`."""
+
+    def __init__(self, client: ProbeClient, request: Any) -> None:
+        self._client = client
+        self._done = threading.Event()
+        self._handle = client.action.send_goal_async(_goal(request))
+        self._thread = threading.Thread(target=self._spin)
+        self._thread.start()
+
+    def _spin(self) -> None:
+        self._client.spin_until(self._done.is_set, 300.0)
+
+    def stop(self) -> None:
+        """Cancel the plan and wait for its result."""
+        handle = self._handle.result() if self._handle.done() else None
+        self._done.set()
+        self._thread.join()
+        if handle is not None and handle.accepted:
+            self._client.spin_until(handle.cancel_goal_async().done, 10.0)
+            self._client.spin_until(handle.get_result_async().done, 30.0)
+
+
+def _ms(values: Sequence[float]) -> str:
+    if not values:
+        return 'none'
+    a = 1000 * np.asarray(values)
+    return (f'n={a.size}: median {np.median(a):.1f} ms, p99 {np.percentile(a, 99):.1f} ms, '
+            f'max {a.max():.1f} ms')
+
+
+def _parse(argv: Sequence[str] | None) -> argparse.Namespace:
+    ap = argparse.ArgumentParser(prog='hdrrt_probe', description=__doc__.split('\n')[0])
+    ap.add_argument('--planner', default='/planner', help='fully qualified planner node name')
+    ap.add_argument('--pid', type=int, default=None, help='planner process id (for its RSS)')
+    ap.add_argument('--start', action='store_true',
+                    help='start a planner node (config/planner.yaml) and probe it')
+    ap.add_argument('--budget', type=float, default=0.5, help='budget of burst requests [s]')
+    ap.add_argument('--refusals', type=int, default=200, help='refusals timed in step 2')
+    ap.add_argument('--oversize-names', type=int, default=80_000,
+                    help='joint names of the oversize requests')
+    ap.add_argument('--quick', action='store_true', help='smaller bursts and counts')
+    ap.add_argument('--timeout', type=float, default=120.0,
+                    help='longest wait for the answers of one burst [s]')
+    return ap.parse_args(argv)
+
+
+def _start_planner(log: Path) -> subprocess.Popen:
+    env = dict(os.environ)
+    env['PYTHONPATH'] = os.pathsep.join([str(REPO), env.get('PYTHONPATH', '')])
+    with log.open('w') as out:
+        return subprocess.Popen([sys.executable, '-m', 'hdrrt_ros.nodes.planner_node',
+                                 '--ros-args', '--params-file',
+                                 str(REPO / 'config' / 'planner.yaml')],
+                                cwd=REPO, env=env, stdout=out, stderr=subprocess.STDOUT)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the probe (module docstring); return its exit code."""
+    args = _parse(argv)
+    proc = None
+    pid = args.pid
+    if args.start:
+        log = Path('/tmp/hdrrt_probe_planner.log')
+        proc = _start_planner(log)
+        pid = proc.pid
+        print(f'hdrrt_probe: started the planner (pid {pid}, log {log})', flush=True)
+    try:
+        return _probe(args, pid)
+    finally:
+        if proc is not None and proc.poll() is None:
+            proc.send_signal(signal.SIGINT)
+            try:
+                proc.wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+
+
+def _probe(args: argparse.Namespace, pid: int | None) -> int:  # noqa: C901 - one script
+    names, task = _names_and_task()
+    q_start, q_goal = task.q_start, task.q_goal
+    clients = [ProbeClient(f'hdrrt_probe_{k}', args.planner) for k in range(6)]
+    failures: list[str] = []
+    try:
+        if not clients[0].wait_ready(60.0):
+            print(f'hdrrt_probe: no {args.planner}/plan service and action within 60 s')
+            return 2
+        for c in clients[1:]:
+            c.wait_ready(10.0)
+
+        def valid(i: int):
+            return plan_request(names, q_start, q_goal, budget_s=args.budget, seed=1 + i)
+
+        # 1. bursts
+        shapes = ((1, 12), (4, 5)) if args.quick else ((1, 40), (4, 5), (4, 20))
+        for n_clients, per_client in shapes:
+            r = burst(clients[:n_clients], per_client, valid, timeout_s=args.timeout,
+                      label=f'burst ~/plan {n_clients}x{per_client}')
+            print(r.line(), flush=True)
+            failures += [] if r.ok else [r.label]
+        n_goals = 12 if args.quick else 40
+        r = burst(clients[:1], n_goals, valid, timeout_s=args.timeout, action=True,
+                  label=f'burst ~/plan_path 1x{n_goals}')
+        print(r.line(), flush=True)
+        failures += [] if r.ok else [r.label]
+
+        # 2. refusals while a plan runs, then also while oversize requests arrive
+        def refused():
+            return plan_request(names, q_start, q_goal, planner_id='PRM')
+
+        n = 40 if args.quick else args.refusals
+        for with_flood in (False, True):
+            long_plan = _LongPlan(clients[1], plan_request(
+                names, q_start, q_goal, budget_s=120.0, seed=7))
+            stop = threading.Event()
+            oversize_answers: list[str] = []
+
+            def flood() -> None:
+                request = oversize_request(names, q_start, args.oversize_names)
+                while not stop.is_set():
+                    response, _ = clients[2].call(request, 30.0)
+                    oversize_answers.append('none' if response is None
+                                            else str(response.error_code.val))
+
+            flooder = threading.Thread(target=flood)
+            if with_flood:
+                flooder.start()
+            time.sleep(1.0)
+            times, wrong = refusal_round_trips(clients[3], refused, n,
+                                               expected='INVALID_GROUP_NAME')
+            stop.set()
+            if with_flood:
+                flooder.join()
+            long_plan.stop()
+            what = (f'a plan runs and {len(oversize_answers)} requests of '
+                    f'{args.oversize_names} names arrive' if with_flood else 'a plan runs')
+            print(f'refusals while {what}: {_ms(times)}', flush=True)
+            bad_oversize = [a for a in oversize_answers if a != '-17']
+            if wrong or bad_oversize:
+                failures.append('refusals')
+                print(f'  wrong answers: {wrong[:3]} {bad_oversize[:3]}')
+
+        # 3. one oversize request, idle node
+        response, dt = clients[0].call(oversize_request(names, q_start, args.oversize_names),
+                                       30.0)
+        code = None if response is None else response.error_code.val
+        print(f'{args.oversize_names} joint names: code {code} in {1000 * dt:.1f} ms '
+              f'(round trip): {"" if response is None else response.message[:100]}',
+              flush=True)
+        if code != -17:
+            failures.append('oversize')
+
+        # 4. tiny scaling factors
+        rss0 = rss_mb(pid)
+        response, dt = clients[0].call(plan_request(
+            names, q_start, q_goal, planner_id='RRTConnect', budget_s=5.0, seed=3,
+            scaling=1e-6), 60.0)
+        rss1 = rss_mb(pid)
+        if response is None:
+            failures.append('scaling')
+            print('velocity scaling 1e-6: no answer')
+        else:
+            after_planning = dt - response.metrics.planning_time
+            print(f'velocity scaling 1e-6: code {response.error_code.val}, '
+                  f'{len(response.trajectory.points)} points, answered {after_planning:.2f} s '
+                  f'after planning ({dt:.2f} s round trip), planner RSS {rss0:.0f} → '
+                  f'{rss1:.0f} MB ({rss1 - rss0:+.1f} MB)', flush=True)
+            if response.error_code.val not in (1, -2):
+                failures.append('scaling')
+    finally:
+        for c in clients:
+            c.close()
+    print('hdrrt_probe: ' + ('every request answered with an expected code' if not failures
+                             else f'FAILED: {failures}'))
+    return 1 if failures else 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
