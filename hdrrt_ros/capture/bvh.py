@@ -41,9 +41,10 @@ from typing import Iterable, Mapping, Sequence
 import numpy as np
 
 from ..core.errors import HdrrtError, InvalidParameterError, InvalidProblemError
+from ..core.space import SIDES
 from ..io.resources import find_share_dir
 
-__all__ = ['ARM_JOINTS', 'BVH_SUFFIXES', 'BVH_UNIT_M', 'bvh_files', 'bvh_name', 'BvhJoint',
+__all__ = ['BVH_ARM_JOINTS', 'BVH_SUFFIXES', 'BVH_UNIT_M', 'bvh_files', 'bvh_name', 'BvhJoint',
            'BvhMotion', 'BvhPoses', 'default_mocap_dir', 'forward_kinematics', 'load_bvh',
            'MAX_BVH_BYTES', 'MAX_BVH_DEPTH', 'MAX_BVH_FRAMES', 'MAX_BVH_JOINTS',
            'MocapError', 'SIDES', 'THORAX_FROM_SPINE1', 'THORAX_JOINT']
@@ -61,9 +62,9 @@ MAX_BVH_FRAMES = 1_000_000
 MAX_BVH_DEPTH = 256
 MAX_BVH_JOINTS = 10_000
 
-SIDES = ('left', 'right')
-#: BVH joints of each arm: shoulder centre, elbow, wrist, hand frame.
-ARM_JOINTS: Mapping[str, Mapping[str, str]] = MappingProxyType({
+#: BVH joints of each arm: shoulder centre, elbow, wrist, hand frame (the robot's joints
+#: are :data:`hdrrt_ros.robot.description.ARM_JOINTS`).
+BVH_ARM_JOINTS: Mapping[str, Mapping[str, str]] = MappingProxyType({
     side: MappingProxyType({
         'shoulder': f'{side.capitalize()}Arm',
         'elbow': f'{side.capitalize()}ForeArm',
@@ -398,7 +399,7 @@ def load_bvh(path: str | Path, *, required_joints: Iterable[str] = ()) -> BvhMot
         BVH file (``.bvh``, or gzip-compressed ``.bvh.gz``), at most
         :data:`MAX_BVH_BYTES` bytes of BVH text and :data:`MAX_BVH_FRAMES` frames.
     required_joints : iterable of str
-        Joints that must be in the hierarchy (e.g. ``ARM_JOINTS``).
+        Joints that must be in the hierarchy (e.g. ``BVH_ARM_JOINTS``).
 
     Returns
     -------

@@ -48,8 +48,9 @@ from scipy.spatial.transform import Rotation
 
 from ..core.errors import InvalidParameterError, InvalidProblemError
 from ..core.params import param, ParamsBase
-from .bvh import (_TRIAL_RE, ARM_JOINTS, BVH_UNIT_M, bvh_name, BvhMotion, forward_kinematics,
-                  load_bvh, MocapError, SIDES, THORAX_FROM_SPINE1, THORAX_JOINT)
+from .bvh import (_TRIAL_RE, BVH_ARM_JOINTS, BVH_UNIT_M, bvh_name, BvhMotion,
+                  forward_kinematics, load_bvh, MocapError, SIDES, THORAX_FROM_SPINE1,
+                  THORAX_JOINT)
 
 __all__ = ['arm_motion', 'ArmLengths', 'ArmMotion', 'ArmPoses', 'hand_flip_partner',
            'load_arm_motion', 'lowpass', 'lowpass_rotations', 'MocapParams', 'remove_hand_flips']
@@ -378,8 +379,8 @@ def arm_motion(bvh: BvhMotion, params: MocapParams | None = None) -> ArmMotion:
     Parameters
     ----------
     bvh : BvhMotion
-        Must contain ``Spine1`` and the joints of :data:`ARM_JOINTS` with
-        their wrist-to-finger child.
+        Must contain ``Spine1`` and the joints of
+        :data:`~hdrrt_ros.capture.bvh.BVH_ARM_JOINTS` with their wrist-to-finger child.
     params : MocapParams, optional
         Filter and conversion settings (defaults: 6 Hz, order 2, T-pose skipped).
 
@@ -388,13 +389,13 @@ def arm_motion(bvh: BvhMotion, params: MocapParams | None = None) -> ArmMotion:
     ArmMotion
     """
     params = params or MocapParams()
-    needed = [THORAX_JOINT] + [name for side in SIDES for name in ARM_JOINTS[side].values()]
+    needed = [THORAX_JOINT] + [name for side in SIDES for name in BVH_ARM_JOINTS[side].values()]
     bvh.require(needed)
     poses = forward_kinematics(bvh, unit_m=params.unit_m, skip_frames=params.skip_frames)
     if params.filter:
         sos = _sos(params.cutoff_hz, params.filter_order, bvh.frame_time, bvh.path)
-    origin = 0.5 * (poses.position(ARM_JOINTS['left']['shoulder'])
-                    + poses.position(ARM_JOINTS['right']['shoulder']))
+    origin = 0.5 * (poses.position(BVH_ARM_JOINTS['left']['shoulder'])
+                    + poses.position(BVH_ARM_JOINTS['right']['shoulder']))
     thorax = poses.rotation(THORAX_JOINT) @ THORAX_FROM_SPINE1
 
     def to_thorax(p: np.ndarray) -> np.ndarray:
@@ -406,7 +407,7 @@ def arm_motion(bvh: BvhMotion, params: MocapParams | None = None) -> ArmMotion:
     flipped: dict[str, np.ndarray] = {}
     lengths: dict[str, ArmLengths] = {}
     for side in SIDES:
-        names = ARM_JOINTS[side]
+        names = BVH_ARM_JOINTS[side]
         hand_index = bvh.index(names['hand'])
         # the finger direction: the first non-zero child offset (HandIndex1, not the thumb)
         tips = [np.asarray(j.offset, dtype=float) for j in bvh.joints if j.parent == hand_index]
@@ -458,5 +459,5 @@ def arm_motion(bvh: BvhMotion, params: MocapParams | None = None) -> ArmMotion:
 
 def load_arm_motion(path: str | Path, params: MocapParams | None = None) -> ArmMotion:
     """Load a BVH file and return :func:`arm_motion` of it."""
-    needed = [THORAX_JOINT] + [name for side in SIDES for name in ARM_JOINTS[side].values()]
+    needed = [THORAX_JOINT] + [name for side in SIDES for name in BVH_ARM_JOINTS[side].values()]
     return arm_motion(load_bvh(path, required_joints=needed), params)

@@ -37,6 +37,7 @@ import numpy as np
 from .errors import InvalidParameterError
 from .field import FieldEvaluation, PotentialField
 from .metrics import unit_cost
+from .polyline import piece_counts, subdivide
 from .space import ConfigurationSpace
 
 __all__ = ['MotionCost', 'MotionBatch', 'CostWeights', 'PathCost']
@@ -207,14 +208,12 @@ class MotionCost:
             return self._one_motion(q_from[0], q_to[0], certify, known_from, known_to)
         delta = q_to - q_from
         length = np.sqrt(np.einsum('ij,ij->i', delta, delta))
-        pieces = np.maximum(1, np.ceil(length / self.resolution - 1e-9)).astype(np.intp)
+        pieces = piece_counts(length, self.resolution)
         # points of motion i: q_from + (j / p_i) Δq_i, j = 0 … p_i
         counts = pieces + 1
         ends = counts.cumsum()
         offsets = ends - counts
-        owner = np.arange(m).repeat(counts)
-        frac = (np.arange(ends[-1]) - offsets[owner]) / pieces[owner]
-        points = q_from[owner] + frac[:, None] * delta[owner]
+        points, owner, _ = subdivide(q_from, q_to, pieces)
         if known_from is None and known_to is None:
             evaluation = self.field.evaluate(points)
             self.scene_points += points.shape[0]
@@ -409,10 +408,8 @@ class MotionCost:
             need = (2.0 * bb / np.maximum(ca + cb, 1e-300)).max(axis=1)
             n_sub = np.minimum(np.ceil(need), np.ceil(hh / min_h)).astype(np.intp)
             n_sub = np.maximum(n_sub, 2)
-            owner = np.arange(piece.size).repeat(n_sub + 1)
+            pts, owner, frac = subdivide(qa, qb, n_sub)
             first = (n_sub + 1).cumsum() - (n_sub + 1)
-            frac = (np.arange(owner.size) - first[owner]) / n_sub[owner]
-            pts = qa[owner] + frac[:, None] * (qb - qa)[owner]
             inner = (frac > 0.0) & (frac < 1.0)
             sq = self.field.scene.query(pts[inner])
             self.scene_points += int(inner.sum())

@@ -148,10 +148,9 @@ class Polylines:
         self._dd_col = self.dd[:, None]
         self._aa_col = self.aa[:, None]
         # points per block of the distance matrix: OpenBLAS runs a product of
-        # n_segments·m·n multiply-adds above ~10⁶ on every core, and on a busy
-        # machine its threads' synchronisation costs 10–100× the product itself
-        # (measured: 920 segments × 100 points 12 ms vs 24 µs for 64 points);
-        # blocks of at most 2¹⁹ multiply-adds stay single-threaded and in cache
+        # n_segments·m·n multiply-adds above ~10⁶ on every core, where its threads'
+        # synchronisation can cost more than the product (docs/design.md); blocks
+        # of at most 2¹⁹ multiply-adds stay single-threaded and in cache
         self.block = max(8, (1 << 19) // max(1, self.seg_a.shape[0] * self.seg_a.shape[1]))
 
     def _squared(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -248,6 +247,11 @@ class PotentialField:
         self._polylines = Polylines(
             [simplify_polyline(p, self.params.path_tolerance) for p in paths]
         ) if paths else None
+
+    @property
+    def n_segments(self) -> int:
+        """Return the number of straight segments of the (simplified) demonstration paths."""
+        return 0 if self._polylines is None else int(self._polylines.seg_a.shape[0])
 
     # -- the four terms -------------------------------------------------------
     def _goal_and_paths(self, q: np.ndarray) -> np.ndarray:

@@ -28,6 +28,7 @@ import math
 import numpy as np
 
 from .errors import InvalidProblemError
+from .polyline import piece_counts, subdivide
 from .synergies import SynergyCells
 
 __all__ = ['misalignment', 'misalignment_batch', 'human_likeness', 'evaluate_likeness',
@@ -206,13 +207,11 @@ def evaluate_likeness(path: np.ndarray, cells: SynergyCells, *,
     if step is None:
         pieces = np.ones(moving.size, dtype=np.intp)
     else:
-        pieces = np.maximum(1, np.ceil(seg_len[moving] / step - 1e-9)).astype(np.intp)
-    owner = np.repeat(moving, pieces)
-    first = np.r_[0, np.cumsum(pieces)[:-1]]
-    j = np.arange(owner.size) - np.repeat(first, pieces)
-    frac = j / np.repeat(pieces, pieces)
-    points = path[owner] + frac[:, None] * delta[owner]     # start of each piece
-    weight = (seg_len[moving] / pieces)[np.searchsorted(moving, owner)]
+        pieces = piece_counts(seg_len[moving], step)
+    # start of each piece
+    points, piece_owner, _ = subdivide(path[moving], path[moving + 1], pieces, last=False)
+    owner = moving[piece_owner]
+    weight = (seg_len[moving] / pieces)[piece_owner]
     cell = cells.locate(points)
     eta = np.ones(owner.size)                               # outside B(⁰S_G): η = 1
     for c in np.unique(cell[cell >= 0]):

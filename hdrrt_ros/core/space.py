@@ -20,7 +20,10 @@ import numpy as np
 
 from .errors import InvalidParameterError, InvalidProblemError
 
-__all__ = ['ConfigurationSpace', 'PlanningSpace']
+__all__ = ['ConfigurationSpace', 'PlanningSpace', 'SIDES']
+
+#: Arms of a dual-arm robot, in the order of its joint vector (left arm's joints first).
+SIDES = ('left', 'right')
 
 
 class ConfigurationSpace:

@@ -18,8 +18,8 @@ package) in three steps:
    grid points, the profile of toppra's ``ParametrizeConstAccel``) turns it
    into t ↦ s.
 3. **Limit check.** The constraints hold at TOPP-RA's grid points only; in
-   between, the accelerations exceed a_j by up to a few per cent (measured:
-   median 1 %, maximum 8 % over random 12-D paths). The trajectory is
+   between, the accelerations can exceed a_j by a few per cent
+   (docs/design.md). The trajectory is
    evaluated on a dense time grid (four points per grid interval) and, when
    a limit is exceeded, slowed down uniformly,
    t → k t with k = max(1, max_j |q̇_j|/v_j, √(max_j |q̈_j|/a_j)), which divides
@@ -60,6 +60,7 @@ import toppra.algorithm
 import toppra.constraint
 
 from .errors import HdrrtError, InvalidParameterError, InvalidProblemError
+from .polyline import subdivide
 from .scene import Scene
 from .space import ConfigurationSpace
 
@@ -285,12 +286,10 @@ def sample_path_densely(spline: Any, knots: np.ndarray, resolution: float,
         bad = np.flatnonzero(step > resolution)
         if not bad.size:
             return s, q
+        # one piece more than the joint step needs: the spline is not straight
         pieces = np.ceil(step[bad] / resolution).astype(np.intp) + 1
-        owner = np.repeat(bad, pieces - 1)
-        first = np.cumsum(pieces - 1) - (pieces - 1)
-        k = np.arange(owner.size) - np.repeat(first, pieces - 1) + 1
-        frac = k / np.repeat(pieces, pieces - 1)
-        s = np.union1d(s, s[owner] + frac * (s[owner + 1] - s[owner]))
+        inner, _, _ = subdivide(s[bad], s[bad + 1], pieces, first=False, last=False)
+        s = np.union1d(s, inner)
     raise TimingError(f'dense sampling of the path did not reach joint steps ≤ {resolution} '
                       f'rad in {max_refinements} refinements')
 

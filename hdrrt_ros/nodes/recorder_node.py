@@ -81,6 +81,7 @@ import yaml
 
 from ..core.errors import HdrrtError, InvalidParameterError
 from ..core.params import param, ParamsBase
+from ..core.space import SIDES
 from ..io.files import parse_yaml, read_bounded
 from ..io.bags import BagWriter, JOINT_STATE, POSE_STAMPED
 from .parameters import descriptor_for
@@ -96,7 +97,6 @@ __all__ = [
     'main',
 ]
 
-SIDES = ('left', 'right')
 DEMONSTRATION_TOPIC = '/demonstration/joint_states'
 """Topic of the mapped joint states in a recorded bag (the demonstration bags' layout)."""
 CALIBRATION_KEY = 'hdrrt_ros/calibration'

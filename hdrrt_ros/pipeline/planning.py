@@ -278,11 +278,9 @@ class PlanningPipeline:
         The axis-aligned box of the demonstration samples, q_start and q_goal,
         widened by ``sampling_margin`` on every joint and clipped to the joint
         limits. The paper bounds the relevant region of C by the captured
-        motions (the box B(⁰S_G), Sec. III-B of [1]); sampling the whole
-        ±2π box of the UR5 instead (12.6 rad per joint) leaves a
-        single-tree planner exploring mostly irrelevant space: on the
-        assembly task neither HD-RRT* nor OMPL's RRT found a path in 30–90 s
-        there, while in this region HD-RRT* does within seconds.
+        motions (the box B(⁰S_G), Sec. III-B of [1]); the whole ±2π box of
+        the UR5 leaves a single-tree planner exploring mostly irrelevant space
+        (docs/design.md, "Planning in C samples the task region").
         """
         with self._state_lock:
             samples = np.vstack([*self.demonstrations, q_start[None], q_goal[None]])
@@ -355,18 +353,7 @@ class PlanningPipeline:
 
     # -- validation -------------------------------------------------------------------
     def validate(self, request: PlanRequest) -> ValidatedRequest:
-        """Check a request against the table of :mod:`hdrrt_ros.pipeline.requests`.
-
-        Returns
-        -------
-        ValidatedRequest
-            The request with defaults resolved and states checked.
-
-        Raises
-        ------
-        CodedError
-            With the code of the first table row the request violates.
-        """
+        """Check a request: :meth:`RequestValidator.validate` on this pipeline's state."""
         return self._validator.validate(request)
 
     # -- planning ---------------------------------------------------------------------

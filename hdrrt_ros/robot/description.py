@@ -23,6 +23,7 @@ import coal
 import numpy as np
 
 from ..core.errors import HdrrtError
+from ..core.space import SIDES
 from ..io.files import load_yaml_mapping
 from ..io.resources import find_share_file
 
@@ -32,8 +33,6 @@ __all__ = [
     'mount_rotation', 'rpy_to_matrix', 'matrix_to_rpy', 'rotation_z_to',
 ]
 
-#: Arms, in the order of the joint vector.
-SIDES = ('left', 'right')
 #: UR5 joints of one arm, base to tool; prefixed ``left_``/``right_`` in the URDF.
 ARM_JOINTS = ('shoulder_pan_joint', 'shoulder_lift_joint', 'elbow_joint',
               'wrist_1_joint', 'wrist_2_joint', 'wrist_3_joint')

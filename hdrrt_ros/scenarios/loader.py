@@ -20,6 +20,7 @@ from ..core.field import PotentialField, PotentialFieldParams
 from ..robot.planar import PlanarArmScene
 from ..core.planners.base import PlanningProblem
 from ..core.planners.hdrrt_star import HdrrtStarParams
+from ..core.polyline import resample_polyline
 from ..io.resources import find_share_file
 from ..core.space import ConfigurationSpace, PlanningSpace
 
@@ -113,18 +114,6 @@ class _Fields:
             return cls.from_mapping(raw, where=f'{self.path}: {key}')
         except InvalidParameterError as err:
             raise ScenarioError(str(err)) from err
-
-
-def resample_polyline(waypoints: np.ndarray, step: float) -> np.ndarray:
-    """Resample a polyline so that consecutive samples are at most ``step`` apart.
-
-    Every original waypoint is kept; each segment gets ⌈length/step⌉ pieces.
-    """
-    out = [waypoints[:1]]
-    for a, b in zip(waypoints[:-1], waypoints[1:]):
-        n = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
-        out.append(a + np.outer(np.arange(1, n + 1) / n, b - a))
-    return np.vstack(out)
 
 
 @dataclass(frozen=True)

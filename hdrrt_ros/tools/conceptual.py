@@ -62,10 +62,8 @@ def _warm_up(scenario: ConceptualScenario) -> None:
 
     A planner node is a long-lived process: timings should not include the
     first-call costs of a fresh interpreter. Nothing here touches a planner's
-    random generator, so OMPL can still be seeded afterwards. (Warming up with
-    300 HD-RRT* iterations as well was measured to make the following runs of
-    both planners slower, OMPL RRT*'s first solution 0.10 → 0.30 s, so it is
-    not done.)
+    random generator, so OMPL can still be seeded afterwards. No planner
+    iterations are run to warm up (docs/design.md: they slow the runs after).
     """
     problem = scenario.problem()
     rng = np.random.default_rng(0)

@@ -7,7 +7,8 @@ from pathlib import Path
 import numpy as np
 
 from ..core.planners.base import PlanResult
-from ..scenarios.loader import ConceptualScenario, resample_polyline
+from ..core.polyline import resample_polyline
+from ..scenarios.loader import ConceptualScenario
 
 __all__ = ['conceptual_figure']
 

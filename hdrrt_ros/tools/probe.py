@@ -4,20 +4,21 @@ Usage::
 
     hdrrt_probe --start                  # start a planner (config/planner.yaml), probe it
     hdrrt_probe --pid 12345              # probe the running /planner (its RSS from /proc)
-    hdrrt_probe --quick                  # smaller counts (what the test suite runs)
+    hdrrt_probe --start --quick          # fewer refusals timed (what the test suite runs)
 
 Every client is a node of its own (own context and executor, in its own
 thread), with a request QoS deep enough for its burst, so a lost answer is
 the server's. The probe sends:
 
 1. **Bursts** of valid HD-RRT* requests (budget ``--budget``) to
-   ``~/plan``: 1 client × 40, 4 × 5 and 4 × 20 at once (``--quick``: 1 × 12,
-   4 × 5), and one burst of action goals to ``~/plan_path``. Each must get an
+   ``~/plan``: 1 client × 40, 4 × 5 and 4 × 20 at once, and 1 × 40 action
+   goals to ``~/plan_path``. Each must get an
    answer: planned (SUCCESS, TIMED_OUT), or refused FAILURE "busy: …".
 2. **Refusals while a plan runs and oversize requests arrive:** one client
    keeps a long plan running, another sends requests of ``--oversize-names``
    joint names, and a third sends ``--refusals`` requests with an unknown
-   planner id one after the other; their round trips give the p99.
+   planner id one after the other (``--quick``: 20); their round trips give
+   the p99.
 3. **Oversize:** the round trip of one request with ``--oversize-names``
    names (refused INVALID_ROBOT_STATE by the size bound).
 4. **Tiny scaling:** an RRTConnect request with velocity and acceleration
@@ -36,7 +37,6 @@ import argparse
 from collections import Counter
 from dataclasses import dataclass, field
 import math
-import os
 from pathlib import Path
 import signal
 import subprocess
@@ -47,25 +47,13 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-__all__ = ['BurstResult', 'ProbeClient', 'burst', 'main', 'oversize_request', 'plan_request',
-           'refusal_round_trips', 'rss_mb']
+from .soak import rss_mb, start_node
 
-REPO = Path(__file__).resolve().parents[2]
+__all__ = ['BurstResult', 'ProbeClient', 'burst', 'main', 'oversize_request', 'plan_request',
+           'refusal_round_trips']
+
 #: Codes a valid request may get in a burst: planned, or refused busy.
 BURST_CODES = ('SUCCESS', 'TIMED_OUT', 'FAILURE')
-
-
-def rss_mb(pid: int | None) -> float:
-    """Return the resident set size of process ``pid`` [MB]; NaN if unknown or gone."""
-    if pid is None:
-        return math.nan
-    try:
-        for line in Path(f'/proc/{pid}/status').read_text().splitlines():
-            if line.startswith('VmRSS:'):
-                return int(line.split()[1]) / 1024
-    except OSError:
-        pass
-    return math.nan
 
 
 class ProbeClient:
@@ -338,20 +326,12 @@ def _parse(argv: Sequence[str] | None) -> argparse.Namespace:
     ap.add_argument('--refusals', type=int, default=200, help='refusals timed in step 2')
     ap.add_argument('--oversize-names', type=int, default=80_000,
                     help='joint names of the oversize requests')
-    ap.add_argument('--quick', action='store_true', help='smaller bursts and counts')
+    ap.add_argument('--quick', action='store_true', help='20 refusals per phase')
+    ap.add_argument('--steps', default='bursts,refusals,oversize,scaling',
+                    help='steps to run, comma-separated (default: all four)')
     ap.add_argument('--timeout', type=float, default=120.0,
                     help='longest wait for the answers of one burst [s]')
     return ap.parse_args(argv)
-
-
-def _start_planner(log: Path) -> subprocess.Popen:
-    env = dict(os.environ)
-    env['PYTHONPATH'] = os.pathsep.join([str(REPO), env.get('PYTHONPATH', '')])
-    with log.open('w') as out:
-        return subprocess.Popen([sys.executable, '-m', 'hdrrt_ros.nodes.planner_node',
-                                 '--ros-args', '--params-file',
-                                 str(REPO / 'config' / 'planner.yaml')],
-                                cwd=REPO, env=env, stdout=out, stderr=subprocess.STDOUT)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -361,7 +341,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     pid = args.pid
     if args.start:
         log = Path('/tmp/hdrrt_probe_planner.log')
-        proc = _start_planner(log)
+        proc = start_node('hdrrt_ros.nodes.planner_node', 'planner.yaml', log)
         pid = proc.pid
         print(f'hdrrt_probe: started the planner (pid {pid}, log {log})', flush=True)
     try:
@@ -390,25 +370,26 @@ def _probe(args: argparse.Namespace, pid: int | None) -> int:  # noqa: C901 - on
         def valid(i: int):
             return plan_request(names, q_start, q_goal, budget_s=args.budget, seed=1 + i)
 
+        steps = set(args.steps.split(','))
         # 1. bursts
-        shapes = ((1, 12), (4, 5)) if args.quick else ((1, 40), (4, 5), (4, 20))
+        shapes = ((1, 40), (4, 5), (4, 20)) if 'bursts' in steps else ()
         for n_clients, per_client in shapes:
             r = burst(clients[:n_clients], per_client, valid, timeout_s=args.timeout,
                       label=f'burst ~/plan {n_clients}x{per_client}')
             print(r.line(), flush=True)
             failures += [] if r.ok else [r.label]
-        n_goals = 12 if args.quick else 40
-        r = burst(clients[:1], n_goals, valid, timeout_s=args.timeout, action=True,
-                  label=f'burst ~/plan_path 1x{n_goals}')
-        print(r.line(), flush=True)
-        failures += [] if r.ok else [r.label]
+        if 'bursts' in steps:
+            r = burst(clients[:1], 40, valid, timeout_s=args.timeout, action=True,
+                      label='burst ~/plan_path 1x40')
+            print(r.line(), flush=True)
+            failures += [] if r.ok else [r.label]
 
         # 2. refusals while a plan runs, then also while oversize requests arrive
         def refused():
             return plan_request(names, q_start, q_goal, planner_id='PRM')
 
-        n = 40 if args.quick else args.refusals
-        for with_flood in (False, True):
+        n = 20 if args.quick else args.refusals
+        for with_flood in (False, True) if 'refusals' in steps else ():
             long_plan = _LongPlan(clients[1], plan_request(
                 names, q_start, q_goal, budget_s=120.0, seed=7))
             stop = threading.Event()
@@ -440,32 +421,34 @@ def _probe(args: argparse.Namespace, pid: int | None) -> int:  # noqa: C901 - on
                 print(f'  wrong answers: {wrong[:3]} {bad_oversize[:3]}')
 
         # 3. one oversize request, idle node
-        response, dt = clients[0].call(oversize_request(names, q_start, args.oversize_names),
-                                       30.0)
-        code = None if response is None else response.error_code.val
-        print(f'{args.oversize_names} joint names: code {code} in {1000 * dt:.1f} ms '
-              f'(round trip): {"" if response is None else response.message[:100]}',
-              flush=True)
-        if code != -17:
-            failures.append('oversize')
+        if 'oversize' in steps:
+            response, dt = clients[0].call(oversize_request(names, q_start, args.oversize_names),
+                                           30.0)
+            code = None if response is None else response.error_code.val
+            print(f'{args.oversize_names} joint names: code {code} in {1000 * dt:.1f} ms '
+                  f'(round trip): {"" if response is None else response.message[:100]}',
+                  flush=True)
+            if code != -17:
+                failures.append('oversize')
 
         # 4. tiny scaling factors
-        rss0 = rss_mb(pid)
-        response, dt = clients[0].call(plan_request(
-            names, q_start, q_goal, planner_id='RRTConnect', budget_s=5.0, seed=3,
-            scaling=1e-6), 60.0)
-        rss1 = rss_mb(pid)
-        if response is None:
-            failures.append('scaling')
-            print('velocity scaling 1e-6: no answer')
-        else:
-            after_planning = dt - response.metrics.planning_time
-            print(f'velocity scaling 1e-6: code {response.error_code.val}, '
-                  f'{len(response.trajectory.points)} points, answered {after_planning:.2f} s '
-                  f'after planning ({dt:.2f} s round trip), planner RSS {rss0:.0f} → '
-                  f'{rss1:.0f} MB ({rss1 - rss0:+.1f} MB)', flush=True)
-            if response.error_code.val not in (1, -2):
+        if 'scaling' in steps:
+            rss0 = rss_mb(pid) if pid is not None else math.nan
+            response, dt = clients[0].call(plan_request(
+                names, q_start, q_goal, planner_id='RRTConnect', budget_s=5.0, seed=3,
+                scaling=1e-6), 60.0)
+            rss1 = rss_mb(pid) if pid is not None else math.nan
+            if response is None:
                 failures.append('scaling')
+                print('velocity scaling 1e-6: no answer')
+            else:
+                after_planning = dt - response.metrics.planning_time
+                print(f'velocity scaling 1e-6: code {response.error_code.val}, '
+                      f'{len(response.trajectory.points)} points, answered {after_planning:.2f} s '
+                      f'after planning ({dt:.2f} s round trip), planner RSS {rss0:.0f} → '
+                      f'{rss1:.0f} MB ({rss1 - rss0:+.1f} MB)', flush=True)
+                if response.error_code.val not in (1, -2):
+                    failures.append('scaling')
     finally:
         for c in clients:
             c.close()

@@ -161,8 +161,7 @@ def load_setup(space_name: str, *, resolution: float = 0.1, path_tolerance: floa
     if scene_wrapper is not None:
         pf.scene = scene_wrapper(pf.scene)
     problem = pipeline.problem(_SPACES[space_name], q_start, q_goal)
-    segments = int(pf._polylines.seg_a.shape[0]) if pf._polylines is not None else 0
-    return TaskSetup(pipeline, problem, pf, problem.cost, segments)
+    return TaskSetup(pipeline, problem, pf, problem.cost, pf.n_segments)
 
 
 @dataclass

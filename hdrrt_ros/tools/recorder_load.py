@@ -13,7 +13,7 @@ length, so the motion stays continuous. With ``--start-recorder`` the script
 starts the recorder as a child process (calibration from the source), else it
 assumes one is running; ``--record`` also records a bag during the run.
 
-Exit code 0 when the issue-3 bars hold (≥ 99 % of the pairs mapped and
+Exit code 0 when the load bars hold (≥ 99 % of the pairs mapped and
 published, p99 latency ≤ 20 ms), 3 when not, 2 on errors.
 
 Usage::
@@ -40,11 +40,11 @@ import numpy as np
 import yaml
 
 from ..core.errors import HdrrtError
+from ..core.space import SIDES
 
 __all__ = ['TrackerTrial', 'LoadResult', 'load_trial', 'pose_message', 'glove_message',
            'process_cpu_s', 'run_load', 'start_recorder', 'main']
 
-SIDES = ('left', 'right')
 PARTS = ('wrist', 'elbow')
 MIN_MAPPED_FRACTION = 0.99
 MAX_P99_LATENCY_S = 0.020
@@ -235,7 +235,7 @@ class LoadResult:
 
     @property
     def passed(self) -> bool:
-        """Return whether the issue-3 bars hold."""
+        """Return whether the load bars hold (mapped fraction and p99 latency)."""
         return (self.mapped_fraction >= MIN_MAPPED_FRACTION
                 and self.percentile_ms(99) <= MAX_P99_LATENCY_S * 1e3)
 

@@ -27,7 +27,7 @@ import numpy as np
 from ..core.errors import HdrrtError
 from ..core.metrics import joint_movement, path_length, unit_cost
 from ..core.planners.base import PlanResult
-from ..scenarios.loader import resample_polyline
+from ..core.polyline import resample_polyline
 
 __all__ = ['RunRecord', 'RunsError', 'record_from_result', 'dense_path_valid', 'run_jobs',
            'summarise', 'write_csv', 'append_jsonl', 'write_jsonl', 'read_jsonl', 'markdown_table',

@@ -43,7 +43,7 @@ from typing import Sequence
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[2]
-__all__ = ['main', 'rss_mb']
+__all__ = ['main', 'rss_mb', 'start_node']
 
 
 def rss_mb(pid: int) -> float:
@@ -57,7 +57,8 @@ def rss_mb(pid: int) -> float:
     return math.nan
 
 
-def _start(module: str, params: str, log: Path) -> subprocess.Popen:
+def start_node(module: str, params: str, log: Path) -> subprocess.Popen:
+    """Start ``python -m module`` with ``config/<params>`` of this tree; log to ``log``."""
     env = dict(os.environ)
     env['PYTHONPATH'] = os.pathsep.join([str(REPO), env.get('PYTHONPATH', '')])
     with log.open('w') as out:
@@ -115,10 +116,10 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
     samples = rng.uniform(cs.lower, cs.upper, (300, cs.dim))
     colliding = samples[~task.scene.query(samples).valid]
 
-    procs = {'planner': _start('hdrrt_ros.nodes.planner_node', 'planner.yaml',
-                               args.log_dir / 'planner.log'),
-             'evaluator': _start('hdrrt_ros.nodes.evaluator_node', 'evaluator.yaml',
-                                 args.log_dir / 'evaluator.log')}
+    procs = {'planner': start_node('hdrrt_ros.nodes.planner_node', 'planner.yaml',
+                                   args.log_dir / 'planner.log'),
+             'evaluator': start_node('hdrrt_ros.nodes.evaluator_node', 'evaluator.yaml',
+                                     args.log_dir / 'evaluator.log')}
     rclpy.init()
     node = rclpy.create_node('hdrrt_soak')
     executor = SingleThreadedExecutor()

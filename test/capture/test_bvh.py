@@ -273,7 +273,7 @@ def test_flips_are_found_and_removed_in_every_file():
         for side in SIDES:
             assert motion.hand_flips[side] == FLIPS.get((trial, side), 0), (trial, side)
             untouched = np.einsum('fji,fjk->fik', motion.thorax_rotation,
-                                  poses.rotation(mocap.ARM_JOINTS[side]['hand']))
+                                  poses.rotation(mocap.BVH_ARM_JOINTS[side]['hand']))
             before, after = _steps(untouched), _steps(motion.raw[side].hand_rotation)
             if motion.hand_flips[side]:
                 assert np.count_nonzero(before > 3.0) == motion.hand_flips[side]

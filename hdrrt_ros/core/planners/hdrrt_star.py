@@ -290,10 +290,9 @@ class _Run:
         self.k_rrt = params.rewire_factor * math.e * (1.0 + 1.0 / self.dim)
         self.tree = _Tree(self.dim)
         # neighbour motions per batch in choose-parent: one at a time where a
-        # scene query is expensive (each one can end the search; on the dual-UR5
-        # task 1 instead of 4 per batch: 13 % fewer scene points, 8 % less time
-        # per iteration in C, 5 % in B_k, the same tree), all at once where the
-        # per-call overhead dominates (the analytic planar scene)
+        # scene query is expensive (each one can end the search; the same tree
+        # either way, docs/design.md), all at once where the per-call overhead
+        # dominates (the analytic planar scene)
         query_cost_s = getattr(self.cost.field.scene, 'query_cost_s', 0.0)
         self._chunk = 1 if query_cost_s > _SEQUENTIAL_QUERY_COST_S else 1 << 30
         # on such scenes x_new is checked alone before the motion x_near → x_new

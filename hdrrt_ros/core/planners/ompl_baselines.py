@@ -201,9 +201,9 @@ class OmplPlanner:
         certified by clearances where the scene offers them. On by default,
         so that every planner is judged by the same validity checker; with
         ``False`` OMPL's discrete motion validator calls the state validity
-        checker once per interpolated state at the same resolution (2–4×
-        fewer iterations per second on the planar arm, and it can step over
-        C-obstacle corners thinner than the resolution).
+        checker once per interpolated state at the same resolution (slower,
+        docs/design.md, and it can step over C-obstacle corners thinner than
+        the resolution).
 
     Attributes
     ----------
