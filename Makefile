@@ -113,7 +113,7 @@ $(BUILD_STAMP): $(VENV_STAMP) $(BUILD_INPUTS)
 	@touch $@
 
 # Runs the console scripts from the install space exactly as
-# `ros2 run hdrrt_ros dual_arm_demo` and `ros2 run hdrrt_ros conceptual demo`
+# `ros2 run hdrrt_ros hdrrt_demo` and `ros2 run hdrrt_ros hdrrt_conceptual demo`
 # do: environment from install/setup.bash, executables found through the
 # ament index. First the main job (planner and evaluator nodes plan and score
 # the dual-arm assembly task), then a short run of the conceptual example.
@@ -121,10 +121,10 @@ demo: $(BUILD_STAMP)
 	@. install/setup.bash; \
 	prefix=$$("$(VPY)" -c 'from ament_index_python.packages import get_package_prefix; print(get_package_prefix("hdrrt_ros"))'); \
 	rc=0; \
-	echo "+ $$prefix/lib/hdrrt_ros/dual_arm_demo $(DUAL_ARM_DEMO_ARGS)"; \
-	"$$prefix/lib/hdrrt_ros/dual_arm_demo" $(DUAL_ARM_DEMO_ARGS) || rc=$$?; \
-	echo; echo "+ $$prefix/lib/hdrrt_ros/conceptual $(DEMO_ARGS)"; \
-	"$$prefix/lib/hdrrt_ros/conceptual" $(DEMO_ARGS) || rc=$$?; \
+	echo "+ $$prefix/lib/hdrrt_ros/hdrrt_demo $(DUAL_ARM_DEMO_ARGS)"; \
+	"$$prefix/lib/hdrrt_ros/hdrrt_demo" $(DUAL_ARM_DEMO_ARGS) || rc=$$?; \
+	echo; echo "+ $$prefix/lib/hdrrt_ros/hdrrt_conceptual $(DEMO_ARGS)"; \
+	"$$prefix/lib/hdrrt_ros/hdrrt_conceptual" $(DEMO_ARGS) || rc=$$?; \
 	exit $$rc
 
 # Rewrites this clone's bags, cells and docs tables from data/mocap (the same
@@ -134,7 +134,7 @@ REGENERATE_ARGS ?=
 regenerate: $(BUILD_STAMP)
 	@. install/setup.bash; hdrrt_regenerate --out "$(CURDIR)" $(REGENERATE_ARGS)
 
-# The optional Ray backend of hdrrt-bench (setup.py extra 'ray') is installed
+# The optional Ray backend of hdrrt_bench (setup.py extra 'ray') is installed
 # beside the venv, not into it, so that the runtime set stays the pinned one;
 # the Ray test finds it through HDRRT_RAY_PATH.
 RAY_PIN := ray==2.60.0

@@ -24,7 +24,7 @@ the bag names the uncompressed file and the SHA-256 of its content, as
 
 Usage::
 
-    bvh2bag [BVH or folder ...] --out bags/raw      # default input: the shipped data/mocap
+    hdrrt_bvh2bag [BVH or folder ...] --out bags/raw      # default input: the shipped data/mocap
 """
 
 from __future__ import annotations
@@ -137,7 +137,7 @@ def write_tracker_bag(bvh: Path, out: Path, rate_hz: float,
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``bvh2bag`` console script."""
+    """Entry point of the ``hdrrt_bvh2bag`` console script."""
     ap = argparse.ArgumentParser(prog='bvh2bag', description=__doc__.split('\n\n')[0])
     ap.add_argument('bvh', nargs='*', type=Path,
                     help='BVH files (.bvh, .bvh.gz) or folders of them (default: the shipped '

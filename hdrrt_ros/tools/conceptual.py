@@ -1,11 +1,11 @@
 """The conceptual example of [1] (Sec. IV-C): Table I, Fig. 5 and a benchmark.
 
-Usage (also as ``ros2 run hdrrt_ros conceptual …``)::
+Usage (also as ``ros2 run hdrrt_ros hdrrt_conceptual …``)::
 
-    conceptual demo                 # a few short runs, the figure, ~30 s
-    conceptual table --runs 100     # Table I: 100 runs × 10 s, HD-RRT* and OMPL RRT*
-    conceptual figure               # Fig. 5: V(q), demonstrations, tree, solution
-    conceptual bench                # time to first solution and iterations/s vs OMPL RRT*
+    hdrrt_conceptual demo                 # a few short runs, the figure, ~30 s
+    hdrrt_conceptual table --runs 100     # Table I: 100 runs × 10 s, HD-RRT* and OMPL RRT*
+    hdrrt_conceptual figure               # Fig. 5: V(q), demonstrations, tree, solution
+    hdrrt_conceptual bench                # time to first solution and iterations/s vs OMPL RRT*
 
 Every planning run happens in a fresh process (both cores used). Outputs go
 to ``--out`` (default ``results/conceptual``): CSV, markdown and PNG files.
@@ -246,7 +246,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``conceptual`` console script."""
+    """Entry point of the ``hdrrt_conceptual`` console script."""
     args = _parser().parse_args(argv)
     if getattr(args, 'scenario', None) is None:
         args.scenario = str(find_config('conceptual_example.yaml'))

@@ -13,7 +13,7 @@ Fig. 6 of [1], joint trajectories), the received trajectories
 
 Usage::
 
-    dual_arm_demo [--c-budget 10] [--bk-budget 5] [--seed 2] [--planner ID] [--out results/demo]
+    hdrrt_demo [--c-budget 10] [--bk-budget 5] [--seed 2] [--planner ID] [--out results/demo]
 
 The ROS domain is ``ROS_DOMAIN_ID`` when set, else one derived from the
 process id (so that a demo never talks to other ROS processes on the
@@ -282,7 +282,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``dual_arm_demo`` console script."""
+    """Entry point of the ``hdrrt_demo`` console script."""
     ap = argparse.ArgumentParser(prog='dual_arm_demo', description=__doc__.split('\n\n')[0])
     ap.add_argument('--c-budget', type=float, default=10.0, help='planning time in C [s]')
     ap.add_argument('--bk-budget', type=float, default=5.0, help='planning time in B_k [s]')

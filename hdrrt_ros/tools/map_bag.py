@@ -1,6 +1,6 @@
 """Map raw tracker bags onto the dual-UR5 robot: demonstration bags (Sec. III-A of [1]).
 
-Reads a raw tracker bag (``bvh2bag``), maps the wrist poses by IK
+Reads a raw tracker bag (``hdrrt_bvh2bag``), maps the wrist poses by IK
 (:mod:`hdrrt_ros.capture.mapping`) and writes a demonstration bag with
 sensor_msgs/JointState on ``/demonstration/joint_states`` (the robot's 12
 joints, positions and finite-difference velocities). The custom data keeps
@@ -24,8 +24,8 @@ error.
 
 Usage::
 
-    map_bag bags/raw/*/ --out bags/mapped
-    map_bag bags/raw/62_01 bags/raw/62_02 --approach --out bags/demonstrations
+    hdrrt_map_bag bags/raw/*/ --out bags/mapped
+    hdrrt_map_bag bags/raw/62_01 bags/raw/62_02 --approach --out bags/demonstrations
 """
 
 from __future__ import annotations
@@ -169,7 +169,7 @@ def write_demonstration_bag(path: Path, mapped: MappedMotion, custom: dict) -> P
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``map_bag`` console script (exit status: module docstring)."""
+    """Entry point of the ``hdrrt_map_bag`` console script (exit status: module docstring)."""
     ap = argparse.ArgumentParser(prog='map_bag', description=__doc__.split('\n\n')[0])
     ap.add_argument('raw', nargs='+', type=Path, help='raw tracker bag directories')
     ap.add_argument('--out', type=Path, default=Path('bags/mapped'))

@@ -2,7 +2,7 @@
 
 Usage::
 
-    mapping_report [--data DIR] [--out DIR] [--config YAML] [--demo TRIAL]
+    hdrrt_mapping_report [--data DIR] [--out DIR] [--config YAML] [--demo TRIAL]
                    [--branches] [--no-plot]
 
 Every BVH file of ``--data`` (default: the shipped ``data/mocap``;

@@ -2,7 +2,7 @@
 
 Usage::
 
-    mocap_report [--data DIR] [--out DIR] [--no-plot]
+    hdrrt_mocap_report [--data DIR] [--out DIR] [--no-plot]
 
 For every BVH file of ``--data`` (default: the shipped ``data/mocap``;
 ``.bvh`` and ``.bvh.gz``) it prints the duration, the hand-frame flips found per side,

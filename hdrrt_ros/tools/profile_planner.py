@@ -21,7 +21,7 @@ It prints, per planning space:
   ``--time-limit``, stop at the first solution): success rate, median,
   quartiles, iterations and tree-growing success (Table II of [1]).
 
-The problem is the one the planner node and ``hdrrt-bench`` plan
+The problem is the one the planner node and ``hdrrt_bench`` plan
 (:meth:`PlanningPipeline.problem`): the scene ``config/assembly_task.yaml``,
 the bags of ``bags/demonstrations``, the field of Eq. (2) with
 ``--path-tolerance``, ω_Γ from the straight start→goal motion, C sampled in

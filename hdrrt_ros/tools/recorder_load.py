@@ -2,7 +2,7 @@ r"""Load and latency test of the recorder node: 120 Hz tracker pairs in, mapped 
 
 Publishes N seconds of tracker samples (both wrists, both elbows and the
 gloves, all stamped with the publish time) taken from a raw tracker bag
-(``bvh2bag``) or a BVH file, receives the recorder's mapped
+(``hdrrt_bvh2bag``) or a BVH file, receives the recorder's mapped
 ``sensor_msgs/JointState`` messages and reports how many sample pairs were
 mapped and published and the latency from the publish stamp to the reception
 of the mapped message (percentiles). The recorder's header stamp is the
@@ -18,7 +18,7 @@ published, p99 latency ≤ 20 ms), 3 when not, 2 on errors.
 
 Usage::
 
-    recorder_load bags/raw/62_01 --duration 30 --start-recorder --record \
+    hdrrt_recorder_load bags/raw/62_01 --duration 30 --start-recorder --record \
         --output-dir /tmp/recordings
 """
 
@@ -435,7 +435,7 @@ def start_recorder(calibration_file: str | os.PathLike[str],
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``recorder_load`` console script; return the exit code."""
+    """Entry point of the ``hdrrt_recorder_load`` console script; return the exit code."""
     ap = argparse.ArgumentParser(prog='recorder_load', description=__doc__.split('\n\n')[0])
     ap.add_argument('source', type=Path, help='raw tracker bag directory or BVH file')
     ap.add_argument('--duration', type=float, default=10.0, help='seconds of data to send')

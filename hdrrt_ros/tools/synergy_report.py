@@ -9,7 +9,7 @@ r"""Synergies of the real data: B_k of the demonstrations and the free-movement 
 
 Usage::
 
-    synergy_report --demonstrations bags/demonstrations --free bags/mapped \
+    hdrrt_synergy_report --demonstrations bags/demonstrations --free bags/mapped \
         --tasks bags/mapped --out results/synergies --cells config/cells/free_movements.npz
 """
 
@@ -66,7 +66,7 @@ def _variance_plot(zo: ZeroOrderSynergies, path: Path) -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``synergy_report`` console script."""
+    """Entry point of the ``hdrrt_synergy_report`` console script."""
     ap = argparse.ArgumentParser(prog='synergy_report', description=__doc__.split('\n\n')[0])
     ap.add_argument('--demonstrations', type=Path, default=Path('bags/demonstrations'),
                     help='folder of the task demonstration bags')
