@@ -138,7 +138,7 @@ def write_tracker_bag(bvh: Path, out: Path, rate_hz: float,
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``hdrrt_bvh2bag`` console script."""
-    ap = argparse.ArgumentParser(prog='bvh2bag', description=__doc__.split('\n\n')[0])
+    ap = argparse.ArgumentParser(prog='hdrrt_bvh2bag', description=__doc__.split('\n\n')[0])
     ap.add_argument('bvh', nargs='*', type=Path,
                     help='BVH files (.bvh, .bvh.gz) or folders of them (default: the shipped '
                          'data/mocap)')

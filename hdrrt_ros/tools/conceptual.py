@@ -206,7 +206,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
 
 def _parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog='conceptual', description=__doc__.split('\n\n')[0])
+    ap = argparse.ArgumentParser(prog='hdrrt_conceptual', description=__doc__.split('\n\n')[0])
     sub = ap.add_subparsers(dest='command', required=True)
 
     def common(p: argparse.ArgumentParser, runs: int, time_limit: float) -> None:

@@ -283,7 +283,7 @@ def run(args: argparse.Namespace) -> int:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``hdrrt_demo`` console script."""
-    ap = argparse.ArgumentParser(prog='dual_arm_demo', description=__doc__.split('\n\n')[0])
+    ap = argparse.ArgumentParser(prog='hdrrt_demo', description=__doc__.split('\n\n')[0])
     ap.add_argument('--c-budget', type=float, default=10.0, help='planning time in C [s]')
     ap.add_argument('--bk-budget', type=float, default=5.0, help='planning time in B_k [s]')
     ap.add_argument('--seed', type=int, default=2,

@@ -436,7 +436,7 @@ def start_recorder(calibration_file: str | os.PathLike[str],
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``hdrrt_recorder_load`` console script; return the exit code."""
-    ap = argparse.ArgumentParser(prog='recorder_load', description=__doc__.split('\n\n')[0])
+    ap = argparse.ArgumentParser(prog='hdrrt_recorder_load', description=__doc__.split('\n\n')[0])
     ap.add_argument('source', type=Path, help='raw tracker bag directory or BVH file')
     ap.add_argument('--duration', type=float, default=10.0, help='seconds of data to send')
     ap.add_argument('--rate', type=float, default=120.0, help='sample pair rate [Hz]')

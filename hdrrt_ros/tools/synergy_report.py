@@ -67,7 +67,7 @@ def _variance_plot(zo: ZeroOrderSynergies, path: Path) -> None:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``hdrrt_synergy_report`` console script."""
-    ap = argparse.ArgumentParser(prog='synergy_report', description=__doc__.split('\n\n')[0])
+    ap = argparse.ArgumentParser(prog='hdrrt_synergy_report', description=__doc__.split('\n\n')[0])
     ap.add_argument('--demonstrations', type=Path, default=Path('bags/demonstrations'),
                     help='folder of the task demonstration bags')
     ap.add_argument('--free', type=Path, default=Path('bags/mapped'),

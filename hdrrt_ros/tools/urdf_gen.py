@@ -29,7 +29,7 @@ def default_output() -> Path:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Write (or, with ``--check``, verify) the URDF; return the exit status."""
-    parser = argparse.ArgumentParser(prog='urdf_gen', description=__doc__.split('\n')[0])
+    parser = argparse.ArgumentParser(prog='hdrrt_urdf_gen', description=__doc__.split('\n')[0])
     parser.add_argument('--description', type=Path, default=None,
                         help='robot YAML (default: config/robot/dual_ur5.yaml)')
     parser.add_argument('-o', '--output', type=Path, default=None,
