@@ -83,7 +83,8 @@ def subdivide(q_from: np.ndarray, q_to: np.ndarray, pieces: np.ndarray, *,
 def resample_polyline(waypoints: np.ndarray, step: float) -> np.ndarray:
     """Resample a polyline so that consecutive samples are at most ``step`` apart.
 
-    Every waypoint is kept; segment i gets :func:`piece_counts` pieces.
+    Every waypoint is kept (a segment's end is computed as a + 1·(b − a): b up
+    to rounding); segment i gets :func:`piece_counts` pieces.
 
     Parameters
     ----------

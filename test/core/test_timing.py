@@ -156,6 +156,23 @@ def test_scaling_slows_down(limits):
     assert zero.duration == pytest.approx(full.duration, rel=1e-12)
 
 
+def test_max_points_bounds_a_long_trajectory(limits):
+    rng = np.random.default_rng(8)
+    path = random_path(rng, 5)
+    nominal = time_parameterize(path, limits, sample_period=0.02)
+    slow = time_parameterize(path, limits, 1e-6, 1e-6, sample_period=0.02, max_points=2000)
+    assert len(slow.times) == 2000 and slow.times[-1] == slow.duration
+    assert slow.duration > 1e5 * nominal.duration
+    assert np.allclose(np.diff(slow.times), slow.duration / 1999)
+    assert np.allclose(slow.positions[[0, -1]], nominal.positions[[0, -1]])
+    # a short one keeps its period
+    bounded = time_parameterize(path, limits, sample_period=0.02, max_points=2000)
+    assert np.array_equal(bounded.times, nominal.times)
+    for bad in (1, 0, 2.5, True):
+        with pytest.raises(InvalidParameterError, match='max_points'):
+            time_parameterize(path, limits, max_points=bad)
+
+
 @pytest.mark.parametrize('factor', [-0.1, 1.5, float('nan'), '0.5', True])
 def test_bad_scaling_factor(limits, factor):
     path = random_path(np.random.default_rng(7), 3)

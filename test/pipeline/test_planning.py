@@ -299,3 +299,18 @@ def test_queue_serves_in_order_refuses_busy_and_answers_bad_requests_at_once(pip
     assert t_long < t_second                                  # served in arrival order
     assert long_out.metrics.planning_time_s == pytest.approx(1.0, abs=0.5)
     assert pipeline.queue_length == 0 and pipeline.busy_refusals >= 1
+
+
+@pytest.mark.parametrize('scaling, code', [(1e-6, ErrorCode.SUCCESS),
+                                           (1e-12, ErrorCode.INVALID_MOTION_PLAN)])
+def test_tiny_scaling_gets_a_bounded_trajectory_or_a_clear_refusal(pipeline, scaling, code):
+    q_start, q_goal = pipeline.default_query()
+    out = pipeline.plan(PlanRequest(q_goal=q_goal, q_start=q_start, planner_id='RRTConnect',
+                                    time_limit_s=10.0, seed=3, velocity_scaling=scaling,
+                                    acceleration_scaling=scaling))
+    assert out.code is code, out.message
+    if code is ErrorCode.SUCCESS:
+        assert len(out.trajectory.times) == pipeline.config.max_trajectory_points
+    else:
+        assert out.trajectory is None
+        assert 'max_velocity_scaling_factor' in out.message and 'int32' in out.message
