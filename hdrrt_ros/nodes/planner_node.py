@@ -66,6 +66,7 @@ from __future__ import annotations
 
 import sys
 import threading
+import time
 from typing import Any, Sequence
 
 from hdrrt_interfaces.action import PlanPath as PlanPathAction
@@ -125,6 +126,10 @@ def request_qos(config: PlanningConfig) -> QoSProfile:
 
 
 _DEFAULT_CONFIG = PlanningConfig()
+
+
+def _ms_since(t0: float) -> str:
+    return f'{1000 * (time.perf_counter() - t0):.1f} ms'
 
 
 def _is_empty(msg: JointState) -> bool:
@@ -289,8 +294,13 @@ class PlannerNode(Node):
             last = self._last_joint_state
         return request_from_msg(request, self.joint_names, last, self.pipeline.config)
 
-    def _run(self, plan_request: PlanRequest) -> tuple[PlanOutcome, JointTrajectory | None]:
-        """Plan with a cancel event that shutdown can set; return the published trajectory."""
+    def _run(self, plan_request: PlanRequest,
+             t0: float) -> tuple[PlanOutcome, JointTrajectory | None]:
+        """Plan with a cancel event that shutdown can set; return the published trajectory.
+
+        ``t0`` is the ``perf_counter`` time the callback started: the log line gives the
+        time from there to the answer.
+        """
         if plan_request.cancel is None:
             plan_request.cancel = threading.Event()
         with self._lock:
@@ -307,22 +317,24 @@ class PlannerNode(Node):
                 self.joint_names, traj.times, traj.positions, traj.velocities,
                 traj.accelerations, stamp=self.get_clock().now().to_msg())
             self._trajectory_pub.publish(message)
+        elapsed = _ms_since(t0)
         if outcome.success:
-            self.get_logger().info(f'SUCCESS: {outcome.message}')
+            self.get_logger().info(f'SUCCESS in {elapsed}: {outcome.message}')
         else:
-            self.get_logger().warning(f'{outcome.code.name}: {outcome.message}')
+            self.get_logger().warning(f'{outcome.code.name} in {elapsed}: {outcome.message}')
         return outcome, message
 
     def _plan_safely(self, request: Any, cancel: threading.Event | None = None,
                      feedback: Any = None) -> tuple[PlanOutcome, JointTrajectory | None]:
         """Convert and plan; refused messages and unexpected errors become coded answers."""
+        t0 = time.perf_counter()
         try:
             plan_request = self._core_request(request)
             plan_request.cancel = cancel
             plan_request.progress_callback = feedback
-            return self._run(plan_request)
+            return self._run(plan_request, t0)
         except CodedError as err:    # refused by the size bounds or the message checks
-            self.get_logger().warning(f'{err.code.name}: {err}')
+            self.get_logger().warning(f'{err.code.name} in {_ms_since(t0)}: {err}')
             return PlanOutcome(err.code, str(err)), None
         except Exception as err:   # noqa: BLE001 - the node keeps serving
             self.get_logger().error(f'FAILURE: unexpected {type(err).__name__}: {err}')

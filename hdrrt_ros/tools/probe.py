@@ -38,6 +38,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 import math
 from pathlib import Path
+import re
 import signal
 import subprocess
 import sys
@@ -308,6 +309,20 @@ class _LongPlan:
             self._client.spin_until(handle.get_result_async().done, 30.0)
 
 
+def node_times_ms(log: Path, code: str, contains: str) -> list[float]:
+    """Return the times the planner logged for its answers with ``code`` [ms].
+
+    The node logs ``<CODE> in <t> ms: <message>`` per request, ``t`` from the
+    start of its callback (after rclpy built the request object).
+    """
+    pattern = re.compile(rf'{code} in ([0-9.]+) ms: .*{re.escape(contains)}')
+    try:
+        text = log.read_text(errors='replace')
+    except OSError:
+        return []
+    return [float(m[1]) / 1000 for m in pattern.finditer(text)]
+
+
 def _ms(values: Sequence[float]) -> str:
     if not values:
         return 'none'
@@ -320,6 +335,8 @@ def _parse(argv: Sequence[str] | None) -> argparse.Namespace:
     ap = argparse.ArgumentParser(prog='hdrrt_probe', description=__doc__.split('\n')[0])
     ap.add_argument('--planner', default='/planner', help='fully qualified planner node name')
     ap.add_argument('--pid', type=int, default=None, help='planner process id (for its RSS)')
+    ap.add_argument('--log', type=Path, default=None,
+                    help="the planner's log, for the times it logs per answer")
     ap.add_argument('--start', action='store_true',
                     help='start a planner node (config/planner.yaml) and probe it')
     ap.add_argument('--budget', type=float, default=0.5, help='budget of burst requests [s]')
@@ -339,13 +356,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parse(argv)
     proc = None
     pid = args.pid
+    log = Path('/tmp/hdrrt_probe_planner.log')
     if args.start:
-        log = Path('/tmp/hdrrt_probe_planner.log')
         proc = start_node('hdrrt_ros.nodes.planner_node', 'planner.yaml', log)
         pid = proc.pid
         print(f'hdrrt_probe: started the planner (pid {pid}, log {log})', flush=True)
     try:
-        return _probe(args, pid)
+        return _probe(args, pid, log if args.start else args.log)
     finally:
         if proc is not None and proc.poll() is None:
             proc.send_signal(signal.SIGINT)
@@ -355,7 +372,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                 proc.kill()
 
 
-def _probe(args: argparse.Namespace, pid: int | None) -> int:  # noqa: C901 - one script
+def _probe(args: argparse.Namespace, pid: int | None,  # noqa: C901 - one script
+           log: Path | None) -> int:
     names, task = _names_and_task()
     q_start, q_goal = task.q_start, task.q_goal
     clients = [ProbeClient(f'hdrrt_probe_{k}', args.planner) for k in range(6)]
@@ -449,6 +467,12 @@ def _probe(args: argparse.Namespace, pid: int | None) -> int:  # noqa: C901 - on
                       f'{rss1:.0f} MB ({rss1 - rss0:+.1f} MB)', flush=True)
                 if response.error_code.val not in (1, -2):
                     failures.append('scaling')
+        if log is not None:
+            print('in the node (from its callback to the answer, the log): unknown planner '
+                  f'{_ms(node_times_ms(log, "INVALID_GROUP_NAME", "planner_id="))}; '
+                  f'{args.oversize_names} names '
+                  f'{_ms(node_times_ms(log, "INVALID_ROBOT_STATE", "joint names; expected"))}',
+                  flush=True)
     finally:
         for c in clients:
             c.close()
