@@ -89,6 +89,7 @@ def resample_polyline(waypoints: np.ndarray, step: float) -> np.ndarray:
     Parameters
     ----------
     waypoints : ndarray of shape (p, n)
+        The polyline's vertices [rad].
     step : float
         Largest distance between consecutive samples [rad], > 0.
 
