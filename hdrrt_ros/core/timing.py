@@ -18,8 +18,8 @@ package) in three steps:
    grid points, the profile of toppra's ``ParametrizeConstAccel``) turns it
    into t ↦ s.
 3. **Limit check.** The constraints hold at TOPP-RA's grid points only; in
-   between, the accelerations exceed a_j by up to a few per cent (measured:
-   median 1 %, maximum 8 % over random 12-D paths). The trajectory is
+   between, the accelerations can exceed a_j by a few per cent
+   (docs/design.md). The trajectory is
    evaluated on a dense time grid (four points per grid interval) and, when
    a limit is exceeded, slowed down uniformly,
    t → k t with k = max(1, max_j |q̇_j|/v_j, √(max_j |q̈_j|/a_j)), which divides
@@ -60,6 +60,7 @@ import toppra.algorithm
 import toppra.constraint
 
 from .errors import HdrrtError, InvalidParameterError, InvalidProblemError
+from .polyline import subdivide
 from .scene import Scene
 from .space import ConfigurationSpace
 
@@ -285,12 +286,10 @@ def sample_path_densely(spline: Any, knots: np.ndarray, resolution: float,
         bad = np.flatnonzero(step > resolution)
         if not bad.size:
             return s, q
+        # one piece more than the joint step needs: the spline is not straight
         pieces = np.ceil(step[bad] / resolution).astype(np.intp) + 1
-        owner = np.repeat(bad, pieces - 1)
-        first = np.cumsum(pieces - 1) - (pieces - 1)
-        k = np.arange(owner.size) - np.repeat(first, pieces - 1) + 1
-        frac = k / np.repeat(pieces, pieces - 1)
-        s = np.union1d(s, s[owner] + frac * (s[owner + 1] - s[owner]))
+        inner, _, _ = subdivide(s[bad], s[bad + 1], pieces, first=False, last=False)
+        s = np.union1d(s, inner)
     raise TimingError(f'dense sampling of the path did not reach joint steps ≤ {resolution} '
                       f'rad in {max_refinements} refinements')
 
@@ -389,15 +388,23 @@ class _ConstantAccelerationProfile:
         return q, qd, qdd
 
 
-def _sample_times(duration: float, sample_period: float) -> np.ndarray:
-    """Uniform times from 0 to duration with a period ≤ sample_period (both ends included)."""
+def _sample_times(duration: float, sample_period: float,
+                  max_points: int | None = None) -> np.ndarray:
+    """Uniform times from 0 to duration with a period ≤ sample_period (both ends included).
+
+    With ``max_points``, at most that many times: the period then grows to
+    duration / (max_points - 1) for a long duration.
+    """
     n = max(1, math.ceil(duration / sample_period - 1e-9))
+    if max_points is not None:
+        n = min(n, max_points - 1)
     times = np.linspace(0.0, duration, n + 1)
     return times
 
 
 def _parameterize(geo: _GeometricPath, limits: JointLimits, sample_period: float | None,
-                  repair_rounds: int = 0, added: int = 0) -> TimedTrajectory:
+                  repair_rounds: int = 0, added: int = 0,
+                  max_points: int | None = None) -> TimedTrajectory:
     n = limits.n_joints
     if geo.spline is None:
         zero = np.zeros((1, n))
@@ -425,7 +432,7 @@ def _parameterize(geo: _GeometricPath, limits: JointLimits, sample_period: float
         if sample_period is None:
             times = wp_tau * stretch
         else:
-            times = _sample_times(total, sample_period)
+            times = _sample_times(total, sample_period, max_points)
         times[-1] = total
         positions, velocities, accelerations = profile(times / stretch)
         velocities /= stretch
@@ -448,6 +455,16 @@ def _parameterize(geo: _GeometricPath, limits: JointLimits, sample_period: float
                            added)
 
 
+def _check_max_points(max_points: int | None) -> int | None:
+    if max_points is None:
+        return None
+    if isinstance(max_points, bool) or not isinstance(max_points, (int, np.integer)) or \
+            max_points < 2:
+        raise InvalidParameterError(f'max_points={max_points!r}: expected an integer >= 2, '
+                                    'or None for no bound')
+    return int(max_points)
+
+
 def _check_period(sample_period: float | None) -> float | None:
     if sample_period is None:
         return None
@@ -460,7 +477,8 @@ def _check_period(sample_period: float | None) -> float | None:
 
 def time_parameterize(path: np.ndarray, limits: JointLimits, velocity_scaling: float = 1.0,
                       acceleration_scaling: float = 1.0,
-                      sample_period: float | None = 0.01) -> TimedTrajectory:
+                      sample_period: float | None = 0.01,
+                      max_points: int | None = None) -> TimedTrajectory:
     """Time-parameterise a geometric path with TOPP-RA under scaled joint limits.
 
     The waypoints are interpolated by a clamped cubic spline (see the module
@@ -480,6 +498,10 @@ def time_parameterize(path: np.ndarray, limits: JointLimits, velocity_scaling: f
     sample_period : float or None
         Output period [s]: uniform samples from 0 to the duration with a period
         ≤ this (both ends included); ``None`` samples at the waypoints.
+    max_points : int or None
+        Most samples of the trajectory (≥ 2): when duration / sample_period
+        would give more, the period grows to duration / (max_points - 1).
+        ``None``: no bound.
 
     Returns
     -------
@@ -496,8 +518,9 @@ def time_parameterize(path: np.ndarray, limits: JointLimits, velocity_scaling: f
     """
     scaled = limits.scaled(velocity_scaling, acceleration_scaling)
     period = _check_period(sample_period)
+    points = _check_max_points(max_points)
     waypoints = _dedup(_check_path(path, limits.n_joints))
-    return _parameterize(_geometric_path(waypoints), scaled, period)
+    return _parameterize(_geometric_path(waypoints), scaled, period, max_points=points)
 
 
 def _validity_function(validity: Validity, space: ConfigurationSpace | None
@@ -527,7 +550,8 @@ def time_parameterize_checked(path: np.ndarray, limits: JointLimits, validity: V
                               velocity_scaling: float = 1.0, acceleration_scaling: float = 1.0,
                               sample_period: float | None = 0.01, resolution: float = 0.01,
                               max_rounds: int = 8,
-                              space: ConfigurationSpace | None = None) -> TimedTrajectory:
+                              space: ConfigurationSpace | None = None,
+                              max_points: int | None = None) -> TimedTrajectory:
     """Time-parameterise a path and repair it where the spline leaves free space.
 
     The geometric spline (the configurations the trajectory visits) is
@@ -546,7 +570,7 @@ def time_parameterize_checked(path: np.ndarray, limits: JointLimits, validity: V
     validity : Scene or callable
         ``Scene.query(q).valid`` (e.g. :class:`DualArmScene`) or a function
         (m, n) → (m,) bool, True where collision-free.
-    velocity_scaling, acceleration_scaling, sample_period
+    velocity_scaling, acceleration_scaling, sample_period, max_points
         As in :func:`time_parameterize`.
     resolution : float
         Maximum joint step of the dense check [rad].
@@ -570,6 +594,7 @@ def time_parameterize_checked(path: np.ndarray, limits: JointLimits, validity: V
     """
     scaled = limits.scaled(velocity_scaling, acceleration_scaling)
     period = _check_period(sample_period)
+    points = _check_max_points(max_points)
     if not (isinstance(resolution, (int, float)) and math.isfinite(resolution)
             and resolution > 0):
         raise InvalidParameterError(f'resolution={resolution!r}: expected a positive number '
@@ -607,4 +632,4 @@ def time_parameterize_checked(path: np.ndarray, limits: JointLimits, validity: V
                 f'{np.round(q[colliding[0]], 4).tolist()}')
         mids = 0.5 * (waypoints[segments] + waypoints[segments + 1])
         waypoints = np.insert(waypoints, segments + 1, mids, axis=0)
-    return _parameterize(geo, scaled, period, round_, len(waypoints) - n_input)
+    return _parameterize(geo, scaled, period, round_, len(waypoints) - n_input, points)

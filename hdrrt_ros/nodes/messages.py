@@ -95,7 +95,7 @@ def _index(names: Sequence[str], joint_names: Sequence[str], *, what: str,
     """
     names = [str(n) for n in names]
     seen: dict[str, int] = {}
-    duplicates: dict[str, None] = {}          # a dict: O(1) membership, first-seen order
+    duplicates: dict[str, None] = {}    # insertion-ordered set: O(1) membership
     for i, name in enumerate(names):
         if name in seen:
             duplicates[name] = None

@@ -1,11 +1,11 @@
 """The conceptual example of [1] (Sec. IV-C): Table I, Fig. 5 and a benchmark.
 
-Usage (also as ``ros2 run hdrrt_ros conceptual …``)::
+Usage (also as ``ros2 run hdrrt_ros hdrrt_conceptual …``)::
 
-    conceptual demo                 # a few short runs, the figure, ~30 s
-    conceptual table --runs 100     # Table I: 100 runs × 10 s, HD-RRT* and OMPL RRT*
-    conceptual figure               # Fig. 5: V(q), demonstrations, tree, solution
-    conceptual bench                # time to first solution and iterations/s vs OMPL RRT*
+    hdrrt_conceptual demo                 # a few short runs, the figure, ~30 s
+    hdrrt_conceptual table --runs 100     # Table I: 100 runs × 10 s, HD-RRT* and OMPL RRT*
+    hdrrt_conceptual figure               # Fig. 5: V(q), demonstrations, tree, solution
+    hdrrt_conceptual bench                # time to first solution and iterations/s vs OMPL RRT*
 
 Every planning run happens in a fresh process (both cores used). Outputs go
 to ``--out`` (default ``results/conceptual``): CSV, markdown and PNG files.
@@ -62,10 +62,8 @@ def _warm_up(scenario: ConceptualScenario) -> None:
 
     A planner node is a long-lived process: timings should not include the
     first-call costs of a fresh interpreter. Nothing here touches a planner's
-    random generator, so OMPL can still be seeded afterwards. (Warming up with
-    300 HD-RRT* iterations as well was measured to make the following runs of
-    both planners slower, OMPL RRT*'s first solution 0.10 → 0.30 s, so it is
-    not done.)
+    random generator, so OMPL can still be seeded afterwards. No planner
+    iterations are run to warm up (docs/design.md: they slow the runs after).
     """
     problem = scenario.problem()
     rng = np.random.default_rng(0)
@@ -208,7 +206,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
 
 def _parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog='conceptual', description=__doc__.split('\n\n')[0])
+    ap = argparse.ArgumentParser(prog='hdrrt_conceptual', description=__doc__.split('\n\n')[0])
     sub = ap.add_subparsers(dest='command', required=True)
 
     def common(p: argparse.ArgumentParser, runs: int, time_limit: float) -> None:
@@ -248,7 +246,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``conceptual`` console script."""
+    """Entry point of the ``hdrrt_conceptual`` console script."""
     args = _parser().parse_args(argv)
     if getattr(args, 'scenario', None) is None:
         args.scenario = str(find_config('conceptual_example.yaml'))

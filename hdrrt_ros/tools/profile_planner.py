@@ -21,7 +21,7 @@ It prints, per planning space:
   ``--time-limit``, stop at the first solution): success rate, median,
   quartiles, iterations and tree-growing success (Table II of [1]).
 
-The problem is the one the planner node and ``hdrrt-bench`` plan
+The problem is the one the planner node and ``hdrrt_bench`` plan
 (:meth:`PlanningPipeline.problem`): the scene ``config/assembly_task.yaml``,
 the bags of ``bags/demonstrations``, the field of Eq. (2) with
 ``--path-tolerance``, ω_Γ from the straight start→goal motion, C sampled in
@@ -161,8 +161,7 @@ def load_setup(space_name: str, *, resolution: float = 0.1, path_tolerance: floa
     if scene_wrapper is not None:
         pf.scene = scene_wrapper(pf.scene)
     problem = pipeline.problem(_SPACES[space_name], q_start, q_goal)
-    segments = int(pf._polylines.seg_a.shape[0]) if pf._polylines is not None else 0
-    return TaskSetup(pipeline, problem, pf, problem.cost, segments)
+    return TaskSetup(pipeline, problem, pf, problem.cost, pf.n_segments)
 
 
 @dataclass

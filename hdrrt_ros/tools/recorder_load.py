@@ -2,7 +2,7 @@ r"""Load and latency test of the recorder node: 120 Hz tracker pairs in, mapped 
 
 Publishes N seconds of tracker samples (both wrists, both elbows and the
 gloves, all stamped with the publish time) taken from a raw tracker bag
-(``bvh2bag``) or a BVH file, receives the recorder's mapped
+(``hdrrt_bvh2bag``) or a BVH file, receives the recorder's mapped
 ``sensor_msgs/JointState`` messages and reports how many sample pairs were
 mapped and published and the latency from the publish stamp to the reception
 of the mapped message (percentiles). The recorder's header stamp is the
@@ -13,12 +13,12 @@ length, so the motion stays continuous. With ``--start-recorder`` the script
 starts the recorder as a child process (calibration from the source), else it
 assumes one is running; ``--record`` also records a bag during the run.
 
-Exit code 0 when the issue-3 bars hold (≥ 99 % of the pairs mapped and
+Exit code 0 when the load bars hold (≥ 99 % of the pairs mapped and
 published, p99 latency ≤ 20 ms), 3 when not, 2 on errors.
 
 Usage::
 
-    recorder_load bags/raw/62_01 --duration 30 --start-recorder --record \
+    hdrrt_recorder_load bags/raw/62_01 --duration 30 --start-recorder --record \
         --output-dir /tmp/recordings
 """
 
@@ -40,11 +40,11 @@ import numpy as np
 import yaml
 
 from ..core.errors import HdrrtError
+from ..core.space import SIDES
 
 __all__ = ['TrackerTrial', 'LoadResult', 'load_trial', 'pose_message', 'glove_message',
            'process_cpu_s', 'run_load', 'start_recorder', 'main']
 
-SIDES = ('left', 'right')
 PARTS = ('wrist', 'elbow')
 MIN_MAPPED_FRACTION = 0.99
 MAX_P99_LATENCY_S = 0.020
@@ -235,7 +235,7 @@ class LoadResult:
 
     @property
     def passed(self) -> bool:
-        """Return whether the issue-3 bars hold."""
+        """Return whether the load bars hold (mapped fraction and p99 latency)."""
         return (self.mapped_fraction >= MIN_MAPPED_FRACTION
                 and self.percentile_ms(99) <= MAX_P99_LATENCY_S * 1e3)
 
@@ -436,8 +436,8 @@ def start_recorder(calibration_file: str | os.PathLike[str],
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``recorder_load`` console script; return the exit code."""
-    ap = argparse.ArgumentParser(prog='recorder_load', description=__doc__.split('\n\n')[0])
+    """Entry point of the ``hdrrt_recorder_load`` console script; return the exit code."""
+    ap = argparse.ArgumentParser(prog='hdrrt_recorder_load', description=__doc__.split('\n\n')[0])
     ap.add_argument('source', type=Path, help='raw tracker bag directory or BVH file')
     ap.add_argument('--duration', type=float, default=10.0, help='seconds of data to send')
     ap.add_argument('--rate', type=float, default=120.0, help='sample pair rate [Hz]')
