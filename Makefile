@@ -127,12 +127,16 @@ demo: $(BUILD_STAMP)
 	"$$prefix/lib/hdrrt_ros/conceptual" $(DEMO_ARGS) || rc=$$?; \
 	exit $$rc
 
-# Rewrites this clone's bags, cells and docs tables from data/mocap (the same
-# tool as `hdrrt_regenerate`); `make regenerate REGENERATE_ARGS=--check` only
-# compares a fresh regeneration with them.
+# Rewrites this clone's bags, cells and docs tables from data/mocap with the
+# installed console script (`ros2 run hdrrt_ros hdrrt_regenerate`);
+# `make regenerate REGENERATE_ARGS=--check` only compares a fresh regeneration
+# with them.
 REGENERATE_ARGS ?=
 regenerate: $(BUILD_STAMP)
-	@. install/setup.bash; hdrrt_regenerate --out "$(CURDIR)" $(REGENERATE_ARGS)
+	@. install/setup.bash; \
+	prefix=$$("$(VPY)" -c 'from ament_index_python.packages import get_package_prefix; print(get_package_prefix("hdrrt_ros"))'); \
+	echo "+ $$prefix/lib/hdrrt_ros/hdrrt_regenerate --out $(CURDIR) $(REGENERATE_ARGS)"; \
+	"$$prefix/lib/hdrrt_ros/hdrrt_regenerate" --out "$(CURDIR)" $(REGENERATE_ARGS)
 
 # The optional Ray backend of hdrrt-bench (setup.py extra 'ray') is installed
 # beside the venv, not into it, so that the runtime set stays the pinned one;
