@@ -3,7 +3,7 @@
 import os
 from glob import glob
 
-from setuptools import find_packages, setup
+from setuptools import Extension, find_packages, setup
 
 package_name = 'hdrrt_ros'
 
@@ -26,6 +26,11 @@ setup(
     name=package_name,
     version='0.1.0',
     packages=find_packages(exclude=['test', 'test.*']),
+    # The primitive scene backend's kernel (hdrrt_ros.robot.primitives): plain C against
+    # the Python headers, no other dependency; `setup.py develop` (colcon's symlink
+    # install) builds it in place next to its source.
+    ext_modules=[Extension('hdrrt_ros.robot._primitives', ['hdrrt_ros/robot/_primitives.c'],
+                           extra_compile_args=['-O3', '-std=c11'])],
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
@@ -62,6 +67,7 @@ setup(
             'hdrrt-bench = hdrrt_ros.tools.bench:main',
             'hdrrt_profile = hdrrt_ros.tools.profile_planner:main',
             'hdrrt_soak = hdrrt_ros.tools.soak:main',
+            'hdrrt_scene_bench = hdrrt_ros.tools.scene_backend_bench:main',
         ],
     },
 )

@@ -1,0 +1,853 @@
+/* Batched clearance kernel of a robot and scene made of primitives.
+ *
+ * See hdrrt_ros/robot/primitives.py for the model layout and the contracts.
+ *   distances(mi, md, q, est, low, low_min, valid) -> n_unsure (or -1 - first bad row)
+ *     mi   int32 model:   header [n_joints, n_bodies, n_pairs, n_groups, nq],
+ *                         joints [parent, q_index, axis (0 x, 1 y, 2 z)] per joint,
+ *                         bodies [type, joint (-1: fixed)] per body,
+ *                         pairs  [a, b, group] per pair, type(a) <= type(b), by group
+ *     md   float64 model: joints: placement in the parent (R row-major 9, t 3) = 12 each,
+ *                         bodies: BODY_STRIDE each (layout in place_body)
+ *     q    float64 (m, nq) configurations
+ *     est  float64 (m, n_groups) out: each group's minimum distance [m], best estimate
+ *     low  float64 (m, n_groups) out: a lower bound of it, low <= exact <= est
+ *          (both clamped at 0: contact)
+ *     low_min float64 (m,) out: min over the groups of the unclamped low, clamped at 0
+ *     valid   bool (m,) out: low_min > 0 (free in the exact model)
+ *   n_unsure counts the rows whose lower bound says contact and estimate says free.
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <math.h>
+#include <string.h>
+
+enum { T_SPHERE = 0, T_CAPSULE = 1, T_BOX = 2, T_CYLINDER = 3 };
+#define JOINT_STRIDE 12
+#define BODY_STRIDE 16
+#define WORLD_STRIDE 28
+#define MAX_JOINTS 64
+#define MAX_BODIES 128
+#define MAX_PAIRS 2048
+#define GJK_TOL 1e-7
+#define GJK_MAX_IT 48
+#define MAX_DEFERRED 64
+#define LOW_MARGIN 1e-9
+
+typedef struct { double r[9], t[3]; } tf_t;
+
+static inline double dot3(const double *a, const double *b)
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static inline void tf_mul(const tf_t *a, const tf_t *b, tf_t *c)
+{
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j)
+            c->r[3 * i + j] = a->r[3 * i] * b->r[j] + a->r[3 * i + 1] * b->r[3 + j]
+                + a->r[3 * i + 2] * b->r[6 + j];
+        c->t[i] = a->r[3 * i] * b->t[0] + a->r[3 * i + 1] * b->t[1]
+            + a->r[3 * i + 2] * b->t[2] + a->t[i];
+    }
+}
+
+static inline void tf_point(const tf_t *a, const double *p, double *out)
+{
+    for (int i = 0; i < 3; ++i)
+        out[i] = a->r[3 * i] * p[0] + a->r[3 * i + 1] * p[1] + a->r[3 * i + 2] * p[2] + a->t[i];
+}
+
+
+/* sin and cos of x with |x| ≲ 1e6: x = k π/2 + r, |r| ≤ π/4 (π/2 in three parts,
+ * Cody–Waite), Taylor polynomials to r¹⁵ and r¹⁶ (remainders < 5e-17), quadrant by k */
+static inline void fast_sincos(double x, double *s_out, double *c_out)
+{
+    const double two_over_pi = 0.63661977236758134308;
+    const double p1 = 1.5707963267341256e+00, p2 = 6.0771005065061922e-11,
+                 p3 = 2.0222662487959506e-21;
+    double k = nearbyint(x * two_over_pi);
+    double r = ((x - k * p1) - k * p2) - k * p3;
+    double r2 = r * r;
+    double s = r * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040
+             + r2 * (1.0 / 362880 + r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800
+             + r2 * (-1.0 / 1307674368000))))))));
+    double c = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320
+             + r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200
+             + r2 * (1.0 / 20922789888000))))))));
+    int quadrant = (int)((long long)k & 3);
+    switch (quadrant) {
+    case 0: *s_out = s; *c_out = c; break;
+    case 1: *s_out = c; *c_out = -s; break;
+    case 2: *s_out = -s; *c_out = -c; break;
+    default: *s_out = -c; *c_out = s; break;
+    }
+}
+
+/* f ← f · Rot(axis, q): columns (u, v) of the two axes other than `axis` rotate */
+static inline void rotate_about(tf_t *f, int axis, double s, double c)
+{
+    int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    for (int i = 0; i < 3; ++i) {
+        double a = f->r[3 * i + u], b = f->r[3 * i + v];
+        f->r[3 * i + u] = c * a + s * b;
+        f->r[3 * i + v] = -s * a + c * b;
+    }
+}
+
+
+
+
+/* squared distance of the segments (a1, b1), (a2, b2) of two capsule-like world bodies,
+ * without branches: s from the lines' closest points (0 if parallel), then t optimal
+ * for s, then s optimal for t, each clamped to [0, 1] (Ericson's RTCD 5.1.9 with its
+ * two end cases folded into the last step; a sphere is a segment of length 0) */
+static inline double capsule_core_sq(const double *w1, const double *w2)
+{
+    const double *a1 = w1 + 5, *b1 = w1 + 8, *a2 = w2 + 5, *b2 = w2 + 8;
+    double d1[3], d2[3], r[3];
+    for (int i = 0; i < 3; ++i) {
+        d1[i] = b1[i] - a1[i]; d2[i] = b2[i] - a2[i]; r[i] = a1[i] - a2[i];
+    }
+    double a = dot3(d1, d1), e = dot3(d2, d2), b = dot3(d1, d2);
+    double c = dot3(d1, r), f = dot3(d2, r), ia = w1[11], ie = w2[11];
+    double denom = a * e - b * b;
+    double s = denom > 1e-12 * a * e ? (b * f - c * e) / denom : 0.0;
+    s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
+    double t = (b * s + f) * ie;
+    t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+    s = (b * t - c) * ia;
+    s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
+    double sq = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        double x = r[i] + d1[i] * s - d2[i] * t;
+        sq += x * x;
+    }
+    return sq;
+}
+
+/* World body (WORLD_STRIDE doubles):
+ *   [0..2] bounding-sphere centre, [3] its radius (inflation included), [4] inflation r
+ *   sphere:   [5..7] centre, [8..10] centre again
+ *   capsule:  [5..7] a, [8..10] b, [11] 1 / ‖b − a‖² (0 for a sphere: a = b)
+ *   box:      [5..7] centre, [8..16] R (columns: box axes), [17..19] half extents
+ *   cylinder: [5..7] centre, [8..16] R (column 2: axis), [17] radius, [18] half length,
+ *             [19..21], [22..24] ends of its axis segment
+ */
+static void support(int type, const double *w, const double *d, double *out)
+{
+    switch (type) {
+    case T_SPHERE:
+        out[0] = w[5]; out[1] = w[6]; out[2] = w[7];
+        return;
+    case T_CAPSULE: {
+        const double *a = w + 5, *b = w + 8;
+        const double *p = (dot3(a, d) >= dot3(b, d)) ? a : b;
+        out[0] = p[0]; out[1] = p[1]; out[2] = p[2];
+        return;
+    }
+    case T_BOX: {
+        const double *c = w + 5, *r = w + 8, *h = w + 17;
+        out[0] = c[0]; out[1] = c[1]; out[2] = c[2];
+        for (int k = 0; k < 3; ++k) {
+            double ax[3] = {r[k], r[3 + k], r[6 + k]};
+            double sgn = dot3(ax, d) >= 0 ? h[k] : -h[k];
+            out[0] += sgn * ax[0]; out[1] += sgn * ax[1]; out[2] += sgn * ax[2];
+        }
+        return;
+    }
+    case T_CYLINDER: {
+        /* rim point: centre ± h·axis + r·(in-plane direction of d), in the
+         * cylinder's own frame so that it stays on the rim when d is almost
+         * along the axis; the cap's centre when d is along it */
+        const double *c = w + 5, *r = w + 8;
+        double x = r[0] * d[0] + r[3] * d[1] + r[6] * d[2];
+        double y = r[1] * d[0] + r[4] * d[1] + r[7] * d[2];
+        double z = r[2] * d[0] + r[5] * d[1] + r[8] * d[2];
+        double rad = w[17], hl = z >= 0 ? w[18] : -w[18];
+        double rho = sqrt(x * x + y * y);
+        double k = rho > 1e-300 ? rad / rho : 0.0;
+        x *= k; y *= k;
+        for (int i = 0; i < 3; ++i)
+            out[i] = c[i] + r[3 * i] * x + r[3 * i + 1] * y + r[3 * i + 2] * hl;
+        return;
+    }
+    }
+}
+
+/* closest point to the origin of a simplex of 1-4 points; reduces it in place.
+ * Returns 1 when the origin is inside a tetrahedron (intersection). */
+static int closest_on_simplex(double (*s)[3], int *n, double *v)
+{
+    if (*n == 1) {
+        memcpy(v, s[0], sizeof(double) * 3);
+        return 0;
+    }
+    if (*n == 2) {
+        double *a = s[1], *b = s[0];   /* a: newest */
+        double ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+        double t = -dot3(a, ab), dd = dot3(ab, ab);
+        if (t <= 0 || dd <= 0) {
+            memcpy(s[0], a, sizeof(double) * 3); *n = 1;
+            memcpy(v, a, sizeof(double) * 3);
+            return 0;
+        }
+        if (t >= dd) {
+            *n = 1; memcpy(v, b, sizeof(double) * 3);
+            return 0;
+        }
+        t /= dd;
+        for (int i = 0; i < 3; ++i) v[i] = a[i] + t * ab[i];
+        return 0;
+    }
+    if (*n == 3) {
+        /* Ericson 5.1.5, closest point on triangle abc to p = origin */
+        double *a = s[2], *b = s[1], *c = s[0];
+        double ab[3], ac[3], ap[3], bp[3], cp[3];
+        for (int i = 0; i < 3; ++i) {
+            ab[i] = b[i] - a[i]; ac[i] = c[i] - a[i]; ap[i] = -a[i]; bp[i] = -b[i];
+            cp[i] = -c[i];
+        }
+        double d1 = dot3(ab, ap), d2 = dot3(ac, ap);
+        if (d1 <= 0 && d2 <= 0) {
+            memcpy(s[0], a, 24); *n = 1; memcpy(v, a, 24); return 0;
+        }
+        double d3 = dot3(ab, bp), d4 = dot3(ac, bp);
+        if (d3 >= 0 && d4 <= d3) {
+            memcpy(s[0], b, 24); *n = 1; memcpy(v, b, 24); return 0;
+        }
+        double vc = d1 * d4 - d3 * d2;
+        if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+            double t = d1 / (d1 - d3);
+            for (int i = 0; i < 3; ++i) v[i] = a[i] + t * ab[i];
+            double aa[3], bb[3];
+            memcpy(aa, a, 24); memcpy(bb, b, 24);
+            memcpy(s[0], bb, 24); memcpy(s[1], aa, 24); *n = 2;
+            return 0;
+        }
+        double d5 = dot3(ab, cp), d6 = dot3(ac, cp);
+        if (d6 >= 0 && d5 <= d6) {
+            memcpy(s[0], c, 24); *n = 1; memcpy(v, c, 24); return 0;
+        }
+        double vb = d5 * d2 - d1 * d6;
+        if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+            double t = d2 / (d2 - d6);
+            for (int i = 0; i < 3; ++i) v[i] = a[i] + t * ac[i];
+            double aa[3];
+            memcpy(aa, a, 24);
+            /* keep c (s[0]) and a */
+            memcpy(s[1], aa, 24); *n = 2;
+            return 0;
+        }
+        double va = d3 * d6 - d5 * d4;
+        if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+            double t = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+            for (int i = 0; i < 3; ++i) v[i] = b[i] + t * (c[i] - b[i]);
+            double bb[3];
+            memcpy(bb, b, 24);
+            memcpy(s[1], bb, 24); *n = 2;   /* c, b */
+            return 0;
+        }
+        double den = 1.0 / (va + vb + vc);
+        double vv = vb * den, ww = vc * den;
+        for (int i = 0; i < 3; ++i) v[i] = a[i] + ab[i] * vv + ac[i] * ww;
+        return 0;
+    }
+    /* tetrahedron: s[3] newest. Check the faces through the newest point */
+    {
+        double best = INFINITY, bv[3], bs[3][3];
+        int bn = 0, outside_any = 0;
+        static const int faces[4][3] = {{0, 1, 3}, {1, 2, 3}, {2, 0, 3}, {0, 1, 2}};
+        static const int opp[4] = {2, 0, 1, 3};
+        for (int f = 0; f < 4; ++f) {
+            double *p0 = s[faces[f][0]], *p1 = s[faces[f][1]], *p2 = s[faces[f][2]];
+            double *po = s[opp[f]];
+            double e1[3], e2[3], nrm[3];
+            for (int i = 0; i < 3; ++i) { e1[i] = p1[i] - p0[i]; e2[i] = p2[i] - p0[i]; }
+            nrm[0] = e1[1] * e2[2] - e1[2] * e2[1];
+            nrm[1] = e1[2] * e2[0] - e1[0] * e2[2];
+            nrm[2] = e1[0] * e2[1] - e1[1] * e2[0];
+            double so = dot3(nrm, po) - dot3(nrm, p0);      /* opposite vertex side */
+            double sx = -dot3(nrm, p0);                     /* origin side */
+            if (so * sx > 0)
+                continue;                                   /* origin on the inner side */
+            outside_any = 1;
+            double t[3][3];
+            memcpy(t[0], p0, 24); memcpy(t[1], p1, 24); memcpy(t[2], p2, 24);
+            int tn = 3;
+            double tv[3];
+            closest_on_simplex(t, &tn, tv);
+            double d = dot3(tv, tv);
+            if (d < best) {
+                best = d; memcpy(bv, tv, 24); memcpy(bs, t, sizeof(bs)); bn = tn;
+            }
+        }
+        if (!outside_any)
+            return 1;
+        memcpy(v, bv, 24);
+        memcpy(s, bs, sizeof(double) * 3 * bn);
+        *n = bn;
+        return 0;
+    }
+}
+
+/* GJK distance between the cores (points, segments, boxes, cylinders) of two world
+ * bodies, from the search direction d0: *est = ‖v‖ for a point v of A − B (an upper
+ * bound), *low = max over the iterations of w·v̂ (a lower bound: every x in A − B has
+ * x·v̂ ≥ w·v̂ for the support point w in −v̂). Stops when they are GJK_TOL apart. */
+static void gjk(int ta, const double *wa, int tb, const double *wb, const double *d0,
+                double *est, double *low)
+{
+    double s[4][3], v[3], w[3], pa[3], pb[3], nv[3];
+    int n = 0;
+    memcpy(v, d0, sizeof v);
+    if (dot3(v, v) < 1e-24) { v[0] = 1.0; v[1] = v[2] = 0.0; }
+    double lb = 0.0;
+    for (int it = 0; it < GJK_MAX_IT; ++it) {
+        for (int i = 0; i < 3; ++i) nv[i] = -v[i];
+        support(ta, wa, nv, pa);
+        support(tb, wb, v, pb);
+        for (int i = 0; i < 3; ++i) w[i] = pa[i] - pb[i];
+        double vn = sqrt(dot3(v, v)), bound = dot3(v, w) / vn;
+        if (bound > lb) lb = bound;
+        if (n > 0 && vn - lb <= GJK_TOL)
+            break;
+        int dup = 0;
+        for (int k = 0; k < n; ++k)
+            dup |= s[k][0] == w[0] && s[k][1] == w[1] && s[k][2] == w[2];
+        if (dup)
+            break;
+        memcpy(s[n], w, sizeof w); ++n;
+        if (closest_on_simplex(s, &n, v) || dot3(v, v) < 1e-24) {
+            *est = 0.0; *low = 0.0;     /* the cores touch */
+            return;
+        }
+    }
+    *est = sqrt(dot3(v, v));
+    *low = lb < *est ? lb : *est;
+}
+
+/* distance from a point p (box frame) to the box [-h, h] */
+static inline double point_box_sq_local(const double *p, const double *h)
+{
+    double s = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        double e = fabs(p[i]) - h[i];
+        if (e > 0.0) s += e * e;
+    }
+    return s;
+}
+
+static inline void to_box_frame(const double *w, const double *x, double *out)
+{
+    /* w: box world body; out = Rᵀ (x − c) */
+    const double *c = w + 5, *r = w + 8;
+    double d[3] = {x[0] - c[0], x[1] - c[1], x[2] - c[2]};
+    out[0] = r[0] * d[0] + r[3] * d[1] + r[6] * d[2];
+    out[1] = r[1] * d[0] + r[4] * d[1] + r[7] * d[2];
+    out[2] = r[2] * d[0] + r[5] * d[1] + r[8] * d[2];
+}
+
+/* squared distance from the segment p0 + t d, t in [0, 1] (box frame) to the box [-h, h]:
+ * f(t) = Σ_i max(0, |p0_i + t d_i| − h_i)² is convex and quadratic between the
+ * breakpoints p0_i + t d_i = ±h_i; the minimum over each piece is closed form */
+static double segment_box_sq_local(const double *p0, const double *d, const double *h)
+{
+    double ts[8];
+    int n = 0;
+    ts[n++] = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        if (d[i] == 0.0) continue;
+        double inv = 1.0 / d[i];
+        double ta = (h[i] - p0[i]) * inv, tb = (-h[i] - p0[i]) * inv;
+        if (ta > 0.0 && ta < 1.0) ts[n++] = ta;
+        if (tb > 0.0 && tb < 1.0) ts[n++] = tb;
+    }
+    ts[n++] = 1.0;
+    /* insertion sort of the inner breakpoints */
+    for (int i = 2; i < n - 1; ++i) {
+        double x = ts[i];
+        int j = i - 1;
+        while (j > 0 && ts[j] > x) { ts[j + 1] = ts[j]; --j; }
+        ts[j + 1] = x;
+    }
+    double best = INFINITY;
+    for (int k = 0; k + 1 < n; ++k) {
+        double lo = ts[k], hi = ts[k + 1];
+        double mid = 0.5 * (lo + hi);
+        double qa = 0.0, qb = 0.0;
+        double e[3];
+        int act[3];
+        for (int i = 0; i < 3; ++i) {
+            double x = p0[i] + mid * d[i];
+            act[i] = x > h[i] ? 1 : (x < -h[i] ? -1 : 0);
+            e[i] = act[i] ? p0[i] - act[i] * h[i] : 0.0;
+            if (act[i]) { qa += d[i] * d[i]; qb += d[i] * e[i]; }
+        }
+        double t = qa > 0.0 ? -qb / qa : lo;
+        t = t < lo ? lo : (t > hi ? hi : t);
+        double f = 0.0;
+        for (int i = 0; i < 3; ++i) {
+            if (!act[i]) continue;
+            double x = e[i] + t * d[i];
+            f += x * x;
+        }
+        if (f < best) best = f;
+        if (best == 0.0) break;
+    }
+    return best;
+}
+
+/* closest points of segments p1-q1, p2-q2 (Ericson, RTCD 5.1.9); returns squared distance */
+static double segment_segment_closest(const double *p1, const double *q1, const double *p2,
+                                      const double *q2, double *c1, double *c2, double *t2)
+{
+    double d1[3], d2[3], r[3];
+    for (int i = 0; i < 3; ++i) {
+        d1[i] = q1[i] - p1[i]; d2[i] = q2[i] - p2[i]; r[i] = p1[i] - p2[i];
+    }
+    double a = dot3(d1, d1), e = dot3(d2, d2), f = dot3(d2, r), s, t;
+    const double eps = 1e-18;
+    if (a <= eps && e <= eps) {
+        s = t = 0.0;
+    } else if (a <= eps) {
+        s = 0.0; t = f / e; t = t < 0 ? 0 : (t > 1 ? 1 : t);
+    } else {
+        double c = dot3(d1, r);
+        if (e <= eps) {
+            t = 0.0; s = -c / a; s = s < 0 ? 0 : (s > 1 ? 1 : s);
+        } else {
+            double b = dot3(d1, d2), denom = a * e - b * b;
+            s = denom > 0.0 ? (b * f - c * e) / denom : 0.0;
+            s = s < 0 ? 0 : (s > 1 ? 1 : s);
+            t = (b * s + f) / e;
+            if (t < 0.0) {
+                t = 0.0; s = -c / a; s = s < 0 ? 0 : (s > 1 ? 1 : s);
+            } else if (t > 1.0) {
+                t = 1.0; s = (b - c) / a; s = s < 0 ? 0 : (s > 1 ? 1 : s);
+            }
+        }
+    }
+    double sq = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        c1[i] = p1[i] + d1[i] * s; c2[i] = p2[i] + d2[i] * t;
+        double x = c1[i] - c2[i];
+        sq += x * x;
+    }
+    *t2 = t;
+    return sq;
+}
+
+/* Distance of a pair, type(a) <= type(b): closed form for spheres, capsules and
+ * capsule/sphere–box; GJK for cylinders, started from the closest points of the
+ * cylinder's enclosing capsule (axis segment, its radius), whose distance is a lower
+ * bound: if that bound is not below `cutoff` the pair cannot be a group's minimum
+ * and GJK is skipped (*est = *low = that bound). */
+static int pair_distance(int ta, const double *wa, int tb, const double *wb, double cutoff,
+                         int defer, double *est, double *low)
+{
+    double ra = wa[4], rb = wb[4];
+    if (tb <= T_CAPSULE) {
+        *est = *low = sqrt(capsule_core_sq(wa, wb)) - ra - rb;
+        return 0;
+    }
+    if (tb == T_BOX && ta <= T_CAPSULE) {
+        double p0[3], p1[3], sq;
+        to_box_frame(wb, wa + 5, p0);
+        if (ta == T_SPHERE) {
+            sq = point_box_sq_local(p0, wb + 17);
+        } else {
+            to_box_frame(wb, wa + 8, p1);
+            double d[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
+            sq = segment_box_sq_local(p0, d, wb + 17);
+        }
+        *est = *low = sqrt(sq) - ra - rb;
+        return 0;
+    }
+    /* cylinder (b) against a sphere, capsule, box or cylinder (a) */
+    const double *cc = wb + 5, *cr = wb + 8, *axa = wb + 19, *axb = wb + 22;
+    double rad = wb[17], hl = wb[18], d0[3], bound;
+    if (ta == T_SPHERE) {
+        /* closed form: radial and axial excess in the cylinder's frame */
+        double p[3] = {wa[5] - cc[0], wa[6] - cc[1], wa[7] - cc[2]};
+        double x = cr[0] * p[0] + cr[3] * p[1] + cr[6] * p[2];
+        double y = cr[1] * p[0] + cr[4] * p[1] + cr[7] * p[2];
+        double z = cr[2] * p[0] + cr[5] * p[1] + cr[8] * p[2];
+        double er = sqrt(x * x + y * y) - rad, ez = fabs(z) - hl;
+        er = er > 0.0 ? er : 0.0;
+        ez = ez > 0.0 ? ez : 0.0;
+        *est = *low = sqrt(er * er + ez * ez) - ra;
+        return 0;
+    }
+    if (ta == T_BOX) {
+        /* separating face normals of the box: each gives a lower bound, exact when the
+         * cylinder's support point beyond the best face projects inside that face */
+        const double *bc = wa + 5, *br = wa + 8, *bh = wa + 17;
+        double best = -INFINITY, sp[3], s_best[3] = {0.0, 0.0, 0.0}, n_best[3] = {1.0, 0.0, 0.0};
+        int face = 0;
+        for (int i = 0; i < 3; ++i) {
+            double n[3] = {br[i], br[3 + i], br[6 + i]};
+            double side = (cc[0] - bc[0]) * n[0] + (cc[1] - bc[1]) * n[1] + (cc[2] - bc[2]) * n[2];
+            if (side < 0.0) { n[0] = -n[0]; n[1] = -n[1]; n[2] = -n[2]; }
+            double m[3] = {-n[0], -n[1], -n[2]};
+            support(T_CYLINDER, wb, m, sp);
+            double sep = (sp[0] - bc[0]) * n[0] + (sp[1] - bc[1]) * n[1]
+                + (sp[2] - bc[2]) * n[2] - bh[i];
+            if (sep > best) {
+                best = sep; face = i;
+                memcpy(s_best, sp, sizeof sp); memcpy(n_best, n, sizeof n);
+            }
+        }
+        bound = best - rb;
+        if (best > 0.0) {
+            double p[3];
+            to_box_frame(wa, s_best, p);
+            int inside = 1;
+            for (int j = 0; j < 3; ++j)
+                if (j != face && fabs(p[j]) > bh[j]) inside = 0;
+            if (inside) {
+                *est = *low = bound;
+                return 0;
+            }
+        }
+        d0[0] = -n_best[0]; d0[1] = -n_best[1]; d0[2] = -n_best[2];
+        if (defer) {
+            /* an upper bound: the distance from one point of the cylinder to the box */
+            double p[3];
+            to_box_frame(wa, s_best, p);
+            *est = sqrt(point_box_sq_local(p, bh)) - rb;
+            *low = bound;
+            return 1;
+        }
+    } else {
+        /* the cylinder's enclosing capsule (axis segment, radius): a lower bound, exact
+         * when its closest point lies on the lateral surface (strictly inside the axis
+         * segment), which the cylinder shares */
+        double ca[3], cb[3], t, s = 0.5, sq;
+        double extra = rad;
+        if (ta == T_CAPSULE) {
+            sq = segment_segment_closest(wa + 5, wa + 8, axa, axb, ca, cb, &t);
+        } else {   /* cylinder–cylinder */
+            sq = segment_segment_closest(wa + 19, wa + 22, axa, axb, ca, cb, &t);
+            double t1;
+            segment_segment_closest(axa, axb, wa + 19, wa + 22, cb, ca, &t1);
+            s = t1;
+            extra += wa[17];
+        }
+        bound = sqrt(sq) - extra - ra - rb;
+        const double eps = 1e-9;
+        if (t > eps && t < 1.0 - eps && s > eps && s < 1.0 - eps) {
+            *est = *low = bound;
+            return 0;
+        }
+        for (int i = 0; i < 3; ++i) d0[i] = ca[i] - cb[i];
+        if (defer) {
+            /* an upper bound: the distance between a point of each body (for a capsule,
+             * to the lateral point of the cylinder facing it; else the axis points) */
+            double pc[3];
+            memcpy(pc, cb, sizeof pc);
+            if (ta == T_CAPSULE) {
+                double u[3] = {cr[2], cr[5], cr[8]}, x = dot3(d0, u);
+                double perp[3] = {d0[0] - x * u[0], d0[1] - x * u[1], d0[2] - x * u[2]};
+                double pn = sqrt(dot3(perp, perp));
+                if (pn > 1e-12)
+                    for (int i = 0; i < 3; ++i) pc[i] += rad * perp[i] / pn;
+            }
+            double dd[3] = {ca[0] - pc[0], ca[1] - pc[1], ca[2] - pc[2]};
+            *est = sqrt(dot3(dd, dd)) - ra;
+            *low = bound;
+            return 1;
+        }
+    }
+    if (bound >= cutoff) {
+        *est = *low = bound;
+        return 0;
+    }
+    double e, l;
+    gjk(ta, wa, tb, wb, d0, &e, &l);
+    *est = e - ra - rb;
+    l -= ra + rb;
+    *low = l > bound ? l : bound;
+    return 0;
+}
+
+
+
+/* Body records (BODY_STRIDE doubles, in the frame of its joint or of the root):
+ *   sphere:   centre 3, radius
+ *   capsule:  a 3, b 3, radius, half length
+ *   box:      R 9, t 3, half extents 3, bounding radius
+ *   cylinder: R 9 (column 2: axis), t 3, radius, half length, bounding radius */
+static void place_body(int type, const double *p, const tf_t *f, double *w)
+{
+    switch (type) {
+    case T_SPHERE:      /* a degenerate capsule: a = b */
+        tf_point(f, p, w + 5);
+        memcpy(w, w + 5, 3 * sizeof(double));
+        memcpy(w + 8, w + 5, 3 * sizeof(double));
+        w[3] = w[4] = p[3];
+        w[11] = 0.0;
+        break;
+    case T_CAPSULE:
+        tf_point(f, p, w + 5);
+        tf_point(f, p + 3, w + 8);
+        for (int i = 0; i < 3; ++i) w[i] = 0.5 * (w[5 + i] + w[8 + i]);
+        w[3] = p[7] + p[6];
+        w[4] = p[6];
+        w[11] = p[7] > 0.0 ? 0.25 / (p[7] * p[7]) : 0.0;   /* 1 / ‖b − a‖² */
+        break;
+    case T_BOX:
+    case T_CYLINDER: {
+        tf_t local, placed;
+        memcpy(local.r, p, 9 * sizeof(double));
+        memcpy(local.t, p + 9, 3 * sizeof(double));
+        tf_mul(f, &local, &placed);
+        memcpy(w + 5, placed.t, 3 * sizeof(double));
+        memcpy(w + 8, placed.r, 9 * sizeof(double));
+        memcpy(w, placed.t, 3 * sizeof(double));
+        w[4] = 0.0;
+        if (type == T_BOX) {
+            memcpy(w + 17, p + 12, 3 * sizeof(double));
+            w[3] = p[15];
+        } else {
+            w[17] = p[12]; w[18] = p[13]; w[3] = p[14];
+            for (int i = 0; i < 3; ++i) {
+                w[19 + i] = placed.t[i] - p[13] * placed.r[3 * i + 2];
+                w[22 + i] = placed.t[i] + p[13] * placed.r[3 * i + 2];
+            }
+        }
+        break;
+    }
+    }
+}
+
+static const tf_t IDENTITY = {{1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, 0}};
+
+/* Place every moving body for configuration q (FK over the joint tree) */
+static void place_bodies(const int *mi, const double *md, const double *q, double *world)
+{
+    int nj = mi[0], nb = mi[1];
+    const int *jt = mi + 5, *bt = jt + 3 * nj;
+    const double *jd = md, *bd = md + JOINT_STRIDE * nj;
+    tf_t frames[MAX_JOINTS];
+    for (int j = 0; j < nj; ++j) {
+        const double *p = jd + JOINT_STRIDE * j;
+        tf_t local;
+        memcpy(local.r, p, 9 * sizeof(double));
+        memcpy(local.t, p + 9, 3 * sizeof(double));
+        int parent = jt[3 * j];
+        if (parent < 0)
+            frames[j] = local;
+        else
+            tf_mul(&frames[parent], &local, &frames[j]);
+        double sj, cj;
+        fast_sincos(q[jt[3 * j + 1]], &sj, &cj);
+        rotate_about(&frames[j], jt[3 * j + 2], sj, cj);
+    }
+    for (int b = 0; b < nb; ++b) {
+        int joint = bt[2 * b + 1];
+        if (joint >= 0)
+            place_body(bt[2 * b], bd + BODY_STRIDE * b, &frames[joint], world + WORLD_STRIDE * b);
+    }
+}
+
+static void fixed_bodies(const int *mi, const double *md, double *world)
+{
+    int nj = mi[0], nb = mi[1];
+    const int *bt = mi + 5 + 3 * nj;
+    const double *bd = md + JOINT_STRIDE * nj;
+    for (int b = 0; b < nb; ++b)
+        if (bt[2 * b + 1] < 0)
+            place_body(bt[2 * b], bd + BODY_STRIDE * b, &IDENTITY, world + WORLD_STRIDE * b);
+}
+
+/* One configuration: every group's minimum distance, est and low.
+ *
+ * Pairs are pruned exactly: a pair is evaluated only when its bounding spheres (or bounding sphere
+ * against the box) allow a distance below the group's best estimate so far, the
+ * one with the smallest allowance first; pairs that need GJK wait until every other
+ * pair has lowered that estimate. A skipped pair's distance is at least the best
+ * estimate, so est stays the minimum of the evaluated pairs' estimates and low a
+ * lower bound of every pair's distance. */
+static void query_one(const int *mi, const double *md, const double *q, double *world,
+                      double *est, double *low)
+{
+    int nj = mi[0], nb = mi[1], np = mi[2], ng = mi[3];
+    const int *bt = mi + 5 + 3 * nj, *pt = bt + 2 * nb;
+    double gap2[MAX_PAIRS], reach[MAX_PAIRS];
+    place_bodies(mi, md, q, world);
+    int k0 = 0;
+    for (int g = 0; g < ng; ++g) {
+        double best_e = INFINITY, best_l = INFINITY;
+        int k = k0;
+        int k1 = k, first = -1;
+        double first_key = INFINITY;
+        for (; k1 < np && pt[3 * k1 + 2] == g; ++k1) {
+            int a = pt[3 * k1], b = pt[3 * k1 + 1];
+            const double *wa = world + WORLD_STRIDE * a, *wb = world + WORLD_STRIDE * b;
+            double d2;
+            if (bt[2 * b] == T_BOX && bt[2 * a] != T_BOX) {
+                double p[3];
+                to_box_frame(wb, wa, p);
+                d2 = point_box_sq_local(p, wb + 17);
+                reach[k1] = wa[3];
+            } else {
+                double dc[3] = {wa[0] - wb[0], wa[1] - wb[1], wa[2] - wb[2]};
+                d2 = dot3(dc, dc);
+                reach[k1] = wa[3] + wb[3];
+            }
+            gap2[k1] = d2;
+            double key = d2 - reach[k1] * reach[k1];
+            if (key < first_key) { first_key = key; first = k1; }
+        }
+        int deferred[MAX_DEFERRED], n_deferred = 0;
+        double deferred_low[MAX_DEFERRED];
+        for (int pass = 0; pass < 2 && first >= 0; ++pass) {
+            int lo = pass ? k : first, hi = pass ? k1 : first + 1;
+            for (int j = lo; j < hi; ++j) {
+                if (best_e <= 0.0 || (pass && j == first))
+                    continue;
+                double r = best_e + reach[j];   /* skip: centres ≥ best + radii apart */
+                if (r > 0.0 && gap2[j] >= r * r)
+                    continue;
+                int a = pt[3 * j], b = pt[3 * j + 1];
+                double e, l;
+                int later = pair_distance(bt[2 * a], world + WORLD_STRIDE * a, bt[2 * b],
+                                          world + WORLD_STRIDE * b, best_e,
+                                          n_deferred < MAX_DEFERRED, &e, &l);
+                if (later) {
+                    deferred[n_deferred] = j;
+                    deferred_low[n_deferred++] = l;
+                }
+                if (e < best_e) best_e = e;
+                if (!later && l < best_l) best_l = l;
+            }
+        }
+        for (int j = 0; j < n_deferred; ++j) {
+            double l = deferred_low[j];
+            if (l < best_e && best_e > 0.0) {
+                int kk = deferred[j], a = pt[3 * kk], b = pt[3 * kk + 1];
+                double e;
+                pair_distance(bt[2 * a], world + WORLD_STRIDE * a, bt[2 * b],
+                              world + WORLD_STRIDE * b, best_e, 0, &e, &l);
+                if (e < best_e) best_e = e;
+            }
+            if (l < best_l) best_l = l;
+        }
+        est[g] = best_e;
+        /* a margin for the rounding of the placements (~1e-15 m) */
+        low[g] = (best_l < best_e ? best_l : best_e) - LOW_MARGIN;
+        k0 = k1;
+    }
+}
+
+static int get_buffer(PyObject *obj, Py_buffer *view, int writable, char fmt, const char *name)
+{
+    if (PyObject_GetBuffer(obj, view, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT
+                           | (writable ? PyBUF_WRITABLE : 0)) < 0)
+        return -1;
+    const char *f = view->format;
+    if (f[0] == '=' || f[0] == '<' || f[0] == '@') ++f;
+    if (f[0] != fmt || f[1] != '\0') {
+        PyErr_Format(PyExc_TypeError, "%s: expected a C-contiguous %s array, got format '%s'",
+                     name, fmt == 'd' ? "float64" : (fmt == 'i' ? "int32" : "bool"),
+                     view->format);
+        PyBuffer_Release(view);
+        return -1;
+    }
+    return 0;
+}
+
+#define N_ARGS 7
+
+/* distances(mi, md, q, est, low, low_min, valid) -> number of unsure rows, or -1 - row
+ * of the first configuration with a non-finite value (nothing computed then) */
+static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    (void)self;
+    static const char *names[N_ARGS] = {"mi", "md", "q", "est", "low", "low_min", "valid"};
+    static const char fmts[N_ARGS] = {'i', 'd', 'd', 'd', 'd', 'd', '?'};
+    static const int writable[N_ARGS] = {0, 0, 0, 1, 1, 1, 1};
+    Py_buffer b[N_ARGS];
+    int got = 0;
+    if (nargs != N_ARGS) {
+        PyErr_SetString(PyExc_TypeError,
+                        "distances(mi, md, q, est, low, low_min, valid) takes 7 arguments");
+        return NULL;
+    }
+    for (; got < N_ARGS; ++got)
+        if (get_buffer(args[got], &b[got], writable[got], fmts[got], names[got]) < 0)
+            goto fail;
+    const int *mi = b[0].buf;
+    if (b[0].len < 5 * (Py_ssize_t)sizeof(int)) {
+        PyErr_SetString(PyExc_ValueError, "mi: model header missing");
+        goto fail;
+    }
+    int nj = mi[0], nb = mi[1], np = mi[2], ng = mi[3], nq = mi[4];
+    if (nj < 0 || nj > MAX_JOINTS || nb < 0 || nb > MAX_BODIES || np < 0 || np > MAX_PAIRS
+        || ng <= 0 || nq <= 0
+        || b[0].len != (Py_ssize_t)sizeof(int) * (5 + 3 * nj + 2 * nb + 3 * np)
+        || b[1].len != (Py_ssize_t)sizeof(double) * (JOINT_STRIDE * nj + BODY_STRIDE * nb)) {
+        PyErr_SetString(PyExc_ValueError, "mi, md: inconsistent model arrays");
+        goto fail;
+    }
+    Py_ssize_t m = b[2].len / (Py_ssize_t)(sizeof(double) * nq);
+    if (b[2].len != m * nq * (Py_ssize_t)sizeof(double)
+        || b[3].len != m * ng * (Py_ssize_t)sizeof(double) || b[4].len != b[3].len
+        || b[5].len != m * (Py_ssize_t)sizeof(double) || b[6].len != m) {
+        PyErr_SetString(PyExc_ValueError, "q, est, low, low_min, valid: shapes (m, nq), "
+                        "(m, n_groups), (m, n_groups), (m,), (m,) expected");
+        goto fail;
+    }
+    const double *md = b[1].buf, *q = b[2].buf;
+    double *est = b[3].buf, *low = b[4].buf, *low_min = b[5].buf;
+    char *valid = b[6].buf;
+    Py_ssize_t result = 0;
+    for (Py_ssize_t i = 0; i < m * nq; ++i) {
+        if (!isfinite(q[i])) {
+            result = -1 - i / nq;
+            break;
+        }
+    }
+    if (result == 0) {
+        double world[MAX_BODIES * WORLD_STRIDE];
+        PyThreadState *ts = m >= 32 ? PyEval_SaveThread() : NULL;
+        fixed_bodies(mi, md, world);
+        for (Py_ssize_t i = 0; i < m; ++i) {
+            double *e = est + i * ng, *l = low + i * ng, e_min = INFINITY, l_min = INFINITY;
+            query_one(mi, md, q + i * nq, world, e, l);
+            for (int g = 0; g < ng; ++g) {
+                e_min = e[g] < e_min ? e[g] : e_min;
+                l_min = l[g] < l_min ? l[g] : l_min;
+                e[g] = e[g] > 0.0 ? e[g] : 0.0;
+                l[g] = l[g] > 0.0 ? l[g] : 0.0;
+            }
+            valid[i] = l_min > 0.0;
+            low_min[i] = l_min > 0.0 ? l_min : 0.0;
+            /* the lower bound says contact, the estimate free: the caller decides */
+            result += l_min <= 0.0 && e_min > 0.0;
+        }
+        if (ts != NULL)
+            PyEval_RestoreThread(ts);
+    }
+    for (int k = 0; k < N_ARGS; ++k) PyBuffer_Release(&b[k]);
+    return PyLong_FromSsize_t(result);
+fail:
+    for (int k = 0; k < got; ++k) PyBuffer_Release(&b[k]);
+    return NULL;
+}
+
+static PyMethodDef methods[] = {
+    {"distances", (PyCFunction)(void (*)(void))py_distances, METH_FASTCALL,
+     "distances(mi, md, q, est, low, low_min, valid): every group's minimum distance"},
+    {NULL, NULL, 0, NULL}
+};
+
+static struct PyModuleDef module = {
+    PyModuleDef_HEAD_INIT, "_primitives", "Batched clearance kernel of primitive models.", -1,
+    methods, NULL, NULL, NULL, NULL
+};
+
+PyMODINIT_FUNC PyInit__primitives(void)
+{
+    return PyModule_Create(&module);
+}
