@@ -1,0 +1,161 @@
+"""Tests of the primitive scene backend against the exact pinocchio + coal scene."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from hdrrt_ros.core.cost import MotionCost
+from hdrrt_ros.core.errors import InvalidProblemError
+from hdrrt_ros.core.field import PotentialField
+from hdrrt_ros.core.scene import Scene
+from hdrrt_ros.robot import primitives
+from hdrrt_ros.robot.primitives import PrimitiveScene, primitive_model
+from hdrrt_ros.robot.scene import load_assembly_task
+from hdrrt_ros.tools.primitives_gen import default_output, main as primitives_gen_main
+from hdrrt_ros.tools.primitives_gen import render, same_model
+
+ROOT = Path(__file__).resolve().parents[2]
+TASK = ROOT / 'config' / 'assembly_task.yaml'
+#: coal's GJK tolerance in DualArmScene [m]: the exact distances' own error.
+EXACT_TOLERANCE = 1e-9
+
+
+@pytest.fixture(scope='module')
+def task():
+    return load_assembly_task(TASK)
+
+
+@pytest.fixture(scope='module')
+def prim(task):
+    return PrimitiveScene(task.scene)
+
+
+def _samples(task, n, seed):
+    """Configurations around the start→goal segment (half free) and in the ±π box."""
+    rng = np.random.default_rng(seed)
+    near = task.q_start + rng.uniform(0, 1, (n // 2, 1)) * (task.q_goal - task.q_start) \
+        + rng.normal(0.0, 0.5, (n // 2, 12))
+    return np.vstack([near, rng.uniform(-np.pi, np.pi, (n - n // 2, 12))])
+
+
+def test_kernel_is_built():
+    # make build compiles hdrrt_ros/robot/_primitives.c (setup.py ext_modules)
+    assert primitives.kernel_available()
+
+
+def test_implements_the_scene_protocol(prim, task):
+    assert isinstance(prim, Scene)
+    assert prim.group_names == task.scene.group_names
+    assert len(prim.model.pairs) == len(task.scene.pairs)
+
+
+def test_lower_bounds_and_estimates_against_the_exact_scene(prim, task):
+    # the full 1e5-configuration check is hdrrt_scene_bench's
+    q = _samples(task, 3000, 7)
+    exact = task.scene.group_distances(q)
+    est, low = prim.group_bounds(q)
+    free = exact > 0.0
+    assert 0.2 < free.all(axis=1).mean() < 0.8
+    assert (low[free] <= exact[free] + EXACT_TOLERANCE).all()
+    assert (low[~free] == 0.0).all() and (est[~free] == 0.0).all()
+    assert np.abs(est - exact)[free].max() < 1e-6
+    assert (low <= est).all()
+    assert np.abs(low - exact)[free].max() < 1e-6
+
+
+def test_query_agrees_with_the_exact_scene(prim, task):
+    q = _samples(task, 1000, 8)
+    a, b = task.scene.query(q), prim.query(q)
+    assert (a.valid == b.valid).all()
+    np.testing.assert_allclose(b.arms, a.arms, atol=1e-6)
+    np.testing.assert_allclose(b.obstacles, a.obstacles, atol=1e-6)
+    assert (b.group_clearance <= a.group_clearance + EXACT_TOLERANCE).all()
+    assert (b.clearance <= a.clearance + EXACT_TOLERANCE).all()
+    np.testing.assert_allclose(b.clearance, b.group_clearance.min(axis=1))
+    one = prim.query(q[3])
+    assert one.valid.shape == (1,) and one.obstacles.shape == (1, 2, 1)
+
+
+def test_undecided_configurations_go_to_the_exact_scene(prim, task, monkeypatch):
+    q = _samples(task, 40, 9)
+    expected = task.scene.query(q)
+    kernel = prim._kernel
+
+    def unsure_kernel(x):
+        # a lower bound that says contact where the estimate says free
+        x, est, low, low_min, valid, _ = kernel(x)
+        rows = np.flatnonzero(valid)[:3]
+        low[rows] = 0.0
+        low_min[rows] = 0.0
+        valid[rows] = False
+        return x, est, low, low_min, valid, rows.size
+
+    monkeypatch.setattr(prim, '_kernel', unsure_kernel)
+    before = prim.fallbacks
+    got = prim.query(q)
+    assert prim.fallbacks == before + 3
+    assert (got.valid == expected.valid).all()
+    rows = np.flatnonzero(expected.valid)[:3]
+    np.testing.assert_allclose(got.group_clearance[rows], expected.group_clearance[rows],
+                               atol=1e-12)
+
+
+def test_certified_motions_are_free_in_the_exact_scene(prim, task):
+    rng = np.random.default_rng(10)
+    pf_exact = PotentialField([], task.q_goal, task.scene)
+    pf_prim = PotentialField([], task.q_goal, prim)
+    space = task.scene.robot.configuration_space()
+    q_a = _samples(task, 60, 11)
+    q_a = q_a[task.scene.query(q_a).valid][:20]
+    u = rng.normal(size=q_a.shape)
+    q_b = np.clip(q_a + 0.6 * u / np.linalg.norm(u, axis=1, keepdims=True),
+                  space.lower, space.upper)
+    exact = MotionCost(pf_exact, space).motions(q_a, q_b)
+    fast = MotionCost(pf_prim, space).motions(q_a, q_b)
+    assert (exact.valid == fast.valid).all() and fast.valid.any() and not fast.valid.all()
+    np.testing.assert_allclose(fast.cost, exact.cost, rtol=1e-6)
+    for a, b in zip(q_a[fast.valid], q_b[fast.valid]):
+        pts = a + np.linspace(0.0, 1.0, 121)[:, None] * (b - a)
+        assert task.scene.query(pts).valid.all()
+
+
+def test_bad_input_is_refused(prim):
+    with pytest.raises(InvalidProblemError, match=r'shape \(2, 5\); expected \(m, 12\)'):
+        prim.query(np.zeros((2, 5)))
+    q = np.zeros((3, 12))
+    q[2, 4] = np.nan
+    with pytest.raises(InvalidProblemError, match=r'non-finite q in rows \[2\]'):
+        prim.query(q)
+
+
+def test_model_follows_the_scene(task):
+    model = primitive_model(task.scene)
+    assert model.body_kinds.count('cylinder') == 2       # the held box and can
+    assert {g for _, _, g in model.pairs} == set(task.scene.group_names)
+    nj, nb, n_pairs, ng, nq = model.mi[:5]
+    assert (nj, nq, ng, n_pairs) == (12, 12, len(task.scene.group_names), len(model.pairs))
+
+
+def test_generated_model_file_is_current():
+    # regenerate with: python -m hdrrt_ros.tools.primitives_gen
+    path = default_output()
+    assert path == ROOT / 'config' / 'robot' / 'assembly_task_primitives.yaml'
+    committed = yaml.safe_load(path.read_text(encoding='utf-8'))
+    fresh = yaml.safe_load(render(TASK))
+    committed.pop('sha256')
+    fresh.pop('sha256')
+    assert same_model(committed, fresh)
+    assert primitives_gen_main(['--check', '-o', str(path)]) == 0
+
+
+def test_generated_model_file_goes_stale_with_the_scene(tmp_path):
+    scene = tmp_path / 'task.yaml'
+    scene.write_text(TASK.read_text().replace('radius: 0.033', 'radius: 0.034'))
+    out = tmp_path / 'model.yaml'
+    assert primitives_gen_main(['--scene', str(TASK), '-o', str(out)]) == 0
+    assert primitives_gen_main(['--check', '--scene', str(TASK), '-o', str(out)]) == 0
+    assert primitives_gen_main(['--check', '--scene', str(scene), '-o', str(out)]) == 1
