@@ -21,7 +21,7 @@
 #include <math.h>
 #include <string.h>
 
-enum { T_SPHERE = 0, T_CAPSULE = 1, T_BOX = 2, T_CYLINDER = 3 };
+enum { T_SPHERE = 0, T_CAPSULE = 1, T_BOX = 2, T_CYLINDER = 3, T_HALFSPACE = 4 };
 #define JOINT_STRIDE 12
 #define BODY_STRIDE 16
 #define WORLD_STRIDE 28
@@ -132,6 +132,7 @@ static inline double capsule_core_sq(const double *w1, const double *w2)
  *   box:      [5..7] centre, [8..16] R (columns: box axes), [17..19] half extents
  *   cylinder: [5..7] centre, [8..16] R (column 2: axis), [17] radius, [18] half length,
  *             [19..21], [22..24] ends of its axis segment
+ *   halfspace: [5..7] unit normal n, [8] offset d: the solid n·x ≤ d (bounding radius huge)
  */
 static void support(int type, const double *w, const double *d, double *out)
 {
@@ -446,6 +447,13 @@ static int pair_distance(int ta, const double *wa, int tb, const double *wb, dou
                          int defer, double *est, double *low)
 {
     double ra = wa[4], rb = wb[4];
+    if (tb == T_HALFSPACE) {
+        /* exact: the body's deepest point along −n, n·s − d */
+        double m[3] = {-wb[5], -wb[6], -wb[7]}, sp[3];
+        support(ta, wa, m, sp);
+        *est = *low = dot3(wb + 5, sp) - wb[8] - ra;
+        return 0;
+    }
     if (tb <= T_CAPSULE) {
         *est = *low = sqrt(capsule_core_sq(wa, wb)) - ra - rb;
         return 0;
@@ -576,7 +584,8 @@ static int pair_distance(int ta, const double *wa, int tb, const double *wb, dou
  *   sphere:   centre 3, radius
  *   capsule:  a 3, b 3, radius, half length
  *   box:      R 9, t 3, half extents 3, bounding radius
- *   cylinder: R 9 (column 2: axis), t 3, radius, half length, bounding radius */
+ *   cylinder: R 9 (column 2: axis), t 3, radius, half length, bounding radius
+ *   halfspace: unit normal 3, offset (the solid n·x ≤ offset) */
 static void place_body(int type, const double *p, const tf_t *f, double *w)
 {
     switch (type) {
@@ -595,6 +604,17 @@ static void place_body(int type, const double *p, const tf_t *f, double *w)
         w[4] = p[6];
         w[11] = p[7] > 0.0 ? 0.25 / (p[7] * p[7]) : 0.0;   /* 1 / ‖b − a‖² */
         break;
+    case T_HALFSPACE: {
+        double n[3] = {f->r[0] * p[0] + f->r[1] * p[1] + f->r[2] * p[2],
+                       f->r[3] * p[0] + f->r[4] * p[1] + f->r[5] * p[2],
+                       f->r[6] * p[0] + f->r[7] * p[1] + f->r[8] * p[2]};
+        memcpy(w + 5, n, sizeof n);
+        w[8] = p[3] + dot3(n, f->t);
+        w[0] = w[1] = w[2] = 0.0;
+        w[3] = 1e150;      /* never pruned: every pair with it is evaluated (cheap) */
+        w[4] = 0.0;
+        break;
+    }
     case T_BOX:
     case T_CYLINDER: {
         tf_t local, placed;

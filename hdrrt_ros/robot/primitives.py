@@ -14,6 +14,7 @@ Distances, per collision group, for each configuration:
 * sphere and capsule pairs (every robot link): closed form, exact;
 * a sphere or capsule against a box (torso, table): exact, from the convex
   piecewise-quadratic distance of a segment to a box;
+* anything against a half-space: exact, the body's deepest point along −n;
 * pairs with a cylinder (the held objects): exact in closed form when the
   closest point lies on the cylinder's lateral surface (or on a box face),
   else GJK, which returns both an upper bound ‖v‖ and a lower bound w·v̂ of
@@ -58,8 +59,8 @@ __all__ = ['PrimitiveModel', 'PrimitiveScene', 'primitive_model', 'model_documen
            'kernel_available']
 
 #: Primitive kinds in the kernel's numbering.
-KINDS = ('sphere', 'capsule', 'box', 'cylinder')
-_SPHERE, _CAPSULE, _BOX, _CYLINDER = range(4)
+KINDS = ('sphere', 'capsule', 'box', 'cylinder', 'halfspace')
+_SPHERE, _CAPSULE, _BOX, _CYLINDER, _HALFSPACE = range(5)
 _BODY_STRIDE = 16
 _AXES = {'RX': 0, 'RY': 1, 'RZ': 2}
 
@@ -92,7 +93,8 @@ class PrimitiveModel:
         per body 16 values in its joint's frame: sphere (centre, radius),
         capsule (a, b, radius, half length), box (R, t, half extents,
         bounding radius), cylinder (R with the axis as column 2, t, radius,
-        half length, bounding radius).
+        half length, bounding radius), half-space (unit normal n, offset d:
+        the solid n·x ≤ d).
     """
 
     joint_names: tuple
@@ -139,9 +141,15 @@ def _body_record(geometry, placement: pin.SE3) -> tuple[int, np.ndarray]:
         rec[12], rec[13] = geometry.radius, geometry.halfLength
         rec[14] = float(np.hypot(geometry.radius, geometry.halfLength))
         return _CYLINDER, rec
+    if isinstance(geometry, coal.Halfspace):
+        # n·x_local ≤ d with x = R x_local + t: (R n)·x ≤ d + (R n)·t
+        normal = rot @ np.asarray(geometry.n, dtype=float)
+        rec[:3], rec[3] = normal, float(geometry.d) + float(normal @ pos)
+        return _HALFSPACE, rec
     raise InvalidProblemError(
         f'primitive backend: shape {type(geometry).__name__} is not supported (sphere, '
-        'capsule, box and cylinder are); use scene_backend "exact" for this scene')
+        'capsule, box, cylinder and half-space are); use scene_backend "exact" for this '
+        'scene')
 
 
 def primitive_model(scene) -> PrimitiveModel:
@@ -156,7 +164,7 @@ def primitive_model(scene) -> PrimitiveModel:
     ------
     InvalidProblemError
         A joint that is not a revolute joint about x, y or z, or a shape that
-        is not a sphere, capsule, box or cylinder (a half-space obstacle, say).
+        is not a sphere, capsule, box, cylinder or half-space (a mesh, say).
     """
     model, gm = scene.model, scene.geometry_model
     if model.nq != scene.n_joints or model.nv != scene.n_joints:
@@ -214,7 +222,7 @@ def model_document(model: PrimitiveModel, sources: dict[str, str]) -> dict:
     bi = model.mi[5 + 3 * nj:5 + 3 * nj + 2 * nb].reshape(nb, 2)
     jd = model.md[:12 * nj].reshape(nj, 12)
     bd = model.md[12 * nj:].reshape(nb, _BODY_STRIDE)
-    used = {_SPHERE: 4, _CAPSULE: 8, _BOX: 16, _CYLINDER: 15}
+    used = {_SPHERE: 4, _CAPSULE: 8, _BOX: 16, _CYLINDER: 15, _HALFSPACE: 4}
 
     def floats(x):
         return [float(v) for v in x]

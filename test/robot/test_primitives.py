@@ -159,3 +159,27 @@ def test_generated_model_file_goes_stale_with_the_scene(tmp_path):
     assert primitives_gen_main(['--scene', str(TASK), '-o', str(out)]) == 0
     assert primitives_gen_main(['--check', '--scene', str(TASK), '-o', str(out)]) == 0
     assert primitives_gen_main(['--check', '--scene', str(scene), '-o', str(out)]) == 1
+
+
+def test_other_obstacle_shapes(tmp_path, task):
+    # a floor half-space, a sphere and a capsule besides the table
+    text = TASK.read_text().replace(
+        'obstacles:\n',
+        'obstacles:\n'
+        '  - {name: floor, shape: halfspace, normal: [0, 0.3, 1], offset: -0.75}\n'
+        '  - {name: lamp, shape: sphere, radius: 0.05, xyz: [0.4, 0.0, 0.6]}\n'
+        '  - {name: rail, shape: capsule, radius: 0.02, a: [0.5, -0.5, 0.7], '
+        'b: [0.5, 0.5, 0.7]}\n')
+    path = tmp_path / 'scene.yaml'
+    path.write_text(text)
+    other = load_assembly_task(path, robot=task.scene.robot)
+    prim = PrimitiveScene(other.scene)
+    assert prim.model.body_kinds.count('halfspace') == 1
+    q = _samples(other, 2000, 12)
+    exact = other.scene.group_distances(q)
+    est, low = prim.group_bounds(q)
+    free = exact > 0.0
+    assert free.all(axis=1).any() and not free.all()
+    assert (low[free] <= exact[free] + EXACT_TOLERANCE).all()
+    assert np.abs(est - exact)[free].max() < 1e-6
+    assert (prim.query(q).valid == other.scene.query(q).valid).all()
