@@ -18,6 +18,11 @@ planner:
       # Robot URDF and description YAML; "" = the ones the scene file names.
       urdf_file: ""
       robot_description_file: ""
+      # Scene queries of the planners, HD-RRT* and the OMPL baselines alike: "primitives" =
+      # the compiled kernel of the same collision model (same verdicts, distances within
+      # 1e-7 m, pinocchio + coal where its bounds cannot decide), "exact" = pinocchio + coal.
+      # Returned paths are densely re-checked with pinocchio + coal either way.
+      scene_backend: "primitives"
       # MoveIt joint_limits.yaml (acceleration limits); "" = config/joint_limits.yaml.
       joint_limits_file: ""
       # Demonstration bags (or folders of bags) feeding the potential field of Eq. (2) and

@@ -86,8 +86,8 @@ __all__ = ['PlannerNode', 'SPARE_THREADS', 'executor_threads', 'request_from_msg
            'fill_response', 'main']
 
 #: Parameters read once at start (files): changing them needs a restart.
-_READ_ONLY = ('scene_file', 'urdf_file', 'robot_description_file', 'joint_limits_file',
-              'cells_file', 'max_queued_requests')
+_READ_ONLY = ('scene_file', 'urdf_file', 'robot_description_file', 'scene_backend',
+              'joint_limits_file', 'cells_file', 'max_queued_requests')
 #: Executor threads beyond those a full plan queue blocks (parameters, reload, refusals).
 SPARE_THREADS = 4
 _NO_JOINT_STATES = ('the request\'s start is empty and no /joint_states message has been '

@@ -115,10 +115,12 @@ from ..io.demonstrations import load_trials
 from ..io.resources import find_share_file, share_file_candidates
 from ..robot.limits import load_joint_limits, load_robot_joint_limits
 from ..robot.model import DualArmRobot
+from ..robot.primitives import PrimitiveScene
 from ..robot.scene import AssemblyTask, load_assembly_task
 from .error_codes import CodedError, ErrorCode
 
 __all__ = ['PLANNER_HDRRT_STAR', 'PLANNER_IDS', 'SPACE_FULL', 'SPACE_SYNERGY', 'SPACES',
+           'SCENE_EXACT', 'SCENE_PRIMITIVES', 'SCENE_BACKENDS',
            'PlanningConfig', 'PlanningSetupError', 'PlanRequest', 'PlanProgress',
            'PlanMetrics', 'PlanOutcome', 'ValidatedRequest', 'PlanningPipeline',
            'DemonstrationSummary']
@@ -134,6 +136,11 @@ PLANNER_IDS = (PLANNER_HDRRT_STAR, 'RRT', 'RRTConnect', 'RRTstar', 'InformedRRTs
 SPACE_FULL = 'full'
 SPACE_SYNERGY = 'synergy'
 SPACES = (SPACE_FULL, SPACE_SYNERGY)
+#: Scene backends of the planners: pinocchio + coal, or the primitive kernel
+#: (:mod:`hdrrt_ros.robot.primitives`, same model and verdicts, distances within 1e-7 m).
+SCENE_EXACT = 'exact'
+SCENE_PRIMITIVES = 'primitives'
+SCENE_BACKENDS = (SCENE_PRIMITIVES, SCENE_EXACT)
 
 #: HD-RRT* parameters for the dual-arm assembly task: the paper's α, β, γ, with the
 #: task-dependent ε (Sec. IV-B of [1]) chosen by measurement: in C, seeds 0–29, ε = 1.0 rad
@@ -171,6 +178,11 @@ class PlanningConfig(ParamsBase):
                            'robot URDF; "" = the one named by the scene file')
     robot_description_file: str = param(
         '', None, None, 'robot description YAML (collision shapes); "" = the scene\'s')
+    scene_backend: str = param(
+        SCENE_PRIMITIVES, None, None,
+        'scene queries of the planners (HD-RRT* and OMPL alike): "primitives" = the '
+        'compiled kernel of the collision model, "exact" = pinocchio + coal; returned paths '
+        'are re-checked with pinocchio + coal either way', choices=SCENE_BACKENDS)
     joint_limits_file: str = param('', None, None,
                                    'MoveIt joint_limits.yaml; "" = config/joint_limits.yaml')
     demonstrations: tuple = param(('bags/demonstrations',), None, None,
@@ -557,6 +569,9 @@ class PlanningPipeline:
             self.task: AssemblyTask = load_assembly_task(
                 _resolve(cfg.scene_file, 'scene_file'), robot=robot)
             self.robot = self.task.scene.robot
+            # what the planners query; the dense re-check of paths stays on self.scene
+            self.planning_scene = (PrimitiveScene(self.task.scene)
+                                   if cfg.scene_backend == SCENE_PRIMITIVES else self.task.scene)
             # validation's own scene: requests are checked while a plan uses self.scene
             self._check_scene = load_assembly_task(self.task.path, robot=self.robot).scene
             self.joint_names = tuple(self.robot.joint_names)
@@ -582,7 +597,7 @@ class PlanningPipeline:
     # -- state ------------------------------------------------------------------------
     @property
     def scene(self):
-        """Return the task's :class:`DualArmScene`."""
+        """Return the task's :class:`DualArmScene` (exact: start/goal checks, path re-check)."""
         return self.task.scene
 
     def reload_demonstrations(self) -> DemonstrationSummary:
@@ -707,7 +722,8 @@ class PlanningPipeline:
             if cached is not None:
                 self._fields.move_to_end(key)
                 return cached
-            pf = PotentialField(self.demonstrations, q_goal, self.scene, self.field_params)
+            pf = PotentialField(self.demonstrations, q_goal, self.planning_scene,
+                                self.field_params)
             self._fields[key] = pf
             while len(self._fields) > self.config.field_cache_size:
                 self._fields.popitem(last=False)

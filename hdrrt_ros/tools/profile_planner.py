@@ -50,7 +50,8 @@ from ..core.errors import HdrrtError
 from ..core.field import PotentialField
 from ..core.planners.base import PlanningProblem, Termination
 from ..core.planners.hdrrt_star import HdrrtStar
-from ..pipeline.planning import (SPACE_FULL, SPACE_SYNERGY, TASK_FIELD, TASK_HDRRT_STAR,
+from ..pipeline.planning import (SCENE_BACKENDS, SCENE_PRIMITIVES, SPACE_FULL, SPACE_SYNERGY,
+                                 TASK_FIELD, TASK_HDRRT_STAR,
                                  PlanningConfig, PlanningPipeline, PlanningSetupError)
 
 __all__ = ['ProfileError', 'TaskSetup', 'PartTimes', 'load_setup', 'profile_run',
@@ -124,7 +125,8 @@ _SPACES = {'C': SPACE_FULL, 'B_k': SPACE_SYNERGY}
 
 
 def load_setup(space_name: str, *, resolution: float = 0.1, path_tolerance: float = 0.005,
-               scene_wrapper: Callable | None = None) -> TaskSetup:
+               scene_wrapper: Callable | None = None,
+               scene_backend: str = SCENE_PRIMITIVES) -> TaskSetup:
     """Build the problem the planner node plans for the assembly task in ``space_name``.
 
     The problem comes from :meth:`PlanningPipeline.problem` (the node's, the
@@ -142,6 +144,8 @@ def load_setup(space_name: str, *, resolution: float = 0.1, path_tolerance: floa
         Demonstration simplification tolerance of the field [rad].
     scene_wrapper : callable, optional
         Applied to the field's scene (timing proxy); queries go through it.
+    scene_backend : {'primitives', 'exact'}
+        ``planning.scene_backend``: the planners' scene queries.
 
     Raises
     ------
@@ -151,7 +155,8 @@ def load_setup(space_name: str, *, resolution: float = 0.1, path_tolerance: floa
     if space_name not in _SPACES:
         raise ProfileError(f'space {space_name!r}: expected one of {list(_SPACES)}')
     try:
-        pipeline = PlanningPipeline(PlanningConfig(cost_resolution=resolution),
+        pipeline = PlanningPipeline(PlanningConfig(cost_resolution=resolution,
+                                                   scene_backend=scene_backend),
                                     field_params=replace(TASK_FIELD,
                                                          path_tolerance=path_tolerance))
     except PlanningSetupError as err:
@@ -205,7 +210,8 @@ _PLANNER_STEPS = (('_Run', '_sample', 'sampling'), ('_Run', '_nearest', 'nearest
 
 
 def profile_run(space_name: str, *, iterations: int, step_size: float, resolution: float,
-                path_tolerance: float, seed: int = 0) -> PartTimes:
+                path_tolerance: float, seed: int = 0,
+                scene_backend: str = SCENE_PRIMITIVES) -> PartTimes:
     """Run HD-RRT* for a fixed number of iterations with every part timed.
 
     Exclusive times: ``scene`` = the scene's query/gradient (pinocchio/coal),
@@ -228,7 +234,7 @@ def profile_run(space_name: str, *, iterations: int, step_size: float, resolutio
         return proxy[0]
 
     setup = load_setup(space_name, resolution=resolution, path_tolerance=path_tolerance,
-                       scene_wrapper=wrap)
+                       scene_wrapper=wrap, scene_backend=scene_backend)
     pf, cost, problem = setup.field, setup.cost, setup.problem
     pf.evaluate = timers.wrap('field', pf.evaluate)
     pf.gradient = timers.wrap('field', pf.gradient)
@@ -258,12 +264,13 @@ def profile_run(space_name: str, *, iterations: int, step_size: float, resolutio
 
 
 def ompl_iterations_per_s(space_name: str, *, seconds: float, step_size: float,
-                          resolution: float, path_tolerance: float) -> float:
+                          resolution: float, path_tolerance: float,
+                          scene_backend: str = SCENE_PRIMITIVES) -> float:
     """Iterations/s of OMPL RRT* (same validity checker, range ε) over a timed run."""
     from ..core.planners.ompl_baselines import OmplPlanner
 
-    problem = load_setup(space_name, resolution=resolution,
-                         path_tolerance=path_tolerance).problem
+    problem = load_setup(space_name, resolution=resolution, path_tolerance=path_tolerance,
+                         scene_backend=scene_backend).problem
     result = OmplPlanner('RRTstar', range_=step_size).solve(
         problem, Termination(time_limit_s=seconds), seed=1)
     return result.iterations / result.planning_time_s if result.planning_time_s else math.nan
@@ -271,11 +278,21 @@ def ompl_iterations_per_s(space_name: str, *, seconds: float, step_size: float,
 
 def first_solutions(space_name: str, *, seeds: Sequence[int], time_limit_s: float,
                     step_size: float, resolution: float, path_tolerance: float,
-                    progress: Callable[[str], None] | None = None) -> list[dict]:
-    """Seeded first-solution runs; one record per seed (status, times, iterations)."""
-    problem = load_setup(space_name, resolution=resolution,
-                         path_tolerance=path_tolerance).problem
-    planner = HdrrtStar(replace(TASK_HDRRT_STAR, step_size=step_size))
+                    progress: Callable[[str], None] | None = None,
+                    scene_backend: str = SCENE_PRIMITIVES,
+                    planner_id: str = 'HDRRTstar') -> list[dict]:
+    """Seeded first-solution runs; one record per seed (status, times, iterations).
+
+    ``planner_id`` is HD-RRT* (``HDRRTstar``) or an OMPL baseline
+    (``RRTConnect``, …, range ε), on the same problem and scene backend.
+    """
+    problem = load_setup(space_name, resolution=resolution, path_tolerance=path_tolerance,
+                         scene_backend=scene_backend).problem
+    if planner_id == 'HDRRTstar':
+        planner = HdrrtStar(replace(TASK_HDRRT_STAR, step_size=step_size))
+    else:
+        from ..core.planners.ompl_baselines import OmplPlanner
+        planner = OmplPlanner(planner_id, range_=step_size)
     out = []
     for seed in seeds:
         r = planner.solve(problem, Termination(time_limit_s=time_limit_s,
@@ -350,11 +367,18 @@ def main(argv: Sequence[str] | None = None) -> int:
                     help='budget of each first-solution run [s]; default 10 (C), 3 (B_k)')
     ap.add_argument('--ompl-seconds', type=float, default=0.0,
                     help='also time OMPL RRT* for this long (same validity checker)')
+    ap.add_argument('--scene-backend', choices=SCENE_BACKENDS, default=SCENE_PRIMITIVES,
+                    help='planning.scene_backend of every run (default primitives)')
+    ap.add_argument('--first-planner', default='HDRRTstar',
+                    help='planner of the first-solution runs: HDRRTstar or an OMPL id '
+                         '(RRTConnect, ...), same problem and backend')
     ap.add_argument('--json', default=None, help='write every figure to this JSON file')
     args = ap.parse_args(argv)
     spaces = ('C', 'B_k') if args.space == 'both' else (args.space,)
     report: dict[str, Any] = {'resolution': args.resolution,
-                              'path_tolerance': args.path_tolerance, 'spaces': {}}
+                              'path_tolerance': args.path_tolerance,
+                              'scene_backend': args.scene_backend,
+                              'first_planner': args.first_planner, 'spaces': {}}
     try:
         for space in spaces:
             eps = (args.step_size if args.step_size is not None
@@ -362,7 +386,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             budget = args.time_limit if args.time_limit is not None else (
                 10.0 if space == 'C' else 3.0)
             common = dict(step_size=eps, resolution=args.resolution,
-                          path_tolerance=args.path_tolerance)
+                          path_tolerance=args.path_tolerance,
+                          scene_backend=args.scene_backend)
             entry: dict[str, Any] = {'step_size': eps, 'time_limit_s': budget}
             if args.profile_iterations > 0:
                 parts = profile_run(space, iterations=args.profile_iterations, **common)
@@ -380,10 +405,11 @@ def main(argv: Sequence[str] | None = None) -> int:
                     print(f'  OMPL RRT* (same validity checker): {ompl:.0f} it/s; '
                           f'HD-RRT*/OMPL = {parts.iterations_per_s / ompl:.2f}', flush=True)
             if args.seeds > 0:
-                print(f'{space}: first solutions, {args.seeds} seeds, ε = {eps}, budget '
-                      f'{budget} s', flush=True)
+                print(f'{space}: first solutions of {args.first_planner}, {args.seeds} seeds, '
+                      f'ε = {eps}, budget {budget} s, scene {args.scene_backend}', flush=True)
                 recs = first_solutions(space, seeds=range(args.seeds), time_limit_s=budget,
-                                       progress=print, **common)
+                                       progress=print, planner_id=args.first_planner,
+                                       **common)
                 s = _summary(recs)
                 entry['runs'], entry['summary'] = recs, s
                 print(f'  success {100 * s["success"]:.0f} %, median {s["median_s"]:.2f} s '
