@@ -73,6 +73,12 @@ planner:
     hdrrt_star:
       step_size: 1.0
       goal_bias: 0.05
+      # Before the first solution (additions to [1], off at these values): a q_goal sample
+      # whose step from the nearest node fails is tried from the next nearest nodes, this many
+      # in all; half the goal-biased samples drawn in a ball of this radius (units of epsilon)
+      # around q_goal. See docs/bench/scene_backend.md (first-solution tail).
+      goal_neighbours: 1
+      goal_sample_radius: 0.0
       solution_bias: 0.1
       csteer_probability: 0.1
       solution_sample_radius: 2.0

@@ -284,7 +284,8 @@ def first_solutions(space_name: str, *, seeds: Sequence[int], time_limit_s: floa
     """Seeded first-solution runs; one record per seed (status, times, iterations).
 
     ``planner_id`` is HD-RRT* (``HDRRTstar``) or an OMPL baseline
-    (``RRTConnect``, …, range ε), on the same problem and scene backend.
+    (``RRTConnect``, …, range ε; seed + 1, as OMPL's seeds start at 1), on the
+    same problem and scene backend.
     """
     problem = load_setup(space_name, resolution=resolution, path_tolerance=path_tolerance,
                          scene_backend=scene_backend).problem
@@ -295,8 +296,10 @@ def first_solutions(space_name: str, *, seeds: Sequence[int], time_limit_s: floa
         planner = OmplPlanner(planner_id, range_=step_size)
     out = []
     for seed in seeds:
+        # OMPL seeds start at 1
+        seed = int(seed) + (planner_id != 'HDRRTstar')
         r = planner.solve(problem, Termination(time_limit_s=time_limit_s,
-                                               stop_at_first_solution=True), seed=int(seed))
+                                               stop_at_first_solution=True), seed=seed)
         rec = {'space': space_name, 'seed': int(seed), 'solved': r.status.solved,
                'time_to_first_solution_s': (float(r.time_to_first_solution_s)
                                             if r.status.solved else math.nan),

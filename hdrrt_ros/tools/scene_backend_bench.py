@@ -70,7 +70,7 @@ def _region_samples(pipeline: PlanningPipeline, n: int, rng: np.random.Generator
 def lower_bound_check(prim: PrimitiveScene, q: np.ndarray, chunk: int = 4096) -> dict:
     """Compare every group distance with the exact scene on configurations q (m, 12)."""
     exact = prim.exact
-    excess, err_free = -np.inf, 0.0
+    excess, err_free, contact_low = -np.inf, 0.0, 0.0
     n_free = n_valid_diff = n_unsure = 0
     for s in range(0, len(q), chunk):
         qc = q[s:s + chunk]
@@ -82,7 +82,7 @@ def lower_bound_check(prim: PrimitiveScene, q: np.ndarray, chunk: int = 4096) ->
             err_free = max(err_free, float(np.abs(est - d)[free].max()))
         # a group in contact must have a lower bound of 0
         if (~free).any():
-            excess = max(excess, float(low[~free].max()))
+            contact_low = max(contact_low, float(low[~free].max()))
         valid_exact = d.min(axis=1) > 0.0
         valid_low = low.min(axis=1) > 0.0
         unsure = ~valid_low & (est.min(axis=1) > 0.0)
@@ -91,6 +91,7 @@ def lower_bound_check(prim: PrimitiveScene, q: np.ndarray, chunk: int = 4096) ->
         n_free += int(valid_exact.sum())
     return {'configurations': int(len(q)), 'free': n_free,
             'max_lower_bound_excess_m': excess, 'max_estimate_error_m': err_free,
+            'max_lower_bound_in_contact_m': contact_low,
             'validity_differences': n_valid_diff, 'exact_fallbacks': n_unsure}
 
 
@@ -184,7 +185,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     lb = lower_bound_check(prim, _region_samples(pipeline, args.configurations, rng))
     out['lower_bounds'] = lb
     print(f'\nlower bounds, {lb["configurations"]} configurations ({lb["free"]} free): '
-          f'max(low - exact) = {lb["max_lower_bound_excess_m"]:.3g} m, '
+          f'max(low - exact) = {lb["max_lower_bound_excess_m"]:.3g} m on free groups, '
+          f'max low = {lb["max_lower_bound_in_contact_m"]:.3g} m on groups in contact, '
           f'max |est - exact| on free groups = {lb["max_estimate_error_m"]:.3g} m, '
           f'validity differences {lb["validity_differences"]}, '
           f'exact fallbacks {lb["exact_fallbacks"]}')
@@ -209,7 +211,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.json:
         with open(args.json, 'w', encoding='utf-8') as fh:
             json.dump(out, fh, indent=2)
-    ok = (lb['max_lower_bound_excess_m'] <= EXACT_TOLERANCE and lb['validity_differences'] == 0
+    ok = (lb['max_lower_bound_excess_m'] <= EXACT_TOLERANCE
+          and lb['max_lower_bound_in_contact_m'] == 0.0 and lb['validity_differences'] == 0
           and out.get('motions', {}).get('certified_then_colliding', 0) == 0)
     return 0 if ok else 1
 

@@ -149,11 +149,29 @@ def test_invalid_problems_name_the_defect(conceptual):
         assert info.value.defect is defect
 
 
+@pytest.mark.parametrize('seed', [0, 1])
+def test_goal_options_reach_the_goal_reproducibly(conceptual, seed):
+    problem = conceptual.problem()
+    params = dataclasses.replace(conceptual.planner_params, goal_neighbours=8,
+                                 goal_sample_radius=1.0)
+    runs = [HdrrtStar(params).solve(problem, Termination(stop_at_first_solution=True,
+                                                         max_iterations=2500), seed=seed)
+            for _ in range(2)]
+    assert all(r.status is PlannerStatus.EXACT_SOLUTION for r in runs)
+    np.testing.assert_array_equal(runs[0].path, runs[1].path)
+    np.testing.assert_array_equal(runs[0].path[-1], conceptual.q_goal)
+    assert densely_valid(runs[0].path, problem.cost)
+
+
 def test_parameters_are_validated():
     with pytest.raises(InvalidParameterError, match='goal_bias'):
         HdrrtStarParams(goal_bias=1.5)
     with pytest.raises(InvalidParameterError, match='max_rejections'):
         HdrrtStarParams(max_rejections=2.5)
+    with pytest.raises(InvalidParameterError, match='goal_neighbours'):
+        HdrrtStarParams(goal_neighbours=0)
+    with pytest.raises(InvalidParameterError, match='goal_sample_radius'):
+        HdrrtStarParams(goal_sample_radius=-1.0)
     with pytest.raises(InvalidParameterError, match='unknown parameter'):
         HdrrtStarParams.from_mapping({'gamma': 0.1})
     p = dataclasses.replace(HdrrtStarParams(), step_size=0.3)

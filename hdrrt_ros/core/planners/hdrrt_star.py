@@ -17,6 +17,13 @@ own extension procedure:
 * parent choice and rewiring over the k = ⌈k_RRT ln n⌉ nearest nodes with
   k_RRT = rewire_factor · e · (1 + 1/d) [2].
 
+Two options, off by default (the paper's behaviour), act on the first solution's tail:
+a goal sample extends the tree's nearest node along the same straight line every time,
+so where that step collides, goal bias makes no progress. ``goal_neighbours`` > 1 tries
+the next nearest nodes when it fails; ``goal_sample_radius`` > 0 draws half the
+goal-biased samples in a ball around q_goal, so that nodes approach it from many
+directions.
+
 Planning happens in the coordinates of a :class:`PlanningSpace`: the whole C
 or the synergy subspace B_k. Cost and validity are always evaluated in C.
 
@@ -58,6 +65,14 @@ class HdrrtStarParams(ParamsBase):
 
     step_size: float = param(0.2, 1e-4, 100.0, 'ε: maximum extension [rad], task dependent')
     goal_bias: float = param(0.05, 0.0, 1.0, 'α: probability of sampling q_goal')
+    goal_neighbours: int = param(
+        1, 1, 10_000, 'before the first solution, a q_goal sample whose step from the nearest '
+        'node fails is tried from the next nearest nodes, this many in all (1: only the '
+        'nearest, as in [1])')
+    goal_sample_radius: float = param(
+        0.0, 0.0, 100.0, 'before the first solution, half the goal-biased samples are drawn '
+        'uniformly in a ball of this radius (units of ε) around q_goal (0: q_goal itself, '
+        'as in [1])')
     solution_bias: float = param(0.1, 0.0, 1.0,
                                  'β: probability of sampling around the best path')
     csteer_probability: float = param(0.1, 0.0, 1.0, 'γ: probability of a CSTEER step, Alg. 1')
@@ -316,6 +331,12 @@ class _Run:
         rng = self.rng
         if self.goal_node < 0:
             if rng.random() < self.p.goal_bias:
+                radius = self.p.goal_sample_radius * self.eps
+                if radius > 0.0 and rng.random() < 0.5:
+                    # the ball around q_goal: nodes near it from many directions
+                    direction = _unit(rng.standard_normal(self.dim))
+                    x = self.x_goal + radius * rng.random() ** (1.0 / self.dim) * direction
+                    return np.minimum(np.maximum(x, self.space.lower), self.space.upper)
                 return self.x_goal.copy()
             return self._uniform()
         if rng.random() < self.p.solution_bias and len(self.best_branch) > 1:
@@ -388,14 +409,32 @@ class _Run:
         only those with c(x_new) + ĉ_j < c(x_j) are evaluated, reusing the
         motions of the parent choice (c is symmetric). The result equals
         evaluating every neighbour.
+
+        With ``goal_neighbours`` > 1, a q_goal sample before the first
+        solution whose step from the nearest node is invalid is tried from
+        the next nearest nodes in turn: the nearest node's straight step
+        toward q_goal is the same on every goal sample, so where it is
+        blocked goal bias alone makes no progress.
         """
-        tree = self.tree
         near = self._nearest(x_rand)
+        if self._extend_from(near, x_rand) or self.p.goal_neighbours <= 1 \
+                or self.goal_node >= 0 or float(np.sum((x_rand - self.x_goal) ** 2)) > 1e-24:
+            return
+        d2 = self.tree.sq_distances(x_rand)
+        k = min(self.p.goal_neighbours, d2.size)
+        order = np.argsort(d2, kind='stable')[:k]
+        for other in order[order != near]:
+            if self._extend_from(int(other), x_rand):
+                return
+
+    def _extend_from(self, near: int, x_rand: np.ndarray) -> bool:
+        """Extend the tree from node ``near`` toward x_rand; False if x_near → x_new is invalid."""
+        tree = self.tree
         x_near = tree.x[near]
         x_new = self._csteer(x_near, x_rand)
         step = x_new - x_near
         if float(step @ step) < 1e-24:
-            return
+            return True              # nothing to add, nothing failed
         self.attempted += 1
         lift = self.space.lift
         q_new = lift(x_new)
@@ -403,15 +442,15 @@ class _Run:
         if self._reuse:
             new_state, ok = self.cost.evaluate_states(q_new[None])
             if not ok[0]:
-                return               # the motion cannot be valid: skip its other points
+                return False         # the motion cannot be valid: skip its other points
             first = self.cost.motions(lift(x_near)[None], q_new[None],
                                       known_from=tree.states([near]), known_to=new_state)
         else:
             if self._endpoint_first and not self.cost.states_valid(q_new[None])[0]:
-                return
+                return False
             first = self.cost.motions(lift(x_near)[None], q_new[None])
         if not first.valid[0]:
-            return
+            return False
         self.valid_ext += 1
         v_new = float(first.end_values[0, 1])
         nbrs, d_nbrs = self._neighbours(x_new, near)
@@ -424,7 +463,7 @@ class _Run:
             # the goal is in the tree already: improve its parent if possible
             if new_cost < tree.cost[self.goal_node] - 1e-12 and parent != self.goal_node:
                 tree.reparent(self.goal_node, parent, new_cost)
-            return
+            return True
         i = tree.add(x_new, parent, new_cost, v_new, new_state)
         if is_goal:
             self.goal_node = i
@@ -432,6 +471,7 @@ class _Run:
             tree.reparent(near, i, new_cost + float(first.cost[0]))
         if nbrs.size:
             self._rewire(i, nbrs, q_new, choice, new_state)
+        return True
 
     def _motions_to_new(self, nodes: np.ndarray, q_new: np.ndarray,
                         new_state: FieldEvaluation | None):
