@@ -5,7 +5,9 @@
 #   make test    venv + colcon build, then colcon test (pytest + ament linters)
 #
 # Needs python3 (with venv, pip and its C headers), git, make, and cmake with a
-# C/C++ compiler for the interface package interfaces/hdrrt_interfaces.
+# C/C++ compiler for the interface package interfaces/hdrrt_interfaces; the same C
+# compiler builds the primitive scene backend's kernel (hdrrt_ros/robot/_primitives.c,
+# setup.py ext_modules, in place next to its source).
 # Everything else comes from PyPI into .venv, which this Makefile treats as a
 # ROS 2 prefix (AMENT_PREFIX_PATH=.venv). colcon builds both packages
 # (hdrrt_interfaces first: hdrrt_ros depends on it); it stops crawling at the
@@ -150,6 +152,7 @@ test: $(BUILD_STAMP) $(RAY_STAMP)
 
 clean:
 	rm -rf build install log hdrrt_ros.egg-info
+	rm -f hdrrt_ros/robot/_primitives*.so
 
 distclean: clean
 	rm -rf $(VENV)
