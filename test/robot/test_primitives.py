@@ -35,7 +35,7 @@ def prim(task):
 
 
 def _samples(task, n, seed):
-    """Configurations around the start→goal segment (half free) and in the ±π box."""
+    """Draw configurations around the start→goal segment (half free) and in the ±π box."""
     rng = np.random.default_rng(seed)
     near = task.q_start + rng.uniform(0, 1, (n // 2, 1)) * (task.q_goal - task.q_start) \
         + rng.normal(0.0, 0.5, (n // 2, 12))
