@@ -60,6 +60,7 @@ setup(
             'recorder = hdrrt_ros.nodes.recorder_node:main',
             'recorder_load = hdrrt_ros.tools.recorder_load:main',
             'urdf_gen = hdrrt_ros.tools.urdf_gen:main',
+            'primitives_gen = hdrrt_ros.tools.primitives_gen:main',
             'hdrrt_replay = hdrrt_ros.nodes.replay_node:main',
             'evaluator = hdrrt_ros.nodes.evaluator_node:main',
             'planner = hdrrt_ros.nodes.planner_node:main',
