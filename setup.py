@@ -3,7 +3,7 @@
 import os
 from glob import glob
 
-from setuptools import find_packages, setup
+from setuptools import Extension, find_packages, setup
 
 package_name = 'hdrrt_ros'
 
@@ -26,6 +26,11 @@ setup(
     name=package_name,
     version='0.1.0',
     packages=find_packages(exclude=['test', 'test.*']),
+    # The primitive scene backend's kernel (hdrrt_ros.robot.primitives): plain C against
+    # the Python headers, no other dependency; `setup.py develop` (colcon's symlink
+    # install) builds it in place next to its source.
+    ext_modules=[Extension('hdrrt_ros.robot._primitives', ['hdrrt_ros/robot/_primitives.c'],
+                           extra_compile_args=['-O3', '-std=c11'])],
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
@@ -67,6 +72,8 @@ setup(
             'hdrrt_mocap_report = hdrrt_ros.tools.mocap_report:main',
             'hdrrt_urdf_gen = hdrrt_ros.tools.urdf_gen:main',
             'hdrrt_recorder_load = hdrrt_ros.tools.recorder_load:main',
+            'hdrrt_primitives_gen = hdrrt_ros.tools.primitives_gen:main',
+            'hdrrt_scene_bench = hdrrt_ros.tools.scene_backend_bench:main',
             # older names, kept as aliases (docs, scripts and the Makefile use them)
             'hdrrt-bench = hdrrt_ros.tools.bench.cli:main',
             'conceptual = hdrrt_ros.tools.conceptual:main',

@@ -18,6 +18,11 @@ planner:
       # Robot URDF and description YAML; "" = the ones the scene file names.
       urdf_file: ""
       robot_description_file: ""
+      # Scene queries of the planners, HD-RRT* and the OMPL baselines alike: "primitives" =
+      # the compiled kernel of the same collision model (same verdicts, distances within
+      # 1e-7 m, pinocchio + coal where its bounds cannot decide), "exact" = pinocchio + coal.
+      # Returned paths are densely re-checked with pinocchio + coal either way.
+      scene_backend: "primitives"
       # MoveIt joint_limits.yaml (acceleration limits); "" = config/joint_limits.yaml.
       joint_limits_file: ""
       # Demonstration bags (or folders of bags) feeding the potential field of Eq. (2) and
@@ -83,6 +88,12 @@ planner:
     hdrrt_star:
       step_size: 1.0
       goal_bias: 0.05
+      # Before the first solution (additions to [1], off at these values): a q_goal sample
+      # whose step from the nearest node fails is tried from the next nearest nodes, this many
+      # in all; half the goal-biased samples drawn in a ball of this radius (units of epsilon)
+      # around q_goal. See docs/bench/scene_backend.md (first-solution tail).
+      goal_neighbours: 1
+      goal_sample_radius: 0.0
       solution_bias: 0.1
       csteer_probability: 0.1
       solution_sample_radius: 2.0

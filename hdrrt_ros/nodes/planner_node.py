@@ -99,8 +99,8 @@ __all__ = ['PlannerNode', 'SPARE_THREADS', 'executor_threads', 'request_from_msg
            'request_qos', 'fill_response', 'main']
 
 #: Parameters read once at start (files): changing them needs a restart.
-_READ_ONLY = ('scene_file', 'urdf_file', 'robot_description_file', 'joint_limits_file',
-              'cells_file', 'max_queued_requests', 'trajectory_history',
+_READ_ONLY = ('scene_file', 'urdf_file', 'robot_description_file', 'scene_backend',
+              'joint_limits_file', 'cells_file', 'max_queued_requests', 'trajectory_history',
               'request_queue_depth')
 #: Executor threads beyond those a full plan queue blocks (parameters, reload, refusals).
 SPARE_THREADS = 4

@@ -23,7 +23,7 @@ from ..core.planners.hdrrt_star import HdrrtStarParams
 
 __all__ = ['HDRRT_SEED_RANGE', 'MAX_TRAJECTORY_DURATION_S', 'OMPL_SEED_RANGE',
            'PLANNER_HDRRT_STAR', 'PLANNER_IDS', 'SEED_RANGE', 'SPACE_FULL', 'SPACE_SYNERGY',
-           'SPACES', 'TASK_FIELD', 'TASK_HDRRT_STAR', 'PlanningConfig', 'PlanningSetupError']
+           'SPACES', 'SCENE_EXACT', 'SCENE_PRIMITIVES', 'SCENE_BACKENDS', 'TASK_FIELD', 'TASK_HDRRT_STAR', 'PlanningConfig', 'PlanningSetupError']
 
 #: Planner id of HD-RRT* (srv/PlanPath ``PLANNER_HDRRT_STAR``): planner ids follow OMPL's
 #: and MoveIt's class-name style ('RRTstar', 'BITstar'), so HD-RRT* is 'HDRRTstar'.
@@ -35,6 +35,11 @@ PLANNER_IDS = (PLANNER_HDRRT_STAR, 'RRT', 'RRTConnect', 'RRTstar', 'InformedRRTs
 SPACE_FULL = 'full'
 SPACE_SYNERGY = 'synergy'
 SPACES = (SPACE_FULL, SPACE_SYNERGY)
+#: Scene backends of the planners: pinocchio + coal, or the primitive kernel
+#: (:mod:`hdrrt_ros.robot.primitives`, same model and verdicts, distances within 1e-7 m).
+SCENE_EXACT = 'exact'
+SCENE_PRIMITIVES = 'primitives'
+SCENE_BACKENDS = (SCENE_PRIMITIVES, SCENE_EXACT)
 
 #: HD-RRT* parameters for the dual-arm assembly task: the paper's α, β, γ, with the
 #: task-dependent ε = 1.0 rad (Sec. IV-B of [1]; why this value: docs/design.md).
@@ -72,6 +77,11 @@ class PlanningConfig(ParamsBase):
                            'robot URDF; "" = the one named by the scene file')
     robot_description_file: str = param(
         '', None, None, 'robot description YAML (collision shapes); "" = the scene\'s')
+    scene_backend: str = param(
+        SCENE_PRIMITIVES, None, None,
+        'scene queries of the planners (HD-RRT* and OMPL alike): "primitives" = the '
+        'compiled kernel of the collision model, "exact" = pinocchio + coal; returned paths '
+        'are re-checked with pinocchio + coal either way', choices=SCENE_BACKENDS)
     joint_limits_file: str = param('', None, None,
                                    'MoveIt joint_limits.yaml; "" = config/joint_limits.yaml')
     demonstrations: tuple = param(('bags/demonstrations',), None, None,

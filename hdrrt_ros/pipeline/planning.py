@@ -59,9 +59,10 @@ from ..io.demonstrations import load_trials
 from ..io.resources import find_share_file, share_file_candidates
 from ..robot.limits import load_joint_limits, load_robot_joint_limits
 from ..robot.model import DualArmRobot
+from ..robot.primitives import PrimitiveScene
 from ..robot.scene import AssemblyTask, load_assembly_task
 from .config import (MAX_TRAJECTORY_DURATION_S, PLANNER_HDRRT_STAR, PLANNER_IDS,
-                     PlanningConfig, PlanningSetupError,
+                     PlanningConfig, PlanningSetupError, SCENE_PRIMITIVES,
                      SEED_RANGE, SPACE_FULL, SPACE_SYNERGY, SPACES, TASK_FIELD,
                      TASK_HDRRT_STAR)
 from .error_codes import CodedError, ErrorCode
@@ -194,6 +195,9 @@ class PlanningPipeline:
             self.task: AssemblyTask = load_assembly_task(
                 _resolve(cfg.scene_file, 'scene_file'), robot=robot)
             self.robot = self.task.scene.robot
+            # what the planners query; the dense re-check of paths stays on self.scene
+            self.planning_scene = (PrimitiveScene(self.task.scene)
+                                   if cfg.scene_backend == SCENE_PRIMITIVES else self.task.scene)
             self.joint_names = tuple(self.robot.joint_names)
             self.configuration_space = self.robot.configuration_space()
             # validation's own scene: requests are checked while a plan uses self.scene
@@ -222,7 +226,7 @@ class PlanningPipeline:
     # -- state ------------------------------------------------------------------------
     @property
     def scene(self):
-        """Return the task's :class:`DualArmScene`."""
+        """Return the task's :class:`DualArmScene` (exact: start/goal checks, path re-check)."""
         return self.task.scene
 
     def reload_demonstrations(self) -> DemonstrationSummary:
@@ -345,7 +349,8 @@ class PlanningPipeline:
             if cached is not None:
                 self._fields.move_to_end(key)
                 return cached
-            pf = PotentialField(self.demonstrations, q_goal, self.scene, self.field_params)
+            pf = PotentialField(self.demonstrations, q_goal, self.planning_scene,
+                                self.field_params)
             self._fields[key] = pf
             while len(self._fields) > self.config.field_cache_size:
                 self._fields.popitem(last=False)
