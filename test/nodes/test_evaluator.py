@@ -115,7 +115,7 @@ def test_unusable_cells_files_stop_the_node_at_start(tmp_path):
 class Client:
     """Test-side node: a transient-local trajectory publisher, the result topic, the service."""
 
-    def __init__(self, context) -> None:
+    def __init__(self, context, response_depth: int = 10) -> None:
         import rclpy
         from rclpy.executors import SingleThreadedExecutor
         from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -126,7 +126,10 @@ class Client:
         self.received: list = []
         self.sub = self.node.create_subscription(HumanLikeness, '/evaluator/human_likeness',
                                                  self.received.append, latched)
-        self.evaluate = self.node.create_client(EvaluatePath, '/evaluator/evaluate')
+        # a client sending a burst keeps every response (rclpy's default depth is 10)
+        self.evaluate = self.node.create_client(
+            EvaluatePath, '/evaluator/evaluate',
+            qos_profile=QoSProfile(depth=response_depth, reliability=ReliabilityPolicy.RELIABLE))
         self.executor = SingleThreadedExecutor(context=context)
         self.executor.add_node(self.node)
 
@@ -276,7 +279,7 @@ def test_every_request_of_a_burst_is_answered(ros_context, tmp_path, demonstrati
     bad = JointTrajectory(joint_names=[f'j{i}' for i in range(1000)])
     log = tmp_path / 'evaluator.log'
     proc = _start(log)
-    clients = [Client(ros_context) for _ in range(4)]
+    clients = [Client(ros_context, response_depth=1000) for _ in range(4)]
     try:
         for c in clients:
             c.spin_until(c.evaluate.service_is_ready, STARTUP_TIMEOUT_S, 'the evaluator',

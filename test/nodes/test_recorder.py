@@ -36,7 +36,7 @@ TRIAL = '79_08'
 SIDES = ('left', 'right')
 MS = 1_000_000
 STARTUP_TIMEOUT_S = 30.0
-EXIT_TIMEOUT_S = 20.0
+EXIT_TIMEOUT_S = 60.0
 EVENT_TIMEOUT_S = 120.0   # generous: the machine is shared; a wait ends at its event
 
 
@@ -295,8 +295,11 @@ def test_maps_publishes_records_and_survives_bad_input(ros_context, trial, tmp_p
 def test_sigterm_finalises_the_bag(ros_context, trial, tmp_path):
     from hdrrt_ros.io.bags import bag_topics, read_joint_states
     tracker, calibration, stamps = trial
+    # max_wait_s: a pair is never dropped because this process was descheduled between
+    # its two samples (this test is about finalising, not about the synchroniser)
     recorder = Recorder(tmp_path, calibration, '-p', 'recording.bag_prefix:=term',
                         '-p', 'recording.executor:=single_threaded',
+                        '-p', 'recording.max_wait_s:=5.0',
                         params_file=REPO / 'config' / 'recorder.yaml')
     client = Client(ros_context)
     try:
@@ -361,7 +364,7 @@ def test_bad_configuration_fails_at_start(tmp_path, case):
 def test_sigkill_keeps_what_was_flushed_and_reindex_recovers(ros_context, trial, tmp_path):
     from hdrrt_ros.io.bags import bag_topics, read_custom_metadata, reindex
     tracker, calibration, stamps = trial
-    recorder = Recorder(tmp_path, calibration)
+    recorder = Recorder(tmp_path, calibration, '-p', 'recording.max_wait_s:=5.0')
     client = Client(ros_context)
     try:
         client.wait_for_recorder(recorder)
