@@ -1,9 +1,10 @@
-"""The three commands of docs/recording.md, run as written, each in its own process.
+"""The three commands of the README (and docs/recording.md), run as written, each in its own process.
 
 Recorder (subject 62's shipped calibration, the defaults of config/recorder.yaml),
 ``hdrrt_replay bags/raw/62_01`` with its defaults, then the stop (SIGINT), and
-``hdrrt_bag info`` of the bag. The commands are read from the document, so the
-document and this test cannot drift apart. ``HOME`` is a temporary directory: the
+``hdrrt_bag info`` of the bag. The commands are read from the README's marked block
+(docs/recording.md must hold the same block), so the documents and this test cannot
+drift apart. ``HOME`` is a temporary directory: the
 default ``recording.output_dir`` (``~/hdrrt_ros/demonstrations``) lands there.
 
 Bars: the recorder maps and publishes every pose pair of the raw bag (100 %), the
@@ -26,7 +27,7 @@ import yaml
 from hdrrt_ros.io.bags import bag_topics, read_custom_metadata, read_joint_states, read_poses
 
 REPO = Path(__file__).resolve().parents[2]
-DOC = REPO / 'docs' / 'recording.md'
+DOCS = (REPO / 'README.md', REPO / 'docs' / 'recording.md')
 SCRIPTS = REPO / 'install' / 'hdrrt_ros' / 'lib' / 'hdrrt_ros'
 RAW = REPO / 'bags' / 'raw' / '62_01'
 MAPPED = REPO / 'bags' / 'mapped' / '62_01'
@@ -37,11 +38,17 @@ pytestmark = pytest.mark.skipif(not (SCRIPTS / 'recorder').is_file(),
                                 reason=f'console scripts not built in {SCRIPTS} (make build)')
 
 
-def _commands() -> list[str]:
-    """Return the command lines of the document's marked block."""
-    text = DOC.read_text()
-    block = text.split('<!-- recording-commands', 1)[1].split('```', 2)[1]
+def _block(doc: Path) -> list[str]:
+    """Return the command lines of a document's marked block."""
+    block = doc.read_text().split('<!-- recording-commands', 1)[1].split('```', 2)[1]
     return [line.strip() for line in block.strip().splitlines()]
+
+
+def _commands() -> list[str]:
+    """Return the README's recording commands (docs/recording.md holds the same)."""
+    readme, doc = (_block(d) for d in DOCS)
+    assert readme == doc, f'README.md and docs/recording.md differ: {readme} != {doc}'
+    return readme
 
 
 def _env(home: Path) -> dict[str, str]:
