@@ -1,4 +1,4 @@
-"""The three commands of the README (and docs/recording.md), run as written, each in its own process.
+"""The recording commands of the README (= docs/recording.md), run as written, one process each.
 
 Recorder (subject 62's shipped calibration, the defaults of config/recorder.yaml),
 ``hdrrt_replay bags/raw/62_01`` with its defaults, then the stop (SIGINT), and
