@@ -50,9 +50,10 @@ from ..core.errors import HdrrtError
 from ..core.field import PotentialField
 from ..core.planners.base import PlanningProblem, Termination
 from ..core.planners.hdrrt_star import HdrrtStar
-from ..pipeline.planning import (SCENE_BACKENDS, SCENE_PRIMITIVES, SPACE_FULL, SPACE_SYNERGY,
-                                 TASK_FIELD, TASK_HDRRT_STAR,
-                                 PlanningConfig, PlanningPipeline, PlanningSetupError)
+from ..pipeline.config import (PlanningConfig, PlanningSetupError, SCENE_BACKENDS,
+                               SCENE_PRIMITIVES, SPACE_FULL, SPACE_SYNERGY, TASK_FIELD,
+                               TASK_HDRRT_STAR)
+from ..pipeline.planning import PlanningPipeline
 
 __all__ = ['ProfileError', 'TaskSetup', 'PartTimes', 'load_setup', 'profile_run',
            'first_solutions', 'main']
