@@ -83,6 +83,10 @@ planner:
       # join later: a restarted evaluator scores up to this many plans made while it was down
       # (evaluation.queue_depth bounds what it takes). Read at start.
       trajectory_history: 100
+      # How long ~/plan_path keeps a finished goal's result for get_result [s] (rclpy keeps it
+      # 900 s by default: with trajectories in them, that memory grows with the request rate).
+      # Read at start.
+      action_result_timeout_s: 60
     # HD-RRT* (Sec. IV-B of [1]): epsilon (task dependent: 1.0 rad measured best on the
     # assembly task), alpha, beta, gamma (the paper's), ...
     hdrrt_star:

@@ -101,7 +101,7 @@ __all__ = ['PlannerNode', 'SPARE_THREADS', 'executor_threads', 'request_from_msg
 #: Parameters read once at start (files): changing them needs a restart.
 _READ_ONLY = ('scene_file', 'urdf_file', 'robot_description_file', 'scene_backend',
               'joint_limits_file', 'cells_file', 'max_queued_requests', 'trajectory_history',
-              'request_queue_depth')
+              'request_queue_depth', 'action_result_timeout_s')
 #: Executor threads beyond those a full plan queue blocks (parameters, reload, refusals).
 SPARE_THREADS = 4
 _NO_JOINT_STATES = ('the request\'s start is empty and no /joint_states message has been '
@@ -258,6 +258,7 @@ class PlannerNode(Node):
                                     goal_service_qos_profile=requests,
                                     result_service_qos_profile=requests,
                                     cancel_service_qos_profile=requests,
+                                    result_timeout=self.pipeline.config.action_result_timeout_s,
                                     callback_group=self._reentrant)
         p = self.pipeline
         self.get_logger().info(

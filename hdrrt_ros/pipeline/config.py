@@ -135,6 +135,9 @@ class PlanningConfig(ParamsBase):
                                        'most points of a planned trajectory: a long one '
                                        '(small scaling factors) is sampled with a period '
                                        'above trajectory_sample_period to stay within it')
+    action_result_timeout_s: int = param(60, 1, 3600,
+                                         'how long the action keeps a finished goal\'s result '
+                                         'for ~/plan_path get_result calls [s]')
     request_queue_depth: int = param(1000, 10, 100_000,
                                      'requests the middleware keeps for the plan service '
                                      'and the action before the node takes them (their '
