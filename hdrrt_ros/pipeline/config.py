@@ -23,7 +23,8 @@ from ..core.planners.hdrrt_star import HdrrtStarParams
 
 __all__ = ['HDRRT_SEED_RANGE', 'MAX_TRAJECTORY_DURATION_S', 'OMPL_SEED_RANGE',
            'PLANNER_HDRRT_STAR', 'PLANNER_IDS', 'SEED_RANGE', 'SPACE_FULL', 'SPACE_SYNERGY',
-           'SPACES', 'SCENE_EXACT', 'SCENE_PRIMITIVES', 'SCENE_BACKENDS', 'TASK_FIELD', 'TASK_HDRRT_STAR', 'PlanningConfig', 'PlanningSetupError']
+           'SPACES', 'SCENE_EXACT', 'SCENE_PRIMITIVES', 'SCENE_BACKENDS', 'TASK_FIELD',
+           'TASK_HDRRT_STAR', 'PlanningConfig', 'PlanningSetupError']
 
 #: Planner id of HD-RRT* (srv/PlanPath ``PLANNER_HDRRT_STAR``): planner ids follow OMPL's
 #: and MoveIt's class-name style ('RRTstar', 'BITstar'), so HD-RRT* is 'HDRRTstar'.
