@@ -23,7 +23,8 @@ from ..core.planners.hdrrt_star import HdrrtStarParams
 
 __all__ = ['HDRRT_SEED_RANGE', 'MAX_TRAJECTORY_DURATION_S', 'OMPL_SEED_RANGE',
            'PLANNER_HDRRT_STAR', 'PLANNER_IDS', 'SEED_RANGE', 'SPACE_FULL', 'SPACE_SYNERGY',
-           'SPACES', 'SCENE_EXACT', 'SCENE_PRIMITIVES', 'SCENE_BACKENDS', 'TASK_FIELD', 'TASK_HDRRT_STAR', 'PlanningConfig', 'PlanningSetupError']
+           'SPACES', 'SCENE_EXACT', 'SCENE_PRIMITIVES', 'SCENE_BACKENDS', 'TASK_FIELD',
+           'TASK_HDRRT_STAR', 'PlanningConfig', 'PlanningSetupError']
 
 #: Planner id of HD-RRT* (srv/PlanPath ``PLANNER_HDRRT_STAR``): planner ids follow OMPL's
 #: and MoveIt's class-name style ('RRTstar', 'BITstar'), so HD-RRT* is 'HDRRTstar'.
@@ -135,6 +136,9 @@ class PlanningConfig(ParamsBase):
                                        'most points of a planned trajectory: a long one '
                                        '(small scaling factors) is sampled with a period '
                                        'above trajectory_sample_period to stay within it')
+    action_result_timeout_s: int = param(60, 1, 3600,
+                                         'how long the action keeps a finished goal\'s result '
+                                         'for ~/plan_path get_result calls [s]')
     request_queue_depth: int = param(1000, 10, 100_000,
                                      'requests the middleware keeps for the plan service '
                                      'and the action before the node takes them (their '
