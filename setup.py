@@ -64,6 +64,7 @@ setup(
             'hdrrt_profile = hdrrt_ros.tools.profile_planner:main',
             'hdrrt_soak = hdrrt_ros.tools.soak:main',
             'hdrrt_calibrate = hdrrt_ros.tools.calibrate:main',
+            'hdrrt_view = hdrrt_ros.tools.view:main',
         ],
     },
 )
