@@ -9,7 +9,9 @@ evaluator score each planned trajectory (its ``~/human_likeness`` topic, fed
 by the planner's ``~/planned_trajectory``, and its ``~/evaluate`` service),
 prints a table, writes pictures (stick-figure snapshots of the paths like
 Fig. 6 of [1], joint trajectories), the received trajectories
-(``trajectories.npz``) and shuts everything down.
+(``trajectories.npz``), a 3D viewer of both paths that opens in a browser
+without a server (``viewer.html``, see ``hdrrt_view``) and shuts everything
+down.
 
 Usage::
 
@@ -139,6 +141,8 @@ def run(args: argparse.Namespace) -> int:
     from ..io.resources import find_share_file
     from ..nodes.messages import path_from_trajectory
     from .dual_arm_figures import dual_arm_snapshots, joint_trajectory_figure
+    from ..core.errors import HdrrtError
+    from ..viewer.session import write_viewer_html
 
     os.environ.setdefault('ROS_DOMAIN_ID', str(1 + os.getpid() % 100))
     out = Path(args.out)
@@ -270,6 +274,14 @@ def run(args: argparse.Namespace) -> int:
             traj = joint_trajectory_figure(timed, names, out / 'assembly_trajectories.png',
                                            velocity_limit=robot.velocity_limit)
             _log(f'\npictures: {fig}, {traj}')
+            try:
+                viewer = write_viewer_html(out / 'viewer.html', [out / 'trajectories.npz'])
+            except (HdrrtError, OSError, ValueError) as err:
+                _log(f'error: no 3D viewer file: {err}')
+                status = 1
+            else:
+                _log(f'3D viewer: {viewer} (open it in a browser, no server needed; or serve '
+                     f'it live: hdrrt_view {out / "trajectories.npz"})')
         (out / 'demo.md').write_text('\n'.join(_table(results)) + '\n', encoding='utf-8')
         _log(f'table: {out / "demo.md"}')
     finally:

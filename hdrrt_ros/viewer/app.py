@@ -98,6 +98,8 @@ class MotionViewer:
         Distance between side-by-side slots [m].
     fps : float
         Frame rate of playback and of :meth:`export_html` [1/s].
+    shadows : bool
+        Let the default lights cast shadows (costly in software rendering).
 
     Attributes
     ----------
@@ -108,7 +110,8 @@ class MotionViewer:
 
     def __init__(self, robot: RobotGeometry, scene_primitives: Sequence[Primitive] = (), *,
                  host: str = '127.0.0.1', port: int = 8080, layout: str = 'side',
-                 geometry: str = 'visual', spacing_m: float = 1.6, fps: float = 30.0) -> None:
+                 geometry: str = 'visual', spacing_m: float = 1.6, fps: float = 30.0,
+                 shadows: bool = True) -> None:
         import viser
         if layout not in LAYOUTS:
             raise ValueError(f'layout={layout!r}: expected one of {LAYOUTS}')
@@ -133,6 +136,7 @@ class MotionViewer:
         with contextlib.redirect_stdout(io.StringIO()):
             self.server = viser.ViserServer(host=host, port=port, verbose=False)
         self.server.scene.set_up_direction('+z')
+        self.server.scene.configure_default_lights(cast_shadow=bool(shadows))
         self.server.scene.add_grid('/floor', width=8.0, height=8.0, plane='xy',
                                    position=(0.0, 0.0, FLOOR_Z))
         self._build_gui()

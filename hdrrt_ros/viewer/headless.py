@@ -91,7 +91,7 @@ class Page:
             if entry.get('level') == 'error':
                 self.errors.append(f'log: {entry.get("text")} ({entry.get("url", "")})')
 
-    def evaluate(self, expression: str, timeout_s: float = 30.0) -> Any:
+    def evaluate(self, expression: str, timeout_s: float = 120.0) -> Any:
         """Evaluate a JavaScript expression (promises awaited); return its JSON value."""
         result = self.send('Runtime.evaluate', {'expression': expression, 'returnByValue': True,
                                                 'awaitPromise': True}, timeout_s)
@@ -132,7 +132,8 @@ class Page:
         ndarray of shape (height, width, 3), dtype uint8
         """
         from PIL import Image
-        data = base64.b64decode(self.send('Page.captureScreenshot', {'format': 'png'})['data'])
+        data = base64.b64decode(self.send('Page.captureScreenshot', {'format': 'png'},
+                                          timeout_s=180.0)['data'])
         if path is not None:
             Path(path).write_bytes(data)
         return np.asarray(Image.open(io.BytesIO(data)).convert('RGB'))

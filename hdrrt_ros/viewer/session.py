@@ -90,7 +90,7 @@ def _motions(sources: Sequence[str | Path | Motion], assets: ViewerAssets) -> li
 
 def view(sources: Sequence[str | Path | Motion] = (), *, assets: ViewerAssets | None = None,
          host: str = '127.0.0.1', port: int = 8080, layout: str = 'side',
-         geometry: str = 'visual', fps: float = 30.0) -> MotionViewer:
+         geometry: str = 'visual', fps: float = 30.0, shadows: bool = True) -> MotionViewer:
     """Serve a viewer of ``sources`` (bags, ``trajectories.npz`` files or motions).
 
     The server runs in background threads until :meth:`MotionViewer.close`;
@@ -102,7 +102,7 @@ def view(sources: Sequence[str | Path | Motion] = (), *, assets: ViewerAssets | 
     """
     assets = assets or load_assets()
     viewer = MotionViewer(assets.robot, assets.scene_primitives, host=host, port=port,
-                          layout=layout, geometry=geometry, fps=fps)
+                          layout=layout, geometry=geometry, fps=fps, shadows=shadows)
     for m in _motions(sources, assets):
         viewer.add_motion(m)
     return viewer
@@ -110,12 +110,12 @@ def view(sources: Sequence[str | Path | Motion] = (), *, assets: ViewerAssets | 
 
 def write_viewer_html(path: str | Path, sources: Sequence[str | Path | Motion], *,
                       assets: ViewerAssets | None = None, layout: str = 'side',
-                      geometry: str = 'visual', fps: float = 30.0) -> Path:
+                      geometry: str = 'visual', fps: float = 30.0, shadows: bool = True) -> Path:
     """Write a self-contained HTML viewer of ``sources`` (opens from disk, no server).
 
     A viewer is served on a free loopback port only while the file is
     recorded.
     """
     with view(sources, assets=assets, port=0, layout=layout, geometry=geometry,
-              fps=fps) as viewer:
+              fps=fps, shadows=shadows) as viewer:
         return viewer.export_html(path)

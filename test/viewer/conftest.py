@@ -72,3 +72,13 @@ def planned_npz(tmp_path_factory):
         idx = np.linspace(0, len(m.times_s) - 1, 40).round().astype(int)
         cases.append((label, np.linspace(0.0, duration, len(idx)), m.positions[idx]))
     return write_planned(out, *cases)
+
+
+@pytest.fixture()
+def ros_context():
+    """Provide an initialised rclpy context, shut down after the test."""
+    import rclpy
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    yield context
+    rclpy.shutdown(context=context)
