@@ -32,7 +32,8 @@ from typing import Any
 import numpy as np
 
 __all__ = ['HeadlessBrowser', 'Page', 'BrowserError', 'find_chromium', 'canvas_rect',
-           'set_time_slider', 'stable_screenshot', 'coloured_fraction', 'changed_fraction']
+           'set_time_slider', 'stable_screenshot', 'coloured_fraction', 'changed_fraction',
+           'check_robots_move', 'MIN_COLOURED', 'MIN_CHANGED']
 
 _CANDIDATES = ('chromium', 'chromium-browser', 'google-chrome', 'google-chrome-stable')
 
@@ -365,3 +366,57 @@ def changed_fraction(a: np.ndarray, b: np.ndarray,
     if a.size == 0:
         return 0.0
     return float(np.mean(np.abs(a.astype(int) - b.astype(int)).sum(axis=2) > 30))
+
+
+#: A robot covers at least this share of its screen box with coloured pixels.
+MIN_COLOURED = 0.02
+#: Two slider positions change at least this share of each robot's screen box.
+MIN_CHANGED = 0.01
+
+
+def check_robots_move(page: Page, robot_boxes, fractions: tuple[float, float] = (0.05, 0.95),
+                      save_to: str | Path | None = None) -> list[str]:
+    """Check that every robot is drawn and that the time slider moves it.
+
+    The slider is put at each of ``fractions`` of its length and the page
+    screenshot once it is still (:func:`stable_screenshot`). Each robot's
+    screen box must hold at least :data:`MIN_COLOURED` coloured pixels in
+    both, and at least :data:`MIN_CHANGED` of it must differ between them.
+
+    Parameters
+    ----------
+    page : Page
+        A loaded viewer page (served or a recorded file).
+    robot_boxes : callable
+        ``(width, height) -> {label: (x0, y0, x1, y1)}``: each robot's box in
+        a canvas of that size [px], e.g. from :meth:`MotionViewer.robot_box`
+        of a viewer laid out like the page's.
+    fractions : pair of float
+        Slider positions, each in [0, 1].
+    save_to : str or Path, optional
+        Folder to save the screenshots in (``shot0.png``, ``shot1.png``).
+
+    Returns
+    -------
+    list of str
+        One line per robot that failed, with its numbers; empty when all pass.
+    """
+    canvas_rect(page)
+    images = []
+    for k, fraction in enumerate(fractions):
+        set_time_slider(page, fraction)
+        images.append(stable_screenshot(page))
+        if save_to is not None:
+            from PIL import Image
+            Image.fromarray(images[-1]).save(Path(save_to) / f'shot{k}.png')
+    # the layout is final once the page rendered (the GUI panel docks after connecting)
+    canvas = canvas_rect(page)
+    x0, y0 = int(canvas['x']), int(canvas['y'])
+    failed = []
+    for label, (a, b, c, d) in robot_boxes(canvas['width'], canvas['height']).items():
+        box = (a + x0, b + y0, c + x0, d + y0)
+        coloured = [coloured_fraction(img, box) for img in images]
+        changed = changed_fraction(images[0], images[1], box)
+        if min(coloured) < MIN_COLOURED or changed < MIN_CHANGED:
+            failed.append(f'{label}: box {box}, coloured {coloured}, changed {changed:.3f}')
+    return failed

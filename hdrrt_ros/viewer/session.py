@@ -21,8 +21,8 @@ from .app import MotionViewer
 from .geometry import Primitive, RobotGeometry, scene_primitives
 from .motions import Motion, load_motions, score_motion
 
-__all__ = ['ViewerAssets', 'load_assets', 'view', 'write_viewer_html', 'DEFAULT_SCENE',
-           'DEFAULT_CELLS']
+__all__ = ['ViewerAssets', 'load_assets', 'view', 'write_viewer_html', 'robot_boxes',
+           'DEFAULT_SCENE', 'DEFAULT_CELLS']
 
 DEFAULT_SCENE = 'config/assembly_task.yaml'
 DEFAULT_CELLS = 'config/cells/free_movements.npz'
@@ -119,3 +119,23 @@ def write_viewer_html(path: str | Path, sources: Sequence[str | Path | Motion], 
     with view(sources, assets=assets, port=0, layout=layout, geometry=geometry,
               fps=fps, shadows=shadows) as viewer:
         return viewer.export_html(path)
+
+
+def robot_boxes(sources: Sequence[str | Path | Motion], *, assets: ViewerAssets | None = None,
+                layout: str = 'side') -> Callable[[float, float], dict]:
+    """Screen boxes of the robots of a viewer of ``sources``, for a canvas size.
+
+    Returns
+    -------
+    callable
+        ``(width, height) -> {label: (x0, y0, x1, y1)}`` [px] under the
+        initial camera, for any viewer (served or recorded) of the same
+        sources and layout (the layout and camera depend on nothing else).
+    """
+    assets = assets or load_assets()
+
+    def boxes(width: float, height: float) -> dict:
+        with view(sources, assets=assets, port=0, layout=layout) as viewer:
+            return {label: viewer.robot_box(k, width, height)
+                    for k, label in enumerate(viewer.labels)}
+    return boxes

@@ -67,3 +67,26 @@ def test_demo_plans_and_scores_the_assembly_task(tmp_path):
         q_p = evaluate_likeness(q, cells).q_p
         assert 0.0 <= q_p <= 1.0
         np.testing.assert_allclose(data[f'case{i}_q_p'], q_p, atol=1e-9)
+    # the 3D viewer file: both planned paths, drawn and moved by the slider in a real browser
+    viewer = out / 'viewer.html'
+    assert f'3D viewer: {viewer}' in run.stdout
+    _check_viewer_file(viewer, out / 'trajectories.npz')
+
+
+def _check_viewer_file(viewer: Path, trajectories: Path) -> None:
+    from hdrrt_ros.viewer.headless import check_robots_move, find_chromium, HeadlessBrowser
+    from hdrrt_ros.viewer.session import robot_boxes
+    assert viewer.stat().st_size > 100_000
+    exe = find_chromium()
+    if exe is None:
+        assert os.environ.get('HDRRT_REQUIRE_BROWSER') != '1', \
+            'no Chromium, and HDRRT_REQUIRE_BROWSER=1 requires the browser check'
+        print(f'no Chromium: {viewer} not checked in a browser (apt-get install chromium)')
+        return
+    boxes = robot_boxes([trajectories])
+    assert list(boxes(640, 480)) == ['RRTConnect in C', 'RRTConnect in B_k']
+    with HeadlessBrowser(exe, width=960, height=640) as browser:
+        page = browser.open(viewer.resolve().as_uri())
+        failed = check_robots_move(page, boxes)
+        assert not failed, failed
+        assert page.errors == [], page.errors

@@ -18,16 +18,11 @@ import subprocess
 import sys
 import time
 
-from hdrrt_ros.viewer.headless import (canvas_rect, changed_fraction, coloured_fraction,
-                                       set_time_slider, stable_screenshot)
-from hdrrt_ros.viewer.session import view, write_viewer_html
+from hdrrt_ros.viewer.headless import check_robots_move
+from hdrrt_ros.viewer.session import robot_boxes, write_viewer_html
 
 REPO = Path(__file__).resolve().parents[2]
 DEMO = REPO / 'bags' / 'demonstrations' / '62_04_approach'
-#: A robot covers at least this share of its screen box with coloured pixels.
-MIN_COLOURED = 0.02
-#: Two slider positions change at least this share of each robot's screen box.
-MIN_CHANGED = 0.01
 
 
 def _serve(args: list[str]) -> tuple[subprocess.Popen, str]:
@@ -58,44 +53,12 @@ def _stop(proc: subprocess.Popen) -> None:
         proc.wait()
 
 
-def _check_page(page, boxes_for, shots: Path | None = None) -> list[str]:
-    """Move the slider to two times; return the labels of robots that failed a check."""
-    canvas_rect(page)
-    images = []
-    for k, fraction in enumerate((0.05, 0.95)):
-        set_time_slider(page, fraction)
-        images.append(stable_screenshot(page))
-        if shots is not None:
-            from PIL import Image
-            Image.fromarray(images[-1]).save(shots / f'shot{k}.png')
-    # the layout is final once the page rendered (the GUI panel docks after connecting)
-    canvas = canvas_rect(page)
-    boxes = boxes_for(canvas['width'], canvas['height'])
-    failed = []
-    x0, y0 = int(canvas['x']), int(canvas['y'])
-    for label, (a, b, c, d) in boxes.items():
-        box = (a + x0, b + y0, c + x0, d + y0)
-        coloured = [coloured_fraction(img, box) for img in images]
-        changed = changed_fraction(images[0], images[1], box)
-        if min(coloured) < MIN_COLOURED or changed < MIN_CHANGED:
-            failed.append(f'{label}: box {box}, coloured {coloured}, changed {changed:.3f}')
-    return failed
-
-
-def _boxes(sources, assets):
-    def boxes_for(width: float, height: float) -> dict:
-        with view(sources, assets=assets, port=0) as layout:
-            return {label: layout.robot_box(k, width, height)
-                    for k, label in enumerate(layout.labels)}
-    return boxes_for
-
-
 def test_served_page_of_a_demonstration_and_planned_paths(browser, assets, planned_npz, tmp_path):
     sources = [str(DEMO), str(planned_npz)]
     proc, url = _serve(sources)
     try:
         page = browser.open(url)
-        failed = _check_page(page, _boxes(sources, assets), tmp_path)
+        failed = check_robots_move(page, robot_boxes(sources, assets=assets), save_to=tmp_path)
         assert not failed, failed
         assert page.errors == [], page.errors
     finally:
@@ -107,11 +70,11 @@ def test_the_demo_viewer_file_shows_both_planned_paths(browser, assets, planned_
     html = write_viewer_html(tmp_path / 'viewer.html', [planned_npz], assets=assets)
     page = browser.open(html.resolve().as_uri())
     assert page.evaluate('window.__VISER_EMBED_DATA__ !== undefined')    # no server
-    boxes = _boxes([planned_npz], assets)
+    boxes = robot_boxes([planned_npz], assets=assets)
     seen = boxes(640, 480)
     assert list(seen) == ['plan in C', 'plan in B_k']
     (a0, _, a1, _), (b0, _, b1, _) = seen.values()
     assert a1 <= b0 or b1 <= a0, seen                      # two robots, side by side
-    failed = _check_page(page, boxes)
+    failed = check_robots_move(page, boxes)
     assert not failed, failed
     assert page.errors == [], page.errors
