@@ -286,7 +286,7 @@ class MotionViewer:
             else:
                 cols = np.repeat(colours[:, None, :], 2, axis=1)
             track.paths[frame] = scene.add_line_segments(
-                f'{track.root}/path/{frame}', points=seg, colors=cols, thickness=0.02)
+                f'{track.root}/path/{frame}', points=seg, colors=cols, thickness=0.03)
         track.label = scene.add_label(f'{track.root}/label', self._label_text(track, 0.0),
                                       position=(0.0, 0.0, 1.05), anchor='bottom-center')
         if m.human is not None:
@@ -459,7 +459,7 @@ class MotionViewer:
         extent = float(np.max(hi - lo))
         camera = self.server.initial_camera
         camera.look_at = centre
-        camera.position = centre + np.array([1.0, -0.15, 0.75]) * (0.55 * extent + 0.6)
+        camera.position = centre + np.array([1.0, -0.2, 0.8]) * (0.45 * extent + 0.5)
         camera.up = (0.0, 0.0, 1.0)
 
     # -- playback ----------------------------------------------------------------------
