@@ -127,6 +127,34 @@ def _table(results: Sequence[DemoResult]) -> list[str]:
     return rows
 
 
+def _demonstration_figure(task, robot, boxes, out: Path) -> Path | None:
+    """Draw the demonstration the task's start and goal come from, human beside robot."""
+    import yaml
+
+    from ..core.errors import HdrrtError
+    from ..io.resources import find_share_file
+    from ..viewer.motions import load_bag_motion
+    from .dual_arm_figures import demonstration_snapshots
+    source = (yaml.safe_load(Path(task.path).read_text(encoding='utf-8')) or {}).get(
+        'start_goal_source')
+    if not source:
+        return None
+    try:
+        motion = load_bag_motion(find_share_file(f'bags/demonstrations/{source}/metadata.yaml'
+                                                 ).parent)
+    except (HdrrtError, OSError, ValueError, KeyError) as err:
+        _log(f'  no demonstration picture ({source}): {err}')
+        return None
+    if motion.human is None:
+        return None
+    index = [list(motion.joint_names).index(n) for n in robot.joint_names]
+    return demonstration_snapshots(
+        robot, motion.positions[:, index], motion.human.points, out,
+        scale=motion.human.scale, boxes=boxes,
+        title=f'demonstration {source}: the human (orange) beside the robot it is mapped '
+              'onto (blue), at key frames; table in grey')
+
+
 def run(args: argparse.Namespace) -> int:
     """Run the demo; see the module docstring."""
     import rclpy
@@ -273,7 +301,8 @@ def run(args: argparse.Namespace) -> int:
                                            'start dark → goal light')
             traj = joint_trajectory_figure(timed, names, out / 'assembly_trajectories.png',
                                            velocity_limit=robot.velocity_limit)
-            _log(f'\npictures: {fig}, {traj}')
+            demo = _demonstration_figure(task, robot, boxes, out / 'demonstration_snapshots.png')
+            _log(f'\npictures: {fig}, {traj}' + (f', {demo}' if demo else ''))
             try:
                 viewer = write_viewer_html(out / 'viewer.html', [out / 'trajectories.npz'])
             except (HdrrtError, OSError, ValueError) as err:

@@ -20,7 +20,8 @@ import numpy as np
 from ..capture.bvh import SIDES
 from ..robot.model import DualArmRobot
 
-__all__ = ['STICK_LINKS', 'robot_sticks', 'dual_arm_snapshots', 'joint_trajectory_figure']
+__all__ = ['STICK_LINKS', 'robot_sticks', 'dual_arm_snapshots', 'demonstration_snapshots',
+           'joint_trajectory_figure']
 
 #: Robot links drawn as a stick figure, base to tool.
 STICK_LINKS = ('base_link', 'shoulder_link', 'upper_arm_link', 'forearm_link', 'wrist_1_link',
@@ -127,6 +128,84 @@ def dual_arm_snapshots(robot: DualArmRobot, paths: Mapping[str, np.ndarray], out
             ax.set_aspect('equal', adjustable='datalim')
             ax.grid(alpha=0.3)
             ax.legend(fontsize=7, loc='lower right')
+    return _save(fig, out, title)
+
+
+def demonstration_snapshots(robot: DualArmRobot, positions: np.ndarray, human: np.ndarray,
+                            out: Path, *, scale: float = 1.0, key_frames: int = 4,
+                            boxes: Sequence[tuple[np.ndarray, np.ndarray]] = (),
+                            human_offset_m: float = 1.3, title: str = '') -> Path:
+    """Save a demonstration at key frames: the human's arms beside the robot they map onto.
+
+    One column per key frame (equally spaced in time, first and last
+    included), side view above and front view below. In each panel the
+    robot's stick figure stands at the origin of the torso frame and the
+    human's (shoulders, elbows, wrists; left arm solid, right dashed) beside
+    it, ``human_offset_m`` along −y in the front view and 0.9 m behind it in
+    the side view, drawn at the mapping's scale σ with the thorax origin at
+    the height of the robot's shoulder mounts, so that both compare in size. The boxes
+    (the table) are drawn in both views.
+
+    Parameters
+    ----------
+    robot : DualArmRobot
+        The robot (forward kinematics).
+    positions : ndarray of shape (p, 12)
+        The mapped joint motion [rad], in ``robot.joint_names`` order.
+    human : ndarray of shape (p, 6, 3)
+        Per sample: left shoulder, elbow, wrist, right shoulder, elbow,
+        wrist in the thorax frame (x forward, y left, z up) [m].
+    out : Path
+        PNG file to write.
+    scale : float
+        σ, robot size over human size.
+    key_frames : int
+        Number of columns, ≥ 2.
+    boxes : sequence of (centre (3,), size (3,))
+        Axis-aligned boxes in the torso frame [m] (e.g. the table).
+    human_offset_m : float
+        Distance of the human from the robot along −y [m].
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    Path
+        ``out``.
+    """
+    positions = np.asarray(positions, dtype=float)
+    human = np.asarray(human, dtype=float)
+    if positions.ndim != 2 or human.shape != (len(positions), 6, 3) or key_frames < 2:
+        raise ValueError(f'demonstration_snapshots: positions {positions.shape} and human '
+                         f'{human.shape} must be (p, 12) and (p, 6, 3), key_frames >= 2')
+    plt = _pyplot()
+    picks = np.linspace(0, len(positions) - 1, key_frames).round().astype(int)
+    height = robot_sticks(robot, positions[0])['left'][0, 2]
+    # beside the robot: along -y in the front view, behind it (-x) in the side view
+    shifts = (np.array([-0.9, 0.0, height]), np.array([0.0, -human_offset_m, height]))
+    fig, axes = plt.subplots(2, key_frames, figsize=(3.2 * key_frames, 6.4), squeeze=False)
+    for col, k in enumerate(picks):
+        for row, (view, axis, xlabel) in enumerate(_VIEWS):
+            ax = axes[row, col]
+            _draw_boxes(ax, boxes, axis)
+            _draw_robot(ax, robot, positions[k], axis, 'tab:blue')
+            shift = shifts[row]
+            pts = scale * human[k] + shift
+            for idx, style in (([0, 1, 2], '-o'), ([3, 4, 5], '--o')):
+                ax.plot(pts[idx, axis], pts[idx, 2], style, color='tab:orange', ms=2.5, lw=1.8)
+            ax.plot(pts[[0, 3], axis], pts[[0, 3], 2], '-', color='0.3', lw=2.5)
+            ax.plot([shift[axis], shift[axis]], [shift[2] - 0.45 * scale, shift[2]], '-',
+                    color='0.3', lw=2.5)
+            ax.set_title(f'{view}, sample {k} of {len(positions) - 1}', fontsize=9)
+            ax.set_xlabel(xlabel, fontsize=8)
+            if col == 0:
+                ax.set_ylabel('z up [m]', fontsize=8)
+            ax.set_aspect('equal', adjustable='datalim')
+            ax.grid(alpha=0.3)
+    axes[0, 0].plot([], [], '-', color='tab:blue', label='robot (mapped)')
+    axes[0, 0].plot([], [], '-', color='tab:orange', label=f'human, left (×σ = {scale:.2f})')
+    axes[0, 0].plot([], [], '--', color='tab:orange', label='human, right')
+    axes[0, 0].legend(fontsize=7, loc='lower left')
     return _save(fig, out, title)
 
 

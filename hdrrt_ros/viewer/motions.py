@@ -158,8 +158,15 @@ def _raw_bag_for(bag: Path, custom: dict) -> Path | None:
     return candidate if (candidate / 'metadata.yaml').is_file() else None
 
 
-def _human_from_raw(raw: Path, times_s: np.ndarray, scale: float) -> HumanFigure:
-    """Tracker poses of ``raw`` interpolated at the (absolute) ``times_s``."""
+def _human_from_raw(raw: Path, times_s: np.ndarray, scale: float,
+                    segment: Sequence[int] | None) -> HumanFigure:
+    """Tracker poses of ``raw`` at the motion's samples.
+
+    A segment (first, last raw sample index, as ``segment_approach`` cut
+    it) with as many samples as the motion is taken sample by sample (the
+    cut bag's stamps start anew); otherwise the poses are interpolated at
+    the (absolute) ``times_s``.
+    """
     from ..io import bags
     custom = bags.read_custom_metadata(raw)
     calibration = _read_yaml(custom.get('hdrrt_ros/calibration', ''))
@@ -169,6 +176,10 @@ def _human_from_raw(raw: Path, times_s: np.ndarray, scale: float) -> HumanFigure
         points[:, 3 * k] = np.asarray(shoulder, dtype=float)
         for m, part in enumerate(('elbow', 'wrist')):
             series = bags.read_poses(raw, TRACKER_TOPICS[f'{side}_{part}'])
+            if segment is not None and segment[1] - segment[0] + 1 == len(times_s) \
+                    and segment[1] < len(series.times_s):
+                points[:, 3 * k + 1 + m] = series.positions[segment[0]:segment[1] + 1]
+                continue
             for c in range(3):
                 points[:, 3 * k + 1 + m, c] = np.interp(times_s, series.times_s,
                                                         series.positions[:, c])
@@ -186,7 +197,9 @@ def load_bag_motion(path: str | Path, *, raw_bag: str | Path | None = None,
     raw_bag : str or Path, optional
         Raw tracker bag of the same trial; by default the one the bag names
         (custom data ``hdrrt_ros/raw_bag``) in ``../../raw/``. Without one
-        the motion has no human figure.
+        the motion has no human figure. A demonstration cut from its trial
+        names its raw samples (``segment_samples`` of ``hdrrt_ros/source``);
+        a whole mapped trial shares the raw bag's stamps.
     label : str, optional
         Name shown; the bag's directory name by default.
     """
@@ -197,7 +210,11 @@ def load_bag_motion(path: str | Path, *, raw_bag: str | Path | None = None,
     report = _read_yaml(custom.get('hdrrt_ros/mapping_report', ''))
     scale = float(report.get('scale') or 1.0)
     raw = Path(raw_bag) if raw_bag is not None else _raw_bag_for(path, custom)
-    human = _human_from_raw(raw, series.times_s, scale) if raw is not None else None
+    segment = _read_yaml(custom.get('hdrrt_ros/source', '')).get('segment_samples')
+    if not (isinstance(segment, list) and len(segment) == 2
+            and all(isinstance(i, int) for i in segment)):
+        segment = None
+    human = _human_from_raw(raw, series.times_s, scale, segment) if raw is not None else None
     return Motion(label or path.name, series.times_s - series.times_s[0],
                   np.asarray(series.positions, dtype=float), tuple(series.names), human,
                   source=f'{path} {DEMONSTRATION_TOPIC}' + (f' + {raw}' if raw else ''))

@@ -47,7 +47,8 @@ def test_demo_plans_and_scores_the_assembly_task(tmp_path):
                          env=env, cwd=str(REPO), capture_output=True, text=True, timeout=180)
     assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
     assert 'nodes stopped (exit codes: planner 0, evaluator 0)' in run.stdout
-    for name in ('demo.md', 'assembly_snapshots.png', 'assembly_trajectories.png'):
+    for name in ('demo.md', 'assembly_snapshots.png', 'assembly_trajectories.png',
+                 'demonstration_snapshots.png', 'viewer.html'):
         assert (out / name).stat().st_size > 0, name
     task = load_assembly_task()
     scene, robot = task.scene, task.scene.robot

@@ -57,3 +57,17 @@ def test_sample_at_clamps_and_interpolates():
     t = np.array([0.0, 1.0, 3.0])
     assert sample_at(t, -1.0) == (0, 0, 0.0) and sample_at(t, 5.0) == (2, 2, 0.0)
     assert sample_at(t, 2.0) == (1, 2, 0.5)
+
+
+def test_the_human_is_the_one_the_robot_was_mapped_from(assets):
+    # the mapping puts each tool flange at S_robot + σ (w − S_human): the figure's wrists,
+    # shoulders and σ must reproduce the mapped robot's tools sample by sample
+    for trial in ('62_04_approach', '62_23_approach'):
+        m = load_bag_motion(DEMONSTRATIONS / trial)
+        tools = assets.robot.points(m.positions, m.joint_names, ['left_tool0', 'right_tool0'])
+        shoulders = assets.robot.points(m.positions[:1], m.joint_names,
+                                        ['left_shoulder_link', 'right_shoulder_link'])[0]
+        for k, wrist in ((0, 2), (1, 5)):
+            target = shoulders[k] + m.human.scale * (m.human.points[:, wrist]
+                                                     - m.human.points[:, 3 * k])
+            np.testing.assert_allclose(target, tools[:, k], atol=1e-5)
