@@ -47,7 +47,9 @@ LAYOUTS = ('side', 'overlay')
 SPEEDS = ('0.25', '0.5', '1', '2', '4')
 #: Height of the floor grid in the torso frame [m] (the waist is at 0).
 FLOOR_Z = -0.85
-HUMAN_RGB = (40, 40, 40)
+HUMAN_RGB = (60, 60, 60)
+#: Colour of the human's arms (the demonstration pictures use the same orange).
+HUMAN_ARM_RGB = (255, 127, 14)
 TOOL_FRAMES = ('left_tool0', 'right_tool0')
 
 
@@ -307,7 +309,7 @@ class MotionViewer:
         scene.add_icosphere(f'{root}/head', radius=0.09, color=(120, 120, 120),
                             position=(0.0, 0.0, 0.22), subdivisions=2)
         track.bones = scene.add_line_segments(f'{root}/arms', points=self._bones(human, 0),
-                                              colors=HUMAN_RGB, thickness=0.025)
+                                              colors=HUMAN_ARM_RGB, thickness=0.03)
         scene.add_label(f'{root}/label', f'{track.motion.label}: the human (σ = '
                         f'{human.scale:.2f})', position=(0.0, 0.0, -0.5),
                         anchor='top-center')
