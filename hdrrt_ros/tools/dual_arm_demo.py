@@ -309,8 +309,8 @@ def run(args: argparse.Namespace) -> int:
                 _log(f'error: no 3D viewer file: {err}')
                 status = 1
             else:
-                _log(f'3D viewer: {viewer} (open it in a browser, no server needed; or '
-                     f'hdrrt_view {out / "trajectories.npz"})')
+                _log(f'3D viewer: {viewer} (open it in a browser, no server needed; or serve '
+                     f'it: python -m hdrrt_ros.tools.view {out / "trajectories.npz"})')
         (out / 'demo.md').write_text('\n'.join(_table(results)) + '\n', encoding='utf-8')
         _log(f'table: {out / "demo.md"}')
     finally:
