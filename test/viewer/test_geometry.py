@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 from hdrrt_ros.viewer.geometry import RobotGeometry
@@ -10,7 +12,7 @@ from hdrrt_ros.viewer.geometry import RobotGeometry
 def test_visual_primitives_are_the_urdf_visuals(assets):
     robot = assets.robot
     text = assets.urdf_path.read_text(encoding='utf-8')
-    assert len(robot.visual) == text.count('<visual>')
+    assert len(robot.visual) == len(re.findall(r'<visual[\s>]', text))
     assert {p.kind for p in robot.visual} <= {'box', 'sphere', 'cylinder'}
     assert set(p.link for p in robot.visual) <= set(robot.links)
     assert 'torso' in {p.link for p in robot.visual}
@@ -18,10 +20,11 @@ def test_visual_primitives_are_the_urdf_visuals(assets):
 
 def test_collision_geometry_follows_the_urdf_or_else_the_description(assets):
     robot = assets.robot
-    n_urdf = assets.urdf_path.read_text(encoding='utf-8').count('<collision>')
+    n_urdf = len(re.findall(r'<collision[\s>]', assets.urdf_path.read_text(encoding='utf-8')))
     if n_urdf:
         assert robot.collision_source == 'urdf'
         assert len(robot.collision) == n_urdf
+        assert {p.kind for p in robot.collision} <= {'box', 'sphere', 'capsule', 'cylinder'}
     else:
         assert robot.collision_source == 'description'
         # 8 capsules per arm + torso, neck and head of config/robot/dual_ur5.yaml
