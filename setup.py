@@ -61,6 +61,7 @@ setup(
             'hdrrt_profile = hdrrt_ros.tools.profile_planner:main',
             'hdrrt_soak = hdrrt_ros.tools.soak:main',
             'hdrrt_calibrate = hdrrt_ros.tools.calibrate:main',
+            'hdrrt_view = hdrrt_ros.tools.view:main',
             'hdrrt_probe = hdrrt_ros.tools.probe:main',
             'hdrrt_regenerate = hdrrt_ros.tools.regenerate:main',
             'hdrrt_conceptual = hdrrt_ros.tools.conceptual:main',

@@ -9,7 +9,9 @@ evaluator score each planned trajectory (its ``~/human_likeness`` topic, fed
 by the planner's ``~/planned_trajectory``, and its ``~/evaluate`` service),
 prints a table, writes pictures (stick-figure snapshots of the paths like
 Fig. 6 of [1], joint trajectories), the received trajectories
-(``trajectories.npz``) and shuts everything down.
+(``trajectories.npz``), a 3D viewer of both paths that opens in a browser
+without a server (``viewer.html``, see ``hdrrt_view``) and shuts everything
+down.
 
 Usage::
 
@@ -125,6 +127,34 @@ def _table(results: Sequence[DemoResult]) -> list[str]:
     return rows
 
 
+def _demonstration_figure(task, robot, boxes, out: Path) -> Path | None:
+    """Draw the demonstration the task's start and goal come from, human beside robot."""
+    import yaml
+
+    from ..core.errors import HdrrtError
+    from ..io.resources import find_share_file
+    from ..viewer.motions import load_bag_motion
+    from .dual_arm_figures import demonstration_snapshots
+    source = (yaml.safe_load(Path(task.path).read_text(encoding='utf-8')) or {}).get(
+        'start_goal_source')
+    if not source:
+        return None
+    try:
+        motion = load_bag_motion(find_share_file(f'bags/demonstrations/{source}/metadata.yaml'
+                                                 ).parent)
+    except (HdrrtError, OSError, ValueError, KeyError) as err:
+        _log(f'  no demonstration picture ({source}): {err}')
+        return None
+    if motion.human is None:
+        return None
+    index = [list(motion.joint_names).index(n) for n in robot.joint_names]
+    return demonstration_snapshots(
+        robot, motion.positions[:, index], motion.human.points, out,
+        scale=motion.human.scale, boxes=boxes,
+        title=f'demonstration {source}: the human (orange) beside the robot it is mapped '
+              'onto (blue), at key frames; table in grey')
+
+
 def run(args: argparse.Namespace) -> int:
     """Run the demo; see the module docstring."""
     import rclpy
@@ -139,6 +169,8 @@ def run(args: argparse.Namespace) -> int:
     from ..io.resources import find_share_file
     from ..nodes.messages import path_from_trajectory
     from .dual_arm_figures import dual_arm_snapshots, joint_trajectory_figure
+    from ..core.errors import HdrrtError
+    from ..viewer.session import write_viewer_html
 
     os.environ.setdefault('ROS_DOMAIN_ID', str(1 + os.getpid() % 100))
     out = Path(args.out)
@@ -269,7 +301,16 @@ def run(args: argparse.Namespace) -> int:
                                            'start dark → goal light')
             traj = joint_trajectory_figure(timed, names, out / 'assembly_trajectories.png',
                                            velocity_limit=robot.velocity_limit)
-            _log(f'\npictures: {fig}, {traj}')
+            demo = _demonstration_figure(task, robot, boxes, out / 'demonstration_snapshots.png')
+            _log(f'\npictures: {fig}, {traj}' + (f', {demo}' if demo else ''))
+            try:
+                viewer = write_viewer_html(out / 'viewer.html', [out / 'trajectories.npz'])
+            except (HdrrtError, OSError, ValueError) as err:
+                _log(f'error: no 3D viewer file: {err}')
+                status = 1
+            else:
+                _log(f'3D viewer: {viewer} (open it in a browser, no server needed; or serve '
+                     f'it: python -m hdrrt_ros.tools.view {out / "trajectories.npz"})')
         (out / 'demo.md').write_text('\n'.join(_table(results)) + '\n', encoding='utf-8')
         _log(f'table: {out / "demo.md"}')
     finally:
