@@ -18,7 +18,8 @@ Every module of each layer is imported in a fresh interpreter (this pytest
 process may already hold rclpy). After the imports, no ``rclpy``,
 ``rosidl*``, ``*_msgs``/``*_srvs``/``*_interfaces`` message module and no
 module of a higher layer may be loaded. The layers, lowest first: core (the
-paper), io (files, bags), robot, capture and scenarios, pipeline.
+paper), io (files, bags), robot, capture and scenarios, pipeline, viewer (whose live
+mode loads rclpy when it runs, never at import).
 """
 
 import json
@@ -30,7 +31,8 @@ import sys
 PACKAGE = Path(__file__).resolve().parents[1] / 'hdrrt_ros'
 
 #: ROS-free layers and their rank: a layer may import only layers of a lower or equal rank.
-LAYERS = {'core': 0, 'io': 1, 'robot': 2, 'capture': 3, 'scenarios': 3, 'pipeline': 4}
+LAYERS = {'core': 0, 'io': 1, 'robot': 2, 'capture': 3, 'scenarios': 3, 'pipeline': 4,
+          'viewer': 5}
 #: Layers that use ROS (never imported by the ones above).
 ROS_LAYERS = ('nodes', 'tools')
 
@@ -65,7 +67,7 @@ def _modules(layer: str) -> list[str]:
 def test_every_package_folder_has_a_layer():
     folders = {p.name for p in PACKAGE.iterdir()
                if p.is_dir() and (p / '__init__.py').exists()}
-    assert folders <= set(LAYERS) | set(ROS_LAYERS) | {'viewer'}, folders
+    assert folders <= set(LAYERS) | set(ROS_LAYERS), folders
 
 
 def test_layers_import_no_ros_and_no_higher_layer():
@@ -74,7 +76,7 @@ def test_layers_import_no_ros_and_no_higher_layer():
     layers = [[name, rank, (['hdrrt_ros'] if name == 'core' else []) + _modules(name)]
               for name, rank in sorted(LAYERS.items(), key=lambda item: item[1])]
     assert all(len(mods) > 1 for _, _, mods in layers), layers
-    rank = dict(LAYERS, nodes=9, tools=9, viewer=9)
+    rank = dict(LAYERS, nodes=9, tools=9)
     done = subprocess.run(
         [sys.executable, '-c', CHECK, json.dumps(layers), json.dumps(rank)],
         capture_output=True, text=True, timeout=300, check=False)
