@@ -123,7 +123,8 @@ def test_plan_path_round_trip():
     metrics = PlanningMetrics(
         planning_time=2.5, time_to_first_solution=float('nan'), iterations=2**40,
         tree_size=1234, tree_growing_success=float('nan'), path_length=3.25,
-        joint_movement=7.5, path_cost=1.75, unit_cost=0.5, human_likeness=float('nan'))
+        joint_movement=7.5, path_cost=1.75, unit_cost=0.5, human_likeness=float('nan'),
+        local_likeness=0.25)
     res = PlanPath.Response(
         error_code=MoveItErrorCodes(val=MoveItErrorCodes.TIMED_OUT), message='no path in 2.5 s',
         trajectory=trajectory(rng), metrics=metrics, seed=987654321)
@@ -133,7 +134,7 @@ def test_plan_path_round_trip():
     for name in ('time_to_first_solution', 'tree_growing_success', 'human_likeness'):
         assert math.isnan(getattr(back.metrics, name)), name
     for name in ('planning_time', 'iterations', 'tree_size', 'path_length', 'joint_movement',
-                 'path_cost', 'unit_cost'):
+                 'path_cost', 'unit_cost', 'local_likeness'):
         assert getattr(back.metrics, name) == getattr(metrics, name), name
 
     goal = PlanPathAction.Goal(**{k: getattr(req, k) for k in req.get_fields_and_field_types()})
@@ -153,6 +154,7 @@ def test_evaluate_path_and_human_likeness_round_trip():
     assert round_trip(req) == req
     res = EvaluatePath.Response(
         human_likeness=0.75, misalignment=eta.tolist(), outside_fraction=0.125, path_length=4.5,
+        local_likeness=0.5, local_likeness_segments=eta[::-1].tolist(),
         error_code=MoveItErrorCodes(val=MoveItErrorCodes.SUCCESS), message='ok')
     back = round_trip(res)
     assert back == res
@@ -160,7 +162,10 @@ def test_evaluate_path_and_human_likeness_round_trip():
 
     msg = HumanLikeness(source_topic='/planner/planned_trajectory',
                         trajectory_stamp=Time(sec=12, nanosec=345), human_likeness=0.75,
-                        misalignment=eta.tolist(), path_length=4.5, outside_fraction=0.0)
+                        misalignment=eta.tolist(), path_length=4.5, outside_fraction=0.0,
+                        local_likeness=float('nan'), local_likeness_segments=[])
     msg.header.stamp = Time(sec=13)
     msg.header.frame_id = 'world'
-    assert round_trip(msg) == msg
+    back = round_trip(msg)
+    assert back.misalignment == msg.misalignment and math.isnan(back.local_likeness)
+    assert len(back.local_likeness_segments) == 0

@@ -20,6 +20,9 @@ scored (times are only checked to be strictly increasing).
   numbers, or an error code and a message. The service queue holds
   ``evaluation.service_queue_depth`` requests, so a burst up to that size is
   answered in full, in arrival order.
+* Beside Q_P, both carry the local index Q_L
+  (:mod:`hdrrt_ros.core.likeness_model`) when its model file sits beside the
+  cells file (``<cells stem>_likeness.npz``); NaN and no segments otherwise.
 
 Every input is bounded before it is converted (names, points, resampled
 points: :class:`~hdrrt_ros.pipeline.evaluation.TrajectoryScorer`); a refused
@@ -61,9 +64,10 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from trajectory_msgs.msg import JointTrajectory
 
 from ..core.likeness import LikenessReport
+from ..core.likeness_model import LocalLikenessReport
 from ..pipeline.error_codes import CodedError, ErrorCode
-from ..pipeline.evaluation import (EvaluatorParams, load_cells, RUNTIME_PARAMETERS,
-                                   TrajectoryScorer)
+from ..pipeline.evaluation import (EvaluatorParams, load_cells, load_local_model,
+                                   RUNTIME_PARAMETERS, TrajectoryScorer)
 from .messages import path_from_trajectory
 from .parameters import ParamsBinding, refuse_renamed
 from .runtime import run_node, Throttle
@@ -74,6 +78,14 @@ NAMESPACE = 'evaluation'
 """Namespace of the evaluator's ROS parameters (``evaluation.resample_step``, …)."""
 RENAMED_PARAMETERS = {f.name: f'{NAMESPACE}.{f.name}' for f in fields(EvaluatorParams)}
 """Old (flat) parameter name → new name; an old name given at start is refused."""
+
+
+def _local_fields(local: LocalLikenessReport | None) -> dict[str, Any]:
+    """Q_L fields of HumanLikeness / EvaluatePath: NaN and no segments without a model."""
+    if local is None:
+        return {'local_likeness': math.nan, 'local_likeness_segments': []}
+    return {'local_likeness': local.q_l,
+            'local_likeness_segments': local.segment_score.tolist()}
 
 
 class EvaluatorNode(Node):
@@ -112,7 +124,8 @@ class EvaluatorNode(Node):
         p = self.params
         cells, self.cells_path = load_cells(p.cells_file, len(p.joint_names))
         self.joint_names = p.joint_names
-        self.scorer = TrajectoryScorer.from_params(cells, p)
+        self.scorer = TrajectoryScorer.from_params(
+            cells, p, load_local_model(self.cells_path, len(p.joint_names)))
         self.counts: dict[str, Counter[str]] = {
             'received': Counter(), 'scored': Counter(), 'rejected': Counter(),
             'from_history': Counter()}
@@ -154,19 +167,22 @@ class EvaluatorNode(Node):
         """Apply accepted run-time changes (the others are read-only)."""
         with self._lock:
             self.params = params
-            self.scorer = TrajectoryScorer.from_params(self.scorer.cells, params)
+            self.scorer = TrajectoryScorer.from_params(self.scorer.cells, params,
+                                                       self.scorer.model)
             self._throttle.period_s = params.log_throttle_s
 
     # -- scoring -----------------------------------------------------------------------------
 
-    def _score(self, msg: JointTrajectory, source: str) -> LikenessReport:
-        """Score ``msg`` and count it; raise the MessageError of a refusal (counted)."""
+    def _score(self, msg: JointTrajectory, source: str
+               ) -> tuple[LikenessReport, LocalLikenessReport | None]:
+        """Score ``msg`` (Q_P, Q_L) and count it; raise the CodedError of a refusal."""
         with self._lock:
             self.counts['received'][source] += 1
             try:
                 self.scorer.check_size(len(msg.joint_names), len(msg.points))
                 _, path = path_from_trajectory(msg, self.joint_names)
                 report = self.scorer.score(path)
+                local = self.scorer.score_local(path)
             except CodedError as err:
                 self.counts['rejected'][err.code.name] += 1
                 raise
@@ -175,7 +191,7 @@ class EvaluatorNode(Node):
                 raise CodedError(ErrorCode.FAILURE, f'internal error scoring the trajectory: '
                                  f'{type(err).__name__}: {err}') from err
             self.counts['scored'][source] += 1
-            return report
+            return report, local
 
     def _make_trajectory_callback(self, topic: str) -> Callable[[JointTrajectory], None]:
         def trajectory_callback(msg: JointTrajectory) -> None:
@@ -192,7 +208,7 @@ class EvaluatorNode(Node):
                 self.get_logger().info(f'{topic}: scoring trajectories planned before this '
                                        f'evaluator started (the publisher\'s history)')
         try:
-            report = self._score(msg, topic)
+            report, local = self._score(msg, topic)
         except CodedError as err:
             suppressed = self._throttle(topic)
             if suppressed is not None:
@@ -205,7 +221,8 @@ class EvaluatorNode(Node):
         out = HumanLikeness(source_topic=topic, trajectory_stamp=msg.header.stamp,
                             human_likeness=report.q_p,
                             misalignment=report.segment_misalignment.tolist(),
-                            path_length=report.length, outside_fraction=report.outside_fraction)
+                            path_length=report.length, outside_fraction=report.outside_fraction,
+                            **_local_fields(local))
         out.header.stamp = self.get_clock().now().to_msg()
         out.header.frame_id = msg.header.frame_id
         self._publisher.publish(out)
@@ -223,10 +240,11 @@ class EvaluatorNode(Node):
     def _evaluate_callback(self, request: EvaluatePath.Request,
                            response: EvaluatePath.Response) -> EvaluatePath.Response:
         try:
-            report = self._score(request.trajectory, '~/evaluate')
+            report, local = self._score(request.trajectory, '~/evaluate')
         except CodedError as err:
             self.get_logger().info(f'~/evaluate refused: {err.code.name}: {err}')
             response.human_likeness = math.nan
+            response.local_likeness = math.nan
             response.outside_fraction = math.nan
             response.path_length = math.nan
             response.error_code = MoveItErrorCodes(val=int(err.code))
@@ -236,6 +254,8 @@ class EvaluatorNode(Node):
         response.misalignment = report.segment_misalignment.tolist()
         response.outside_fraction = report.outside_fraction
         response.path_length = report.length
+        for name, value in _local_fields(local).items():
+            setattr(response, name, value)
         response.error_code = MoveItErrorCodes(val=MoveItErrorCodes.SUCCESS)
         step = 'raw vertices' if report.step is None else f'δ_Q = {report.step:g} rad'
         response.message = (f'Q_P = {report.q_p:.6f} over L = {report.length:.6f} rad '

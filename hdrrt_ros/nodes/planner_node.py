@@ -204,6 +204,7 @@ def fill_response(response: Any, outcome: PlanOutcome, joint_names: Sequence[str
     out.path_cost = float(m.path_cost)
     out.unit_cost = float(m.unit_cost)
     out.human_likeness = float(m.human_likeness)
+    out.local_likeness = float(m.local_likeness)
     return response
 
 

@@ -45,6 +45,8 @@ import numpy as np
 
 from ..core.errors import HdrrtError, InvalidParameterError
 from ..core.likeness import DEFAULT_STEP, evaluate_likeness, LikenessReport
+from ..core.likeness_model import (evaluate_local_likeness, load_beside_cells,
+                                   LocalLikenessModel, LocalLikenessReport)
 from ..core.params import param, ParamsBase
 from ..core.synergies import SynergyCells
 from ..io.resources import find_share_file
@@ -58,6 +60,7 @@ __all__ = [
     'RUNTIME_PARAMETERS',
     'TrajectoryScorer',
     'load_cells',
+    'load_local_model',
     'resampled_points',
 ]
 
@@ -203,6 +206,24 @@ def resampled_points(path: np.ndarray, step: float | None) -> float:
         return float(np.sum(np.maximum(1.0, np.ceil(moving / step - 1e-9))))
 
 
+def load_local_model(cells_path: Path, n_joints: int) -> LocalLikenessModel | None:
+    """Load the Q_L model beside the cells file (``<stem>_likeness.npz``), None if absent.
+
+    Raises
+    ------
+    EvaluatorError
+        The file exists but is unreadable or of another number of joints.
+    """
+    try:
+        model = load_beside_cells(cells_path)
+    except HdrrtError as err:
+        raise EvaluatorError(f'Q_L model beside {str(cells_path)!r}: {err}') from err
+    if model is not None and model.n_joints != n_joints:
+        raise EvaluatorError(f'Q_L model beside {str(cells_path)!r}: {model.n_joints} joints; '
+                             f'expected {n_joints}')
+    return model
+
+
 class TrajectoryScorer:
     """Q_P of a joint path, with the size bounds of the evaluator (module docstring).
 
@@ -214,22 +235,41 @@ class TrajectoryScorer:
         δ_Q [rad]; None scores Eq. (13) on the raw points.
     max_joint_names, max_points, max_samples : int
         Bounds of checks 1, 2 and 5.
+    model : LocalLikenessModel, optional
+        Q_L model (:mod:`hdrrt_ros.core.likeness_model`); None = no Q_L.
     """
 
     def __init__(self, cells: SynergyCells, *, step: float | None = DEFAULT_STEP,
                  max_joint_names: int = 64, max_points: int = 100_000,
-                 max_samples: int = 100_000) -> None:
+                 max_samples: int = 100_000, model: LocalLikenessModel | None = None) -> None:
         self.cells = cells
+        self.model = model
         self.step = step
         self.max_joint_names = max_joint_names
         self.max_points = max_points
         self.max_samples = max_samples
 
     @classmethod
-    def from_params(cls, cells: SynergyCells, params: EvaluatorParams) -> TrajectoryScorer:
+    def from_params(cls, cells: SynergyCells, params: EvaluatorParams,
+                    model: LocalLikenessModel | None = None) -> TrajectoryScorer:
         """Return a scorer with the step and bounds of ``params``."""
         return cls(cells, step=params.step, max_joint_names=params.max_joint_names,
-                   max_points=params.max_points, max_samples=params.max_samples)
+                   max_points=params.max_points, max_samples=params.max_samples, model=model)
+
+    def score_local(self, path: np.ndarray) -> LocalLikenessReport | None:
+        """Return Q_L of a path :meth:`score` accepted; None without a model.
+
+        Raises
+        ------
+        CodedError
+            FAILURE on an error of the core while scoring.
+        """
+        if self.model is None:
+            return None
+        try:
+            return evaluate_local_likeness(path, self.model, step=self.step)
+        except HdrrtError as err:
+            raise CodedError(ErrorCode.FAILURE, f'trajectory cannot be scored: {err}') from err
 
     def check_size(self, n_joint_names: int, n_points: int) -> None:
         """Refuse an input naming too many joints or holding too many points (checks 1, 2).

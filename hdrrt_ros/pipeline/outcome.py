@@ -65,6 +65,7 @@ class PlanMetrics:
     path_cost: float = field(default_factory=_nan)
     unit_cost: float = field(default_factory=_nan)
     human_likeness: float = field(default_factory=_nan)
+    local_likeness: float = field(default_factory=_nan)
 
 
 @dataclass

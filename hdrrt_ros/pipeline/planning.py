@@ -11,7 +11,9 @@ motion cost of Eq. (1) with the paper's weights ω_Γ = 1 / c_Γ(q_start, q_goal
 (Sec. IV-B), runs HD-RRT* or an OMPL baseline, time-parameterises the path
 with TOPP-RA (:mod:`hdrrt_ros.core.timing`, densely re-checked for
 collisions) and scores it (the metrics of :mod:`hdrrt_ros.core.metrics`,
-Q_P of Eq. (13) when synergy cells are loaded). It never imports ROS: the
+Q_P of Eq. (13) when synergy cells are loaded, and the local index Q_L of
+:mod:`hdrrt_ros.core.likeness_model` when its model file sits beside the
+cells). It never imports ROS: the
 planner node converts messages to a :class:`PlanRequest` and a
 :class:`PlanOutcome` back to a response.
 
@@ -49,6 +51,7 @@ from ..core.cost import MotionCost
 from ..core.errors import HdrrtError
 from ..core.field import PotentialField, PotentialFieldParams
 from ..core.likeness import evaluate_likeness
+from ..core.likeness_model import load_beside_cells, local_likeness
 from ..core.planners.base import (PlannerStatus, PlanningProblem, PlanResult, ProblemDefect,
                                   ProblemError, ProgressSample, Termination)
 from ..core.planners.hdrrt_star import HdrrtStar, HdrrtStarParams
@@ -155,6 +158,8 @@ class PlanningPipeline:
     joint_names : tuple of str
     limits : JointLimits
     cells : SynergyCells or None
+    likeness_model : LocalLikenessModel or None
+        The Q_L model beside ``cells_file`` (``<stem>_likeness.npz``), if any.
     synergies : ZeroOrderSynergies
         Fitted on the demonstration samples.
 
@@ -213,6 +218,8 @@ class PlanningPipeline:
                 self.limits = load_robot_joint_limits(self.robot)
             self.cells = (SynergyCells.load(_resolve(cfg.cells_file, 'cells_file'))
                           if cfg.cells_file else None)
+            self.likeness_model = (load_beside_cells(_resolve(cfg.cells_file, 'cells_file'))
+                                   if cfg.cells_file else None)
         except PlanningSetupError:
             raise
         except HdrrtError as err:
@@ -475,6 +482,8 @@ class PlanningPipeline:
         m.unit_cost = metrics.unit_cost(m.path_cost, m.path_length)
         if self.cells is not None and m.path_length > 0:
             m.human_likeness = evaluate_likeness(path, self.cells).q_p
+        if self.likeness_model is not None and m.path_length > 0:
+            m.local_likeness = local_likeness(path, self.likeness_model)
         if cancelled:
             outcome.code = ErrorCode.PREEMPTED
             outcome.message = (f'{planner.name} in {space.name}: cancelled after '

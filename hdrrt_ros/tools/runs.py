@@ -75,6 +75,7 @@ class RunRecord:
     dimension: int = 0
     human_likeness: float = math.nan
     outside_box: float = math.nan
+    local_likeness: float = math.nan
     planner_cost: float = math.nan
     error_code: str = ''
     progress: tuple = field(default=(), compare=True)

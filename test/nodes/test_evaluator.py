@@ -193,6 +193,9 @@ def test_scores_topics_and_requests_and_survives_bad_trajectories(
         _assert_same(res.human_likeness, res.misalignment, res.path_length,
                      res.outside_fraction, expected)
         assert 'Q_P = ' in res.message
+        # Q_L beside Q_P: the shipped model sits beside the shipped cells
+        assert 0.0 <= res.local_likeness <= 1.0 and 0.0 <= msg.local_likeness <= 1.0
+        assert len(res.local_likeness_segments) == len(res.misalignment)
 
         # bad trajectories: the code and a message saying what was wrong
         unknown = _shuffled_msg(rng, times, q, 101)

@@ -151,6 +151,7 @@ def test_plan_service_returns_a_checked_trajectory(client, task):
     assert m.iterations > 0 and m.path_length > 0 and m.path_cost > 0
     assert m.unit_cost == pytest.approx(m.path_cost / m.path_length)
     assert 0.0 <= m.human_likeness <= 1.0 and math.isnan(m.tree_growing_success)
+    assert 0.0 <= m.local_likeness <= 1.0
     # the same trajectory on ~/planned_trajectory (transient local)
     deadline = time.monotonic() + 5.0
     while time.monotonic() < deadline and not client.trajectories:

@@ -159,6 +159,7 @@ def test_rrtconnect_plans_the_assembly_task(pipeline):
     assert m.path_length >= np.linalg.norm(q_goal - q_start) - 1e-9
     assert m.unit_cost == pytest.approx(m.path_cost / m.path_length)
     assert 0.0 <= m.human_likeness <= 1.0
+    assert 0.0 <= m.local_likeness <= 1.0     # the Q_L model sits beside the cells
     assert m.iterations > 0 and m.tree_size > 0 and m.planning_time_s > 0
     assert math.isnan(m.tree_growing_success)          # OMPL: no extend step
 

@@ -37,6 +37,7 @@ _TABLE_COLUMNS = [
     ('unit_cost', 'Unit cost ĉ_P', 3),
     ('tree_growing_success', 'Tree growing success', 3),
     ('human_likeness', 'Q_P', 3),
+    ('local_likeness', 'Q_L', 3),
     ('iterations', 'Iterations', 0),
 ]
 

@@ -21,6 +21,7 @@ import numpy as np
 
 from ...core.cost import MotionCost
 from ...core.likeness import DEFAULT_STEP, evaluate_likeness
+from ...core.likeness_model import local_likeness
 from ...core.metrics import joint_movement, path_length, unit_cost
 from ...pipeline.artificial import artificial_path
 from ...pipeline.config import PlanningConfig, SPACE_FULL, SPACE_SYNERGY
@@ -59,19 +60,22 @@ def _likeness(path: np.ndarray, cells) -> tuple[float, float]:
     return float(report.q_p), float(report.outside_fraction)
 
 
-def _score(record: RunRecord, path: np.ndarray | None, cost: MotionCost, cells) -> RunRecord:
-    """Re-evaluate c_P with the common objective and add Q_P and the dense re-check."""
+def _score(record: RunRecord, path: np.ndarray | None, cost: MotionCost, cells,
+           model=None) -> RunRecord:
+    """Re-evaluate c_P with the common objective and add Q_P, Q_L and the dense re-check."""
     if path is None:
         return record
     scored = cost.path(path)
     q_p, outside = _likeness(path, cells)
+    q_l = (local_likeness(path, model, step=DEFAULT_STEP)
+           if model is not None and path_length(path) > 0 else math.nan)
     dense = bool(scored.valid) and dense_path_valid(path, cost.states_valid, DENSE_STEP)
     length = path_length(path)
     return replace(record, planner_cost=record.cost, cost=float(scored.cost),
                    unit_cost=unit_cost(float(scored.cost), length),
                    c_p=float(scored.components[0]), c_i=float(scored.components[1]),
                    c_d=float(scored.components[2]), human_likeness=q_p, outside_box=outside,
-                   dense_valid=dense)
+                   local_likeness=q_l, dense_valid=dense)
 
 
 def run_artificial(job: dict[str, Any], pipeline: PlanningPipeline) -> RunRecord:
@@ -98,7 +102,7 @@ def run_artificial(job: dict[str, Any], pipeline: PlanningPipeline) -> RunRecord
                  f'radius {found.scale:g} rad, outside B(0S_G), both motions certified '
                  f'collision-free; search {found.seconds:.1f} s)'),
         error_code='SUCCESS', **base)
-    return _score(record, path, cost, pipeline.cells)
+    return _score(record, path, cost, pipeline.cells, pipeline.likeness_model)
 
 
 def _check_files(job: dict[str, Any]) -> None:
@@ -160,4 +164,5 @@ def run_case(job: dict[str, Any]) -> RunRecord:
         error_code=outcome.code.name, message=outcome.message,
         progress=tuple((float(p.time_s), int(p.iterations), float(p.best_cost))
                        for p in result.progress))
-    return _score(record, result.path if result.solved else None, cost, pipeline.cells)
+    return _score(record, result.path if result.solved else None, cost, pipeline.cells,
+                  pipeline.likeness_model)

@@ -17,3 +17,9 @@ float64[] misalignment
 float64 path_length
 # Fraction of the path outside the synergy box B(0S_G), in [0, 1].
 float64 outside_fraction
+# Local likeness index Q_L of the geometric path (hdrrt_ros.core.likeness_model: where in C
+# and which way the operator moves), in [0, 1]; NaN when the evaluator has no Q_L model.
+float64 local_likeness
+# Q_L of each trajectory segment (p-1 values: length-weighted mean over its resampled
+# pieces), in [0, 1]; NaN for zero-length segments; empty without a Q_L model.
+float64[] local_likeness_segments

@@ -24,3 +24,7 @@ float64 unit_cost
 # Human-likeness Q_P of the geometric path, Eq. (13) of [1], in [0, 1];
 # NaN when no first-order synergy cells are loaded (or without a path).
 float64 human_likeness
+# Local likeness index Q_L of the geometric path (hdrrt_ros.core.likeness_model: where in C
+# and which way the operator moves), in [0, 1]; NaN when no Q_L model sits beside the cells
+# (or without a path).
+float64 local_likeness
