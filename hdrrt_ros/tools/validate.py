@@ -32,6 +32,8 @@ on all free movements (next to the cells by convention:
 Usage::
 
     hdrrt_validate --free bags/mapped --demonstrations bags/demonstrations --out docs
+    hdrrt_validate --free bags/mapped --fit-only \
+        --save-model config/cells/free_movements_likeness.npz
 
 References
 ----------
@@ -349,6 +351,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--seed', type=int, default=1)
     ap.add_argument('--save-model', type=Path, default=None,
                     help='store the Q_L model of all free movements here (.npz)')
+    ap.add_argument('--fit-only', action='store_true',
+                    help='only fit and store the model (--save-model), no validation')
     args = ap.parse_args(argv)
 
     def log(msg: str) -> None:
@@ -363,6 +367,15 @@ def main(argv: Sequence[str] | None = None) -> int:
         if len(free) < 2:
             raise HdrrtError(f'{len(free)} free-movement trials in {args.free}; leaving one '
                              'out needs at least 2')
+        if args.fit_only:
+            if args.save_model is None:
+                raise HdrrtError('--fit-only needs --save-model FILE')
+            model = LocalLikenessModel().fit([(t.times, t.q) for t in free])
+            args.save_model.parent.mkdir(parents=True, exist_ok=True)
+            model.save(args.save_model)
+            print(f'{args.save_model}: {len(free)} trials, {model.points_.shape[0]} references, '
+                  f'h = {model.bandwidth_:.3f} rad, κ = {model.kappa_:.3g}')
+            return 0
         demos = load_trials(args.demonstrations, roles=['demonstration'])
         t0 = time.perf_counter()
         rows, notes = free_movement_rows(free, args.window, args.min_windows, args.walk_step,
