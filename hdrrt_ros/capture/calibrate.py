@@ -8,9 +8,8 @@ can map anything. This module writes it from what a capture session leaves:
   ``hdrrt_ros/calibration`` custom data, validated;
 * a **BVH file** of the subject (e.g. a calibration motion):
   :meth:`Calibration.from_motion` on it (mean shoulder positions, segment
-  lengths), as ``bvh2bag`` stores it in the raw bags (the shipped raw bags
-  hold it rounded to 1e-6 m: a file written from one of them is what their
-  mapped bags were mapped with).
+  lengths), as ``bvh2bag`` stores it in the raw bags (at full precision: a
+  file written from one of them is what their mapped bags were mapped with).
 
 The console script is ``hdrrt_calibrate SOURCE -o FILE``.
 """
