@@ -28,7 +28,7 @@ import math
 import numpy as np
 
 from .errors import InvalidProblemError
-from .polyline import piece_counts, subdivide
+from .polyline import path_pieces, subdivide
 from .synergies import SynergyCells
 
 __all__ = ['misalignment', 'misalignment_batch', 'human_likeness', 'evaluate_likeness',
@@ -190,24 +190,7 @@ def evaluate_likeness(path: np.ndarray, cells: SynergyCells, *,
         δ_Q [rad].
     """
     path = np.asarray(path, dtype=float)
-    n = cells.n_joints
-    if path.ndim != 2 or path.shape[1] != n or path.shape[0] < 2:
-        raise InvalidProblemError(
-            f'path has shape {path.shape}; expected (n_waypoints >= 2, {n})')
-    if not np.all(np.isfinite(path)):
-        raise InvalidProblemError('path contains NaN or inf')
-    if step is not None and not step > 0:
-        raise InvalidProblemError(f'step={step!r}: expected > 0 rad or None')
-    delta = np.diff(path, axis=0)
-    seg_len = np.linalg.norm(delta, axis=1)
-    length = float(seg_len.sum())
-    if length == 0.0:
-        raise InvalidProblemError('path has zero length: Q_P is undefined')
-    moving = np.flatnonzero(seg_len > 0.0)
-    if step is None:
-        pieces = np.ones(moving.size, dtype=np.intp)
-    else:
-        pieces = piece_counts(seg_len[moving], step)
+    delta, seg_len, length, moving, pieces = path_pieces(path, cells.n_joints, step, 'Q_P')
     # start of each piece
     points, piece_owner, _ = subdivide(path[moving], path[moving + 1], pieces, last=False)
     owner = moving[piece_owner]

@@ -94,6 +94,7 @@ from scipy.special import ive
 from .errors import InvalidProblemError, NotFittedError
 from .likeness import DEFAULT_STEP
 from .params import param, ParamsBase
+from .polyline import path_pieces
 from .synergies import box_scale, finite_difference_velocities, ZeroOrderSynergies
 
 __all__ = ['LIKENESS_MODEL_FORMAT_VERSION', 'LocalLikenessParams', 'LocalLikenessModel',
@@ -501,24 +502,7 @@ def evaluate_local_likeness(path: np.ndarray, model: LocalLikenessModel, *,
         Wrong shape, NaN/inf, zero length or a bad step.
     """
     path = np.asarray(path, dtype=float)
-    n = model.n_joints
-    if path.ndim != 2 or path.shape[1] != n or path.shape[0] < 2:
-        raise InvalidProblemError(
-            f'path has shape {path.shape}; expected (n_waypoints >= 2, {n})')
-    if not np.all(np.isfinite(path)):
-        raise InvalidProblemError('path contains NaN or inf')
-    if step is not None and not step > 0:
-        raise InvalidProblemError(f'step={step!r}: expected > 0 rad or None')
-    delta = np.diff(path, axis=0)
-    seg_len = np.linalg.norm(delta, axis=1)
-    length = float(seg_len.sum())
-    if length == 0.0:
-        raise InvalidProblemError('path has zero length: Q_L is undefined')
-    moving = np.flatnonzero(seg_len > 0.0)
-    if step is None:
-        pieces = np.ones(moving.size, dtype=np.intp)
-    else:
-        pieces = np.maximum(1, np.ceil(seg_len[moving] / step - 1e-9)).astype(np.intp)
+    delta, seg_len, length, moving, pieces = path_pieces(path, model.n_joints, step, 'Q_L')
     owner = np.repeat(moving, pieces)
     first = np.r_[0, np.cumsum(pieces)[:-1]]
     j = np.arange(owner.size) - np.repeat(first, pieces)

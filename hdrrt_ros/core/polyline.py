@@ -16,9 +16,13 @@ References
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
-__all__ = ['piece_counts', 'resample_polyline', 'subdivide']
+from .errors import InvalidProblemError
+
+__all__ = ['PathPieces', 'path_pieces', 'piece_counts', 'resample_polyline', 'subdivide']
 
 #: Lengths within this relative margin of a multiple of δ get that many pieces, not one more.
 _ROUNDING = 1e-9
@@ -105,3 +109,59 @@ def resample_polyline(waypoints: np.ndarray, step: float) -> np.ndarray:
     points, _, _ = subdivide(a, b, piece_counts(np.linalg.norm(b - a, axis=1), step),
                              first=False)
     return np.vstack([waypoints[:1], points])
+
+
+class PathPieces(NamedTuple):
+    """A checked joint path and the pieces of its moving segments (:func:`path_pieces`)."""
+
+    delta: np.ndarray       #: (p − 1, n) segment vectors Δq_i [rad]
+    seg_len: np.ndarray     #: (p − 1,) ‖Δq_i‖ [rad]
+    length: float           #: L = Σ‖Δq_i‖ [rad], > 0
+    moving: np.ndarray      #: indices of the segments with ‖Δq_i‖ > 0
+    pieces: np.ndarray      #: pieces of each moving segment (1 each when step is None)
+
+
+def path_pieces(path: np.ndarray, n_joints: int, step: float | None,
+                index: str) -> PathPieces:
+    """Check a path scored by a line integral along it and cut its segments at ``step``.
+
+    The common start of Eq. (13) of [1] (Q_P) and of Q_L: a path of at least
+    two finite waypoints of ``n_joints`` joints and non-zero length, its
+    zero-length segments skipped, each moving segment cut into
+    :func:`piece_counts` pieces (one piece each when ``step`` is None).
+
+    Parameters
+    ----------
+    path : ndarray of shape (p, n)
+        Waypoints [rad].
+    n_joints : int
+        n, the joints the index was fitted on.
+    step : float or None
+        Largest piece δ_Q [rad], > 0, or None for the segments as they are.
+    index : str
+        Name of the index, for the zero-length message (``'Q_P'``).
+
+    Raises
+    ------
+    InvalidProblemError
+        Wrong shape, NaN/inf, a step that is not > 0, or zero length.
+    """
+    path = np.asarray(path, dtype=float)
+    if path.ndim != 2 or path.shape[1] != n_joints or path.shape[0] < 2:
+        raise InvalidProblemError(
+            f'path has shape {path.shape}; expected (n_waypoints >= 2, {n_joints})')
+    if not np.all(np.isfinite(path)):
+        raise InvalidProblemError('path contains NaN or inf')
+    if step is not None and not step > 0:
+        raise InvalidProblemError(f'step={step!r}: expected > 0 rad or None')
+    delta = np.diff(path, axis=0)
+    seg_len = np.linalg.norm(delta, axis=1)
+    length = float(seg_len.sum())
+    if length == 0.0:
+        raise InvalidProblemError(f'path has zero length: {index} is undefined')
+    moving = np.flatnonzero(seg_len > 0.0)
+    if step is None:
+        pieces = np.ones(moving.size, dtype=np.intp)
+    else:
+        pieces = piece_counts(seg_len[moving], step)
+    return PathPieces(delta, seg_len, length, moving, pieces)
