@@ -76,6 +76,7 @@ setup(
             'hdrrt_primitives_gen = hdrrt_ros.tools.primitives_gen:main',
             'hdrrt_scene_bench = hdrrt_ros.tools.scene_backend_bench:main',
             'hdrrt_validate = hdrrt_ros.tools.validate:main',
+            'hdrrt_task_endpoints = hdrrt_ros.tools.task_endpoints:main',
             # older names, kept as aliases (docs, scripts and the Makefile use them)
             'hdrrt-bench = hdrrt_ros.tools.bench.cli:main',
             'conceptual = hdrrt_ros.tools.conceptual:main',

@@ -3,9 +3,10 @@
 # hdrrt_ros.capture.mapping.load_mapping_params). Units: m, rad.
 #
 # Tool target of arm s:  p = S_robot + scale * (w_human - S_human),
-#                        R = R_hand * Rz(yaw) Ry(pitch) Rx(roll)   (rpy below)
+#                        R = R_hand * R_align^T * Rz(yaw) Ry(pitch) Rx(roll)
 # S_robot = origin of {side}_shoulder_link (shoulder-pan and shoulder-lift axes
-# meet there), S_human = shoulder centre of the subject calibration.
+# meet there), S_human = shoulder centre and R_align = hand alignment of the
+# operator calibration (config/calibration/subject<id>.yaml).
 mapping:
   # scale = reach_fraction * robot_reach_m / mean human arm length
   # (upper arm + forearm, both sides): 0.85 * 0.85 / 0.4985 = 1.449 for CMU
@@ -14,16 +15,19 @@ mapping:
   reach_fraction: 0.85
   robot_reach_m: 0.85         # UR5 data sheet
   scale: 1.45
-  # Hand (CMU FingerBase frame) -> tool0 rotations. They put the tool z axis
-  # along (0.297, 0.095, 0.950) (left) and (0.440, 0.006, 0.898) (right) of the
-  # hand frame: the directions with the fewest continuity-bar violations over
-  # all 18 shipped trials on the branch below (Nelder-Mead from the best of a
-  # grid of directions) subject to |sin(wrist_2)| >= 0.25 on every sample, i.e.
-  # the tool axis stays >= 14 deg away from the shoulder-lift axis (wrist
-  # singularity,). The rotation about the tool z axis is the
-  # smallest one from the hand z axis (it only offsets wrist_3).
-  left_hand_to_tool_rpy: [-0.0996, 0.3016, -0.0151]
-  right_hand_to_tool_rpy: [-0.0066, 0.4555, -0.0015]
+  # Hand -> tool0 rotations, in the ANATOMICAL hand frame: the operator's
+  # capture hand frame turned by the hand alignment of its calibration
+  # (hdrrt_calibrate on the operator's calibration motion), the same offsets
+  # for every operator. These are the offsets chosen in the CMU hand frame of
+  # subject 62 (tool z axis (0.297, 0.095, 0.950) left and (0.440, 0.006,
+  # 0.898) right: the fewest continuity-bar violations with |sin(wrist_2)| >=
+  # 0.25, i.e. the tool axis >= 14 deg from the shoulder-lift axis, the wrist
+  # singularity; docs/mapping/design.md) times subject 62's alignment from
+  # 62_22, R_off = R_align_62 R_off_CMU62, so that subject 62 maps as before.
+  # Tool z axis in the anatomical frame: (0.9626, 0.2126, 0.1681) left,
+  # (0.6933, -0.1807, 0.6977) right.
+  left_hand_to_tool_rpy: [0.306787, 1.39349, 0.528746]
+  right_hand_to_tool_rpy: [-0.085989, 0.795055, -0.375144]
   # One IK branch per arm for every trial (demonstrations and free movements):
   # elbow down and out like the human's (see mapping_report --branches).
   left_branch: shoulder+ elbow- wrist+

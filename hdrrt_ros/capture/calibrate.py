@@ -6,10 +6,14 @@ can map anything. This module writes it from what a capture session leaves:
 
 * a **raw tracker bag** (``bvh2bag``'s, or one the recorder wrote): its
   ``hdrrt_ros/calibration`` custom data, validated;
-* a **BVH file** of the subject (e.g. a calibration motion):
-  :meth:`Calibration.from_motion` on it (mean shoulder positions, segment
-  lengths), as ``bvh2bag`` stores it in the raw bags (at full precision: a
-  file written from one of them is what their mapped bags were mapped with).
+* a **BVH file** of the operator's calibration motion (CMU 62_22 "dynamic
+  calibration" for subject 62, 79_69 for subject 79):
+  :func:`~hdrrt_ros.capture.calibration.operator_calibration` on it (mean
+  shoulder positions, segment lengths and the hand alignment onto the
+  anatomical hand frame). That file is the operator's one calibration:
+  ``bvh2bag`` stores it in every raw bag of the operator, ``map_bag`` maps
+  with the calibration a bag carries and the recorder takes it as its
+  ``calibration_file`` (``config/calibration/subject62.yaml``, ``subject79.yaml``).
 
 The console script is ``hdrrt_calibrate SOURCE -o FILE``.
 """
@@ -20,7 +24,8 @@ import os
 from pathlib import Path
 
 from ..core.errors import HdrrtError
-from .calibration import Calibration, CalibrationError
+from .bvh import bvh_name
+from .calibration import Calibration, CalibrationError, operator_calibration
 from .motion import load_arm_motion, MocapParams
 
 __all__ = ['CALIBRATION_KEY', 'calibration_from_bag', 'calibration_from_bvh', 'calibrate',
@@ -48,7 +53,10 @@ def calibration_from_bag(bag: str | os.PathLike[str]) -> Calibration:
 
 def calibration_from_bvh(bvh: str | os.PathLike[str],
                          params: MocapParams | None = None) -> Calibration:
-    """Measure the calibration on a BVH motion (as ``bvh2bag`` does for its bags).
+    """Calibrate the operator on a BVH calibration motion (shoulders, lengths, hand alignment).
+
+    :func:`~hdrrt_ros.capture.calibration.operator_calibration` of the motion
+    (filtered with ``params``, the default mocap parameters otherwise).
 
     Raises
     ------
@@ -56,10 +64,11 @@ def calibration_from_bvh(bvh: str | os.PathLike[str],
         The BVH file is missing or malformed.
     """
     path = Path(bvh)
-    calibration = Calibration.from_motion(load_arm_motion(path, params))
-    data = calibration.to_mapping()
-    data['source'] = f'{path.name} (mean shoulders, lengths)'
-    return Calibration.from_mapping(data, where=str(path))
+    calibration = operator_calibration(
+        [load_arm_motion(path, params)],
+        source=f'{bvh_name(path)} (hdrrt_calibrate: mean shoulders and segment lengths; hand '
+               'alignment onto the anatomical hand frame)')
+    return Calibration.from_mapping(calibration.to_mapping(), where=str(path))
 
 
 def calibrate(source: str | os.PathLike[str]) -> Calibration:

@@ -2,12 +2,28 @@ r"""Subject calibration of the human → robot mapping (Sec. III-A of [1]).
 
 A :class:`Calibration` holds what the mapping needs of one operator: the
 shoulder centres in the thorax frame, the upper-arm and forearm lengths and
-the optional hand-frame alignment R^align that maps this subject's BVH hand
-frame onto the reference one (R = R^hand R^alignᵀ R^off in
+the hand-frame alignment R^align that maps this operator's motion-capture
+hand frame onto the anatomical hand frame (R = R^hand R^alignᵀ R^off in
 :mod:`hdrrt_ros.capture.mapping`). It is stored as YAML (``format_version``
 1) in calibration files and in every bag's metadata, and read back with the
-same parser. :func:`hand_frame_directions` and :func:`hand_alignment` compute
-the alignment from a subject's own motions.
+same parser.
+
+Per-operator calibration
+------------------------
+:func:`operator_calibration` computes an operator's calibration from that
+operator's own calibration data, never per trial: the mean shoulder centres
+and segment lengths, and the hand alignment of :func:`hand_alignment` onto
+the *anatomical hand frame*: the frame in which the forearm (elbow → wrist,
+the wrist in its mean posture) points along the hand frame's finger axis
+(the direction of the finger offset, ±x in the CMU conversion, where the
+converter's T-pose puts the forearm). R^align is the smallest rotation taking
+the mean forearm direction measured in the hand frame onto the finger axis.
+The shipped operators (``config/calibration/subject<id>.yaml``,
+:func:`operator_calibration_file`): subject 62 calibrated on 62_22 ("dynamic
+calibration"), subject 79 on 79_69 (the shipped data hold no calibration
+trial of subject 79). The T-pose frame 0 of the CMU files cannot serve: the
+converter writes the same pose and the same hand frames for every subject.
+Measured values in ``docs/data.md``.
 
 References
 ----------
@@ -29,6 +45,7 @@ import yaml
 
 from ..core.errors import HdrrtError
 from ..io.files import load_yaml_file
+from ..io.resources import find_share_file
 from ..robot.description import matrix_to_rpy, rpy_to_matrix
 from ..robot.ur_kinematics import BRANCHES
 from .bvh import SIDES
@@ -36,7 +53,9 @@ from .mapping_report import _unit
 from .motion import ArmMotion
 
 __all__ = ['BRANCH_NAMES', 'Calibration', 'CALIBRATION_FORMAT', 'CalibrationError',
-           'hand_alignment', 'hand_frame_directions', 'HandDirections', 'MappingError',
+           'hand_alignment', 'hand_frame_directions', 'HandDirections',
+           'load_operator_calibration', 'MappingError', 'operator_calibration',
+           'operator_calibration_file', 'OPERATOR_CALIBRATION_PATTERN', 'OPERATOR_CALIBRATIONS',
            'UR5_REACH_M']
 
 
@@ -48,6 +67,10 @@ UR5_REACH_M = 0.85
 #: :data:`hdrrt_ros.robot.ur_kinematics.BRANCHES`.
 BRANCH_NAMES: tuple[str, ...] = tuple(str(b) for b in BRANCHES)
 CALIBRATION_FORMAT = 1
+#: The shipped operator calibrations (package share): subject id → file.
+OPERATOR_CALIBRATION_PATTERN = 'config/calibration/subject{subject}.yaml'
+#: The operators' calibration motions in data/mocap: subject id → trial.
+OPERATOR_CALIBRATIONS = MappingProxyType({'62': '62_22', '79': '79_69'})
 _MAX_YAML_BYTES = 1024 * 1024
 #: Plausible human segment lengths [m] (adults and children).
 _LENGTH_RANGE_M = (0.05, 1.0)
@@ -87,13 +110,13 @@ class Calibration:
     source : str
         Where the numbers come from (a BVH file, a measurement session).
     hand_alignment : mapping 'left'/'right' → ndarray of shape (3, 3), optional
-        Per-subject hand-frame alignment R^align_s (identity when omitted):
-        the coordinates, in the *reference* hand frame, of a vector given in
-        this subject's hand frame. The mapping uses the aligned hand
-        orientation R^hand R^alignᵀ (:meth:`Mapper.targets`), so that subjects
-        whose motion-capture hand frames sit differently on the hand (the CMU
-        subjects 62 and 79) share one hand-to-tool offset;
-        :func:`hand_alignment` computes it. YAML: ``hand_alignment_rpy``
+        Per-operator hand-frame alignment R^align_s (identity when omitted):
+        the coordinates, in the anatomical hand frame, of a vector given in
+        this operator's motion-capture hand frame. The mapping uses the
+        aligned hand orientation R^hand R^alignᵀ (:meth:`Mapper.targets`), so
+        that operators whose capture hand frames sit differently on the hand
+        (the CMU subjects 62 and 79) share one hand-to-tool offset;
+        :func:`operator_calibration` computes it. YAML: ``hand_alignment_rpy``
         (URDF roll, pitch, yaw, R = Rz Ry Rx) per side, optional.
     """
 
@@ -183,9 +206,19 @@ class Calibration:
                          'upper_arm_m': float(self.upper_arm_m[side]),
                          'forearm_m': float(self.forearm_m[side])}
             if self.has_hand_alignment:
-                out[side]['hand_alignment_rpy'] = [
-                    float(v) for v in matrix_to_rpy(self.hand_alignment[side])]
+                out[side]['hand_alignment_rpy'] = [float(v) for v in self._rpy(side)]
         return out
+
+    def _rpy(self, side: str) -> tuple[float, float, float]:
+        """Return the alignment's roll, pitch, yaw: as read from YAML when it gave this matrix.
+
+        rpy → matrix → rpy changes the last bit of the angles; keeping the read
+        values makes file → bag → file copies identical.
+        """
+        read = getattr(self, '_read_rpy', {}).get(side)
+        if read is not None and np.array_equal(rpy_to_matrix(read), self.hand_alignment[side]):
+            return read
+        return tuple(float(v) for v in matrix_to_rpy(self.hand_alignment[side]))
 
     def to_yaml(self, path: str | Path | None = None) -> str:
         """Return the calibration as YAML text, also written to ``path`` if given."""
@@ -245,11 +278,14 @@ class Calibration:
             raise CalibrationError(f'{where}: subject: expected a string, got {subject!r}')
         source = data.get('source') or ''
         try:
-            return cls(shoulder=shoulder, upper_arm_m=upper, forearm_m=fore,
-                       subject=None if subject is None else str(subject), source=str(source),
-                       hand_alignment=align or None)
+            out = cls(shoulder=shoulder, upper_arm_m=upper, forearm_m=fore,
+                      subject=None if subject is None else str(subject), source=str(source),
+                      hand_alignment=align or None)
         except CalibrationError as err:
             raise CalibrationError(f'{where}: {err}') from err
+        object.__setattr__(out, '_read_rpy', MappingProxyType(
+            {side: _angles3(data[side]['hand_alignment_rpy'], side) for side in align}))
+        return out
 
     @classmethod
     def from_yaml(cls, path: str | Path) -> 'Calibration':
@@ -429,35 +465,36 @@ def _anatomical_frame(d: HandDirections) -> np.ndarray:
     return np.column_stack([x, np.cross(z, x), z])
 
 
-def hand_alignment(motions: Sequence[ArmMotion], reference: Mapping[str, HandDirections], *,
+def hand_alignment(motions: Sequence[ArmMotion],
+                   reference: Mapping[str, HandDirections] | None = None, *,
                    method: str = 'forearm', min_elbow_bend_deg: float = 30.0
                    ) -> dict[str, np.ndarray]:
-    r"""Compute a subject's hand alignment R^align onto a reference hand frame.
+    r"""Compute an operator's hand alignment R^align from the operator's own motions.
 
-    With d_s the subject's and d_ref the reference's directions
-    (:func:`hand_frame_directions`):
+    With f_s the operator's mean forearm direction in its hand frame
+    (:func:`hand_frame_directions` of ``motions``):
 
-    * ``'forearm'``: the smallest rotation with R^align f_s = f_ref (f the
-      mean forearm direction). Two degrees of freedom: it absorbs the
-      difference of the hand frames' tilt to the forearm (for the CMU
-      subjects 75–86° left, 53° right) and of the trials' mean wrist
-      flexion/deviation, and leaves the twist about the forearm as the frames
-      have it.
-    * ``'anatomical'``: the rotation taking the subject's anatomical frame
-      A_s = (f, n⟂ × f, n⟂) (n⟂ the mean flexion axis made orthogonal to f)
-      onto the reference's, R^align = A_ref A_sᵀ. Three degrees of freedom:
-      it also absorbs the difference of the trials' *mean pronation*, which is
-      a property of the tasks, not of the frames.
+    * ``reference=None`` (the calibration rule, :func:`operator_calibration`):
+      the smallest rotation with R^align f_s = a_s, a_s the finger axis of
+      the hand frame (:attr:`~hdrrt_ros.capture.motion.ArmPoses.finger_axis`).
+      The aligned hand frame is the anatomical one: forearm along the finger
+      axis, the twist about the forearm as the capture frame has it. The same
+      rule for every operator makes the hand-to-tool offset mean the same
+      anatomical placement of the tool for all of them.
+    * ``reference`` given (another operator's directions):
+      ``'forearm'``: the smallest rotation with R^align f_s = f_ref;
+      ``'anatomical'``: R^align = A_ref A_sᵀ with A = (f, n⟂ × f, n⟂), n⟂ the
+      mean flexion axis made orthogonal to f (it also absorbs the difference
+      of the trials' mean pronation, a property of the tasks, not of the frames).
 
     Parameters
     ----------
     motions : sequence of ArmMotion
-        Trials of the subject to align.
-    reference : mapping 'left'/'right' → HandDirections
-        The reference hand frame's directions: another subject's
-        :func:`hand_frame_directions`, or a canonical frame.
+        Calibration motions of one operator.
+    reference : mapping 'left'/'right' → HandDirections, optional
+        Another operator's directions; None for the anatomical hand frame.
     method : {'forearm', 'anatomical'}
-        Which directions are aligned (above).
+        Which directions are aligned onto a given ``reference``.
     min_elbow_bend_deg : float
         As for :func:`hand_frame_directions`.
 
@@ -466,21 +503,112 @@ def hand_alignment(motions: Sequence[ArmMotion], reference: Mapping[str, HandDir
     dict
         ``'left'``/``'right'`` → R^align_s, shape (3, 3): pass it as
         :attr:`Calibration.hand_alignment`.
+
+    Raises
+    ------
+    CalibrationError
+        A bad method or reference, motions of several subjects, no bent elbow,
+        or motions whose finger axes differ.
     """
     if method not in ('forearm', 'anatomical'):
         raise CalibrationError(f'hand_alignment: method={method!r}: expected \'forearm\' or '
                                '\'anatomical\'')
-    for side in SIDES:
-        if not isinstance(reference, Mapping) or not isinstance(reference.get(side),
-                                                                HandDirections):
-            raise CalibrationError(f'hand_alignment: reference.{side}: expected HandDirections '
-                                   '(from hand_frame_directions)')
+    if reference is not None:
+        for side in SIDES:
+            if not isinstance(reference, Mapping) or not isinstance(reference.get(side),
+                                                                    HandDirections):
+                raise CalibrationError(f'hand_alignment: reference.{side}: expected '
+                                       'HandDirections (from hand_frame_directions)')
+    elif method != 'forearm':
+        raise CalibrationError('hand_alignment: method=\'anatomical\' needs a reference (the '
+                               'anatomical hand frame fixes the forearm only)')
+    motions = list(motions)
     own = hand_frame_directions(motions, min_elbow_bend_deg=min_elbow_bend_deg)
     out = {}
     for side in SIDES:
-        ref = reference[side]
-        if method == 'forearm':
-            out[side] = _minimal_rotation(own[side].forearm, ref.forearm)
+        if reference is None:
+            axes = {tuple(np.round(np.asarray(m.arms[side].finger_axis, dtype=float), 12))
+                    for m in motions}
+            if len(axes) != 1:
+                raise CalibrationError(f'hand_alignment: the {side} finger axes of the motions '
+                                       f'differ ({sorted(axes)})')
+            out[side] = _minimal_rotation(own[side].forearm, _unit(np.array(axes.pop())))
+        elif method == 'forearm':
+            out[side] = _minimal_rotation(own[side].forearm, reference[side].forearm)
         else:
-            out[side] = _anatomical_frame(ref) @ _anatomical_frame(own[side]).T
+            out[side] = _anatomical_frame(reference[side]) @ _anatomical_frame(own[side]).T
     return out
+
+
+def operator_calibration(motions: Sequence[ArmMotion], *, min_elbow_bend_deg: float = 30.0,
+                         source: str | None = None) -> Calibration:
+    """Calibrate an operator on the operator's own calibration motions (module docstring).
+
+    Shoulder centres and segment lengths are the sample-weighted means of
+    :meth:`Calibration.from_motion` over ``motions``; the hand alignment is
+    :func:`hand_alignment` onto the anatomical hand frame. The result is the
+    one calibration of this operator for every trial (bags, mapping, live
+    recording).
+
+    Parameters
+    ----------
+    motions : sequence of ArmMotion
+        The operator's calibration data (e.g. CMU 62_22, "dynamic calibration").
+    min_elbow_bend_deg : float
+        As for :func:`hand_frame_directions`.
+    source : str, optional
+        Text for :attr:`Calibration.source`; by default the motions' file names.
+
+    Returns
+    -------
+    Calibration
+
+    Raises
+    ------
+    CalibrationError
+        No motion, motions of several subjects, or a motion without both arms.
+    """
+    motions = list(motions)
+    if not motions:
+        raise CalibrationError('operator_calibration: expected at least one calibration motion')
+    alignment = hand_alignment(motions, min_elbow_bend_deg=min_elbow_bend_deg)
+    each = [Calibration.from_motion(m) for m in motions]
+    weights = np.array([m.n_samples for m in motions], dtype=float)
+    weights /= weights.sum()
+
+    def mean(values: Sequence[float]) -> float:
+        return float(np.dot(weights, values))
+
+    if source is None:
+        names = ', '.join(Path(str(m.source)).name for m in motions)
+        source = (f'{names} (operator_calibration: mean shoulders and segment lengths; hand '
+                  'alignment onto the anatomical hand frame)')
+    return Calibration(
+        shoulder={s: np.einsum('k,ki->i', weights, np.array([c.shoulder[s] for c in each]))
+                  for s in SIDES},
+        upper_arm_m={s: mean([c.upper_arm_m[s] for c in each]) for s in SIDES},
+        forearm_m={s: mean([c.forearm_m[s] for c in each]) for s in SIDES},
+        subject=motions[0].subject, source=source, hand_alignment=alignment)
+
+
+def operator_calibration_file(subject: str) -> Path:
+    """Return the shipped calibration file of an operator (:data:`OPERATOR_CALIBRATION_PATTERN`).
+
+    Raises
+    ------
+    CalibrationError
+        If the operator has none; the message says how to make one.
+    """
+    relative = OPERATOR_CALIBRATION_PATTERN.format(subject=subject)
+    try:
+        return find_share_file(relative, CalibrationError)
+    except CalibrationError as err:
+        raise CalibrationError(
+            f'no calibration of operator {subject!r} ({relative}): make one from the '
+            f'operator\'s calibration motion with `hdrrt_calibrate <bvh> -o {relative}` '
+            f'({err})') from err
+
+
+def load_operator_calibration(subject: str) -> Calibration:
+    """Load the shipped calibration of an operator (:func:`operator_calibration_file`)."""
+    return Calibration.from_yaml(operator_calibration_file(subject))

@@ -91,14 +91,14 @@ from ..robot.model import DualArmRobot
 from ..robot.ur_arm import BranchIk, IkTrajectory, UrKinematics
 from ..robot.ur_kinematics import Branch, BRANCHES, pose_error, ur_jacobian
 from .bvh import SIDES
-from .calibration import (_frozen, _MAX_YAML_BYTES, BRANCH_NAMES, Calibration, MappingError,
-                          UR5_REACH_M)
+from .calibration import (_frozen, _MAX_YAML_BYTES, BRANCH_NAMES, Calibration, CalibrationError,
+                          load_operator_calibration, MappingError, UR5_REACH_M)
 from .mapping_report import _log3, _unit, continuity_bar, MappingReport, SideReport
 from .motion import ArmMotion
 
 _LOG = logging.getLogger(__name__)
 
-__all__ = ['load_mapping_params', 'map_motion', 'MappedMotion', 'Mapper', 'MappingParams',
+__all__ = ['default_calibration', 'load_mapping_params', 'map_motion', 'MappedMotion', 'Mapper', 'MappingParams',
            'SampleMapping', 'survey_branches']
 
 
@@ -108,22 +108,26 @@ __all__ = ['load_mapping_params', 'map_motion', 'MappedMotion', 'Mapper', 'Mappi
 
 def _rpy_field(default: tuple[float, float, float], side: str) -> Any:
     return param(default, None, None,
-                 f'rotation of the {side} tool (tool0) frame in the hand frame, URDF roll, pitch, '
-                 'yaw: R_tool = R_hand Rz(yaw) Ry(pitch) Rx(roll) [rad]')
+                 f'rotation of the {side} tool (tool0) frame in the anatomical hand frame, URDF '
+                 'roll, pitch, yaw: R_tool = R_hand R_alignᵀ Rz(yaw) Ry(pitch) Rx(roll) [rad]')
 
 
 @dataclass(frozen=True)
 class MappingParams(ParamsBase):
     """Parameters of the human → robot mapping (Sec. III-A of [1]).
 
-    The hand-to-tool offsets put the tool z axis, in the CMU hand
-    (``FingerBase``) frame, along (0.297, 0.095, 0.950) on the left and
-    (0.440, 0.006, 0.898) on the right: on the shipped data and branch,
-    the directions with the fewest continuity-bar violations among those that
-    keep |sin θ_5| ≥ 0.25, i.e. the tool axis at least 14° from the
-    shoulder-lift axis (wrist singularity). The margin costs 5 (left) and 10
-    (right) violations over the 18 trials; without it the best offsets reach
-    |sin θ_5| = 0.18 and 0.07.
+    The hand-to-tool offsets R^off are rotations of the tool in the
+    *anatomical* hand frame (the operator's capture hand frame turned by the
+    calibration's hand alignment, :mod:`hdrrt_ros.capture.calibration`), the
+    same for every operator. The defaults are the offsets chosen in the CMU
+    hand frame of subject 62 (tool z axis along (0.297, 0.095, 0.950) left
+    and (0.440, 0.006, 0.898) right: the fewest continuity-bar violations
+    with |sin θ_5| ≥ 0.25, i.e. the tool axis at least 14° from the
+    shoulder-lift axis, ``docs/mapping/design.md``) expressed in the
+    anatomical frame with subject 62's alignment from 62_22,
+    R^off = R^align_62 R^off_CMU62, so that subject 62 maps as before (to the
+    6-decimal rounding of the angles). Tool z axis in the anatomical frame:
+    (0.9626, 0.2126, 0.1681) left, (0.6933, −0.1807, 0.6977) right.
     """
 
     scale_rule: str = param('arm_length', None, None,
@@ -135,8 +139,8 @@ class MappingParams(ParamsBase):
     robot_reach_m: float = param(UR5_REACH_M, 0.1, 5.0, 'reach of one robot arm (UR5 data '
                                                         'sheet) [m]')
     scale: float = param(1.45, 1e-3, 100.0, "scale σ when scale_rule is 'fixed'")
-    left_hand_to_tool_rpy: tuple = _rpy_field((-0.0996, 0.3016, -0.0151), 'left')
-    right_hand_to_tool_rpy: tuple = _rpy_field((-0.0066, 0.4555, -0.0015), 'right')
+    left_hand_to_tool_rpy: tuple = _rpy_field((0.306787, 1.39349, 0.528746), 'left')
+    right_hand_to_tool_rpy: tuple = _rpy_field((-0.085989, 0.795055, -0.375144), 'right')
     left_branch: str = param('shoulder+ elbow- wrist+', None, None,
                              'IK branch of the left arm for every trial', choices=BRANCH_NAMES)
     right_branch: str = param('shoulder+ elbow- wrist+', None, None,
@@ -389,8 +393,8 @@ class Mapper:
         return T
 
     # -- whole motions ---------------------------------------------------------------------------
-    def map_motion(self, motion: ArmMotion, segment: Sequence[int] | None = None
-                   ) -> MappedMotion:
+    def map_motion(self, motion: ArmMotion, segment: Sequence[int] | None = None, *,
+                   q_seed: Any = None) -> MappedMotion:
         """Map the filtered arm poses of a trial (or of a segment of it) onto the robot.
 
         Parameters
@@ -400,12 +404,24 @@ class Mapper:
         segment : (int, int), optional
             First and last sample (inclusive), e.g. the
             :class:`~hdrrt_ros.capture.bvh.ApproachSegment` of a demonstration.
+        q_seed : array-like of shape (12,), optional
+            Joints the first mapped sample's 2π-equivalents are chosen nearest
+            to (both arms' ``q_seed`` of
+            :meth:`~hdrrt_ros.robot.ur_arm.UrKinematics.solve_trajectory`):
+            pass ``q[first]`` of the whole trial's mapping to get exactly its
+            values on the segment.
 
         Returns
         -------
         MappedMotion
         """
         start_time = time.perf_counter()
+        seed = None
+        if q_seed is not None:
+            seed = np.asarray(q_seed, dtype=float).reshape(-1)
+            if seed.shape != (12,) or not np.all(np.isfinite(seed)):
+                raise MappingError(f'{motion.trial}: q_seed: expected 12 finite joint values, '
+                                   f'got shape {seed.shape}')
         n = motion.n_samples
         if segment is None:
             first, last = 0, n - 1
@@ -420,11 +436,12 @@ class Mapper:
                                    f'0 <= first <= last < {n}')
         window = slice(first, last + 1)
         targets, trajectories = {}, {}
-        for side in SIDES:
+        for i, side in enumerate(SIDES):
             arm = motion.arms[side]
             targets[side] = self.targets(side, arm.wrist[window], arm.hand_rotation[window])
             trajectories[side] = self.kinematics[side].solve_trajectory(
-                targets[side], branch=self._branch[side], unreachable=self.params.unreachable)
+                targets[side], branch=self._branch[side], unreachable=self.params.unreachable,
+                q_seed=None if seed is None else seed[6 * i:6 * i + 6])
         q = np.hstack([trajectories[s].q for s in SIDES])
         frames = self.robot.frame_placements(q, self._frames, self._data)     # (F, 6, 4, 4)
         residual_pos, residual_rot, elbow, shoulder, tool, reachable = {}, {}, {}, {}, {}, {}
@@ -707,15 +724,41 @@ def map_motion(motion: ArmMotion, robot: DualArmRobot, calibration: Calibration 
     robot : DualArmRobot
         The robot.
     calibration : Calibration, optional
-        The subject's calibration; measured on ``motion`` when omitted
-        (:meth:`Calibration.from_motion`).
+        The operator's calibration; by default the shipped calibration of the
+        trial's subject (:func:`default_calibration`).
     params : MappingParams, optional
         Mapping parameters (defaults as in ``config/mapping.yaml``).
     segment : (int, int), optional
         First and last sample to map (inclusive).
+
+    Raises
+    ------
+    CalibrationError
+        Without ``calibration``, when the trial's subject has no shipped calibration.
     """
-    calibration = calibration if calibration is not None else Calibration.from_motion(motion)
+    calibration = calibration if calibration is not None else default_calibration(motion)
     return Mapper(robot, calibration, params).map_motion(motion, segment)
+
+
+def default_calibration(motion: ArmMotion) -> Calibration:
+    """Return the shipped calibration of the trial's operator (hand alignment included).
+
+    :func:`~hdrrt_ros.capture.calibration.load_operator_calibration` of
+    ``motion.subject``. The shipped hand-to-tool offsets are given in the
+    anatomical hand frame, so a calibration without the operator's hand
+    alignment would place the tool elsewhere: there is no silent fallback to
+    one measured on the trial (pass ``Calibration.from_motion(motion)``
+    explicitly for that).
+
+    Raises
+    ------
+    CalibrationError
+        When the trial has no subject id or its subject has no calibration file.
+    """
+    if motion.subject is None:
+        raise CalibrationError(f'{motion.source}: the trial has no <subject>_<take> id; pass '
+                               'the operator calibration')
+    return load_operator_calibration(motion.subject)
 
 
 def survey_branches(motion: ArmMotion, robot: DualArmRobot,
@@ -739,7 +782,7 @@ def survey_branches(motion: ArmMotion, robot: DualArmRobot,
         on that branch.
     """
     params = params or MappingParams()
-    calibration = calibration if calibration is not None else Calibration.from_motion(motion)
+    calibration = calibration if calibration is not None else default_calibration(motion)
     out: dict[str, dict[str, SideReport]] = {s: {} for s in SIDES}
     for name in BRANCH_NAMES:
         mapper = Mapper(robot, calibration, replace(params, left_branch=name, right_branch=name))

@@ -13,7 +13,9 @@ shoulders):
   data, so these messages carry time stamps and no joints (said in the bag's
   custom data too).
 
-The subject calibration (shoulder positions, arm lengths) and the source
+The operator calibration (shoulder positions, arm lengths, hand alignment:
+``config/calibration/subject<id>.yaml``, made from the operator's calibration
+motion by ``hdrrt_calibrate``; never measured per trial) and the source
 (file, SHA-256, role, mocap parameters) go into the bag's ``custom_data``.
 Positions are low-passed (zero phase, 6 Hz) before an optional decimation to
 ``--rate`` (default: the native 120 Hz).
@@ -25,6 +27,7 @@ the bag names the uncompressed file and the SHA-256 of its content, as
 Usage::
 
     hdrrt_bvh2bag [BVH or folder ...] --out bags/raw      # default input: the shipped data/mocap
+    hdrrt_bvh2bag my_subject.bvh --calibration my_subject.yaml --out bags/raw
 """
 
 from __future__ import annotations
@@ -41,12 +44,12 @@ from scipy.spatial.transform import Rotation
 import yaml
 
 from ..core.errors import HdrrtError
-from ..capture.calibration import Calibration
+from ..capture.calibration import Calibration, CalibrationError, load_operator_calibration
 from ..capture.bvh import bvh_files, bvh_name, default_mocap_dir, read_bvh_bytes, SIDES
 from ..capture.motion import ArmMotion, load_arm_motion, MocapParams
 from ..io.bags import BagWriter
 
-__all__ = ['main', 'write_tracker_bag', 'calibration_of', 'TIME_BASE_NS']
+__all__ = ['main', 'write_tracker_bag', 'calibration_of', 'trial_calibration_of', 'TIME_BASE_NS']
 
 #: Bag time of the first sample of every trial (2023-11-14T22:13:20Z): ros2
 #: bag tools show dates, so trials do not start at the 1970 epoch.
@@ -56,13 +59,36 @@ POSE = 'geometry_msgs/msg/PoseStamped'
 JOINT_STATE = 'sensor_msgs/msg/JointState'
 
 
-def calibration_of(motion: ArmMotion) -> dict:
-    """Return the subject calibration measured on a trial, in the calibration file format.
+def calibration_of(motion: ArmMotion, calibration: Calibration | None = None) -> dict:
+    """Return the operator calibration of a trial, in the calibration file format.
 
-    :meth:`Calibration.from_motion` (mean shoulder positions, segment lengths)
-    as :meth:`Calibration.to_mapping` writes it, the one layout of calibration
-    files, raw tracker bags and recorded bags; full float precision, so the
-    mapping of a bag equals that of its BVH file.
+    The operator's own calibration (``config/calibration/subject<id>.yaml``,
+    :func:`~hdrrt_ros.capture.calibration.load_operator_calibration`: shoulders,
+    lengths and hand alignment from the operator's calibration motion) unless
+    ``calibration`` is given; as :meth:`Calibration.to_mapping` writes it, the
+    one layout of calibration files, raw tracker bags and recorded bags, at
+    full float precision, so the mapping of a bag equals that of its BVH file.
+
+    Raises
+    ------
+    CalibrationError
+        If the trial's subject has no calibration file and none is given.
+    """
+    if calibration is None:
+        if motion.subject is None:
+            raise CalibrationError(f'{motion.source}: the file name has no <subject>_<take> '
+                                   'id; give the operator calibration (--calibration)')
+        calibration = load_operator_calibration(motion.subject)
+    return calibration.to_mapping()
+
+
+def trial_calibration_of(motion: ArmMotion) -> dict:
+    """Return a calibration measured on the trial itself, without hand alignment.
+
+    :meth:`Calibration.from_motion` (mean shoulders, segment lengths): for a
+    subject without calibration data only (``--trial-calibration``); its hand
+    frame is then used as it is, which the shipped hand-to-tool offsets (given
+    in the anatomical hand frame) do not expect.
     """
     data = Calibration.from_motion(motion).to_mapping()
     data['source'] = f'{bvh_name(str(motion.source))} (bvh2bag: mean shoulders, lengths)'
@@ -87,20 +113,36 @@ def _empty_joint_state(bag: BagWriter, t_ns: int):
 
 
 def write_tracker_bag(bvh: Path, out: Path, rate_hz: float,
-                      params: MocapParams | None = None) -> tuple[Path, int]:
+                      params: MocapParams | None = None, *,
+                      calibration: Calibration | str | None = None) -> tuple[Path, int]:
     """Write one raw tracker bag ``out/<trial>`` for a BVH file; return it and its samples.
 
     ``bvh`` may be gzip-compressed (``.bvh.gz``); its role and description
-    come from the ``manifest.csv`` beside it, if any.
+    come from the ``manifest.csv`` beside it, if any. ``calibration``: the
+    operator calibration to store (:func:`calibration_of`: the subject's
+    shipped file by default), or ``'trial'`` for one measured on the trial
+    (:func:`trial_calibration_of`).
+
+    Raises
+    ------
+    CalibrationError
+        No calibration of the trial's subject, or a bad ``calibration``.
     """
     motion = load_arm_motion(bvh, params)
+    if isinstance(calibration, str):
+        if calibration != 'trial':
+            raise CalibrationError(f"calibration={calibration!r}: expected a Calibration, "
+                                   "None or 'trial'")
+        calibration_data = trial_calibration_of(motion)
+    else:
+        calibration_data = calibration_of(motion, calibration)
     name = bvh_name(bvh)
     step = max(1, int(round(1.0 / (rate_hz * motion.frame_time))))
     idx = np.arange(0, motion.n_samples, step)
     t_ns = TIME_BASE_NS + np.round(motion.times[idx] * 1e9).astype(np.int64)
     row = _manifest(bvh.parent).get(name, {})
     custom = {
-        'hdrrt_ros/calibration': yaml.safe_dump(calibration_of(motion), sort_keys=False),
+        'hdrrt_ros/calibration': yaml.safe_dump(calibration_data, sort_keys=False),
         'hdrrt_ros/source': yaml.safe_dump({
             'file': name, 'sha256': hashlib.sha256(read_bvh_bytes(bvh)).hexdigest(),
             'trial': motion.trial, 'role': row.get('role', 'unknown'),
@@ -147,6 +189,13 @@ def main(argv: Sequence[str] | None = None) -> int:
                     help='sample rate of the bags [Hz] (the CMU data is 120 Hz; at 60 Hz the '
                          'mapping meets the continuity bar on all but one step)')
     ap.add_argument('--cutoff', type=float, default=6.0, help='low-pass cut-off [Hz]')
+    which = ap.add_mutually_exclusive_group()
+    which.add_argument('--calibration', type=Path, default=None,
+                       help='operator calibration YAML for every input (default: '
+                            'config/calibration/subject<id>.yaml of each trial\'s subject)')
+    which.add_argument('--trial-calibration', action='store_true',
+                       help='measure shoulders and lengths on each trial, no hand alignment '
+                            '(only for a subject without calibration data)')
     args = ap.parse_args(argv)
     try:
         files = bvh_files(args.bvh or [default_mocap_dir()])
@@ -159,9 +208,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     try:
         params = MocapParams(cutoff_hz=args.cutoff)
+        calibration = ('trial' if args.trial_calibration else
+                       Calibration.from_yaml(args.calibration) if args.calibration else None)
         args.out.mkdir(parents=True, exist_ok=True)
         for n, f in enumerate(files, start=1):
-            path, samples = write_tracker_bag(f, args.out, args.rate, params)
+            path, samples = write_tracker_bag(f, args.out, args.rate, params,
+                                              calibration=calibration)
             print(f'[{n}/{len(files)}] {f.name} -> {path} ({samples} samples)', flush=True)
     except (HdrrtError, OSError) as err:
         print(f'bvh2bag: {err}', file=sys.stderr)

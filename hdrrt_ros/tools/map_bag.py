@@ -5,9 +5,14 @@ Reads a raw tracker bag (``hdrrt_bvh2bag``), maps the wrist poses by IK
 sensor_msgs/JointState on ``/demonstration/joint_states`` (the robot's 12
 joints, positions and finite-difference velocities). The custom data keeps
 the calibration and source of the raw bag and adds the mapping report (the
-mapping bars per arm). ``--approach`` keeps only the approach phase
-(rest → two-handed working pose, :func:`hdrrt_ros.capture.approach.segment_approach`)
-of a task trial: the demonstrations of the assembly task.
+mapping bars per arm). Each bag is mapped with the operator calibration it
+carries (hand alignment included). ``--approach`` keeps only the approach
+phase of a task trial, rest → two-handed working pose, cut rest to rest in
+the joint motion (:func:`hdrrt_ros.capture.approach.segment_rest_to_rest` on
+the whole trial's mapping, from the reach of
+:func:`~hdrrt_ros.capture.approach.segment_approach`; the cut and its
+start/end speed ratios go into the source metadata): the demonstrations of
+the assembly task.
 
 The bars of a right mapping (:meth:`~hdrrt_ros.capture.mapping_report.MappingReport.failed_bars`):
 every sample within 1 mm / 0.5° of its target (99 % for a whole trial, all
@@ -31,6 +36,7 @@ Usage::
 from __future__ import annotations
 
 import argparse
+import dataclasses
 from pathlib import Path
 import sys
 from typing import Sequence
@@ -39,9 +45,10 @@ import numpy as np
 import yaml
 
 from ..core.errors import HdrrtError
-from ..capture.calibration import Calibration, MappingError
+from ..capture.calibrate import calibration_from_bag
+from ..capture.calibration import MappingError
 from ..capture.mapping import load_mapping_params, MappedMotion, Mapper
-from ..capture.approach import segment_approach
+from ..capture.approach import RestParams, segment_approach, segment_rest_to_rest
 from ..robot.model import DualArmRobot
 from ..core.synergies import finite_difference_velocities
 from ..io.bags import BagWriter, custom_yaml_mapping, read_custom_metadata
@@ -84,9 +91,17 @@ def _role_matches(role: str, patterns: Sequence[str]) -> bool:
 
 
 def map_tracker_bag(raw: Path, out: Path | None = None, *, approach: bool = False,
-                    mapper: Mapper | None = None, robot: DualArmRobot | None = None
-                    ) -> tuple[Path, MappedMotion, dict]:
+                    mapper: Mapper | None = None, robot: DualArmRobot | None = None,
+                    rest: RestParams | None = None) -> tuple[Path, MappedMotion, dict]:
     """Map one raw tracker bag; write ``out/<name>`` unless ``out`` is None.
+
+    The bag is mapped with the operator calibration it carries
+    (:func:`~hdrrt_ros.capture.calibrate.calibration_from_bag`, hand alignment
+    included). With ``approach`` the whole trial is mapped, its reach found
+    (:func:`~hdrrt_ros.capture.approach.segment_approach`) and cut rest to
+    rest in the joint motion
+    (:func:`~hdrrt_ros.capture.approach.segment_rest_to_rest`); the bag holds
+    that phase, with the joint values of the whole trial's mapping.
 
     Parameters
     ----------
@@ -96,12 +111,14 @@ def map_tracker_bag(raw: Path, out: Path | None = None, *, approach: bool = Fals
         Folder of the demonstration bag (``<raw name>`` or
         ``<raw name>_approach``); nothing is written when None.
     approach : bool
-        Keep only the approach phase of a task trial.
+        Keep only the approach phase of a task trial, cut rest to rest.
     mapper : Mapper, optional
         The mapping; by default the shipped parameters and the calibration
         of the raw bag.
     robot : DualArmRobot, optional
         The robot of the default mapper.
+    rest : RestParams, optional
+        Thresholds of the rest-to-rest cut (defaults: θ = 8 %, 5 % edge window).
 
     Returns
     -------
@@ -133,12 +150,23 @@ def map_tracker_bag(raw: Path, out: Path | None = None, *, approach: bool = Fals
     motion = arm_motion_from_bag(raw)
     if mapper is None:
         robot = robot or DualArmRobot()
-        mapper = Mapper(robot, Calibration.from_motion(motion), load_mapping_params())
-    segment = tuple(segment_approach(motion)) if approach else None
-    mapped = mapper.map_motion(motion, segment)
+        mapper = Mapper(robot, calibration_from_bag(raw), load_mapping_params())
     if approach:
+        whole = mapper.map_motion(motion)
+        cut = segment_rest_to_rest(whole.q, whole.times, segment_approach(motion), rest)
+        mapped = mapper.map_motion(motion, (cut.start, cut.end), q_seed=whole.q[cut.start])
         source = dict(source, role='demonstration', task='assembly (approach phase of a '
-                      'bimanual bolt/screwing trial)', segment_samples=list(segment))
+                      'bimanual bolt/screwing trial, rest to rest)',
+                      segment_samples=[cut.start, cut.end],
+                      reach_samples=[int(cut.reach.start), int(cut.reach.end)],
+                      rest_to_rest={'rest_at_start': cut.rest_at_start,
+                                    'rest_at_end': cut.rest_at_end,
+                                    'start_speed_ratio': round(cut.start_ratio, 6),
+                                    'end_speed_ratio': round(cut.end_ratio, 6),
+                                    'peak_joint_speed_rad_s': round(cut.peak_speed, 6),
+                                    'params': dataclasses.asdict(rest or RestParams())})
+    else:
+        mapped = mapper.map_motion(motion)
     custom['hdrrt_ros/source'] = yaml.safe_dump(source, sort_keys=False)
     custom['hdrrt_ros/mapping_report'] = _report_yaml(mapped, approach)
     custom['hdrrt_ros/raw_bag'] = raw.name

@@ -3,15 +3,18 @@
 Usage::
 
     hdrrt_mapping_report [--data DIR] [--out DIR] [--config YAML] [--demo TRIAL]
-                   [--branches] [--no-plot]
+                   [--calibrations DIR] [--branches] [--no-plot]
 
 Every BVH file of ``--data`` (default: the shipped ``data/mocap``;
 ``.bvh`` and ``.bvh.gz``) is mapped onto the dual-UR5 robot with the parameters of
-``--config`` (default: the shipped ``config/mapping.yaml``) and a calibration
-measured on the file itself (:meth:`Calibration.from_motion`; the files of
-one CMU subject share one skeleton, hence one calibration). The five bolt and
-screwing demonstrations are also mapped on their approach phase
-(:func:`~hdrrt_ros.capture.bvh.segment_approach`). For every trial and arm the
+``--config`` (default: the shipped ``config/mapping.yaml``) and the calibration
+of its operator (``subject<id>.yaml`` of ``--calibrations``, default the
+shipped ``config/calibration``: one per subject, from the operator's
+calibration motion, hand alignment included). The five bolt and screwing
+demonstrations are also mapped on their approach phase, cut rest to rest as
+``map_bag --approach`` cuts it (:func:`~hdrrt_ros.capture.approach.segment_rest_to_rest`).
+A trial the mapping refuses (a joint that would have to jump by 2π) is
+listed with the reason and the others go on. For every trial and arm the
 tool prints the bars: samples within 1 mm / 0.5°, unreachable samples, IK
 branch switches, continuity-bar violations and worst ratio, elbow angle
 (mean/max), max joint speed and slow-down factor, singularity margins and
@@ -35,19 +38,22 @@ import csv
 from pathlib import Path
 import sys
 import time
-from typing import Sequence
+from typing import Callable, Sequence
 
 import numpy as np
 
 from ..core.errors import HdrrtError
-from ..capture.calibration import BRANCH_NAMES, Calibration
+from ..capture.calibration import (BRANCH_NAMES, Calibration, load_operator_calibration,
+                                   OPERATOR_CALIBRATION_PATTERN)
 from ..capture.mapping import (load_mapping_params, MappedMotion, Mapper, MappingParams,
                                survey_branches)
+from ..capture.calibration import MappingError
 from ..capture.mapping_report import MappingReport
-from ..capture.approach import segment_approach
+from ..capture.approach import segment_approach, segment_rest_to_rest
 from ..capture.bvh import bvh_files, default_mocap_dir, SIDES
 from ..capture.motion import ArmMotion, load_arm_motion
 from ..robot.model import DualArmRobot
+from ..robot.ur_arm import JointLimitError
 from .dual_arm_figures import robot_sticks
 
 __all__ = ['DEMONSTRATIONS', 'main', 'map_all', 'plot_demonstration', 'survey_table']
@@ -90,9 +96,21 @@ def _role(trial: str, roles: dict[str, str], approach: bool) -> str:
         role, role or 'other')
 
 
+def operator_calibrations(folder: Path | None) -> Callable[[str], Calibration]:
+    """Return subject → calibration: ``folder/subject<id>.yaml``, or the shipped files (None)."""
+    def load(subject: str) -> Calibration:
+        if folder is None:
+            return load_operator_calibration(subject)
+        name = Path(OPERATOR_CALIBRATION_PATTERN.format(subject=subject)).name
+        return Calibration.from_yaml(folder / name)
+    return load
+
+
 def map_all(paths: Sequence[Path], robot: DualArmRobot, params: MappingParams,
-            roles: dict[str, str]) -> tuple[list[dict], dict, dict]:
-    """Map every file (and the approach phases of the demonstrations).
+            roles: dict[str, str],
+            calibration_of: Callable[[str], Calibration] = load_operator_calibration
+            ) -> tuple[list[dict], dict, dict, dict]:
+    """Map every file (and the approach phases of the demonstrations, cut rest to rest).
 
     Returns
     -------
@@ -104,18 +122,30 @@ def map_all(paths: Sequence[Path], robot: DualArmRobot, params: MappingParams,
         approach or None).
     calibrations : dict
         Subject → Calibration.
+    refused : dict
+        Trial → the reason the mapping refused it (the other trials go on).
+
+    Raises
+    ------
+    HdrrtError
+        A file that cannot be read, or a subject without calibration.
     """
-    rows, mapped, calibrations = [], {}, {}
+    rows, mapped, calibrations, refused = [], {}, {}, {}
     for path in paths:
         motion = load_arm_motion(path)
-        calibration = Calibration.from_motion(motion)
-        calibrations.setdefault(motion.subject, calibration)
-        mapper = Mapper(robot, calibration, params)
-        whole = mapper.map_motion(motion)
+        if motion.subject not in calibrations:
+            calibrations[motion.subject] = calibration_of(motion.subject)
+        mapper = Mapper(robot, calibrations[motion.subject], params)
+        try:
+            whole = mapper.map_motion(motion)
+        except (MappingError, JointLimitError) as err:
+            refused[motion.trial] = str(err)
+            continue
         approach = None
         reports: list[tuple[MappingReport, bool]] = [(whole.report, False)]
         if motion.trial in DEMONSTRATIONS:
-            approach = mapper.map_motion(motion, segment_approach(motion))
+            cut = segment_rest_to_rest(whole.q, whole.times, segment_approach(motion))
+            approach = mapper.map_motion(motion, (cut.start, cut.end), q_seed=whole.q[cut.start])
             reports.append((approach.report, True))
         for report, is_approach in reports:
             for row in report.rows():
@@ -124,7 +154,7 @@ def map_all(paths: Sequence[Path], robot: DualArmRobot, params: MappingParams,
                     row['trial'] = f'{motion.trial} approach {row["segment"]}'
                 rows.append(row)
         mapped[motion.trial] = (motion, whole, approach)
-    return rows, mapped, calibrations
+    return rows, mapped, calibrations, refused
 
 
 def _table(rows: list[dict]) -> list[str]:
@@ -287,6 +317,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument('--config', type=Path, default=None,
                         help='mapping YAML (default: the shipped config/mapping.yaml)')
     parser.add_argument('--demo', default='62_01', help='demonstration drawn in the figure')
+    parser.add_argument('--calibrations', type=Path, default=None,
+                        help='folder of the operator calibrations subject<id>.yaml (default: '
+                             'the shipped config/calibration)')
     parser.add_argument('--branches', action='store_true',
                         help='also survey the eight IK branches (about 8x the mapping time)')
     parser.add_argument('--no-plot', action='store_true', help='skip the figure')
@@ -304,7 +337,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         params = load_mapping_params(args.config)
         robot = DualArmRobot()
         start = time.perf_counter()
-        rows, mapped, calibrations = map_all(paths, robot, params, _roles(args.data))
+        rows, mapped, calibrations, refused = map_all(
+            paths, robot, params, _roles(args.data), operator_calibrations(args.calibrations))
         wall = time.perf_counter() - start
     except HdrrtError as err:
         print(f'mapping_report: {err}', file=sys.stderr)
@@ -319,7 +353,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     table = _table(rows)
     print('\n'.join(table))
     print()
-    summary = _summary(rows)
+    summary = _summary(rows) + [f'{trial}: REFUSED by the mapping, no bag: {why}'
+                                for trial, why in sorted(refused.items())]
     print('\n'.join(summary))
     duration = sum(m[1].report.duration_s for m in mapped.values())
     mapping_s = sum(m[1].report.elapsed_s for m in mapped.values())

@@ -4,20 +4,34 @@ The one entry point for the data products of the repository, all made from
 ``data/mocap`` (the CMU BVH trials) with the shipped parameters
 (``config/mapping.yaml``, the default mocap filter and cell parameters):
 
-1. ``raw``: ``bags/raw/<trial>``, the raw tracker bags (:func:`bvh2bag.write_tracker_bag`,
-   120 Hz, 6 Hz low-pass) of every trial;
-2. ``mapped``: ``bags/mapped/<trial>``, every raw bag mapped onto the dual UR5
-   (:func:`map_bag.map_tracker_bag`);
-3. ``demonstrations``: ``bags/demonstrations/<trial>_approach``, the approach
-   phases of the assembly task's demonstrations (:data:`DEMONSTRATIONS`);
-4. ``cells``: ``config/cells/free_movements.npz`` and ``docs/synergies/``
-   (``synergy_report`` on the bags just made);
-5. ``docs``: ``docs/mapping/`` (``mapping_report``: bars per trial, figure of
+1. ``calibration``: ``config/calibration/subject<id>.yaml``, each operator's
+   calibration from its own calibration motion (:data:`OPERATOR_CALIBRATIONS`:
+   62_22 for subject 62, 79_69 for subject 79;
+   :func:`~hdrrt_ros.capture.calibrate.calibration_from_bvh`: shoulders,
+   lengths, hand alignment);
+2. ``raw``: ``bags/raw/<trial>``, the raw tracker bags (:func:`bvh2bag.write_tracker_bag`,
+   120 Hz, 6 Hz low-pass) of every trial, each carrying its operator's
+   calibration from step 1;
+3. ``mapped``: ``bags/mapped/<trial>``, every raw bag mapped onto the dual UR5
+   with the calibration it carries (:func:`map_bag.map_tracker_bag`);
+4. ``demonstrations``: ``bags/demonstrations/<trial>_approach``, the approach
+   phases of the assembly task's demonstrations (:data:`DEMONSTRATIONS`), cut
+   rest to rest;
+5. ``cells``: the first-order cells of each operator's free movements,
+   ``config/cells/free_movements.npz`` (subject 62, the task operator: the
+   default) and ``config/cells/free_movements_79.npz``, with their reports
+   ``docs/synergies/`` and ``docs/synergies/operator_79/`` (``synergy_report``
+   on the bags just made);
+6. ``likeness``: ``config/cells/free_movements_likeness.npz``, the Q_L model of
+   the default cells' free movements (``hdrrt_validate --fit-only
+   --save-model``);
+7. ``docs``: ``docs/mapping/`` (``mapping_report``: bars per trial, figure of
    62_04).
 
 Each bag is written to a scratch folder first and replaces the old one only
-when complete; a trial that misses a mapping bar keeps no mapped bag and is
-reported. ``--check`` regenerates into a scratch folder instead and compares
+when complete; a trial that the mapping refuses (a joint that would jump by
+2π, or a missed mapping bar) keeps its raw bag, gets no mapped bag and is
+reported, and the batch goes on. ``--check`` regenerates into a scratch folder instead and compares
 with the repository: every message of every topic (payload fields to
 ``--atol``, 1e-9 by default; the bag files' write times are not compared) and
 the custom data (YAML values to the same tolerance).
@@ -29,8 +43,8 @@ Usage::
     hdrrt_regenerate --trials 62_04 79_08 --steps raw mapped demonstrations
 
 Exit status: 0 when everything was regenerated (or ``--check`` found no
-difference), 1 when a trial failed or a difference was found, 2 on a usage
-error.
+difference; refused trials are reported on stderr), 1 when a demonstration,
+a tool or a step failed or a difference was found, 2 on a usage error.
 """
 
 from __future__ import annotations
@@ -52,18 +66,21 @@ import numpy as np
 import yaml
 
 from ..capture.bvh import bvh_files, bvh_name, default_mocap_dir
+from ..capture.calibrate import calibration_from_bvh
+from ..capture.calibration import (Calibration, OPERATOR_CALIBRATION_PATTERN,
+                                   OPERATOR_CALIBRATIONS)
 from ..capture.motion import MocapParams
 from ..core.errors import HdrrtError
 from ..io.bags import bag_topics, read_custom_metadata, read_messages
 from ..robot.model import DualArmRobot
-from . import mapping_report, synergy_report
+from . import mapping_report, synergy_report, validate
 from .bvh2bag import write_tracker_bag
 from .map_bag import map_tracker_bag, min_within_fraction, write_demonstration_bag
 
 __all__ = ['compare_bags', 'compare_trees', 'DEMONSTRATIONS', 'main', 'regenerate', 'STEPS']
 
 #: The steps, in order.
-STEPS = ('raw', 'mapped', 'demonstrations', 'cells', 'docs')
+STEPS = ('calibration', 'raw', 'mapped', 'demonstrations', 'cells', 'likeness', 'docs')
 #: The bolt and screwing trials whose approach phases are the assembly task's demonstrations.
 DEMONSTRATIONS = ('62_01', '62_02', '62_23', '62_04', '62_05')
 #: Sample rate [Hz] and low-pass cut-off [Hz] of the raw bags (bvh2bag's defaults).
@@ -71,7 +88,26 @@ RAW_RATE_HZ = 120.0
 CUTOFF_HZ = 6.0
 #: Demonstration drawn in docs/mapping.
 FIGURE_TRIAL = '62_04'
+#: The default cells (the task operator's free movements) and their report folder.
 CELLS_FILE = Path('config/cells/free_movements.npz')
+#: Cells of each operator: subject id → (cells file, report folder); the first is the default.
+OPERATOR_CELLS = {'62': (CELLS_FILE, Path('docs/synergies')),
+                  '79': (Path('config/cells/free_movements_79.npz'),
+                         Path('docs/synergies/operator_79'))}
+#: The Q_L model of the default cells (``<cells stem>_likeness.npz`` beside them).
+LIKENESS_FILE = Path('config/cells/free_movements_likeness.npz')
+#: The operator of the default cells.
+TASK_OPERATOR = '62'
+
+
+def calibration_file(subject: str) -> Path:
+    """Return the calibration file of an operator relative to a clone's root."""
+    return Path(OPERATOR_CALIBRATION_PATTERN.format(subject=subject))
+
+
+def _subject_of(trial: str) -> str:
+    """Return the subject of a CMU trial name (``'62'`` for ``'62_04'``)."""
+    return trial.split('_', 1)[0]
 
 
 class RegenerationError(HdrrtError):
@@ -101,7 +137,8 @@ def _prune(folder: Path, keep: Iterable[str], log: Callable[[str], None]) -> Non
 
 def regenerate(data: Path, out: Path, *, trials: Sequence[str] | None = None,
                steps: Sequence[str] = STEPS,
-               log: Callable[[str], None] = print) -> list[str]:
+               log: Callable[[str], None] = print,
+               refused: list[str] | None = None) -> list[str]:
     """Regenerate the data products of ``out`` (a clone's root) from ``data``.
 
     Parameters
@@ -109,7 +146,8 @@ def regenerate(data: Path, out: Path, *, trials: Sequence[str] | None = None,
     data : Path
         Folder of BVH trials (``.bvh`` or ``.bvh.gz``) with its ``manifest.csv``.
     out : Path
-        Root the products are written under (``bags/``, ``config/cells/``, ``docs/``).
+        Root the products are written under (``bags/``, ``config/calibration/``,
+        ``config/cells/``, ``docs/``).
     trials : sequence of str, optional
         Regenerate the bags of these trials only (e.g. ``['62_04']``); all by
         default, in which case bags of trials no longer in ``data`` are removed.
@@ -117,11 +155,18 @@ def regenerate(data: Path, out: Path, *, trials: Sequence[str] | None = None,
         A subset of :data:`STEPS`.
     log : callable
         Receives one line per product.
+    refused : list, optional
+        Receives one line per trial whose mapping is refused (a joint that
+        would jump by 2π, or a missed mapping bar): it keeps its raw bag and
+        has no mapped bag (an old one is removed). Not a failure: the trial
+        cannot be mapped with the shipped parameters, and ``docs/mapping``
+        says why. A demonstration that cannot be mapped is a failure.
 
     Returns
     -------
     list of str
-        One line per trial or step that failed (empty when all succeeded).
+        One line per demonstration, tool or step that failed (empty when all
+        succeeded).
 
     Raises
     ------
@@ -145,10 +190,32 @@ def regenerate(data: Path, out: Path, *, trials: Sequence[str] | None = None,
     robot = DualArmRobot() if {'mapped', 'demonstrations'} & set(steps) else None
     with tempfile.TemporaryDirectory(prefix='.regenerate-', dir=out) as scratch_dir:
         scratch = Path(scratch_dir)
+        params = MocapParams(cutoff_hz=CUTOFF_HZ)
+        if 'calibration' in steps:
+            every = {Path(bvh_name(f)).stem: f for f in bvh_files(data)}
+            for subject, trial in OPERATOR_CALIBRATIONS.items():
+                if trial not in every:
+                    failures.append(f'calibration {subject}: its calibration motion {trial} is '
+                                    f'not in {data}')
+                    log(f'calibration: subject {subject} FAILED: no {trial} in {data}')
+                    continue
+                target = out / calibration_file(subject)
+                target.parent.mkdir(parents=True, exist_ok=True)
+                calibration_from_bvh(every[trial], params).to_yaml(target)
+                log(f'calibration: {every[trial].name} -> {target}')
         if 'raw' in steps:
-            params = MocapParams(cutoff_hz=CUTOFF_HZ)
+            calibrations: dict[str, Calibration] = {}
             for trial, bvh in files.items():
-                path, samples = write_tracker_bag(bvh, scratch / 'raw', RAW_RATE_HZ, params)
+                subject = _subject_of(trial)
+                if subject not in calibrations:
+                    path = out / calibration_file(subject)
+                    if not path.is_file():
+                        raise RegenerationError(
+                            f'{path}: no calibration of operator {subject} (trial {trial}); run '
+                            'the calibration step first')
+                    calibrations[subject] = Calibration.from_yaml(path)
+                path, samples = write_tracker_bag(bvh, scratch / 'raw', RAW_RATE_HZ, params,
+                                                  calibration=calibrations[subject])
                 _replace(path, bags / 'raw' / trial)
                 log(f'raw: {bvh.name} -> {bags / "raw" / trial} ({samples} samples)')
             if trials is None:
@@ -168,8 +235,20 @@ def regenerate(data: Path, out: Path, *, trials: Sequence[str] | None = None,
                         raise RegenerationError('bars NOT met: ' + '; '.join(misses))
                     tmp = write_demonstration_bag(scratch / step / path.name, mapped, custom)
                 except HdrrtError as err:
-                    failures.append(f'{step} {trial}: {err}')
-                    log(f'{step}: {trial} FAILED: {err}')
+                    name = f'{trial}_approach' if approach else trial
+                    stale = bags / step / name
+                    if stale.exists():
+                        shutil.rmtree(stale)
+                    if approach:
+                        # the task's demonstrations must all be there
+                        failures.append(f'{step} {trial}: {err}')
+                        log(f'{step}: {trial} FAILED: {err}')
+                    else:
+                        # a trial the mapping refuses is a fact of the data: reported, the
+                        # batch goes on, and --check compares which trials have bags
+                        if refused is not None:
+                            refused.append(f'{trial}: {err}')
+                        log(f'{step}: {trial} REFUSED by the mapping, no bag: {err}')
                     continue
                 _replace(tmp, bags / step / path.name)
                 log(f'{step}: {raw} -> {bags / step / path.name} ({mapped.n_samples} samples)')
@@ -181,15 +260,23 @@ def regenerate(data: Path, out: Path, *, trials: Sequence[str] | None = None,
     data = data.resolve()
     with contextlib.chdir(out):
         if 'cells' in steps:
+            for subject, (cells, report) in OPERATOR_CELLS.items():
+                failures += _run_tool(
+                    'cells', synergy_report.main,
+                    ['--demonstrations', 'bags/demonstrations', '--free', 'bags/mapped',
+                     '--operator', subject, '--tasks', 'bags/mapped', '--out', str(report),
+                     '--cells', str(cells)], log)
+        if 'likeness' in steps:
             failures += _run_tool(
-                'cells', synergy_report.main,
-                ['--demonstrations', 'bags/demonstrations', '--free', 'bags/mapped',
-                 '--tasks', 'bags/mapped', '--out', 'docs/synergies',
-                 '--cells', str(CELLS_FILE)], log)
+                'likeness', validate.main,
+                ['--free', 'bags/mapped', '--free-roles', *synergy_report.FREE_ROLES,
+                 '--operator', TASK_OPERATOR, '--fit-only', '--save-model', str(LIKENESS_FILE)],
+                log)
         if 'docs' in steps:
             failures += _run_tool(
                 'docs', mapping_report.main,
-                ['--data', str(data), '--out', 'docs/mapping', '--demo', FIGURE_TRIAL], log)
+                ['--data', str(data), '--out', 'docs/mapping', '--demo', FIGURE_TRIAL,
+                 '--calibrations', str(calibration_file(TASK_OPERATOR).parent)], log)
     return failures
 
 
@@ -294,8 +381,9 @@ def compare_trees(expected: Path, actual: Path, *, steps: Sequence[str] = STEPS,
     """Compare the products of two roots (:func:`regenerate`'s ``out``); return the differences.
 
     Bags of the ``raw``, ``mapped`` and ``demonstrations`` steps (those of
-    ``trials`` only, if given), the cells file (arrays to ``atol``) and the
-    docs tables (markdown and CSV text, exactly).
+    ``trials`` only, if given), the operator calibrations (YAML values to
+    ``atol``), the cells and Q_L model files (arrays to ``atol``) and the docs
+    tables (markdown and CSV text, exactly).
     """
     out: list[str] = []
     for step in ('raw', 'mapped', 'demonstrations'):
@@ -311,23 +399,50 @@ def compare_trees(expected: Path, actual: Path, *, steps: Sequence[str] = STEPS,
             out.append(f'bags/{step}: {names_b} regenerated, {names_a} in {expected}')
         for name in sorted(set(names_a) & set(names_b)):
             out += compare_bags(a / name, b / name, atol=atol)
+    if 'calibration' in steps:
+        for subject in OPERATOR_CALIBRATIONS:
+            name = calibration_file(subject)
+            out += _compare_files(expected / name, actual / name, name, atol, _yaml_value)
     if 'cells' in steps:
-        with np.load(expected / CELLS_FILE) as fa, np.load(actual / CELLS_FILE) as fb:
-            if sorted(fa.files) != sorted(fb.files):
-                out.append(f'{CELLS_FILE}: arrays {sorted(fb.files)} != {sorted(fa.files)}')
-            else:
-                for key in fa.files:
-                    out += _compare_values(fa[key], fb[key], f'{CELLS_FILE}[{key}]', atol)
-    if 'cells' in steps:
-        name = 'docs/synergies/synergies.md'
-        if (expected / name).read_text() != (actual / name).read_text():
-            out.append(f'{name}: differs from a fresh regeneration')
+        for cells, report in OPERATOR_CELLS.values():
+            out += _compare_files(expected / cells, actual / cells, cells, atol, _arrays)
+            name = report / 'synergies.md'
+            out += _compare_files(expected / name, actual / name, name, atol, _text)
+    if 'likeness' in steps:
+        out += _compare_files(expected / LIKENESS_FILE, actual / LIKENESS_FILE, LIKENESS_FILE,
+                              atol, _arrays)
     if 'docs' in steps:
         # the mapping tables carry the time the mapping took: compared without it
         name = 'docs/mapping/mapping_bars.csv'
         if _untimed_rows(expected / name) != _untimed_rows(actual / name):
             out.append(f'{name}: differs from a fresh regeneration (timings excluded)')
     return out
+
+
+def _yaml_value(path: Path) -> Any:
+    return yaml.safe_load(path.read_text(encoding='utf-8'))
+
+
+def _text(path: Path) -> str:
+    return path.read_text(encoding='utf-8')
+
+
+def _arrays(path: Path) -> dict:
+    with np.load(path, allow_pickle=False) as f:
+        # 0-d arrays (text, numbers) as their value
+        return {key: f[key].item() if f[key].ndim == 0 else f[key] for key in sorted(f.files)}
+
+
+def _compare_files(expected: Path, actual: Path, name: Path, atol: float,
+                   read: Callable[[Path], Any]) -> list[str]:
+    """Compare one product file (YAML values, arrays to ``atol``, or text exactly)."""
+    for path in (expected, actual):
+        if not path.is_file():
+            return [f'{name}: missing in {path.parents[len(name.parts) - 1]}']
+    a, b = read(expected), read(actual)
+    if isinstance(a, str):
+        return [] if a == b else [f'{name}: differs from a fresh regeneration']
+    return _compare_values(a, b, str(name), atol)
 
 
 def _untimed_rows(path: Path) -> list[dict]:
@@ -343,8 +458,16 @@ def _seed_inputs(clone: Path, fresh: Path, steps: Sequence[str]) -> None:
         needed.add('raw')
     if 'cells' in steps:
         needed |= {'mapped', 'demonstrations'}
+    if 'likeness' in steps:
+        needed.add('mapped')
     for step in sorted(needed - set(steps)):
         shutil.copytree(clone / 'bags' / step, fresh / 'bags' / step)
+    if 'raw' in steps and 'calibration' not in steps:
+        for subject in OPERATOR_CALIBRATIONS:
+            name = calibration_file(subject)
+            if (clone / name).is_file():
+                (fresh / name).parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy2(clone / name, fresh / name)
 
 
 # --------------------------------------------------------------------------------------------
@@ -378,20 +501,25 @@ def main(argv: Sequence[str] | None = None) -> int:
         if not (out / 'bags').is_dir():
             raise RegenerationError(f'{out}: no bags/ folder; expected the root of a clone '
                                     '(pass --out)')
+        refused: list[str] = []
         if not args.check:
-            failures = regenerate(data, out, trials=args.trials, steps=args.steps)
+            failures = regenerate(data, out, trials=args.trials, steps=args.steps,
+                                  refused=refused)
         else:
             with tempfile.TemporaryDirectory(prefix='hdrrt-regenerate-') as tmp:
                 fresh = Path(tmp)
                 (fresh / 'bags').mkdir()
                 _seed_inputs(out, fresh, args.steps)
                 failures = regenerate(data, fresh, trials=args.trials, steps=args.steps,
-                                      log=lambda line: None)
+                                      log=lambda line: None, refused=refused)
                 failures += compare_trees(out, fresh, steps=args.steps, trials=args.trials,
                                           atol=args.atol)
     except (HdrrtError, OSError) as err:
         print(f'hdrrt_regenerate: {err}', file=sys.stderr)
         return 2
+    for line in refused:
+        print(f'hdrrt_regenerate: refused by the mapping (no mapped bag): {line}',
+              file=sys.stderr)
     for line in failures:
         print(f'hdrrt_regenerate: {line}', file=sys.stderr)
     if not failures and args.check:

@@ -32,8 +32,8 @@ on all free movements (next to the cells by convention:
 Usage::
 
     hdrrt_validate --free bags/mapped --demonstrations bags/demonstrations --out docs
-    hdrrt_validate --free bags/mapped --fit-only \
-        --save-model config/cells/free_movements_likeness.npz
+    hdrrt_validate --free bags/mapped --free-roles free free_same_subject --operator 62 \
+        --fit-only --save-model config/cells/free_movements_likeness.npz
 
 References
 ----------
@@ -59,7 +59,7 @@ from ..core.likeness import human_likeness
 from ..core.likeness_model import LocalLikenessModel, local_likeness
 from ..core.synergies import SynergyCells, ZeroOrderSynergies
 from ..io.demonstrations import load_trials, Trial
-from .synergy_report import fit_free_movement_cells
+from .synergy_report import fit_free_movement_cells, operator_of
 
 __all__ = ['main', 'roc_auc', 'uniform_box_path', 'random_walk_path', 'windows']
 
@@ -336,6 +336,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--free', type=Path, nargs='+', default=[Path('bags/mapped')],
                     help='folders of mapped bags (or bag directories); role "free" is used')
     ap.add_argument('--free-roles', nargs='+', default=['free'])
+    ap.add_argument('--operator', default=None,
+                    help='only the free movements of this operator (the subject of the '
+                         'calibration each bag carries, e.g. 62); default: every operator')
     ap.add_argument('--demonstrations', type=Path, default=Path('bags/demonstrations'))
     ap.add_argument('--scene', default=None, help='scene file (default: the pipeline\'s)')
     ap.add_argument('--out', type=Path, default=Path('docs'))
@@ -364,6 +367,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             free.extend(load_trials(entry if entry.is_dir() and not
                                     (entry / 'metadata.yaml').exists() else [entry],
                                     roles=args.free_roles))
+        if args.operator is not None:
+            free = [t for t in free if operator_of(t) == args.operator]
         if len(free) < 2:
             raise HdrrtError(f'{len(free)} free-movement trials in {args.free}; leaving one '
                              'out needs at least 2')

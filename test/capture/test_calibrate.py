@@ -25,12 +25,16 @@ def test_shipped_files_are_what_the_raw_bags_hold(tmp_path, subject, trial):
     assert Calibration.from_yaml(shipped).subject == subject
 
 
-def test_a_bvh_motion_gives_the_raw_bags_calibration_unrounded():
-    from_bvh = calibrate(DATA / '62_01.bvh.gz')
+def test_the_calibration_motion_gives_the_raw_bags_calibration_unrounded():
+    # every raw bag of subject 62 carries the calibration made from 62_22
+    from_bvh = calibrate(DATA / '62_22.bvh.gz')
     from_bag = calibrate(REPO / 'bags' / 'raw' / '62_01')
+    assert from_bag.has_hand_alignment
     for side in ('left', 'right'):
-        np.testing.assert_allclose(from_bvh.shoulder[side], from_bag.shoulder[side], atol=1e-6)
-        assert abs(from_bvh.upper_arm_m[side] - from_bag.upper_arm_m[side]) <= 1e-6
+        np.testing.assert_allclose(from_bvh.shoulder[side], from_bag.shoulder[side], atol=1e-12)
+        assert abs(from_bvh.upper_arm_m[side] - from_bag.upper_arm_m[side]) <= 1e-12
+        np.testing.assert_allclose(from_bvh.hand_alignment[side], from_bag.hand_alignment[side],
+                                   atol=1e-12)
 
 
 def test_bad_sources_and_existing_outputs_are_refused(tmp_path, capsys):

@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from hdrrt_ros.capture.calibration import Calibration
-from hdrrt_ros.capture.mapping import load_mapping_params, Mapper
+from hdrrt_ros.capture.calibration import Calibration, load_operator_calibration
+from hdrrt_ros.capture.mapping import load_mapping_params, Mapper, MappingParams
 from hdrrt_ros.capture.motion import load_arm_motion
 from hdrrt_ros.robot.model import DualArmRobot
 from hdrrt_ros.io.bags import read_custom_metadata
@@ -29,10 +29,17 @@ def test_bag_mapping_equals_bvh_mapping(tmp_path):
                                atol=1e-12)
     robot = DualArmRobot()
     params = load_mapping_params()
-    expected = Mapper(robot, Calibration.from_motion(from_bvh), params).map_motion(from_bvh)
+    # the bag carries the operator's calibration (62_22, hand alignment included)
+    expected = Mapper(robot, load_operator_calibration('62'), params).map_motion(from_bvh)
     rc = map_bag.main([str(raw), '--out', str(tmp_path / 'mapped')])
     trial = load_trial(tmp_path / 'mapped' / '62_04', joint_names=robot.joint_names)
     np.testing.assert_allclose(trial.q, expected.q, atol=1e-7)
+    # subject 62 maps as before the alignment: the offsets in the anatomical frame are the
+    # CMU-frame offsets times subject 62's alignment (to their 6-decimal rounding)
+    cmu_frame = MappingParams(left_hand_to_tool_rpy=(-0.0996, 0.3016, -0.0151),
+                              right_hand_to_tool_rpy=(-0.0066, 0.4555, -0.0015))
+    before = Mapper(robot, Calibration.from_motion(from_bvh), cmu_frame).map_motion(from_bvh)
+    np.testing.assert_allclose(trial.q, before.q, atol=1e-4)
     assert trial.role == 'extra_screwing'          # manifest.csv: 62_04 is an extra trial
     report = yaml.safe_load(read_custom_metadata(tmp_path / 'mapped' / '62_04')
                             ['hdrrt_ros/mapping_report'])
@@ -46,6 +53,13 @@ def test_bag_mapping_equals_bvh_mapping(tmp_path):
     assert map_bag.main([str(raw), '--approach', '--out', str(tmp_path / 'demos')]) == 0
     demo = load_trial(tmp_path / 'demos' / '62_04_approach')
     assert demo.role == 'demonstration' and 50 < len(demo.q) < len(trial.q)
+    # cut rest to rest: the joint values are the whole trial's, the cut is in the metadata
+    source = yaml.safe_load(demo.custom['hdrrt_ros/source'])
+    first, last = source['segment_samples']
+    np.testing.assert_allclose(demo.q, trial.q[first:last + 1], atol=1e-12)
+    cut = source['rest_to_rest']
+    assert cut['rest_at_end'] and cut['end_speed_ratio'] <= 0.08
+    assert source['reach_samples'][0] >= first
 
 
 def test_a_batch_reports_every_trial_and_fails_at_the_end(tmp_path, capsys):

@@ -17,7 +17,7 @@ DATA = ROOT / 'data' / 'mocap'
 #: (whole trial and approach), the free movement of subject 62, a same-operator free
 #: movement and a subject-79 free movement.
 SUBSET = ('62_04', '62_22', '62_12', '79_08')
-BAG_STEPS = ('raw', 'mapped', 'demonstrations')
+BAG_STEPS = ('calibration', 'raw', 'mapped', 'demonstrations')
 
 
 def _trials() -> list[str]:
@@ -34,9 +34,11 @@ def test_committed_bags_of_a_subset_equal_a_fresh_regeneration(tmp_path):
     assert compare_trees(ROOT, tmp_path, steps=BAG_STEPS, trials=SUBSET) == []
 
 
-def test_committed_cells_and_synergy_tables_equal_a_fresh_fit(capsys):
-    # synergy_report on the committed bags, as hdrrt_regenerate runs it
-    assert regenerate.main(['--check', '--steps', 'cells']) == 0, capsys.readouterr().err
+def test_committed_calibrations_cells_and_model_equal_a_fresh_fit(capsys):
+    # the operator calibrations from their calibration motions, synergy_report (both
+    # operators' cells) and the Q_L model on the committed bags, as hdrrt_regenerate runs them
+    assert regenerate.main(['--check', '--steps', 'calibration', 'cells', 'likeness']) == 0, \
+        capsys.readouterr().err
     # the first cell-count row is the single cell B(⁰S_G)
     table = (ROOT / 'docs' / 'synergies' / 'synergies.md').read_text()
     first = next(line for line in table.splitlines() if line.startswith('| 0 | '))
@@ -49,11 +51,23 @@ def test_every_trial_of_the_data_has_its_bags_and_they_meet_the_bars():
                 (DATA / 'SHA256SUMS').read_text().splitlines() if line.strip())
     bags = ROOT / 'bags'
     assert sorted(p.name for p in (bags / 'raw').iterdir() if p.is_dir()) == trials
-    assert sorted(p.name for p in (bags / 'mapped').iterdir() if p.is_dir()) == trials
+    mapped = sorted(p.name for p in (bags / 'mapped').iterdir() if p.is_dir())
+    # a trial without a mapped bag is one the mapping refuses, and docs/mapping says why
+    report = (ROOT / 'docs' / 'mapping' / 'mapping_bars.md').read_text()
+    refused = sorted(set(trials) - set(mapped))
+    assert set(mapped) <= set(trials) and all(t.startswith('79_') for t in refused)
+    for trial in refused:
+        assert f'{trial}: REFUSED by the mapping' in report or f'| {trial} |' in report, trial
+    trials = mapped
     assert sorted(p.name for p in (bags / 'demonstrations').iterdir() if p.is_dir()) == \
         sorted(f'{t}_approach' for t in DEMONSTRATIONS)
     for trial in trials:
-        source = yaml.safe_load(read_custom_metadata(bags / 'raw' / trial)['hdrrt_ros/source'])
+        custom = read_custom_metadata(bags / 'raw' / trial)
+        source = yaml.safe_load(custom['hdrrt_ros/source'])
+        # every raw bag carries its operator's calibration file, hand alignment included
+        subject = trial.split('_')[0]
+        assert yaml.safe_load(custom['hdrrt_ros/calibration']) == yaml.safe_load(
+            (ROOT / 'config' / 'calibration' / f'subject{subject}.yaml').read_text()), trial
         assert source['sha256'] == sums[f'{trial}.bvh'], trial
         report = yaml.safe_load(
             read_custom_metadata(bags / 'mapped' / trial)['hdrrt_ros/mapping_report'])
