@@ -37,14 +37,17 @@ held_objects:
      length: 0.122, xyz: [0.0, 0.0, 0.145], rpy: [0.0, 1.5707963267948966, 0.0]}
 # Start (rest pose) and goal (working pose): the first and the last sample of
 # the approach phase of demonstration 62_04 (bags/demonstrations/
-# 62_04_approach: the screwing trial whose hand roles the held objects
-# follow), 12 joint values [rad] in the order left shoulder_pan ... wrist_3,
-# then right. Verified on loading: within the limits and collision-free with
-# the held objects (clearance 31 mm at the start, 36 mm at the goal: the right
-# shoulder housing to the torso). The straight start -> goal motion is in
-# collision (48 % of it: held box, hands and right wrist through the table).
+# 62_04_approach, cut rest to rest: the screwing trial whose hand roles the
+# held objects follow), 12 joint values [rad] in the order left shoulder_pan
+# ... wrist_3, then right; written by `hdrrt_task_endpoints`. The goal is at
+# rest (mean joint speed 7.5 % of the phase's peak over its last 5 %); the
+# start is the trial's first frame, the quietest moment before the reach
+# (12.9 %: the subject moves the arms from the first frame on,
+# docs/synergies/approach_cut.md). Verified on loading: within the limits and
+# collision-free with the held objects (clearance 32 mm at the start, 36 mm
+# at the goal). The straight start -> goal motion is in collision (47 % of it).
 start_goal_source: 62_04_approach
-q_start: [0.019964, -2.009478, -1.573670, 0.409560, 0.787010, -1.548914,
-          -2.676905, -1.838631, -0.987003, -2.201993, 1.422789, 1.390319]
-q_goal: [-0.185032, -2.436412, -1.807458, -0.176061, 1.478351, -0.879797,
-         -2.463188, -2.748819, -1.177974, -3.131443, 1.266183, 2.189418]
+q_start: [0.135943, -1.982961, -1.550312, 0.390776, 0.791626, -1.714365,
+          -2.638687, -2.001562, -0.971393, -2.434222, 1.412898, 1.386805]
+q_goal: [-0.131608, -2.468878, -1.748712, -0.145477, 1.593953, -0.546063,
+         -2.452299, -2.755219, -1.184135, -3.134742, 1.225836, 2.354601]

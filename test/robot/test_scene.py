@@ -21,10 +21,10 @@ TASK = ROOT / 'config' / 'assembly_task.yaml'
 # be mirrored, see mount_rotation).
 HANGING = np.array([0.0, -2.6, 0.0, 0.0, 0.0, 0.0, 0.0, -0.55, 0.0, 0.0, 0.0, 0.0])
 # The start and goal lines of the shipped task file (mutation tests edit them).
-Q_START_TEXT = ('q_start: [0.019964, -2.009478, -1.573670, 0.409560, 0.787010, -1.548914,\n'
-                '          -2.676905, -1.838631, -0.987003, -2.201993, 1.422789, 1.390319]')
-Q_GOAL_TEXT = ('q_goal: [-0.185032, -2.436412, -1.807458, -0.176061, 1.478351, -0.879797,\n'
-               '         -2.463188, -2.748819, -1.177974, -3.131443, 1.266183, 2.189418]')
+Q_START_TEXT = ('q_start: [0.135943, -1.982961, -1.550312, 0.390776, 0.791626, -1.714365,\n'
+                '          -2.638687, -2.001562, -0.971393, -2.434222, 1.412898, 1.386805]')
+Q_GOAL_TEXT = ('q_goal: [-0.131608, -2.468878, -1.748712, -0.145477, 1.593953, -0.546063,\n'
+               '         -2.452299, -2.755219, -1.184135, -3.134742, 1.225836, 2.354601]')
 DEMONSTRATION = ROOT / 'bags' / 'demonstrations' / '62_04_approach'
 
 
@@ -79,7 +79,12 @@ def test_start_and_goal_are_the_demonstrations_rest_and_working_poses(task, scen
     assert np.allclose(task.q_start, trial.q[0], atol=1e-6)
     assert np.allclose(task.q_goal, trial.q[-1], atol=1e-6)
     ends = scene.query(np.stack([task.q_start, task.q_goal]))
-    assert np.all(ends.valid) and np.all(ends.clearance > 0.03)     # 31 and 36 mm
+    assert np.all(ends.valid) and np.all(ends.clearance > 0.03)     # 32 and 36 mm
+    # the demonstration is cut rest to rest: its goal is at rest (7.5 % of its peak speed)
+    import yaml
+    from hdrrt_ros.capture.approach import edge_speed_ratios
+    cut = yaml.safe_load(trial.custom['hdrrt_ros/source'])['rest_to_rest']
+    assert cut['rest_at_end'] and edge_speed_ratios(trial.q, trial.times)[1] <= 0.1
     # the straight motion between them goes through the table (about half of it)
     s = np.linspace(0.0, 1.0, 201)[:, None]
     line = scene.query(task.q_start + s * (task.q_goal - task.q_start))

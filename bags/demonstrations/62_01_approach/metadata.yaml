@@ -2,39 +2,42 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_01.bvh (bvh2bag:
-      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
-      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
-      0.012035366666666452\n  - 0.18354265777777304\n  - -0.0037634333333333614\n\
-      \  upper_arm_m: 0.2979984444444444\n  forearm_m: 0.19953336888888887\nright:\n\
-      \  shoulder:\n  - -0.012035366666666452\n  - -0.18354265777777304\n  - 0.003763433333333355\n\
-      \  upper_arm_m: 0.2963530888888889\n  forearm_m: 0.20257008\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_22.bvh (hdrrt_calibrate:
+      mean shoulders and segment lengths; hand alignment\n  onto the anatomical hand
+      frame)'\nframe: 'thorax (REP-103: x forward, y left, z up; origin midway between
+      the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  - 0.012035366666666466\n\
+      \  - 0.18354265777777326\n  - -0.003763433333333356\n  upper_arm_m: 0.2979984444444445\n\
+      \  forearm_m: 0.19953336888888887\n  hand_alignment_rpy:\n  - 0.1839404745166375\n\
+      \  - 1.0986896845521603\n  - 0.2990571538574354\nright:\n  shoulder:\n  - -0.012035366666666466\n\
+      \  - -0.18354265777777326\n  - 0.003763433333333355\n  upper_arm_m: 0.2963530888888889\n\
+      \  forearm_m: 0.20257008\n  hand_alignment_rpy:\n  - -0.05842069367664364\n\
+      \  - 0.3406725841939135\n  - -0.3365332686484571\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
-    hdrrt_ros/mapping_report: "trial: '62_01'\nsegment:\n- 34\n- 285\nsamples: 252\n\
-      duration_s: 2.0999679565429688\nscale: 1.4501407748270423\nmeets_bars: true\n\
-      min_within_fraction: 1.0\nfailed_bars: []\nslowdown_factor: 1.319481400272219\n\
-      arms:\n- trial: '62_01'\n  segment: 34-285\n  side: left\n  samples: 252\n \
-      \ duration_s: 2.0999679565429688\n  scale: 1.4501407748270423\n  within_pct:
-      100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm: 7.032629733738597e-13\n\
-      \  max_rot_residual_deg: 1.2521808967048651e-13\n  branch: shoulder+ elbow-
+    hdrrt_ros/mapping_report: "trial: '62_01'\nsegment:\n- 41\n- 291\nsamples: 251\n\
+      duration_s: 2.091634750366211\nscale: 1.450140774827042\nmeets_bars: true\n\
+      min_within_fraction: 1.0\nfailed_bars: []\nslowdown_factor: 1.319481128287231\n\
+      arms:\n- trial: '62_01'\n  segment: 41-291\n  side: left\n  samples: 251\n \
+      \ duration_s: 2.091634750366211\n  scale: 1.450140774827042\n  within_pct: 100.0\n\
+      \  misses: 0\n  unreachable: 0\n  max_pos_residual_mm: 6.707437923744492e-13\n\
+      \  max_rot_residual_deg: 1.3223230198917295e-13\n  branch: shoulder+ elbow-
       wrist+\n  branch_switches: 0\n  continuity_violations: 0\n  continuity_worst_ratio:
-      0.6743745660183857\n  kinematic_step_error: 4.5681282068992877e-05\n  discontinuous_steps:
-      0\n  max_joint_step_rad: 0.027649725864449692\n  max_step_index: 131\n  joint_jumps:
-      0\n  elbow_mean_deg: 27.813771914069587\n  elbow_max_deg: 30.260390254286175\n\
-      \  max_joint_speed_rad_s: 3.3180177326666516\n  max_speed_joint: left_wrist_3_joint\n\
-      \  slowdown: 1.0533389627513179\n  min_abs_sin_wrist: 0.7312000617294347\n \
-      \ min_abs_sin_elbow: 0.8963256186300608\n- trial: '62_01'\n  segment: 34-285\n\
-      \  side: right\n  samples: 252\n  duration_s: 2.0999679565429688\n  scale: 1.4501407748270423\n\
-      \  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:
-      6.632726042485506e-13\n  max_rot_residual_deg: 9.883097089709892e-14\n  branch:
-      shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 2\n\
-      \  continuity_worst_ratio: 1.0960071144346446\n  kinematic_step_error: 9.479720493817576e-05\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.034635858247826334\n  max_step_index:
-      92\n  joint_jumps: 0\n  elbow_mean_deg: 23.87249235874079\n  elbow_max_deg:
-      31.052105153934857\n  max_joint_speed_rad_s: 4.15636641085749\n  max_speed_joint:
-      right_wrist_1_joint\n  slowdown: 1.319481400272219\n  min_abs_sin_wrist: 0.8096539373170983\n\
-      \  min_abs_sin_elbow: 0.9417306465341606\n"
+      0.6743745543518317\n  kinematic_step_error: 4.568127562913759e-05\n  discontinuous_steps:
+      0\n  max_joint_step_rad: 0.02764972265798704\n  max_step_index: 124\n  joint_jumps:
+      0\n  elbow_mean_deg: 27.862356205980106\n  elbow_max_deg: 30.260391009846984\n\
+      \  max_joint_speed_rad_s: 3.318017347885262\n  max_speed_joint: left_wrist_3_joint\n\
+      \  slowdown: 1.053338840598496\n  min_abs_sin_wrist: 0.7312001169042847\n  min_abs_sin_elbow:
+      0.8963256251319714\n- trial: '62_01'\n  segment: 41-291\n  side: right\n  samples:
+      251\n  duration_s: 2.091634750366211\n  scale: 1.450140774827042\n  within_pct:
+      100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm: 6.440848624374048e-13\n\
+      \  max_rot_residual_deg: 9.790866329644324e-14\n  branch: shoulder+ elbow- wrist+\n\
+      \  branch_switches: 0\n  continuity_violations: 2\n  continuity_worst_ratio:
+      1.0960071587270908\n  kinematic_step_error: 9.479713553827846e-05\n  discontinuous_steps:
+      0\n  max_joint_step_rad: 0.03463585110832934\n  max_step_index: 85\n  joint_jumps:
+      0\n  elbow_mean_deg: 23.385581304150858\n  elbow_max_deg: 31.052106032796623\n\
+      \  max_joint_speed_rad_s: 4.156365554104777\n  max_speed_joint: right_wrist_1_joint\n\
+      \  slowdown: 1.319481128287231\n  min_abs_sin_wrist: 0.8096541073756136\n  min_abs_sin_elbow:
+      0.9417306634505475\n"
     hdrrt_ros/raw_bag: '62_01'
     hdrrt_ros/source: "file: 62_01.bvh\nsha256: 63f9aad21ac5ba6ff387b071d5388f8e9bf6695a04810d8c49247c0702d063eb\n\
       trial: '62_01'\nrole: demonstration\ndescription: bolt loosening, wrench\ndatabase:
@@ -42,17 +45,21 @@ rosbag2_bagfile_information:
       source_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz: 6.0\n  filter_order:
       2\n  filter: true\n  remove_flips: true\n  skip_frames: 1\n  unit_m: 0.05644444444444444\n\
       hand_flips_removed:\n  left: 0\n  right: 12\ntask: assembly (approach phase
-      of a bimanual bolt/screwing trial)\nsegment_samples:\n- 34\n- 285\n"
+      of a bimanual bolt/screwing trial, rest to rest)\nsegment_samples:\n- 41\n-
+      291\nreach_samples:\n- 34\n- 285\nrest_to_rest:\n  rest_at_start: false\n  rest_at_end:
+      false\n  start_speed_ratio: 0.124441\n  end_speed_ratio: 0.298781\n  peak_joint_speed_rad_s:
+      4.698581\n  params:\n    rest_fraction: 0.08\n    edge_fraction: 0.05\n    smoothing_samples:
+      9\n    max_settle_s: 0.5\n"
   duration:
-    nanoseconds: 2091658592
+    nanoseconds: 2083325148
   files:
   - duration:
-      nanoseconds: 2091658592
-    message_count: 252
+      nanoseconds: 2083325148
+    message_count: 251
     path: 62_01_approach.mcap
     starting_time:
       nanoseconds_since_epoch: 1700000000000000000
-  message_count: 252
+  message_count: 251
   relative_file_paths:
   - 62_01_approach.mcap
   ros_distro: rosbags
@@ -60,7 +67,7 @@ rosbag2_bagfile_information:
     nanoseconds_since_epoch: 1700000000000000000
   storage_identifier: mcap
   topics_with_message_count:
-  - message_count: 252
+  - message_count: 251
     topic_metadata:
       name: /demonstration/joint_states
       offered_qos_profiles:

@@ -2,39 +2,42 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_23.bvh (bvh2bag:
-      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
-      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
-      0.012035366666666507\n  - 0.18354265777777426\n  - -0.003763433333333361\n \
-      \ upper_arm_m: 0.29799844444444445\n  forearm_m: 0.1995333688888889\nright:\n\
-      \  shoulder:\n  - -0.01203536666666651\n  - -0.18354265777777426\n  - 0.00376343333333335\n\
-      \  upper_arm_m: 0.29635308888888884\n  forearm_m: 0.20257008\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_22.bvh (hdrrt_calibrate:
+      mean shoulders and segment lengths; hand alignment\n  onto the anatomical hand
+      frame)'\nframe: 'thorax (REP-103: x forward, y left, z up; origin midway between
+      the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  - 0.012035366666666466\n\
+      \  - 0.18354265777777326\n  - -0.003763433333333356\n  upper_arm_m: 0.2979984444444445\n\
+      \  forearm_m: 0.19953336888888887\n  hand_alignment_rpy:\n  - 0.1839404745166375\n\
+      \  - 1.0986896845521603\n  - 0.2990571538574354\nright:\n  shoulder:\n  - -0.012035366666666466\n\
+      \  - -0.18354265777777326\n  - 0.003763433333333355\n  upper_arm_m: 0.2963530888888889\n\
+      \  forearm_m: 0.20257008\n  hand_alignment_rpy:\n  - -0.05842069367664364\n\
+      \  - 0.3406725841939135\n  - -0.3365332686484571\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
-    hdrrt_ros/mapping_report: "trial: '62_23'\nsegment:\n- 36\n- 242\nsamples: 207\n\
-      duration_s: 1.7249736785888672\nscale: 1.4501407748270423\nmeets_bars: true\n\
-      min_within_fraction: 1.0\nfailed_bars: []\nslowdown_factor: 4.079998921726049\n\
-      arms:\n- trial: '62_23'\n  segment: 36-242\n  side: left\n  samples: 207\n \
-      \ duration_s: 1.7249736785888672\n  scale: 1.4501407748270423\n  within_pct:
-      100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm: 7.095469648814211e-13\n\
-      \  max_rot_residual_deg: 1.3350414385771653e-13\n  branch: shoulder+ elbow-
+    hdrrt_ros/mapping_report: "trial: '62_23'\nsegment:\n- 30\n- 256\nsamples: 227\n\
+      duration_s: 1.8916378021240234\nscale: 1.450140774827042\nmeets_bars: true\n\
+      min_within_fraction: 1.0\nfailed_bars: []\nslowdown_factor: 4.079998539992407\n\
+      arms:\n- trial: '62_23'\n  segment: 30-256\n  side: left\n  samples: 227\n \
+      \ duration_s: 1.8916378021240234\n  scale: 1.450140774827042\n  within_pct:
+      100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm: 8.733087987518192e-13\n\
+      \  max_rot_residual_deg: 1.1862032615714067e-13\n  branch: shoulder+ elbow-
       wrist+\n  branch_switches: 0\n  continuity_violations: 0\n  continuity_worst_ratio:
-      0.8800511608540486\n  kinematic_step_error: 0.00028701543300616565\n  discontinuous_steps:
-      0\n  max_joint_step_rad: 0.10709833747943209\n  max_step_index: 135\n  joint_jumps:
-      0\n  elbow_mean_deg: 28.568702728988814\n  elbow_max_deg: 36.59745937656699\n\
-      \  max_joint_speed_rad_s: 12.851996603437055\n  max_speed_joint: left_wrist_3_joint\n\
-      \  slowdown: 4.079998921726049\n  min_abs_sin_wrist: 0.7699930036810141\n  min_abs_sin_elbow:
-      0.8357509996431595\n- trial: '62_23'\n  segment: 36-242\n  side: right\n  samples:
-      207\n  duration_s: 1.7249736785888672\n  scale: 1.4501407748270423\n  within_pct:
-      100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm: 6.606541255806682e-13\n\
-      \  max_rot_residual_deg: 1.0154453182155526e-13\n  branch: shoulder+ elbow-
+      0.8800511611494\n  kinematic_step_error: 0.00028701523816000414\n  discontinuous_steps:
+      0\n  max_joint_step_rad: 0.10709832745907688\n  max_step_index: 141\n  joint_jumps:
+      0\n  elbow_mean_deg: 28.998672548421677\n  elbow_max_deg: 36.59745965433296\n\
+      \  max_joint_speed_rad_s: 12.851995400976081\n  max_speed_joint: left_wrist_3_joint\n\
+      \  slowdown: 4.079998539992407\n  min_abs_sin_wrist: 0.7699930583889412\n  min_abs_sin_elbow:
+      0.8357510144437641\n- trial: '62_23'\n  segment: 30-256\n  side: right\n  samples:
+      227\n  duration_s: 1.8916378021240234\n  scale: 1.450140774827042\n  within_pct:
+      100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm: 6.884557787641112e-13\n\
+      \  max_rot_residual_deg: 1.1097028324928916e-13\n  branch: shoulder+ elbow-
       wrist+\n  branch_switches: 0\n  continuity_violations: 0\n  continuity_worst_ratio:
-      0.7543501603804503\n  kinematic_step_error: 0.0002432453651429228\n  discontinuous_steps:
-      0\n  max_joint_step_rad: 0.06523834548992191\n  max_step_index: 27\n  joint_jumps:
-      0\n  elbow_mean_deg: 21.660884694199012\n  elbow_max_deg: 33.754272440176756\n\
-      \  max_joint_speed_rad_s: 7.82872091559171\n  max_speed_joint: right_wrist_3_joint\n\
-      \  slowdown: 2.4853082271719713\n  min_abs_sin_wrist: 0.7362594659435834\n \
-      \ min_abs_sin_elbow: 0.7621251251309675\n"
+      0.7561907804576411\n  kinematic_step_error: 0.00024324528525872257\n  discontinuous_steps:
+      0\n  max_joint_step_rad: 0.06523835343806894\n  max_step_index: 33\n  joint_jumps:
+      0\n  elbow_mean_deg: 21.684007184087232\n  elbow_max_deg: 33.754274983486454\n\
+      \  max_joint_speed_rad_s: 7.828721869383907\n  max_speed_joint: right_wrist_3_joint\n\
+      \  slowdown: 2.485308529963145\n  min_abs_sin_wrist: 0.7362596781370184\n  min_abs_sin_elbow:
+      0.7621252645452404\n"
     hdrrt_ros/raw_bag: '62_23'
     hdrrt_ros/source: "file: 62_23.bvh\nsha256: 48a6ce8a4c12792c415d4ce182694d8f6a792e85eec79c42e69a64ae24bc549a\n\
       trial: '62_23'\nrole: demonstration\ndescription: bolt tightening\ndatabase:
@@ -42,17 +45,21 @@ rosbag2_bagfile_information:
       source_rate_hz: 120.00048000192001\nmocap_params:\n  cutoff_hz: 6.0\n  filter_order:
       2\n  filter: true\n  remove_flips: true\n  skip_frames: 1\n  unit_m: 0.05644444444444444\n\
       hand_flips_removed:\n  left: 0\n  right: 0\ntask: assembly (approach phase of
-      a bimanual bolt/screwing trial)\nsegment_samples:\n- 36\n- 242\n"
+      a bimanual bolt/screwing trial, rest to rest)\nsegment_samples:\n- 30\n- 256\n\
+      reach_samples:\n- 36\n- 242\nrest_to_rest:\n  rest_at_start: true\n  rest_at_end:
+      true\n  start_speed_ratio: 0.076743\n  end_speed_ratio: 0.078925\n  peak_joint_speed_rad_s:
+      12.142521\n  params:\n    rest_fraction: 0.08\n    edge_fraction: 0.05\n   \
+      \ smoothing_samples: 9\n    max_settle_s: 0.5\n"
   duration:
-    nanoseconds: 1716660023
+    nanoseconds: 1883325577
   files:
   - duration:
-      nanoseconds: 1716660023
-    message_count: 207
+      nanoseconds: 1883325577
+    message_count: 227
     path: 62_23_approach.mcap
     starting_time:
       nanoseconds_since_epoch: 1700000000000000000
-  message_count: 207
+  message_count: 227
   relative_file_paths:
   - 62_23_approach.mcap
   ros_distro: rosbags
@@ -60,7 +67,7 @@ rosbag2_bagfile_information:
     nanoseconds_since_epoch: 1700000000000000000
   storage_identifier: mcap
   topics_with_message_count:
-  - message_count: 207
+  - message_count: 227
     topic_metadata:
       name: /demonstration/joint_states
       offered_qos_profiles:

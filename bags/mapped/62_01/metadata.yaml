@@ -2,38 +2,41 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_01.bvh (bvh2bag:
-      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
-      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
-      0.012035366666666452\n  - 0.18354265777777304\n  - -0.0037634333333333614\n\
-      \  upper_arm_m: 0.2979984444444444\n  forearm_m: 0.19953336888888887\nright:\n\
-      \  shoulder:\n  - -0.012035366666666452\n  - -0.18354265777777304\n  - 0.003763433333333355\n\
-      \  upper_arm_m: 0.2963530888888889\n  forearm_m: 0.20257008\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_22.bvh (hdrrt_calibrate:
+      mean shoulders and segment lengths; hand alignment\n  onto the anatomical hand
+      frame)'\nframe: 'thorax (REP-103: x forward, y left, z up; origin midway between
+      the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  - 0.012035366666666466\n\
+      \  - 0.18354265777777326\n  - -0.003763433333333356\n  upper_arm_m: 0.2979984444444445\n\
+      \  forearm_m: 0.19953336888888887\n  hand_alignment_rpy:\n  - 0.1839404745166375\n\
+      \  - 1.0986896845521603\n  - 0.2990571538574354\nright:\n  shoulder:\n  - -0.012035366666666466\n\
+      \  - -0.18354265777777326\n  - 0.003763433333333355\n  upper_arm_m: 0.2963530888888889\n\
+      \  forearm_m: 0.20257008\n  hand_alignment_rpy:\n  - -0.05842069367664364\n\
+      \  - 0.3406725841939135\n  - -0.3365332686484571\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
     hdrrt_ros/mapping_report: "trial: '62_01'\nsegment: null\nsamples: 1082\nduration_s:
-      9.016529083251953\nscale: 1.4501407748270423\nmeets_bars: true\nmin_within_fraction:
-      0.99\nfailed_bars: []\nslowdown_factor: 2.5972436435553865\narms:\n- trial:
+      9.016529083251953\nscale: 1.450140774827042\nmeets_bars: true\nmin_within_fraction:
+      0.99\nfailed_bars: []\nslowdown_factor: 2.5972433469133094\narms:\n- trial:
       '62_01'\n  segment: ''\n  side: left\n  samples: 1082\n  duration_s: 9.016529083251953\n\
-      \  scale: 1.4501407748270423\n  within_pct: 100.0\n  misses: 0\n  unreachable:
-      0\n  max_pos_residual_mm: 7.158840396331262e-13\n  max_rot_residual_deg: 1.361784608488965e-13\n\
+      \  scale: 1.450140774827042\n  within_pct: 100.0\n  misses: 0\n  unreachable:
+      0\n  max_pos_residual_mm: 7.9118605913809e-13\n  max_rot_residual_deg: 1.3982479111129144e-13\n\
       \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:
-      0\n  continuity_worst_ratio: 0.8318430376460518\n  kinematic_step_error: 0.00010377122945561177\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.04946421062883144\n  max_step_index:
-      986\n  joint_jumps: 0\n  elbow_mean_deg: 31.6816277651886\n  elbow_max_deg:
-      37.00128574506807\n  max_joint_speed_rad_s: 5.935795848516543\n  max_speed_joint:
-      left_wrist_3_joint\n  slowdown: 1.8843796344496961\n  min_abs_sin_wrist: 0.7095255660256865\n\
-      \  min_abs_sin_elbow: 0.8779036284303444\n- trial: '62_01'\n  segment: ''\n\
-      \  side: right\n  samples: 1082\n  duration_s: 9.016529083251953\n  scale: 1.4501407748270423\n\
+      0\n  continuity_worst_ratio: 0.8318430783842926\n  kinematic_step_error: 0.00010377122022380566\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.049464205393979555\n  max_step_index:
+      986\n  joint_jumps: 0\n  elbow_mean_deg: 31.68162962188587\n  elbow_max_deg:
+      37.00128640625215\n  max_joint_speed_rad_s: 5.9357952203247315\n  max_speed_joint:
+      left_wrist_3_joint\n  slowdown: 1.8843794350237244\n  min_abs_sin_wrist: 0.7095256127010634\n\
+      \  min_abs_sin_elbow: 0.87790363332323\n- trial: '62_01'\n  segment: ''\n  side:
+      right\n  samples: 1082\n  duration_s: 9.016529083251953\n  scale: 1.450140774827042\n\
       \  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:
-      6.644330602116094e-13\n  max_rot_residual_deg: 1.1485802348028877e-13\n  branch:
+      7.15749512893306e-13\n  max_rot_residual_deg: 1.1684768375205745e-13\n  branch:
       shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 2\n\
-      \  continuity_worst_ratio: 1.0960071144346446\n  kinematic_step_error: 0.00031003382668542105\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.06817660533501524\n  max_step_index:
-      605\n  joint_jumps: 0\n  elbow_mean_deg: 14.543272257234747\n  elbow_max_deg:
-      31.052105153934857\n  max_joint_speed_rad_s: 8.181317477199467\n  max_speed_joint:
-      right_wrist_2_joint\n  slowdown: 2.5972436435553865\n  min_abs_sin_wrist: 0.6773456224879484\n\
-      \  min_abs_sin_elbow: 0.7922982702670005\n"
+      \  continuity_worst_ratio: 1.0960071587270908\n  kinematic_step_error: 0.0003100338696476001\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.06817659754827954\n  max_step_index:
+      605\n  joint_jumps: 0\n  elbow_mean_deg: 14.543274938491034\n  elbow_max_deg:
+      31.052106032796623\n  max_joint_speed_rad_s: 8.181316542776925\n  max_speed_joint:
+      right_wrist_2_joint\n  slowdown: 2.5972433469133094\n  min_abs_sin_wrist: 0.6773456175511318\n\
+      \  min_abs_sin_elbow: 0.7922982448901363\n"
     hdrrt_ros/raw_bag: '62_01'
     hdrrt_ros/source: "file: 62_01.bvh\nsha256: 63f9aad21ac5ba6ff387b071d5388f8e9bf6695a04810d8c49247c0702d063eb\n\
       trial: '62_01'\nrole: task_bolt_wrench\ndescription: bolt loosening, wrench\n\

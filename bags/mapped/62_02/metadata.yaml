@@ -2,38 +2,41 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_02.bvh (bvh2bag:
-      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
-      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
-      0.012035366666666472\n  - 0.18354265777777343\n  - -0.003763433333333358\n \
-      \ upper_arm_m: 0.29799844444444445\n  forearm_m: 0.19953336888888892\nright:\n\
-      \  shoulder:\n  - -0.012035366666666472\n  - -0.18354265777777343\n  - 0.0037634333333333575\n\
-      \  upper_arm_m: 0.2963530888888889\n  forearm_m: 0.20257008\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_22.bvh (hdrrt_calibrate:
+      mean shoulders and segment lengths; hand alignment\n  onto the anatomical hand
+      frame)'\nframe: 'thorax (REP-103: x forward, y left, z up; origin midway between
+      the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  - 0.012035366666666466\n\
+      \  - 0.18354265777777326\n  - -0.003763433333333356\n  upper_arm_m: 0.2979984444444445\n\
+      \  forearm_m: 0.19953336888888887\n  hand_alignment_rpy:\n  - 0.1839404745166375\n\
+      \  - 1.0986896845521603\n  - 0.2990571538574354\nright:\n  shoulder:\n  - -0.012035366666666466\n\
+      \  - -0.18354265777777326\n  - 0.003763433333333355\n  upper_arm_m: 0.2963530888888889\n\
+      \  forearm_m: 0.20257008\n  hand_alignment_rpy:\n  - -0.05842069367664364\n\
+      \  - 0.3406725841939135\n  - -0.3365332686484571\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
     hdrrt_ros/mapping_report: "trial: '62_02'\nsegment: null\nsamples: 1040\nduration_s:
       8.666534423828125\nscale: 1.450140774827042\nmeets_bars: true\nmin_within_fraction:
-      0.99\nfailed_bars: []\nslowdown_factor: 2.0932375063023567\narms:\n- trial:
-      '62_02'\n  segment: ''\n  side: left\n  samples: 1040\n  duration_s: 8.666534423828125\n\
+      0.99\nfailed_bars: []\nslowdown_factor: 2.093237545037272\narms:\n- trial: '62_02'\n\
+      \  segment: ''\n  side: left\n  samples: 1040\n  duration_s: 8.666534423828125\n\
       \  scale: 1.450140774827042\n  within_pct: 100.0\n  misses: 0\n  unreachable:
-      0\n  max_pos_residual_mm: 7.473417450352271e-13\n  max_rot_residual_deg: 1.2669431275224478e-13\n\
+      0\n  max_pos_residual_mm: 7.044942488541625e-13\n  max_rot_residual_deg: 1.3900152026578283e-13\n\
       \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:
-      2\n  continuity_worst_ratio: 1.1733363805780168\n  kinematic_step_error: 0.0002577662945340872\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.05358333078536859\n  max_step_index:
-      242\n  joint_jumps: 0\n  elbow_mean_deg: 32.56660323765956\n  elbow_max_deg:
-      38.04426667361428\n  max_joint_speed_rad_s: 6.430097809750361\n  max_speed_joint:
-      left_wrist_3_joint\n  slowdown: 2.0413008919842417\n  min_abs_sin_wrist: 0.519648987764813\n\
-      \  min_abs_sin_elbow: 0.8831185810714514\n- trial: '62_02'\n  segment: ''\n\
+      2\n  continuity_worst_ratio: 1.173336717420385\n  kinematic_step_error: 0.0002577662473464972\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.05358332401247212\n  max_step_index:
+      242\n  joint_jumps: 0\n  elbow_mean_deg: 32.56660334140081\n  elbow_max_deg:
+      38.044264651057986\n  max_joint_speed_rad_s: 6.430096996990383\n  max_speed_joint:
+      left_wrist_3_joint\n  slowdown: 2.0413006339652013\n  min_abs_sin_wrist: 0.5196488186982107\n\
+      \  min_abs_sin_elbow: 0.8831185866149619\n- trial: '62_02'\n  segment: ''\n\
       \  side: right\n  samples: 1040\n  duration_s: 8.666534423828125\n  scale: 1.450140774827042\n\
       \  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:
-      8.256992190338329e-13\n  max_rot_residual_deg: 1.1084415591643208e-13\n  branch:
+      7.796998294266733e-13\n  max_rot_residual_deg: 1.0455535264098503e-13\n  branch:
       shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 1\n\
-      \  continuity_worst_ratio: 1.031338094022249\n  kinematic_step_error: 0.00013881170449899058\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.05494664610836075\n  max_step_index:
-      457\n  joint_jumps: 0\n  elbow_mean_deg: 17.75242179572524\n  elbow_max_deg:
-      34.935761518658865\n  max_joint_speed_rad_s: 6.593698144852424\n  max_speed_joint:
-      right_wrist_1_joint\n  slowdown: 2.0932375063023567\n  min_abs_sin_wrist: 0.861087955795653\n\
-      \  min_abs_sin_elbow: 0.7985450058439699\n"
+      \  continuity_worst_ratio: 1.031338071401693\n  kinematic_step_error: 0.00013881169280224455\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.05494664712513675\n  max_step_index:
+      457\n  joint_jumps: 0\n  elbow_mean_deg: 17.75242641947348\n  elbow_max_deg:
+      34.93576729467004\n  max_joint_speed_rad_s: 6.593698266867406\n  max_speed_joint:
+      right_wrist_1_joint\n  slowdown: 2.093237545037272\n  min_abs_sin_wrist: 0.8610880484787706\n\
+      \  min_abs_sin_elbow: 0.7985450645823853\n"
     hdrrt_ros/raw_bag: '62_02'
     hdrrt_ros/source: "file: 62_02.bvh\nsha256: d45a6b0891a93bba7c45cb357fb8789bf65f7572b545b356f36484ef299c34dc\n\
       trial: '62_02'\nrole: task_bolt_wrench\ndescription: bolt tightening, wrench\n\

@@ -2,38 +2,41 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_05.bvh (bvh2bag:
-      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
-      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
-      0.012035366666666427\n  - 0.18354265777777246\n  - -0.003763433333333343\n \
-      \ upper_arm_m: 0.2979984444444445\n  forearm_m: 0.1995333688888889\nright:\n\
-      \  shoulder:\n  - -0.012035366666666429\n  - -0.18354265777777246\n  - 0.003763433333333348\n\
-      \  upper_arm_m: 0.2963530888888889\n  forearm_m: 0.20257007999999999\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_22.bvh (hdrrt_calibrate:
+      mean shoulders and segment lengths; hand alignment\n  onto the anatomical hand
+      frame)'\nframe: 'thorax (REP-103: x forward, y left, z up; origin midway between
+      the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  - 0.012035366666666466\n\
+      \  - 0.18354265777777326\n  - -0.003763433333333356\n  upper_arm_m: 0.2979984444444445\n\
+      \  forearm_m: 0.19953336888888887\n  hand_alignment_rpy:\n  - 0.1839404745166375\n\
+      \  - 1.0986896845521603\n  - 0.2990571538574354\nright:\n  shoulder:\n  - -0.012035366666666466\n\
+      \  - -0.18354265777777326\n  - 0.003763433333333355\n  upper_arm_m: 0.2963530888888889\n\
+      \  forearm_m: 0.20257008\n  hand_alignment_rpy:\n  - -0.05842069367664364\n\
+      \  - 0.3406725841939135\n  - -0.3365332686484571\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
     hdrrt_ros/mapping_report: "trial: '62_05'\nsegment: null\nsamples: 1158\nduration_s:
       9.649852752685547\nscale: 1.450140774827042\nmeets_bars: true\nmin_within_fraction:
-      0.99\nfailed_bars: []\nslowdown_factor: 2.864774108127966\narms:\n- trial: '62_05'\n\
+      0.99\nfailed_bars: []\nslowdown_factor: 2.864774547264661\narms:\n- trial: '62_05'\n\
       \  segment: ''\n  side: left\n  samples: 1158\n  duration_s: 9.649852752685547\n\
       \  scale: 1.450140774827042\n  within_pct: 100.0\n  misses: 0\n  unreachable:
-      0\n  max_pos_residual_mm: 8.386594157882082e-13\n  max_rot_residual_deg: 1.4026142470327765e-13\n\
+      0\n  max_pos_residual_mm: 8.703649828007344e-13\n  max_rot_residual_deg: 1.429238259515828e-13\n\
       \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:
-      0\n  continuity_worst_ratio: 0.8009851986893162\n  kinematic_step_error: 0.0001501321990383114\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.04965556307258501\n  max_step_index:
-      81\n  joint_jumps: 0\n  elbow_mean_deg: 30.47296151534541\n  elbow_max_deg:
-      32.2542670905751\n  max_joint_speed_rad_s: 5.958758492149107\n  max_speed_joint:
-      left_wrist_3_joint\n  slowdown: 1.891669362587018\n  min_abs_sin_wrist: 0.6213666963004025\n\
-      \  min_abs_sin_elbow: 0.9401762945623477\n- trial: '62_05'\n  segment: ''\n\
+      0\n  continuity_worst_ratio: 0.800985204838567\n  kinematic_step_error: 0.00015013217000625853\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.04965555124876042\n  max_step_index:
+      81\n  joint_jumps: 0\n  elbow_mean_deg: 30.472960717423398\n  elbow_max_deg:
+      32.25426384430965\n  max_joint_speed_rad_s: 5.958757073268506\n  max_speed_joint:
+      left_wrist_3_joint\n  slowdown: 1.8916689121487322\n  min_abs_sin_wrist: 0.62136672903113\n\
+      \  min_abs_sin_elbow: 0.9401763004358001\n- trial: '62_05'\n  segment: ''\n\
       \  side: right\n  samples: 1158\n  duration_s: 9.649852752685547\n  scale: 1.450140774827042\n\
       \  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:
-      8.856812442120027e-13\n  max_rot_residual_deg: 1.1962081061861e-13\n  branch:
+      8.642475228092817e-13\n  max_rot_residual_deg: 1.172559969277684e-13\n  branch:
       shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 2\n\
-      \  continuity_worst_ratio: 1.027974947154242\n  kinematic_step_error: 0.0003970943511963686\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.07519917287253364\n  max_step_index:
-      661\n  joint_jumps: 0\n  elbow_mean_deg: 22.07958795300824\n  elbow_max_deg:
-      31.58583223533889\n  max_joint_speed_rad_s: 9.024038440603093\n  max_speed_joint:
-      right_wrist_1_joint\n  slowdown: 2.864774108127966\n  min_abs_sin_wrist: 0.8778588511991151\n\
-      \  min_abs_sin_elbow: 0.7456282590701825\n"
+      \  continuity_worst_ratio: 1.0279747157248058\n  kinematic_step_error: 0.00039709434731782957\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.07519918439969597\n  max_step_index:
+      661\n  joint_jumps: 0\n  elbow_mean_deg: 22.079593358544855\n  elbow_max_deg:
+      31.585838268632003\n  max_joint_speed_rad_s: 9.024039823883681\n  max_speed_joint:
+      right_wrist_1_joint\n  slowdown: 2.864774547264661\n  min_abs_sin_wrist: 0.8778589529415708\n\
+      \  min_abs_sin_elbow: 0.7456283712798356\n"
     hdrrt_ros/raw_bag: '62_05'
     hdrrt_ros/source: "file: 62_05.bvh\nsha256: 4589aa09549e1908c090e643bd115e9ad2e58794353a039c07f726faae331500\n\
       trial: '62_05'\nrole: extra_screwing\ndescription: screwing\ndatabase: CMU Graphics

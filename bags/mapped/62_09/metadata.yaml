@@ -2,38 +2,41 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_09.bvh (bvh2bag:
-      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
-      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
-      0.012035366666666427\n  - 0.1835426577777726\n  - -0.0037634333333333467\n \
-      \ upper_arm_m: 0.29799844444444445\n  forearm_m: 0.1995333688888889\nright:\n\
-      \  shoulder:\n  - -0.012035366666666427\n  - -0.1835426577777726\n  - 0.0037634333333333462\n\
-      \  upper_arm_m: 0.2963530888888889\n  forearm_m: 0.20257007999999999\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_22.bvh (hdrrt_calibrate:
+      mean shoulders and segment lengths; hand alignment\n  onto the anatomical hand
+      frame)'\nframe: 'thorax (REP-103: x forward, y left, z up; origin midway between
+      the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  - 0.012035366666666466\n\
+      \  - 0.18354265777777326\n  - -0.003763433333333356\n  upper_arm_m: 0.2979984444444445\n\
+      \  forearm_m: 0.19953336888888887\n  hand_alignment_rpy:\n  - 0.1839404745166375\n\
+      \  - 1.0986896845521603\n  - 0.2990571538574354\nright:\n  shoulder:\n  - -0.012035366666666466\n\
+      \  - -0.18354265777777326\n  - 0.003763433333333355\n  upper_arm_m: 0.2963530888888889\n\
+      \  forearm_m: 0.20257008\n  hand_alignment_rpy:\n  - -0.05842069367664364\n\
+      \  - 0.3406725841939135\n  - -0.3365332686484571\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
     hdrrt_ros/mapping_report: "trial: '62_09'\nsegment: null\nsamples: 1138\nduration_s:
-      9.48318862915039\nscale: 1.4501407748270423\nmeets_bars: true\nmin_within_fraction:
-      0.99\nfailed_bars: []\nslowdown_factor: 2.596860247818029\narms:\n- trial: '62_09'\n\
+      9.48318862915039\nscale: 1.450140774827042\nmeets_bars: true\nmin_within_fraction:
+      0.99\nfailed_bars: []\nslowdown_factor: 2.596860292690807\narms:\n- trial: '62_09'\n\
       \  segment: ''\n  side: left\n  samples: 1138\n  duration_s: 9.48318862915039\n\
-      \  scale: 1.4501407748270423\n  within_pct: 100.0\n  misses: 0\n  unreachable:
-      0\n  max_pos_residual_mm: 8.688869536365456e-13\n  max_rot_residual_deg: 1.4730306022377186e-13\n\
+      \  scale: 1.450140774827042\n  within_pct: 100.0\n  misses: 0\n  unreachable:
+      0\n  max_pos_residual_mm: 7.928578270080922e-13\n  max_rot_residual_deg: 1.5250502664181688e-13\n\
       \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:
-      0\n  continuity_worst_ratio: 0.8829278202308177\n  kinematic_step_error: 0.00026741102170810786\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.060709804645370014\n  max_step_index:
-      885\n  joint_jumps: 0\n  elbow_mean_deg: 29.560858650678085\n  elbow_max_deg:
-      34.25102348304551\n  max_joint_speed_rad_s: 7.285287722113013\n  max_speed_joint:
-      left_wrist_3_joint\n  slowdown: 2.3127897530517503\n  min_abs_sin_wrist: 0.5995500793604815\n\
-      \  min_abs_sin_elbow: 0.9068238815554243\n- trial: '62_09'\n  segment: ''\n\
-      \  side: right\n  samples: 1138\n  duration_s: 9.48318862915039\n  scale: 1.4501407748270423\n\
+      0\n  continuity_worst_ratio: 0.8829277113409247\n  kinematic_step_error: 0.0002674109755935693\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.06070979437440327\n  max_step_index:
+      885\n  joint_jumps: 0\n  elbow_mean_deg: 29.560860455829843\n  elbow_max_deg:
+      34.25102384380704\n  max_joint_speed_rad_s: 7.285286489578197\n  max_speed_joint:
+      left_wrist_3_joint\n  slowdown: 2.3127893617708564\n  min_abs_sin_wrist: 0.599550175220785\n\
+      \  min_abs_sin_elbow: 0.9068238888003038\n- trial: '62_09'\n  segment: ''\n\
+      \  side: right\n  samples: 1138\n  duration_s: 9.48318862915039\n  scale: 1.450140774827042\n\
       \  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:
-      8.056590715104672e-13\n  max_rot_residual_deg: 1.1687186099494934e-13\n  branch:
+      8.595550447269525e-13\n  max_rot_residual_deg: 1.0195541383815676e-13\n  branch:
       shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 2\n\
-      \  continuity_worst_ratio: 1.0252231038976307\n  kinematic_step_error: 0.0002121208131384887\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.06816654135047617\n  max_step_index:
-      852\n  joint_jumps: 0\n  elbow_mean_deg: 18.573649187035745\n  elbow_max_deg:
-      31.50633342902895\n  max_joint_speed_rad_s: 8.180109780626792\n  max_speed_joint:
-      right_wrist_1_joint\n  slowdown: 2.596860247818029\n  min_abs_sin_wrist: 0.8842543659016652\n\
-      \  min_abs_sin_elbow: 0.6208888446688441\n"
+      \  continuity_worst_ratio: 1.025223172938394\n  kinematic_step_error: 0.0002121208734784244\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.06816654252836862\n  max_step_index:
+      852\n  joint_jumps: 0\n  elbow_mean_deg: 18.573651351595103\n  elbow_max_deg:
+      31.506336701189387\n  max_joint_speed_rad_s: 8.180109921976042\n  max_speed_joint:
+      right_wrist_1_joint\n  slowdown: 2.596860292690807\n  min_abs_sin_wrist: 0.8842544302051233\n\
+      \  min_abs_sin_elbow: 0.6208888906664741\n"
     hdrrt_ros/raw_bag: '62_09'
     hdrrt_ros/source: "file: 62_09.bvh\nsha256: c50ded8208ea977ef42bd6f6ac6ed9889395bdc0b29634b8a10ccb280294f776\n\
       trial: '62_09'\nrole: free_same_subject\ndescription: pulling a nail\ndatabase:

@@ -2,38 +2,41 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_15.bvh (bvh2bag:
-      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
-      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
-      0.012035366666666759\n  - 0.1835426577777781\n  - -0.0037634333333333445\n \
-      \ upper_arm_m: 0.2979984444444444\n  forearm_m: 0.19953336888888887\nright:\n\
-      \  shoulder:\n  - -0.012035366666666757\n  - -0.1835426577777781\n  - 0.0037634333333333397\n\
-      \  upper_arm_m: 0.2963530888888889\n  forearm_m: 0.20257007999999999\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_22.bvh (hdrrt_calibrate:
+      mean shoulders and segment lengths; hand alignment\n  onto the anatomical hand
+      frame)'\nframe: 'thorax (REP-103: x forward, y left, z up; origin midway between
+      the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  - 0.012035366666666466\n\
+      \  - 0.18354265777777326\n  - -0.003763433333333356\n  upper_arm_m: 0.2979984444444445\n\
+      \  forearm_m: 0.19953336888888887\n  hand_alignment_rpy:\n  - 0.1839404745166375\n\
+      \  - 1.0986896845521603\n  - 0.2990571538574354\nright:\n  shoulder:\n  - -0.012035366666666466\n\
+      \  - -0.18354265777777326\n  - 0.003763433333333355\n  upper_arm_m: 0.2963530888888889\n\
+      \  forearm_m: 0.20257008\n  hand_alignment_rpy:\n  - -0.05842069367664364\n\
+      \  - 0.3406725841939135\n  - -0.3365332686484571\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
     hdrrt_ros/mapping_report: "trial: '62_15'\nsegment: null\nsamples: 680\nduration_s:
-      5.6665802001953125\nscale: 1.4501407748270423\nmeets_bars: true\nmin_within_fraction:
-      0.99\nfailed_bars: []\nslowdown_factor: 2.4342776364261582\narms:\n- trial:
+      5.6665802001953125\nscale: 1.450140774827042\nmeets_bars: true\nmin_within_fraction:
+      0.99\nfailed_bars: []\nslowdown_factor: 2.4342776200765908\narms:\n- trial:
       '62_15'\n  segment: ''\n  side: left\n  samples: 680\n  duration_s: 5.6665802001953125\n\
-      \  scale: 1.4501407748270423\n  within_pct: 100.0\n  misses: 0\n  unreachable:
-      0\n  max_pos_residual_mm: 7.963722312378281e-13\n  max_rot_residual_deg: 1.4293046127804137e-13\n\
+      \  scale: 1.450140774827042\n  within_pct: 100.0\n  misses: 0\n  unreachable:
+      0\n  max_pos_residual_mm: 7.128172750277328e-13\n  max_rot_residual_deg: 1.4221664186673772e-13\n\
       \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:
-      0\n  continuity_worst_ratio: 0.7004748088794092\n  kinematic_step_error: 4.5740887508689484e-05\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.029084829757916264\n  max_step_index:
-      39\n  joint_jumps: 0\n  elbow_mean_deg: 27.878841551610506\n  elbow_max_deg:
-      30.297769643495155\n  max_joint_speed_rad_s: 3.490232827676448\n  max_speed_joint:
-      left_wrist_3_joint\n  slowdown: 1.1080104214845867\n  min_abs_sin_wrist: 0.6290292612877034\n\
-      \  min_abs_sin_elbow: 0.9052979065757338\n- trial: '62_15'\n  segment: ''\n\
-      \  side: right\n  samples: 680\n  duration_s: 5.6665802001953125\n  scale: 1.4501407748270423\n\
+      0\n  continuity_worst_ratio: 0.7004747618994875\n  kinematic_step_error: 4.574087158877865e-05\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.029084827807235092\n  max_step_index:
+      39\n  joint_jumps: 0\n  elbow_mean_deg: 27.878844770815448\n  elbow_max_deg:
+      30.29777128169244\n  max_joint_speed_rad_s: 3.4902325935911356\n  max_speed_joint:
+      left_wrist_3_joint\n  slowdown: 1.108010347171789\n  min_abs_sin_wrist: 0.6290292989921593\n\
+      \  min_abs_sin_elbow: 0.9052979158236998\n- trial: '62_15'\n  segment: ''\n\
+      \  side: right\n  samples: 680\n  duration_s: 5.6665802001953125\n  scale: 1.450140774827042\n\
       \  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:
-      7.510691584075473e-13\n  max_rot_residual_deg: 1.0195933795698764e-13\n  branch:
+      9.281532546537833e-13\n  max_rot_residual_deg: 1.1015469002314198e-13\n  branch:
       shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 28\n\
-      \  continuity_worst_ratio: 1.334760973459949\n  kinematic_step_error: 0.0011998008744774607\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.06389881292280108\n  max_step_index:
-      32\n  joint_jumps: 0\n  elbow_mean_deg: 29.617002986546268\n  elbow_max_deg:
-      52.02495521745443\n  max_joint_speed_rad_s: 7.667974554742398\n  max_speed_joint:
-      right_wrist_3_joint\n  slowdown: 2.4342776364261582\n  min_abs_sin_wrist: 0.7420921691506547\n\
-      \  min_abs_sin_elbow: 0.7707817098104266\n"
+      \  continuity_worst_ratio: 1.3347610798983753\n  kinematic_step_error: 0.0011998007421585898\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.0638988124936315\n  max_step_index:
+      32\n  joint_jumps: 0\n  elbow_mean_deg: 29.61700122996065\n  elbow_max_deg:
+      52.02494629879802\n  max_joint_speed_rad_s: 7.667974503241261\n  max_speed_joint:
+      right_wrist_3_joint\n  slowdown: 2.4342776200765908\n  min_abs_sin_wrist: 0.7420918842958291\n\
+      \  min_abs_sin_elbow: 0.7707816996036488\n"
     hdrrt_ros/raw_bag: '62_15'
     hdrrt_ros/source: "file: 62_15.bvh\nsha256: 338a751295b15239337f6e2525c764d6c3074bfb05129a6ab02e891f98ce8088\n\
       trial: '62_15'\nrole: task_umbrella\ndescription: opening umbrella\ndatabase:

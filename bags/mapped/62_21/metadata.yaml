@@ -2,38 +2,41 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_21.bvh (bvh2bag:
-      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
-      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
-      0.0120353666666661\n  - 0.18354265777777765\n  - -0.003763433333333147\n  upper_arm_m:
-      0.2979984444444444\n  forearm_m: 0.1995333688888889\nright:\n  shoulder:\n \
-      \ - -0.0120353666666661\n  - -0.18354265777777765\n  - 0.0037634333333331476\n\
-      \  upper_arm_m: 0.2963530888888889\n  forearm_m: 0.20257007999999999\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '62'\nsource: '62_22.bvh (hdrrt_calibrate:
+      mean shoulders and segment lengths; hand alignment\n  onto the anatomical hand
+      frame)'\nframe: 'thorax (REP-103: x forward, y left, z up; origin midway between
+      the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  - 0.012035366666666466\n\
+      \  - 0.18354265777777326\n  - -0.003763433333333356\n  upper_arm_m: 0.2979984444444445\n\
+      \  forearm_m: 0.19953336888888887\n  hand_alignment_rpy:\n  - 0.1839404745166375\n\
+      \  - 1.0986896845521603\n  - 0.2990571538574354\nright:\n  shoulder:\n  - -0.012035366666666466\n\
+      \  - -0.18354265777777326\n  - 0.003763433333333355\n  upper_arm_m: 0.2963530888888889\n\
+      \  forearm_m: 0.20257008\n  hand_alignment_rpy:\n  - -0.05842069367664364\n\
+      \  - 0.3406725841939135\n  - -0.3365332686484571\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
     hdrrt_ros/mapping_report: "trial: '62_21'\nsegment: null\nsamples: 3449\nduration_s:
-      28.741228103637695\nscale: 1.4501407748270423\nmeets_bars: true\nmin_within_fraction:
-      0.99\nfailed_bars: []\nslowdown_factor: 5.992060791794388\narms:\n- trial: '62_21'\n\
+      28.741228103637695\nscale: 1.450140774827042\nmeets_bars: true\nmin_within_fraction:
+      0.99\nfailed_bars: []\nslowdown_factor: 5.992060173599309\narms:\n- trial: '62_21'\n\
       \  segment: ''\n  side: left\n  samples: 3449\n  duration_s: 28.741228103637695\n\
-      \  scale: 1.4501407748270423\n  within_pct: 100.0\n  misses: 0\n  unreachable:
-      0\n  max_pos_residual_mm: 7.216449660063518e-13\n  max_rot_residual_deg: 1.3945789322489492e-13\n\
+      \  scale: 1.450140774827042\n  within_pct: 100.0\n  misses: 0\n  unreachable:
+      0\n  max_pos_residual_mm: 7.108895957933346e-13\n  max_rot_residual_deg: 1.3863944460681498e-13\n\
       \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:
-      256\n  continuity_worst_ratio: 1.7916611559283029\n  kinematic_step_error: 0.0013125268115795484\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.1572891957053213\n  max_step_index:
-      264\n  joint_jumps: 0\n  elbow_mean_deg: 39.15865246474507\n  elbow_max_deg:
-      54.349501177332186\n  max_joint_speed_rad_s: 18.874991494152322\n  max_speed_joint:
-      left_wrist_3_joint\n  slowdown: 5.992060791794388\n  min_abs_sin_wrist: 0.4072901058587175\n\
-      \  min_abs_sin_elbow: 0.4763977007744623\n- trial: '62_21'\n  segment: ''\n\
+      256\n  continuity_worst_ratio: 1.7916609402799464\n  kinematic_step_error: 0.001312526660612956\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.15728917947794807\n  max_step_index:
+      264\n  joint_jumps: 0\n  elbow_mean_deg: 39.15865292556297\n  elbow_max_deg:
+      54.34950092906801\n  max_joint_speed_rad_s: 18.87498954683782\n  max_speed_joint:
+      left_wrist_3_joint\n  slowdown: 5.992060173599309\n  min_abs_sin_wrist: 0.40729000325666864\n\
+      \  min_abs_sin_elbow: 0.47639775931759437\n- trial: '62_21'\n  segment: ''\n\
       \  side: right\n  samples: 3449\n  duration_s: 28.741228103637695\n  scale:
-      1.4501407748270423\n  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:
-      8.675560052622147e-13\n  max_rot_residual_deg: 1.2380391445499233e-13\n  branch:
+      1.450140774827042\n  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:
+      8.368202481890594e-13\n  max_rot_residual_deg: 1.215294740413795e-13\n  branch:
       shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 18\n\
-      \  continuity_worst_ratio: 1.706173337275578\n  kinematic_step_error: 0.0005939232970741899\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.1284933199771654\n  max_step_index:
-      3141\n  joint_jumps: 0\n  elbow_mean_deg: 15.290237955728516\n  elbow_max_deg:
-      41.183273942007865\n  max_joint_speed_rad_s: 15.419433679145822\n  max_speed_joint:
-      right_wrist_3_joint\n  slowdown: 4.895058310839944\n  min_abs_sin_wrist: 0.7692271072360942\n\
-      \  min_abs_sin_elbow: 0.44904159567446333\n"
+      \  continuity_worst_ratio: 1.7061729922994013\n  kinematic_step_error: 0.0005939232786731007\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.12849331116090035\n  max_step_index:
+      3141\n  joint_jumps: 0\n  elbow_mean_deg: 15.290243185414845\n  elbow_max_deg:
+      41.18327020701503\n  max_joint_speed_rad_s: 15.419432621177872\n  max_speed_joint:
+      right_wrist_3_joint\n  slowdown: 4.895057974977102\n  min_abs_sin_wrist: 0.7692268863425387\n\
+      \  min_abs_sin_elbow: 0.4490419537176292\n"
     hdrrt_ros/raw_bag: '62_21'
     hdrrt_ros/source: "file: 62_21.bvh\nsha256: d3f4cc9780557a73003d5eb3defd6feecbc05bd87bd995532c4171b931464b2d\n\
       trial: '62_21'\nrole: free_same_subject\ndescription: coiling a rope\ndatabase:

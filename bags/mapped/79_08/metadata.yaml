@@ -2,38 +2,41 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '79'\nsource: '79_08.bvh (bvh2bag:
-      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
-      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
-      -0.0058321222222222375\n  - 0.19158401555555396\n  - -0.0027770666666666714\n\
-      \  upper_arm_m: 0.2698580666666667\n  forearm_m: 0.20241824444444445\nright:\n\
-      \  shoulder:\n  - 0.005832122222222239\n  - -0.19158401555555396\n  - 0.0027770666666666645\n\
-      \  upper_arm_m: 0.25338644888888895\n  forearm_m: 0.2091323111111111\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '79'\nsource: '79_69.bvh (hdrrt_calibrate:
+      mean shoulders and segment lengths; hand alignment\n  onto the anatomical hand
+      frame)'\nframe: 'thorax (REP-103: x forward, y left, z up; origin midway between
+      the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  - -0.005832122222222295\n\
+      \  - 0.19158401555555152\n  - -0.0027770666666666727\n  upper_arm_m: 0.2698580666666666\n\
+      \  forearm_m: 0.20241824444444442\n  hand_alignment_rpy:\n  - -0.036158494026398154\n\
+      \  - -0.5231059888153572\n  - 0.1348882814725204\nright:\n  shoulder:\n  - 0.0058321222222222895\n\
+      \  - -0.19158401555555152\n  - 0.002777066666666666\n  upper_arm_m: 0.25338644888888895\n\
+      \  forearm_m: 0.20913231111111108\n  hand_alignment_rpy:\n  - 0.048535196572951925\n\
+      \  - -0.4374294169043202\n  - -0.21754206857807404\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
     hdrrt_ros/mapping_report: "trial: '79_08'\nsegment: null\nsamples: 442\nduration_s:
-      3.683277130126953\nscale: 1.5457933451472434\nmeets_bars: true\nmin_within_fraction:
-      0.99\nfailed_bars: []\nslowdown_factor: 9.367081447344662\narms:\n- trial: '79_08'\n\
-      \  segment: ''\n  side: left\n  samples: 442\n  duration_s: 3.683277130126953\n\
-      \  scale: 1.5457933451472434\n  within_pct: 100.0\n  misses: 0\n  unreachable:
-      0\n  max_pos_residual_mm: 6.304854800243424e-13\n  max_rot_residual_deg: 9.251328230416734e-14\n\
+      3.683277130126953\nscale: 1.5457933451472436\nmeets_bars: true\nmin_within_fraction:
+      0.99\nfailed_bars: []\nslowdown_factor: 10.598327261734957\narms:\n- trial:
+      '79_08'\n  segment: ''\n  side: left\n  samples: 442\n  duration_s: 3.683277130126953\n\
+      \  scale: 1.5457933451472436\n  within_pct: 100.0\n  misses: 0\n  unreachable:
+      0\n  max_pos_residual_mm: 6.961062950497062e-13\n  max_rot_residual_deg: 1.3013337717282205e-13\n\
       \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:
-      0\n  continuity_worst_ratio: 0.9996140062543795\n  kinematic_step_error: 0.0015661693995703725\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.14730976772842475\n  max_step_index:
-      239\n  joint_jumps: 0\n  elbow_mean_deg: 27.916910753247944\n  elbow_max_deg:
-      42.85390475251138\n  max_joint_speed_rad_s: 17.677441863767534\n  max_speed_joint:
-      left_shoulder_pan_joint\n  slowdown: 5.611886305957947\n  min_abs_sin_wrist:
-      0.9605893885512261\n  min_abs_sin_elbow: 0.8272283844447316\n- trial: '79_08'\n\
+      6\n  continuity_worst_ratio: 1.4438275824798321\n  kinematic_step_error: 0.002909553842310532\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.1390266067541699\n  max_step_index:
+      240\n  joint_jumps: 0\n  elbow_mean_deg: 30.17877390365975\n  elbow_max_deg:
+      43.01533698479603\n  max_joint_speed_rad_s: 16.683447379704788\n  max_speed_joint:
+      left_shoulder_pan_joint\n  slowdown: 5.296332501493583\n  min_abs_sin_wrist:
+      0.6231193814274317\n  min_abs_sin_elbow: 0.4831710138255894\n- trial: '79_08'\n\
       \  segment: ''\n  side: right\n  samples: 442\n  duration_s: 3.683277130126953\n\
-      \  scale: 1.5457933451472434\n  within_pct: 100.0\n  misses: 0\n  unreachable:
-      0\n  max_pos_residual_mm: 6.93368778045034e-13\n  max_rot_residual_deg: 1.269834216043831e-13\n\
+      \  scale: 1.5457933451472436\n  within_pct: 100.0\n  misses: 0\n  unreachable:
+      0\n  max_pos_residual_mm: 6.787713834171536e-13\n  max_rot_residual_deg: 1.0135523187494241e-13\n\
       \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:
-      9\n  continuity_worst_ratio: 1.1115794041040425\n  kinematic_step_error: 0.00406819008128145\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.24588213607189902\n  max_step_index:
-      321\n  joint_jumps: 0\n  elbow_mean_deg: 32.484727284702885\n  elbow_max_deg:
-      41.5920663641869\n  max_joint_speed_rad_s: 29.50630655913568\n  max_speed_joint:
-      right_shoulder_pan_joint\n  slowdown: 9.367081447344662\n  min_abs_sin_wrist:
-      0.835674985737473\n  min_abs_sin_elbow: 0.718067788090899\n"
+      3\n  continuity_worst_ratio: 1.0769598801462517\n  kinematic_step_error: 0.003107770674090513\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.27820184553248994\n  max_step_index:
+      321\n  joint_jumps: 0\n  elbow_mean_deg: 26.92929044548973\n  elbow_max_deg:
+      41.47998585270609\n  max_joint_speed_rad_s: 33.38473087446511\n  max_speed_joint:
+      right_shoulder_pan_joint\n  slowdown: 10.598327261734957\n  min_abs_sin_wrist:
+      0.8738501035385883\n  min_abs_sin_elbow: 0.7444158982443926\n"
     hdrrt_ros/raw_bag: '79_08'
     hdrrt_ros/source: "file: 79_08.bvh\nsha256: b0ffb20f6029b7ef99b36a01fa3377ed11fea18cb02faf32491b4ad521c41c33\n\
       trial: '79_08'\nrole: free\ndescription: boxing\ndatabase: CMU Graphics Lab

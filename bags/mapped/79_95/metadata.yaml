@@ -2,38 +2,41 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '79'\nsource: '79_95.bvh (bvh2bag:
-      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
-      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
-      -0.0058321222222223095\n  - 0.19158401555555113\n  - -0.0027770666666666706\n\
-      \  upper_arm_m: 0.2698580666666666\n  forearm_m: 0.20241824444444442\nright:\n\
-      \  shoulder:\n  - 0.0058321222222223095\n  - -0.19158401555555113\n  - 0.00277706666666667\n\
-      \  upper_arm_m: 0.2533864488888889\n  forearm_m: 0.20913231111111108\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '79'\nsource: '79_69.bvh (hdrrt_calibrate:
+      mean shoulders and segment lengths; hand alignment\n  onto the anatomical hand
+      frame)'\nframe: 'thorax (REP-103: x forward, y left, z up; origin midway between
+      the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  - -0.005832122222222295\n\
+      \  - 0.19158401555555152\n  - -0.0027770666666666727\n  upper_arm_m: 0.2698580666666666\n\
+      \  forearm_m: 0.20241824444444442\n  hand_alignment_rpy:\n  - -0.036158494026398154\n\
+      \  - -0.5231059888153572\n  - 0.1348882814725204\nright:\n  shoulder:\n  - 0.0058321222222222895\n\
+      \  - -0.19158401555555152\n  - 0.002777066666666666\n  upper_arm_m: 0.25338644888888895\n\
+      \  forearm_m: 0.20913231111111108\n  hand_alignment_rpy:\n  - 0.048535196572951925\n\
+      \  - -0.4374294169043202\n  - -0.21754206857807404\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
     hdrrt_ros/mapping_report: "trial: '79_95'\nsegment: null\nsamples: 945\nduration_s:
       7.874879837036133\nscale: 1.5457933451472436\nmeets_bars: true\nmin_within_fraction:
-      0.99\nfailed_bars: []\nslowdown_factor: 3.300838987903454\narms:\n- trial: '79_95'\n\
+      0.99\nfailed_bars: []\nslowdown_factor: 3.439447016246293\narms:\n- trial: '79_95'\n\
       \  segment: ''\n  side: left\n  samples: 945\n  duration_s: 7.874879837036133\n\
       \  scale: 1.5457933451472436\n  within_pct: 100.0\n  misses: 0\n  unreachable:
-      0\n  max_pos_residual_mm: 8.270975252328749e-13\n  max_rot_residual_deg: 1.1438740660428026e-13\n\
+      0\n  max_pos_residual_mm: 1.0007415106216803e-12\n  max_rot_residual_deg: 1.53346363085668e-13\n\
       \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:
-      17\n  continuity_worst_ratio: 1.092164243262844\n  kinematic_step_error: 0.0004874293168652765\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.08664570130381222\n  max_step_index:
-      357\n  joint_jumps: 0\n  elbow_mean_deg: 32.755884172999735\n  elbow_max_deg:
-      48.17307508733661\n  max_joint_speed_rad_s: 10.39764281189588\n  max_speed_joint:
-      left_shoulder_lift_joint\n  slowdown: 3.300838987903454\n  min_abs_sin_wrist:
-      0.8966440855229502\n  min_abs_sin_elbow: 0.7095631880726511\n- trial: '79_95'\n\
-      \  segment: ''\n  side: right\n  samples: 945\n  duration_s: 7.874879837036133\n\
-      \  scale: 1.5457933451472436\n  within_pct: 100.0\n  misses: 0\n  unreachable:
-      0\n  max_pos_residual_mm: 8.382000022145453e-13\n  max_rot_residual_deg: 1.304124383925543e-13\n\
-      \  branch: shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations:
-      0\n  continuity_worst_ratio: 0.999976512259146\n  kinematic_step_error: 0.0004301004603901867\n\
-      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.07848413806503096\n  max_step_index:
-      597\n  joint_jumps: 0\n  elbow_mean_deg: 32.13964016467351\n  elbow_max_deg:
-      40.06134046700317\n  max_joint_speed_rad_s: 9.418240278745468\n  max_speed_joint:
-      right_wrist_1_joint\n  slowdown: 2.9899175488080854\n  min_abs_sin_wrist: 0.7993318011048018\n\
-      \  min_abs_sin_elbow: 0.7930270099332467\n"
+      91\n  continuity_worst_ratio: 1.5361546753816622\n  kinematic_step_error: 0.0007828502260479243\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.09028410652930674\n  max_step_index:
+      876\n  joint_jumps: 0\n  elbow_mean_deg: 28.20352758644984\n  elbow_max_deg:
+      41.32175001561322\n  max_joint_speed_rad_s: 10.834258101175823\n  max_speed_joint:
+      left_wrist_1_joint\n  slowdown: 3.439447016246293\n  min_abs_sin_wrist: 0.4509115563712614\n\
+      \  min_abs_sin_elbow: 0.46051905406390664\n- trial: '79_95'\n  segment: ''\n\
+      \  side: right\n  samples: 945\n  duration_s: 7.874879837036133\n  scale: 1.5457933451472436\n\
+      \  within_pct: 100.0\n  misses: 0\n  unreachable: 0\n  max_pos_residual_mm:
+      9.43689570931383e-13\n  max_rot_residual_deg: 1.133358540118354e-13\n  branch:
+      shoulder+ elbow- wrist+\n  branch_switches: 0\n  continuity_violations: 7\n\
+      \  continuity_worst_ratio: 1.1846068424700174\n  kinematic_step_error: 0.0004125218185014076\n\
+      \  discontinuous_steps: 0\n  max_joint_step_rad: 0.0749057776013089\n  max_step_index:
+      101\n  joint_jumps: 0\n  elbow_mean_deg: 21.884863001807016\n  elbow_max_deg:
+      32.80165925293256\n  max_joint_speed_rad_s: 8.98883047082514\n  max_speed_joint:
+      right_shoulder_lift_joint\n  slowdown: 2.853596974865124\n  min_abs_sin_wrist:
+      0.7968786968385921\n  min_abs_sin_elbow: 0.823155617689398\n"
     hdrrt_ros/raw_bag: '79_95'
     hdrrt_ros/source: "file: 79_95.bvh\nsha256: a1b1a7b90bdaab7ab948da12a10a2c84562f8c6af94c1f501431d5687bb55e7d\n\
       trial: '79_95'\nrole: free\ndescription: rowing\ndatabase: CMU Graphics Lab

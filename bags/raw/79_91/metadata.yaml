@@ -2,13 +2,16 @@ rosbag2_bagfile_information:
   compression_format: ''
   compression_mode: ''
   custom_data:
-    hdrrt_ros/calibration: "format_version: 1\nsubject: '79'\nsource: '79_91.bvh (bvh2bag:
-      mean shoulders, lengths)'\nframe: 'thorax (REP-103: x forward, y left, z up;
-      origin midway between the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  -
-      -0.0058321222222222505\n  - 0.1915840155555534\n  - -0.0027770666666666723\n\
-      \  upper_arm_m: 0.2698580666666667\n  forearm_m: 0.20241824444444445\nright:\n\
-      \  shoulder:\n  - 0.005832122222222252\n  - -0.19158401555555343\n  - 0.002777066666666668\n\
-      \  upper_arm_m: 0.25338644888888895\n  forearm_m: 0.20913231111111108\n"
+    hdrrt_ros/calibration: "format_version: 1\nsubject: '79'\nsource: '79_69.bvh (hdrrt_calibrate:
+      mean shoulders and segment lengths; hand alignment\n  onto the anatomical hand
+      frame)'\nframe: 'thorax (REP-103: x forward, y left, z up; origin midway between
+      the shoulder\n  centres) [m]'\nleft:\n  shoulder:\n  - -0.005832122222222295\n\
+      \  - 0.19158401555555152\n  - -0.0027770666666666727\n  upper_arm_m: 0.2698580666666666\n\
+      \  forearm_m: 0.20241824444444442\n  hand_alignment_rpy:\n  - -0.036158494026398154\n\
+      \  - -0.5231059888153572\n  - 0.1348882814725204\nright:\n  shoulder:\n  - 0.0058321222222222895\n\
+      \  - -0.19158401555555152\n  - 0.002777066666666666\n  upper_arm_m: 0.25338644888888895\n\
+      \  forearm_m: 0.20913231111111108\n  hand_alignment_rpy:\n  - 0.048535196572951925\n\
+      \  - -0.4374294169043202\n  - -0.21754206857807404\n"
     hdrrt_ros/gloves: 'the CMU database has no finger data: /glove/* messages carry
       time stamps and no joints'
     hdrrt_ros/source: "file: 79_91.bvh\nsha256: 4f4cf048cf9ebed3079484b6278d1e658e94894052ea848a8d938b826e4f52b6\n\
