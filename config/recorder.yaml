@@ -13,11 +13,11 @@
 recorder:
   ros__parameters:
     recording:
-      # Subject calibration YAML (hdrrt_ros.capture.calibration.Calibration: format_version 1,
-      # left/right with shoulder [m, thorax frame], upper_arm_m, forearm_m). Required; stored in
-      # every bag. Shipped: config/calibration/subject62.yaml, subject79.yaml (a relative path
-      # is looked up in the package share when it does not exist from the working directory);
-      # hdrrt_calibrate BAG_OR_BVH -o FILE writes one.
+      # Operator calibration YAML (hdrrt_ros.capture.calibration.Calibration: format_version 1,
+      # left/right with shoulder [m, thorax frame], upper_arm_m, forearm_m, hand_alignment_rpy).
+      # Required; stored in every bag. Shipped: config/calibration/subject62.yaml, subject79.yaml
+      # (a relative path is looked up in the package share when it does not exist from the
+      # working directory); hdrrt_calibrate CALIBRATION_BVH_OR_BAG -o FILE writes one.
       calibration_file: ""
       # Mapping parameters YAML ('mapping' section); "" = the shipped config/mapping.yaml.
       mapping_file: ""

@@ -98,8 +98,8 @@ from .motion import ArmMotion
 
 _LOG = logging.getLogger(__name__)
 
-__all__ = ['default_calibration', 'load_mapping_params', 'map_motion', 'MappedMotion', 'Mapper', 'MappingParams',
-           'SampleMapping', 'survey_branches']
+__all__ = ['default_calibration', 'load_mapping_params', 'map_motion', 'MappedMotion', 'Mapper',
+           'MappingParams', 'SampleMapping', 'survey_branches']
 
 
 # --------------------------------------------------------------------------------------------

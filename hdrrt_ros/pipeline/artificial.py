@@ -57,12 +57,15 @@ class ArtificialPath:
 
 def artificial_path(pipeline: 'PlanningPipeline', cost: MotionCost, q_start: np.ndarray,
                     q_goal: np.ndarray, *, seed: int = 0,
-                    scales: Sequence[float] = (1.0, 2.0, 3.0, 4.0),
+                    scales: Sequence[float] = (4.0, 3.0, 2.0, 1.0),
                     directions: int = 256) -> ArtificialPath:
     """Find q_m ∉ B(⁰S_G) with collision-free segments q_start → q_m → q_goal (case f).
 
-    The paper selected q_m "empirically" (Sec. V-B of [1]). Here the search
-    is deterministic: for each radius s of ``scales`` in turn, ``directions``
+    The paper selected q_m "empirically" (Sec. V-B of [1]), as a path away
+    from where the free movements are. Here the search is deterministic and
+    goes from far to near: for each radius s of ``scales`` in turn (largest
+    first, so that q_m is as far from the box as the search allows and most
+    of f lies outside B(⁰S_G)), ``directions``
     unit vectors d are drawn from ``np.random.default_rng(seed)`` (one batch
     per radius, in order) and the candidates q_m = (q_start + q_goal)/2 + s d
     are examined in that order. The first one that is within the joint
@@ -80,7 +83,7 @@ def artificial_path(pipeline: 'PlanningPipeline', cost: MotionCost, q_start: np.
     q_start, q_goal : ndarray of shape (n,)
         The task's start and goal [rad].
     seed, scales, directions
-        The search order (defaults: seed 0; 1, 2, 3, 4 rad; 256 each).
+        The search order (defaults: seed 0; 4, 3, 2, 1 rad; 256 each).
 
     Raises
     ------

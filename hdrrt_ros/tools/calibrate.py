@@ -1,9 +1,13 @@
-"""``hdrrt_calibrate``: write a subject calibration file from a raw tracker bag or a BVH file.
+"""``hdrrt_calibrate``: write an operator calibration file from a BVH calibration motion or a bag.
+
+From a BVH file (the operator's calibration motion): mean shoulders, segment
+lengths and the hand alignment onto the anatomical hand frame; from a raw
+tracker bag: the calibration it carries.
 
 Usage::
 
-    hdrrt_calibrate bags/raw/62_01 -o config/calibration/subject62.yaml
-    hdrrt_calibrate /data/mocap/79_02.bvh -o subject79.yaml --force
+    hdrrt_calibrate data/mocap/62_22.bvh.gz -o config/calibration/subject62.yaml --force
+    hdrrt_calibrate bags/raw/79_08 -o subject79.yaml
 
 The file is what the recorder's ``recording.calibration_file`` takes
 (:mod:`hdrrt_ros.capture.calibrate`). Exit codes: 0 written, 2 bad input (a

@@ -42,7 +42,8 @@ from ..io.demonstrations import Trial, load_trials
 from ..robot.model import DualArmRobot
 
 __all__ = ['CELL_COUNT_ROWS', 'main', 'fit_free_movement_cells', 'FREE_ROLES', 'operator_of',
-           'operator_free_movements', 'profile_agreement', 'random_path_scores']
+           'operator_free_movements', 'profile_agreement', 'random_path_scores',
+           'widest_rest_cuts']
 
 #: Roles of the free movements in the mapped bags (data/mocap/manifest.csv).
 FREE_ROLES = ('free', 'free_same_subject')
@@ -129,6 +130,78 @@ def _variance_plot(zo: ZeroOrderSynergies, path: Path) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def widest_rest_cuts(q: np.ndarray, times: np.ndarray, reach: Sequence[int], *,
+                     edge_fraction: float = 0.05, step: int = 2) -> dict[str, tuple]:
+    """Search every cut [a, b] of a whole trial for the phase closest to rest at both ends.
+
+    With s the trial's :func:`~hdrrt_ros.capture.approach.joint_speed`, k its
+    peak within the reach [a₀, b₀] and, for a phase [a, b] with a ≤ k < b,
+    b ≥ b₀ (every ``step``-th sample), w = round(``edge_fraction`` (b − a + 1)):
+    r_start = mean s[a, a + w) / max s[a..b], r_end = mean s(b − w, b] / max s[a..b]
+    (the trial's s, so near the phase's ends this is the measure of
+    :func:`~hdrrt_ros.capture.approach.edge_speed_ratios` up to its edge
+    effects). How far the cut can move before a phase reaches rest.
+
+    Returns
+    -------
+    dict
+        ``'start'``: (best r_start, a, b); ``'end'``: (best r_end, a, b);
+        ``'both'``: (best max(r_start, r_end), a, b).
+    """
+    s = joint_speed(q, times)
+    a0, b0 = (int(v) for v in reach)
+    k = a0 + int(np.argmax(s[a0:b0 + 1]))
+    c = np.concatenate([[0.0], np.cumsum(s)])
+    best = {'start': (np.inf, 0, 0), 'end': (np.inf, 0, 0), 'both': (np.inf, 0, 0)}
+    ends = np.arange(max(b0, k + 1), len(s), step)
+    for a in range(0, k + 1, step):
+        peak = np.maximum.accumulate(s[a:])[ends - a]
+        w = np.maximum(1, np.round(edge_fraction * (ends - a + 1)).astype(int))
+        ok = a + w <= k
+        if not np.any(ok):
+            continue
+        e, w, peak = ends[ok], w[ok], peak[ok]
+        r_start = (c[a + w] - c[a]) / w / peak
+        r_end = (c[e + 1] - c[e + 1 - w]) / w / peak
+        for key, r in (('start', r_start), ('end', r_end), ('both', np.maximum(r_start, r_end))):
+            i = int(np.argmin(r))
+            if r[i] < best[key][0]:
+                best[key] = (float(r[i]), a, int(e[i]))
+    return best
+
+
+def _widest_cut_section(demos: Sequence[Trial], whole: dict[str, Trial],
+                        cells: SynergyCells) -> list[str]:
+    lines = ['## How far the cut can move', '',
+             'Every cut [a, b] of the whole trial with the onset before the reach\'s speed peak '
+             'and the offset after the wrists arrive (`widest_rest_cuts`, every 2nd sample; '
+             'edge windows of 5 % of the cut phase, ratios to its peak): the lowest start ratio, '
+             'the lowest end ratio and the cut with the lowest larger ratio, with how far its '
+             'offset lies after the wrists arrive and its share inside B(⁰S_G).', '',
+             '| demonstration | trial [s] | lowest start | lowest end | best cut: start / end | '
+             'its duration [s] | offset after the wrists arrive [s] | inside B(⁰S_G) |',
+             '|---' * 8 + '|']
+    for t in demos:
+        try:
+            source = yaml.safe_load(t.custom.get('hdrrt_ros/source', '')) or {}
+            trial = whole[str(t.custom.get('hdrrt_ros/raw_bag'))]
+            reach = [int(v) for v in source['reach_samples']]
+        except (KeyError, TypeError, ValueError, yaml.YAMLError):
+            lines.append(f'| {t.name} | – | – | – | no whole-trial bag or reach in its metadata '
+                         '| – | – | – |')
+            continue
+        best = widest_rest_cuts(trial.q, trial.times, reach)
+        _, a, b = best['both']
+        start, end = edge_speed_ratios(trial.q[a:b + 1], trial.times[a:b + 1])
+        dt = float(np.median(np.diff(trial.times)))
+        inside = cells.zero_order_.in_box(trial.q[a:b + 1]).mean()
+        lines.append(f'| {t.name} | {trial.times[-1] - trial.times[0]:.1f} | '
+                     f'{100 * best["start"][0]:.1f} % | {100 * best["end"][0]:.1f} % | '
+                     f'{100 * start:.1f} % / {100 * end:.1f} % | {(b - a + 1) * dt:.2f} | '
+                     f'{(b - reach[1]) * dt:+.1f} | {100 * inside:.0f} % |')
+    return lines + ['']
 
 
 def _approach_section(demos: Sequence[Trial], cells: SynergyCells, floor: float) -> list[str]:
@@ -223,6 +296,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         random_qp = random_path_scores(cells, robot.lower, robot.upper)
         floor = float(np.percentile(random_qp, 90))
         lines += _approach_section(demos, cells, floor)
+        lines += _widest_cut_section(demos, {t.name: t for t in tasks}, cells)
         lines += [f'Uniform-random paths in the joint limits ({len(random_qp)} paths of 4 '
                   'straight segments through uniform configurations, seed 0): Q_P median '
                   f'{np.median(random_qp):.3f}, 90th percentile {floor:.3f}, max '

@@ -313,13 +313,15 @@ def test_sigterm_finalises_the_bag(ros_context, trial, tmp_path):
         q_live = np.array([msg.position for msg in client.received])
         np.testing.assert_array_equal(series.positions, q_live)
         assert 'shutdown:' in recorder.text() and 'executor single_threaded' in recorder.text()
-        # the recorded bag is a raw tracker bag: mapped offline as map_bag does, same values
-        from hdrrt_ros.capture.calibration import Calibration
+        # the recorded bag is a raw tracker bag: mapped offline as map_bag does (with the
+        # calibration the bag carries, hand alignment included), same values
+        from hdrrt_ros.capture.calibrate import calibration_from_bag
         from hdrrt_ros.capture.mapping import load_mapping_params, Mapper
         from hdrrt_ros.robot.model import DualArmRobot
         from hdrrt_ros.capture.trackers import arm_motion_from_bag
         motion = arm_motion_from_bag(bag)
-        mapper = Mapper(DualArmRobot(), Calibration.from_motion(motion), load_mapping_params())
+        assert calibration_from_bag(bag).has_hand_alignment
+        mapper = Mapper(DualArmRobot(), calibration_from_bag(bag), load_mapping_params())
         np.testing.assert_allclose(mapper.map_motion(motion).q, q_live, atol=1e-9)
     finally:
         client.close()
