@@ -36,18 +36,17 @@ held_objects:
   - {name: soda_can, attached_to: right_tool0, shape: cylinder, radius: 0.033,
      length: 0.122, xyz: [0.0, 0.0, 0.145], rpy: [0.0, 1.5707963267948966, 0.0]}
 # Start (rest pose) and goal (working pose): the first and the last sample of
-# the approach phase of demonstration 62_04 (bags/demonstrations/
-# 62_04_approach, cut rest to rest: the screwing trial whose hand roles the
-# held objects follow), 12 joint values [rad] in the order left shoulder_pan
-# ... wrist_3, then right; written by `hdrrt_task_endpoints`. The goal is at
-# rest (mean joint speed 7.5 % of the phase's peak over its last 5 %); the
-# start is the trial's first frame, the quietest moment before the reach
-# (12.9 %: the subject moves the arms from the first frame on,
-# docs/synergies/approach_cut.md). Verified on loading: within the limits and
-# collision-free with the held objects (clearance 32 mm at the start, 36 mm
-# at the goal). The straight start -> goal motion is in collision (47 % of it).
-start_goal_source: 62_04_approach
-q_start: [0.135943, -1.982961, -1.550312, 0.390776, 0.791626, -1.714365,
-          -2.638687, -2.001562, -0.971393, -2.434222, 1.412898, 1.386805]
-q_goal: [-0.131608, -2.468878, -1.748712, -0.145477, 1.593953, -0.546063,
-         -2.452299, -2.755219, -1.184135, -3.134742, 1.225836, 2.354601]
+# the approach phase of demonstration 62_23 (bags/demonstrations/
+# 62_23_approach, a bolt-tightening trial cut rest to rest), 12 joint values
+# [rad] in the order left shoulder_pan ... wrist_3, then right; written by
+# `hdrrt_regenerate --steps task` from start_goal_source. 62_23 is the one
+# demonstration at rest at both ends (mean joint speed 7.7 % and 7.9 % of its
+# peak over its first and last 5 %; docs/synergies/approach_cut.md). Verified
+# on loading: within the limits and collision-free with the held objects
+# (clearance 32 mm at the start, 22 mm at the goal). The straight start ->
+# goal motion is in collision (46 % of it).
+start_goal_source: 62_23_approach
+q_start: [0.149570, -1.968062, -1.602146, 0.381219, 0.926482, -1.616162,
+          -2.827108, -1.919987, -0.888106, -2.483249, 1.439739, 1.457196]
+q_goal: [0.039353, -2.952664, -2.108695, 0.238682, 1.743971, -1.110427,
+         -2.392607, -2.094652, -1.590174, -3.014652, 1.229936, 0.471623]

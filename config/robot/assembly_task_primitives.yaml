@@ -10,7 +10,7 @@
 format_version: 1
 generated_by: python -m hdrrt_ros.tools.primitives_gen
 sources: {urdf/dual_ur5.urdf: 0ae352f66a745841d66d6ed515493399ab3a4521295af257202184eff71486b6, robot/dual_ur5.yaml: d90c94f9e029ebc7e94f1d4efc97a7157a4fa05bb78007f546da7a322153a96a,
-  config/assembly_task.yaml: cfa98d4cf0f02459dfd0aebca85f9bbb97f9c156ee900440c65ebcc2f2b73ef6}
+  config/assembly_task.yaml: 0dad8ae5ce7d08f5c4821fc2f1d5c91c3dbbda2cfd2c1ccf52db3e3c8bd59fe5}
 sha256: 7dccbcd2fb1278ea3d2529055f4b3962e931cd6b5ddc38b1239ec03feb9e346a
 joints:
 - name: left_shoulder_pan_joint

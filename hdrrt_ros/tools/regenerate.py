@@ -17,15 +17,20 @@ The one entry point for the data products of the repository, all made from
 4. ``demonstrations``: ``bags/demonstrations/<trial>_approach``, the approach
    phases of the assembly task's demonstrations (:data:`DEMONSTRATIONS`), cut
    rest to rest;
-5. ``cells``: the first-order cells of each operator's free movements,
+5. ``task``: the assembly task's start and goal (``config/assembly_task.yaml``,
+   its ``start_goal_source`` demonstration's first and last sample:
+   :func:`task_endpoints.set_endpoints`, checked on loading) and the primitive
+   backend's model file ``config/robot/assembly_task_primitives.yaml``
+   (:func:`primitives_gen.render`);
+6. ``cells``: the first-order cells of each operator's free movements,
    ``config/cells/free_movements.npz`` (subject 62, the task operator: the
    default) and ``config/cells/free_movements_79.npz``, with their reports
    ``docs/synergies/`` and ``docs/synergies/operator_79/`` (``synergy_report``
    on the bags just made);
-6. ``likeness``: ``config/cells/free_movements_likeness.npz``, the Q_L model of
+7. ``likeness``: ``config/cells/free_movements_likeness.npz``, the Q_L model of
    the default cells' free movements (``hdrrt_validate --fit-only
    --save-model``);
-7. ``docs``: ``docs/mapping/`` (``mapping_report``: bars per trial, figure of
+8. ``docs``: ``docs/mapping/`` (``mapping_report``: bars per trial, figure of
    62_04).
 
 Each bag is written to a scratch folder first and replaces the old one only
@@ -73,14 +78,16 @@ from ..capture.motion import MocapParams
 from ..core.errors import HdrrtError
 from ..io.bags import bag_topics, read_custom_metadata, read_messages
 from ..robot.model import DualArmRobot
-from . import mapping_report, synergy_report, validate
+from ..io.demonstrations import load_trial
+from ..robot.scene import load_assembly_task
+from . import mapping_report, primitives_gen, synergy_report, task_endpoints, validate
 from .bvh2bag import write_tracker_bag
 from .map_bag import map_tracker_bag, min_within_fraction, write_demonstration_bag
 
 __all__ = ['compare_bags', 'compare_trees', 'DEMONSTRATIONS', 'main', 'regenerate', 'STEPS']
 
 #: The steps, in order.
-STEPS = ('calibration', 'raw', 'mapped', 'demonstrations', 'cells', 'likeness', 'docs')
+STEPS = ('calibration', 'raw', 'mapped', 'demonstrations', 'task', 'cells', 'likeness', 'docs')
 #: The bolt and screwing trials whose approach phases are the assembly task's demonstrations.
 DEMONSTRATIONS = ('62_01', '62_02', '62_23', '62_04', '62_05')
 #: Sample rate [Hz] and low-pass cut-off [Hz] of the raw bags (bvh2bag's defaults).
@@ -98,6 +105,37 @@ OPERATOR_CELLS = {'62': (CELLS_FILE, Path('docs/synergies')),
 LIKENESS_FILE = Path('config/cells/free_movements_likeness.npz')
 #: The operator of the default cells.
 TASK_OPERATOR = '62'
+#: The assembly task and the primitive backend's model of it.
+TASK_FILE = Path('config/assembly_task.yaml')
+PRIMITIVES_FILE = Path('config/robot/assembly_task_primitives.yaml')
+
+
+def _set_task_endpoints(out: Path, log: Callable[[str], None]) -> list[str]:
+    """Set the task's start and goal from its ``start_goal_source`` demo; rewrite the model."""
+    task_file = out / TASK_FILE
+    try:
+        text = task_file.read_text(encoding='utf-8')
+        source = (yaml.safe_load(text) or {}).get('start_goal_source')
+        if not isinstance(source, str) or not source:
+            raise RegenerationError(f'{task_file}: no start_goal_source (the demonstration '
+                                    'whose first and last samples are the start and goal)')
+        trial = load_trial(out / 'bags' / 'demonstrations' / source)
+        task_file.write_text(task_endpoints.set_endpoints(
+            text, trial.name, np.round(trial.q[0], 6), np.round(trial.q[-1], 6)),
+            encoding='utf-8')
+        try:
+            load_assembly_task(task_file)
+            model = primitives_gen.render(task_file)
+        except HdrrtError:
+            task_file.write_text(text, encoding='utf-8')
+            raise
+        (out / PRIMITIVES_FILE).parent.mkdir(parents=True, exist_ok=True)
+        (out / PRIMITIVES_FILE).write_text(model, encoding='utf-8')
+    except (HdrrtError, OSError, yaml.YAMLError) as err:
+        log(f'task: FAILED: {err}')
+        return [f'task: {err}']
+    log(f'task: {task_file} start and goal from {trial.name}; {out / PRIMITIVES_FILE}')
+    return []
 
 
 def calibration_file(subject: str) -> Path:
@@ -254,6 +292,8 @@ def regenerate(data: Path, out: Path, *, trials: Sequence[str] | None = None,
                 log(f'{step}: {raw} -> {bags / step / path.name} ({mapped.n_samples} samples)')
             if trials is None:
                 _prune(bags / step, [f'{t}_approach' if approach else t for t in names], log)
+    if 'task' in steps:
+        failures += _set_task_endpoints(out, log)
     # the report tools run in ``out`` with the paths of the README's command lines, so
     # that what they write (e.g. "Saved to `config/cells/free_movements.npz`") is the same
     # wherever ``out`` is
@@ -383,7 +423,8 @@ def compare_trees(expected: Path, actual: Path, *, steps: Sequence[str] = STEPS,
     Bags of the ``raw``, ``mapped`` and ``demonstrations`` steps (those of
     ``trials`` only, if given), the operator calibrations (YAML values to
     ``atol``), the cells and Q_L model files (arrays to ``atol``) and the docs
-    tables (markdown and CSV text, exactly).
+    tables (markdown and CSV text, exactly), the task file (text, exactly) and
+    the primitive model (numbers to ``atol``, without its digest).
     """
     out: list[str] = []
     for step in ('raw', 'mapped', 'demonstrations'):
@@ -411,6 +452,10 @@ def compare_trees(expected: Path, actual: Path, *, steps: Sequence[str] = STEPS,
     if 'likeness' in steps:
         out += _compare_files(expected / LIKENESS_FILE, actual / LIKENESS_FILE, LIKENESS_FILE,
                               atol, _arrays)
+    if 'task' in steps:
+        out += _compare_files(expected / TASK_FILE, actual / TASK_FILE, TASK_FILE, atol, _text)
+        out += _compare_files(expected / PRIMITIVES_FILE, actual / PRIMITIVES_FILE,
+                              PRIMITIVES_FILE, atol, _model)
     if 'docs' in steps:
         # the mapping tables carry the time the mapping took: compared without it
         name = 'docs/mapping/mapping_bars.csv'
@@ -421,6 +466,14 @@ def compare_trees(expected: Path, actual: Path, *, steps: Sequence[str] = STEPS,
 
 def _yaml_value(path: Path) -> Any:
     return yaml.safe_load(path.read_text(encoding='utf-8'))
+
+
+def _model(path: Path) -> Any:
+    # the model's own digest hashes the arrays' bits: numbers decide (primitives_gen --check)
+    doc = yaml.safe_load(path.read_text(encoding='utf-8'))
+    if isinstance(doc, dict):
+        doc.pop('sha256', None)
+    return doc
 
 
 def _text(path: Path) -> str:
@@ -460,6 +513,10 @@ def _seed_inputs(clone: Path, fresh: Path, steps: Sequence[str]) -> None:
         needed |= {'mapped', 'demonstrations'}
     if 'likeness' in steps:
         needed.add('mapped')
+    if 'task' in steps:
+        needed.add('demonstrations')
+        (fresh / TASK_FILE).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(clone / TASK_FILE, fresh / TASK_FILE)
     for step in sorted(needed - set(steps)):
         shutil.copytree(clone / 'bags' / step, fresh / 'bags' / step)
     if 'raw' in steps and 'calibration' not in steps:

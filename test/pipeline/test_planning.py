@@ -32,9 +32,9 @@ def colliding(pipeline) -> np.ndarray:
 
 @pytest.fixture(scope='module')
 def easy_goal(pipeline) -> np.ndarray:
-    """Return sample 20 of the 62_04 approach: 0.24 rad from the task start, free."""
-    demo = next(t for t in pipeline.trials if t.name == '62_04_approach')
-    return demo.q[20].copy()
+    """Return sample 17 of the 62_23 approach (the task's demonstration), 0.28 rad on."""
+    demo = next(t for t in pipeline.trials if t.name == '62_23_approach')
+    return demo.q[17].copy()
 
 
 def check_trajectory(times, positions, q_start, q_goal, pipeline, velocities=None):

@@ -21,11 +21,11 @@ TASK = ROOT / 'config' / 'assembly_task.yaml'
 # be mirrored, see mount_rotation).
 HANGING = np.array([0.0, -2.6, 0.0, 0.0, 0.0, 0.0, 0.0, -0.55, 0.0, 0.0, 0.0, 0.0])
 # The start and goal lines of the shipped task file (mutation tests edit them).
-Q_START_TEXT = ('q_start: [0.135943, -1.982961, -1.550312, 0.390776, 0.791626, -1.714365,\n'
-                '          -2.638687, -2.001562, -0.971393, -2.434222, 1.412898, 1.386805]')
-Q_GOAL_TEXT = ('q_goal: [-0.131608, -2.468878, -1.748712, -0.145477, 1.593953, -0.546063,\n'
-               '         -2.452299, -2.755219, -1.184135, -3.134742, 1.225836, 2.354601]')
-DEMONSTRATION = ROOT / 'bags' / 'demonstrations' / '62_04_approach'
+Q_START_TEXT = ('q_start: [0.149570, -1.968062, -1.602146, 0.381219, 0.926482, -1.616162,\n'
+                '          -2.827108, -1.919987, -0.888106, -2.483249, 1.439739, 1.457196]')
+Q_GOAL_TEXT = ('q_goal: [0.039353, -2.952664, -2.108695, 0.238682, 1.743971, -1.110427,\n'
+               '         -2.392607, -2.094652, -1.590174, -3.014652, 1.229936, 0.471623]')
+DEMONSTRATION = ROOT / 'bags' / 'demonstrations' / '62_23_approach'
 
 
 @pytest.fixture(scope='module')
@@ -75,22 +75,26 @@ def test_task_file(task, scene):
 def test_start_and_goal_are_the_demonstrations_rest_and_working_poses(task, scene):
     from hdrrt_ros.io.demonstrations import load_trial
     trial = load_trial(DEMONSTRATION)
-    assert trial.name == '62_04_approach'
+    assert trial.name == '62_23_approach'
     assert np.allclose(task.q_start, trial.q[0], atol=1e-6)
     assert np.allclose(task.q_goal, trial.q[-1], atol=1e-6)
     ends = scene.query(np.stack([task.q_start, task.q_goal]))
-    assert np.all(ends.valid) and np.all(ends.clearance > 0.03)     # 32 and 36 mm
-    # the demonstration is cut rest to rest: its goal is at rest (7.5 % of its peak speed)
+    assert np.all(ends.valid) and np.all(ends.clearance > 0.02)     # 32 and 22 mm
+    # the demonstration is cut rest to rest and at rest at both ends (7.7 % and 7.9 % of
+    # its peak joint speed)
     import yaml
     from hdrrt_ros.capture.approach import edge_speed_ratios
     cut = yaml.safe_load(trial.custom['hdrrt_ros/source'])['rest_to_rest']
-    assert cut['rest_at_end'] and edge_speed_ratios(trial.q, trial.times)[1] <= 0.1
-    # the straight motion between them goes through the table (about half of it)
+    assert cut['rest_at_start'] and cut['rest_at_end']
+    assert max(edge_speed_ratios(trial.q, trial.times)) <= 0.1
+    # the straight motion between them is in collision on about half of it: the held box and
+    # the left hand through the table, the left forearm through the torso
     s = np.linspace(0.0, 1.0, 201)[:, None]
     line = scene.query(task.q_start + s * (task.q_goal - task.q_start))
     assert 0.3 < np.mean(~line.valid) < 0.7
-    middle = task.q_start + 0.5 * (task.q_goal - task.q_start)
-    assert any('table' in (a, b) for a, b, _ in scene.colliding_pairs(middle))
+    pairs = {p for x in (0.3, 0.5) for a, b, _ in scene.colliding_pairs(
+        task.q_start + x * (task.q_goal - task.q_start)) for p in (a, b)}
+    assert {'table', 'torso', 'cylindrical_box'} <= pairs
 
 
 def test_query_equals_brute_force_minimum(scene):

@@ -34,11 +34,12 @@ def test_committed_bags_of_a_subset_equal_a_fresh_regeneration(tmp_path):
     assert compare_trees(ROOT, tmp_path, steps=BAG_STEPS, trials=SUBSET) == []
 
 
-def test_committed_calibrations_cells_and_model_equal_a_fresh_fit(capsys):
-    # the operator calibrations from their calibration motions, synergy_report (both
-    # operators' cells) and the Q_L model on the committed bags, as hdrrt_regenerate runs them
-    assert regenerate.main(['--check', '--steps', 'calibration', 'cells', 'likeness']) == 0, \
-        capsys.readouterr().err
+def test_committed_calibrations_task_cells_and_model_equal_a_fresh_fit(capsys):
+    # the operator calibrations from their calibration motions, the task's start and goal
+    # (and the primitive model) from its demonstration, synergy_report (both operators'
+    # cells) and the Q_L model on the committed bags, as hdrrt_regenerate runs them
+    assert regenerate.main(['--check', '--steps', 'calibration', 'task', 'cells',
+                            'likeness']) == 0, capsys.readouterr().err
     # the first cell-count row is the single cell B(⁰S_G)
     table = (ROOT / 'docs' / 'synergies' / 'synergies.md').read_text()
     first = next(line for line in table.splitlines() if line.startswith('| 0 | '))
