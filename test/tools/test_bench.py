@@ -195,7 +195,10 @@ def test_small_suite_solves_a_b_and_f_with_valid_paths(tmp_path):
     assert set(summaries) == {'a', 'b'}                   # f) is not planned
     for s in summaries.values():
         ends = [r.planner_cost for r in records if r.case == s.case]
-        assert np.allclose(s.final, ends, rtol=1e-9)
+        # the last progress sample is the tree's cost (edge costs summed as the edges were
+        # made, plus the connectors); planner_cost is Eq. (1) evaluated again on the returned
+        # path: the two evaluations differ (1.1e-8 relative measured for b) on this task)
+        assert np.allclose(s.final, ends, rtol=1e-6)
         assert np.all(s.final <= s.first + 1e-12) and np.all(s.improvement >= -1e-12)
         known = np.isfinite(s.at_checkpoint)
         assert np.all(s.at_checkpoint[known] >= s.final[known] - 1e-12)
