@@ -56,7 +56,7 @@ import numpy as np
 
 from ..core.errors import HdrrtError
 from ..core.likeness import human_likeness
-from ..core.likeness_model import LocalLikenessModel, local_likeness
+from ..core.likeness_model import evaluate_local_likeness, LocalLikenessModel
 from ..core.synergies import SynergyCells, ZeroOrderSynergies
 from ..io.demonstrations import load_trials, Trial
 from .synergy_report import fit_free_movement_cells
@@ -160,13 +160,24 @@ class Row:
     inside: float
     q_p: float
     q_l: float
+    where: float = math.nan
+    direction: float = math.nan
+    turning: float = math.nan
+
+
+#: Q_L's terms alone (length-weighted mean p-values), reported as an ablation.
+TERMS = (('where', 'p^x (where)'), ('direction', 'p^d (which way)'),
+         ('turning', 'p^θ (how it bends)'))
 
 
 def _score(case: str, family: str, trial: str, seed: int, path: np.ndarray,
            cells: SynergyCells, model: LocalLikenessModel) -> Row:
     inside = float(np.mean(cells.zero_order_.in_box(path)))
+    local = evaluate_local_likeness(path, model)
+    m = local.term_means
     return Row(case, family, trial, seed, _length(path), inside,
-               human_likeness(path, cells), local_likeness(path, model))
+               human_likeness(path, cells), local.q_l, m['proximity'], m['direction'],
+               m['turning'])
 
 
 def _fit(trials: Sequence[Trial]) -> tuple[SynergyCells, LocalLikenessModel]:
@@ -193,7 +204,9 @@ def free_movement_rows(free: Sequence[Trial], durations: Sequence[float], min_wi
         rest = [t for t in free if t is not held]
         cells, model = _fit(rest)
         notes.append(f'{held.name}: {cells.n_cells_} cells, Q_L h = {model.bandwidth_:.3f} '
-                     f'rad, κ = {model.kappa_:.3g} ({model.points_.shape[0]} references)')
+                     f'rad, κ = {model.kappa_:.3g} ({model.points_.shape[0]} references, '
+                     f'median θ {math.degrees(float(np.median(model.turning_))):.0f}° at ℓ = '
+                     f'{model.params.turning_scale:g} rad)')
         zo = cells.zero_order_
         rng = np.random.default_rng([seed, g])
         for d in durations:
@@ -294,6 +307,20 @@ def report(rows: Sequence[Row], notes: Sequence[str], title: str) -> tuple[str, 
             lines.append(f'| {case} | {fam} | {hum.size} | {oth.size} | '
                          f'{vals["q_p"][2]:.3f} | {vals["q_l"][2]:.3f} | {_q(vals["q_p"][0])} | '
                          f'{_q(vals["q_p"][1])} | {_q(vals["q_l"][0])} | {_q(vals["q_l"][1])} |')
+    lines += ['', 'Each term of Q_L alone (the length-weighted mean of its p-value; Q_L '
+              'combines the three per sample): AUC of held-out human motion against each '
+              'family.', '',
+              '| case | family | ' + ' | '.join(f'AUC {name}' for _, name in TERMS) + ' |',
+              '|---|---|' + '---|' * len(TERMS)]
+    for case in cases:
+        fams = sorted({r.family.split(':')[0] for r in rows if r.case == case} - {HUMAN})
+        for fam in fams:
+            cells_ = []
+            for key, _ in TERMS:
+                v = roc_auc(_values(rows, case, HUMAN, key), _values(rows, case, fam, key))
+                auc[(case, fam, key)] = v
+                cells_.append(f'{v:.3f}')
+            lines.append(f'| {case} | {fam} | ' + ' | '.join(cells_) + ' |')
     lines += ['', '## Bars of the local index', '']
     bars = {}
     for case in cases:
@@ -409,10 +436,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         with open(args.out / f'{args.name}.csv', 'w', newline='') as fh:
             w = csv.writer(fh)
             w.writerow(['case', 'family', 'trial', 'seed', 'length_rad', 'inside_box',
-                        'q_p', 'q_l'])
+                        'q_p', 'q_l', 'p_where', 'p_direction', 'p_turning'])
             for r in rows:
                 w.writerow([r.case, r.family, r.trial, r.seed, f'{r.length:.6g}',
-                            f'{r.inside:.4f}', f'{r.q_p:.6f}', f'{r.q_l:.6f}'])
+                            f'{r.inside:.4f}', f'{r.q_p:.6f}', f'{r.q_l:.6f}',
+                            f'{r.where:.6f}', f'{r.direction:.6f}', f'{r.turning:.6f}'])
         print(md)
     except (HdrrtError, OSError) as err:
         print(f'hdrrt_validate: {err}', file=sys.stderr)

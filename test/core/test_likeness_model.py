@@ -9,7 +9,7 @@ from hdrrt_ros.core.errors import InvalidProblemError, NotFittedError
 from hdrrt_ros.core.likeness_model import (default_model_path, evaluate_local_likeness,
                                            load_beside_cells,
                                            LocalLikenessModel, LocalLikenessParams,
-                                           local_likeness)
+                                           local_likeness, turning_angles)
 
 
 def _circles(rng, n_trials=4, n=3):
@@ -52,7 +52,10 @@ def test_direction_and_place_matter(model):
 
 def test_fitted_constants_and_notes(model):
     assert model.bandwidth_ > 0 and model.kappa_ > 1.0
-    assert np.all(np.diff(model.distance_quantiles_) >= 0)
+    for sorted_ in (model.heldout_distance_, model.heldout_direction_,
+                    model.heldout_statistic_):
+        assert sorted_.shape == (model.points_.shape[0],) and np.all(np.diff(sorted_) >= 0)
+    assert model.turning_.shape == (model.points_.shape[0], 1)
     assert 'leave-one-trajectory-out over 4' in model.fit_notes_
     assert np.allclose(np.linalg.norm(model.tangents_, axis=1), 1.0)
     # arc-length references: ≈ one per reference_step of path
@@ -62,7 +65,9 @@ def test_fitted_constants_and_notes(model):
 def test_report_breakdown(model):
     path = _arc()
     r = evaluate_local_likeness(path, model)
-    assert r.sample_score.shape == r.proximity.shape == r.direction.shape
+    assert r.sample_score.shape == r.proximity.shape == r.direction.shape == r.turning.shape
+    assert r.turning_angle.shape == (r.sample_score.size, 1)
+    assert set(r.term_means) == {'proximity', 'direction', 'turning'}
     assert r.points.shape == (r.sample_score.size, 3)
     assert r.segment_score.shape == (path.shape[0] - 1,)
     assert np.all((r.sample_score >= 0) & (r.sample_score <= 1))
@@ -96,8 +101,8 @@ def test_load_refuses_other_files(model, tmp_path):
     np.savez(bad, version=np.array(1))
     with pytest.raises(InvalidProblemError, match='not a local likeness model'):
         LocalLikenessModel.load(bad)
-    np.savez(bad, version=np.array(2), kind=np.array('hdrrt_ros.local_likeness'))
-    with pytest.raises(InvalidProblemError, match='format version 2'):
+    np.savez(bad, version=np.array(1), kind=np.array('hdrrt_ros.local_likeness'))
+    with pytest.raises(InvalidProblemError, match='format version 1'):
         LocalLikenessModel.load(bad)
     (tmp_path / 'junk.npz').write_bytes(b'junk')
     with pytest.raises(InvalidProblemError, match='not a readable'):
@@ -122,3 +127,41 @@ def test_model_file_beside_the_cells(model, tmp_path):
     assert load_beside_cells(cells) is None           # no model file: Q_L is not computed
     model.save(tmp_path / 'free_likeness.npz')
     assert load_beside_cells(cells).kappa_ == model.kappa_
+
+
+def test_turning_angles_known_answers():
+    corner = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]])
+    # at the corner the two chords are orthogonal; far from it both lie on one leg
+    theta = turning_angles(corner, np.array([0.5, 1.0, 1.5]), 0.2)
+    assert theta[1] == pytest.approx(np.pi / 2)
+    assert theta[0] == pytest.approx(0.0) and theta[2] == pytest.approx(0.0)
+    back = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 0.0]])
+    assert turning_angles(back, np.array([1.0]), 0.2)[0] == pytest.approx(np.pi)
+    # shorter than 2ℓ: no angle at this scale
+    assert np.all(np.isnan(turning_angles(corner, np.array([0.5]), 1.5)))
+    # the ends use the nearest interior angle
+    assert turning_angles(corner, np.array([0.0]), 1.0)[0] == pytest.approx(np.pi / 2)
+
+
+def test_calibrated_on_unseen_operator_motion(rng):
+    """Unseen operator motion scores about ½; straight or jagged motion in the same place low."""
+    data = _circles(rng, n_trials=6)
+    model = LocalLikenessModel().fit(data[:5])
+    unseen = local_likeness(data[5][1], model)
+    assert 0.3 < unseen < 0.7
+    # a chord of the circle: where the operator moves, but straight
+    chord = np.column_stack([np.linspace(-0.7, 0.7, 50), np.full(50, 0.7), np.zeros(50)])
+    assert local_likeness(chord, model) < 0.5 * unseen
+    # a random walk of 0.05 rad steps along the circle: jagged
+    steps = rng.normal(size=(60, 3))
+    walk = np.cumsum(0.05 * steps / np.linalg.norm(steps, axis=1, keepdims=True), axis=0)
+    walk += data[5][1][0]
+    assert local_likeness(walk, model) < 0.5 * unseen
+
+
+def test_more_turning_scales(rng):
+    model = LocalLikenessModel(LocalLikenessParams(turning_octaves=3)).fit(_circles(rng))
+    assert model.turning_scales == pytest.approx((0.05, 0.1, 0.2))
+    r = evaluate_local_likeness(_arc(), model)
+    assert r.turning_angle.shape == (r.sample_score.size, 3)
+    assert 0.0 < r.q_l <= 1.0
