@@ -38,3 +38,15 @@ def test_report_lists_both_indices_and_bars():
     assert auc[('free_1s', 'uniform_box', 'q_p')] == 0.0
     assert auc[('approach', 'ompl', 'q_l')] == 1.0
     assert '| free_1s | uniform_box | 3 | 3 | 0.000 | 1.000 |' in md
+
+
+def test_report_lists_each_term_of_the_local_index():
+    rows = [Row('free_1s', 'human', 't', i, 1.0, 1.0, 0.2, 0.9, 0.5, 0.6, 0.7)
+            for i in range(3)]
+    rows += [Row('free_1s', 'random_walk', 't', i, 1.0, 1.0, 0.4, 0.1, 0.5, 0.1, 0.8)
+             for i in range(3)]
+    md, auc = report(rows, [], 'T')
+    assert auc[('free_1s', 'random_walk', 'where')] == 0.5       # ties: no separation
+    assert auc[('free_1s', 'random_walk', 'direction')] == 1.0
+    assert auc[('free_1s', 'random_walk', 'turning')] == 0.0
+    assert '| free_1s | random_walk | 0.500 | 1.000 | 0.000 |' in md
