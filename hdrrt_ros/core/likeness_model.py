@@ -212,7 +212,7 @@ def _at_arc_length(q: np.ndarray, cum: np.ndarray, s: np.ndarray) -> np.ndarray:
 
 
 def turning_angles(q: np.ndarray, arc: np.ndarray, scale: float) -> np.ndarray:
-    r"""Turning angle θ over chords of length ℓ at arc lengths σ of a polyline (module docstring).
+    r"""Return the turning angle θ over chords of ℓ at arc lengths σ of a polyline.
 
     .. math::
 
@@ -480,10 +480,11 @@ class LocalLikenessModel:
                       turning: np.ndarray | None = None
                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray,
                                  np.ndarray]:
-        """Per-sample terms at configurations x (M, n) moving along d (M, n), turning θ (M,).
+        """Per-sample terms at configurations x (M, n) moving along directions d (M, n).
 
-        ``turning`` holds θ_i [rad] (:func:`turning_angles`); None or NaN
-        entries mean "no angle at scale ℓ" (p^θ = ½).
+        ``turning`` (M, L_θ) holds θ_i at the scales :attr:`turning_scales`
+        [rad] (:func:`turning_angles`); None or NaN entries mean "no angle at
+        this scale" (p^θ_k = ½).
 
         Returns
         -------
