@@ -56,7 +56,8 @@ import numpy as np
 
 from ..core.errors import HdrrtError
 from ..core.likeness import human_likeness
-from ..core.likeness_model import evaluate_local_likeness, LocalLikenessModel
+from ..core.likeness_model import (evaluate_local_likeness, LocalLikenessModel,
+                                   LocalLikenessParams)
 from ..core.synergies import SynergyCells, ZeroOrderSynergies
 from ..io.demonstrations import load_trials, Trial
 from .synergy_report import fit_free_movement_cells
@@ -180,9 +181,13 @@ def _score(case: str, family: str, trial: str, seed: int, path: np.ndarray,
                m['turning'])
 
 
+#: Parameters of every Q_L model the tool fits (set from the command line by :func:`main`).
+MODEL_PARAMS = LocalLikenessParams()
+
+
 def _fit(trials: Sequence[Trial]) -> tuple[SynergyCells, LocalLikenessModel]:
     cells = fit_free_movement_cells(trials)
-    model = LocalLikenessModel().fit([(t.times, t.q) for t in trials])
+    model = LocalLikenessModel(MODEL_PARAMS).fit([(t.times, t.q) for t in trials])
     return cells, model
 
 
@@ -383,12 +388,20 @@ def main(argv: Sequence[str] | None = None) -> int:
                     help='store the Q_L model of all free movements here (.npz)')
     ap.add_argument('--fit-only', action='store_true',
                     help='only fit and store the model (--save-model), no validation')
+    ap.add_argument('--turning-scale', type=float, default=None,
+                    help='ℓ of the Q_L model [rad] (default: LocalLikenessParams)')
+    ap.add_argument('--turning-octaves', type=int, default=None,
+                    help='L_θ of the Q_L model (default: LocalLikenessParams)')
     args = ap.parse_args(argv)
 
     def log(msg: str) -> None:
         print(f'hdrrt_validate: {msg}', file=sys.stderr, flush=True)
 
+    global MODEL_PARAMS
     try:
+        changes = {k: v for k, v in (('turning_scale', args.turning_scale),
+                                     ('turning_octaves', args.turning_octaves)) if v is not None}
+        MODEL_PARAMS = replace(LocalLikenessParams(), **changes)
         free: list[Trial] = []
         for entry in args.free:
             free.extend(load_trials(entry if entry.is_dir() and not
@@ -400,7 +413,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.fit_only:
             if args.save_model is None:
                 raise HdrrtError('--fit-only needs --save-model FILE')
-            model = LocalLikenessModel().fit([(t.times, t.q) for t in free])
+            model = LocalLikenessModel(MODEL_PARAMS).fit([(t.times, t.q) for t in free])
             args.save_model.parent.mkdir(parents=True, exist_ok=True)
             model.save(args.save_model)
             print(f'{args.save_model}: {len(free)} trials, {model.points_.shape[0]} references, '
@@ -410,11 +423,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         t0 = time.perf_counter()
         rows, notes = free_movement_rows(free, args.window, args.min_windows, args.walk_step,
                                          args.seed, log)
+        steps = np.concatenate([np.linalg.norm(np.diff(t.q, axis=0), axis=1) for t in free])
+        ell = MODEL_PARAMS.turning_scale
+        coarse = 100 * steps[steps > ell].sum() / steps.sum()
+        notes.insert(0, f'capture resolution: {coarse:.0f} % of the free movements\' length '
+                     f'is in capture steps longer than ℓ = {ell:g} rad (there the capture '
+                     'polyline is straight between samples and θ measures the sampling, not '
+                     'the motion)')
         notes.insert(0, f'free movements: {len(free)} trials '
                      f'({", ".join(t.name for t in free)}); demonstrations: '
                      f'{", ".join(d.name for d in demos)}')
         if args.save_model is not None:
-            model = LocalLikenessModel().fit([(t.times, t.q) for t in free])
+            model = LocalLikenessModel(MODEL_PARAMS).fit([(t.times, t.q) for t in free])
             args.save_model.parent.mkdir(parents=True, exist_ok=True)
             model.save(args.save_model)
             notes.append(f'Q_L model of all free movements: h = {model.bandwidth_:.3f} rad, '
