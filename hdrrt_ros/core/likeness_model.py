@@ -32,7 +32,8 @@ its midpoint x_i at arc length σ_i, unit direction d_i and length w_i. Three
 features describe the motion at x_i; each is turned into a conformal p-value
 against the same feature of *held-out* operator motion (the references of
 one trajectory scored by a model of the others, for every trajectory in
-turn; N held-out values, ranks counted with the usual +1):
+turn; N held-out values, ranks counted with the usual +1; θ involves no
+fitting, so all references serve):
 
 * **Where** — the distance r_i(1) to the nearest reference (Euclidean in C,
   rad); p^x_i = (1 + #{held-out r ≥ r_i(1)}) / (N + 1), the share of held-out
@@ -68,7 +69,11 @@ turn; N held-out values, ranks counted with the usual +1):
   at scale ℓ; its p^θ is ½, the median p-value (it neither helps nor hurts).
   With ``turning_octaves`` L_θ > 1 the angles at ℓ_k = 2^k ℓ, k < L_θ, are
   combined per sample as below (Fisher's T over the scales, calibrated on
-  the references) into one p^θ.
+  the references) into one p^θ. θ is a property of the motion only where
+  the capture's sample step is shorter than ℓ: along a longer step both
+  chords lie on one straight piece of the capture polyline and θ = 0, so a
+  coarse capture makes straight lines look typical (``hdrrt_validate``
+  reports the share of the free movements' length in such steps).
 
 The three are combined by Fisher's statistic and calibrated once more on the
 held-out operator points, so the dependence between the terms does not bias
