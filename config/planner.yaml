@@ -54,8 +54,15 @@ planner:
       # path simplification (off: raw tree paths, as the tables of [1] compare).
       ompl_range: 1.0
       ompl_simplify: false
-      # Time parameterisation (TOPP-RA): dense re-check step [rad], sample period [s] and
-      # the waypoint-insertion rounds allowed where the spline collides.
+      # Timing of requests with an empty timing: "human" = the duration rule and speed
+      # profile learned from the demonstrations, corners blended (docs/timing.md),
+      # "time_optimal" = TOPP-RA; and the model file (hdrrt_regenerate rewrites it; "" = none:
+      # "human" requests are refused). Read at start.
+      default_timing: "human"
+      timing_model_file: "config/timing/human_timing.yaml"
+      # Time parameterisation: dense re-check step [rad] (pinocchio + coal), sample period [s]
+      # and the repair rounds allowed where the curve collides (TOPP-RA: waypoint insertion
+      # into its spline; human: halving the corner blends).
       timing_resolution: 0.01
       trajectory_sample_period: 0.02
       timing_repair_rounds: 8

@@ -188,6 +188,11 @@ class TimedTrajectory:
         (0: none needed or not checked).
     added_waypoints : int
         Waypoints inserted by the repair.
+    timing : str
+        ``'time_optimal'`` (TOPP-RA, this module) or ``'human'``
+        (:mod:`hdrrt_ros.core.human_timing`).
+    notes : tuple of str
+        What the timing had to do (limits that bound, blends reduced, a fallback).
     """
 
     joint_names: tuple[str, ...]
@@ -201,6 +206,8 @@ class TimedTrajectory:
     time_stretch: float = 1.0
     repair_rounds: int = 0
     added_waypoints: int = 0
+    timing: str = 'time_optimal'
+    notes: tuple = ()
 
     @property
     def duration(self) -> float:

@@ -155,7 +155,8 @@ def request_from_msg(request: Any, joint_names: Sequence[str],
     """
     check_request_size({'start': request.start, 'goal': request.goal},
                        {'planner_id': request.planner_id,
-                        'planning_space': request.planning_space},
+                        'planning_space': request.planning_space,
+                        'timing': request.timing},
                        config if config is not None else _DEFAULT_CONFIG)
     q_start = None
     reason = 'the request has no start state'
@@ -175,7 +176,8 @@ def request_from_msg(request: Any, joint_names: Sequence[str],
         stop_at_first_solution=bool(request.stop_at_first_solution),
         velocity_scaling=float(request.max_velocity_scaling_factor),
         acceleration_scaling=float(request.max_acceleration_scaling_factor),
-        seed=None if request.seed < 0 else int(request.seed), start_missing_reason=reason)
+        seed=None if request.seed < 0 else int(request.seed), timing=str(request.timing),
+        start_missing_reason=reason)
 
 
 def fill_response(response: Any, outcome: PlanOutcome, joint_names: Sequence[str],
@@ -205,6 +207,9 @@ def fill_response(response: Any, outcome: PlanOutcome, joint_names: Sequence[str
     out.unit_cost = float(m.unit_cost)
     out.human_likeness = float(m.human_likeness)
     out.local_likeness = float(m.local_likeness)
+    out.timing = m.timing
+    out.time_stretch = float(m.time_stretch)
+    out.trajectory_duration = float(m.trajectory_duration)
     return response
 
 

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 from ..core.errors import HdrrtError, InvalidParameterError
 from ..core.field import PotentialFieldParams
+from ..core.human_timing import TIMING_HUMAN, TIMING_MODES
 from ..core.params import param, ParamsBase
 from ..core.planners.hdrrt_star import HdrrtStarParams
 
@@ -114,6 +115,14 @@ class PlanningConfig(ParamsBase):
                               'OMPL range (max extension) [rad]; 0 = OMPL\'s default')
     ompl_simplify: bool = param(False, None, None,
                                 'shorten OMPL paths (simplifyMax); off: raw paths as in [1]')
+    default_timing: str = param(
+        TIMING_HUMAN, None, None,
+        'timing of requests with an empty timing: "human" = duration and speed profile '
+        'learned from the demonstrations (hdrrt_ros.core.human_timing), "time_optimal" = '
+        'TOPP-RA', choices=TIMING_MODES)
+    timing_model_file: str = param('config/timing/human_timing.yaml', None, None,
+                                   'human timing model (hdrrt_regenerate writes it); '
+                                   '"" = none: "human" requests are refused')
     timing_resolution: float = param(0.01, 1e-4, 1.0,
                                      'joint step of the dense re-check of the timed path [rad]')
     trajectory_sample_period: float = param(0.02, 1e-3, 1.0,

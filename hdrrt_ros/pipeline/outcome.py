@@ -66,6 +66,12 @@ class PlanMetrics:
     unit_cost: float = field(default_factory=_nan)
     human_likeness: float = field(default_factory=_nan)
     local_likeness: float = field(default_factory=_nan)
+    #: Timing used: 'human' or 'time_optimal' ('' before timing).
+    timing: str = ''
+    #: Uniform slow-down k ≥ 1 applied because a limit bound (1.0: none).
+    time_stretch: float = field(default_factory=_nan)
+    #: Duration of the trajectory [s].
+    trajectory_duration: float = field(default_factory=_nan)
 
 
 @dataclass

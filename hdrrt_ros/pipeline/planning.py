@@ -36,6 +36,7 @@ References
 from __future__ import annotations
 
 from collections import OrderedDict
+import dataclasses
 from dataclasses import dataclass
 import logging
 import math
@@ -57,7 +58,9 @@ from ..core.planners.base import (PlannerStatus, PlanningProblem, PlanResult, Pr
 from ..core.planners.hdrrt_star import HdrrtStar, HdrrtStarParams
 from ..core.space import ConfigurationSpace, PlanningSpace
 from ..core.synergies import SynergyCells, ZeroOrderSynergies
-from ..core.timing import JointLimits, time_parameterize_checked
+from ..core.human_timing import (HumanTimingModel, load_timing_model, TIMING_HUMAN,
+                                 time_parameterize_human)
+from ..core.timing import JointLimits, time_parameterize_checked, TimedTrajectory, TimingError
 from ..io.demonstrations import load_trials
 from ..io.resources import find_share_file, share_file_candidates
 from ..robot.limits import load_joint_limits, load_robot_joint_limits
@@ -160,6 +163,9 @@ class PlanningPipeline:
     cells : SynergyCells or None
     likeness_model : LocalLikenessModel or None
         The Q_L model beside ``cells_file`` (``<stem>_likeness.npz``), if any.
+    timing_model : HumanTimingModel or None
+        The human timing model of ``timing_model_file`` (None: "human" requests
+        are answered INVALID_MOTION_PLAN).
     synergies : ZeroOrderSynergies
         Fitted on the demonstration samples.
 
@@ -220,6 +226,9 @@ class PlanningPipeline:
                           if cfg.cells_file else None)
             self.likeness_model = (load_beside_cells(_resolve(cfg.cells_file, 'cells_file'))
                                    if cfg.cells_file else None)
+            self.timing_model: HumanTimingModel | None = (
+                load_timing_model(_resolve(cfg.timing_model_file, 'timing_model_file'))
+                if cfg.timing_model_file else None)
         except PlanningSetupError:
             raise
         except HdrrtError as err:
@@ -490,22 +499,17 @@ class PlanningPipeline:
                                f'{result.planning_time_s:.3f} s (a path had been found, cost '
                                f'{m.path_cost:.4g}; not time-parameterised)')
             return outcome
-        cfg = self.config
         t0 = time.perf_counter()
         try:
-            outcome.trajectory = time_parameterize_checked(
-                path, self.limits, self.scene, velocity_scaling=checked.velocity_scaling,
-                acceleration_scaling=checked.acceleration_scaling,
-                sample_period=cfg.trajectory_sample_period,
-                resolution=cfg.timing_resolution, max_rounds=cfg.timing_repair_rounds,
-                space=self.configuration_space,     # the joint limits, not the task region
-                max_points=cfg.max_trajectory_points)
+            outcome.trajectory = self.time_path(path, checked)
         except HdrrtError as err:   # TimingError, or a waypoint the check refuses
             outcome.code = ErrorCode.INVALID_MOTION_PLAN
             outcome.message = (f'{planner.name} in {space.name} found a path (cost '
                                f'{m.path_cost:.4g}) but its time parameterisation failed: {err}')
             return outcome
         traj = outcome.trajectory
+        m.timing, m.time_stretch, m.trajectory_duration = (traj.timing, traj.time_stretch,
+                                                           traj.duration)
         if not traj.duration <= MAX_TRAJECTORY_DURATION_S:
             outcome.trajectory = None
             outcome.code = ErrorCode.INVALID_MOTION_PLAN
@@ -521,14 +525,56 @@ class PlanningPipeline:
                  f'({result.iterations} iterations, first solution after '
                  f'{result.time_to_first_solution_s:.3f} s), cost {m.path_cost:.4g}, '
                  f'length {m.path_length:.3f} rad; trajectory {traj.duration:.2f} s, '
-                 f'{len(traj.times)} points, timed in {time.perf_counter() - t0:.2f} s']
-        if traj.repair_rounds:
+                 f'{len(traj.times)} points, timed ({traj.timing}) in '
+                 f'{time.perf_counter() - t0:.2f} s']
+        notes.extend(traj.notes)
+        if traj.repair_rounds and traj.timing != TIMING_HUMAN:
             notes.append(f'{traj.added_waypoints} waypoints added in {traj.repair_rounds} '
                          'repair rounds where the spline collided')
         if result.message and not result.message.startswith('solved'):
             notes.append(result.message)
         outcome.message = '; '.join(notes)
         return outcome
+
+    def time_path(self, path: np.ndarray, checked: ValidatedRequest) -> TimedTrajectory:
+        """Time a planned path as the request asks, densely re-checked against the scene.
+
+        ``time_optimal``: TOPP-RA with its repair
+        (:func:`~hdrrt_ros.core.timing.time_parameterize_checked`), exactly as
+        before the human timing existed. ``human``: the corners blended and the
+        learned profile (:func:`~hdrrt_ros.core.human_timing.time_parameterize_human`);
+        where the blended path still collides after the repair rounds, or cannot
+        be timed, the time-optimal timing is used instead and its ``notes``
+        say so.
+
+        Raises
+        ------
+        HdrrtError
+            TimingError / TrajectoryRepairError of the time-optimal timing, an
+            invalid waypoint, or a "human" request without a timing model.
+        """
+        cfg = self.config
+        common = dict(velocity_scaling=checked.velocity_scaling,
+                      acceleration_scaling=checked.acceleration_scaling,
+                      sample_period=cfg.trajectory_sample_period,
+                      resolution=cfg.timing_resolution, max_rounds=cfg.timing_repair_rounds,
+                      space=self.configuration_space,   # the joint limits, not the task region
+                      max_points=cfg.max_trajectory_points)
+        fallback = ''
+        if checked.timing == TIMING_HUMAN:
+            if self.timing_model is None:
+                raise PlanningSetupError('timing "human" needs a timing model: '
+                                         'planning.timing_model_file is ""')
+            try:
+                return time_parameterize_human(path, self.limits, self.scene,
+                                               self.timing_model, **common)
+            except TimingError as err:    # still colliding, or no smooth timing
+                fallback = f'human timing failed ({err}): fell back to time_optimal'
+                _LOG.debug('planning: %s', fallback)
+        traj = time_parameterize_checked(path, self.limits, self.scene, **common)
+        if fallback:
+            traj = dataclasses.replace(traj, notes=traj.notes + (fallback,))
+        return traj
 
     @staticmethod
     def _failure_code(result: PlanResult, cancelled: bool, iterations: int | None

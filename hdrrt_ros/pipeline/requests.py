@@ -19,7 +19,7 @@ unknown planner id                                          INVALID_GROUP_NAME (
 unknown planning space                                      INVALID_GROUP_NAME (-15)
 budget ≤ 0, NaN/inf, above ``max_time_limit_s``;            INVALID_MOTION_PLAN (-2)
 iteration budget < 1; scaling factor outside [0, 1] or
-NaN; seed outside the planner's range
+NaN; seed outside the planner's range; unknown timing
 no start (empty request start and no ``/joint_states``)     START_STATE_INVALID (-26)
 start of the wrong size, or with NaN/inf                    INVALID_ROBOT_STATE (-17)
 start outside the joint limits                              START_STATE_INVALID (-26)
@@ -95,6 +95,7 @@ from typing import Any, Callable, Mapping, Sequence, TYPE_CHECKING
 import numpy as np
 
 from ..core.errors import InvalidParameterError
+from ..core.human_timing import TIMING_MODES
 from ..core.space import ConfigurationSpace
 from ..core.timing import scaling_factor
 from .config import (HDRRT_SEED_RANGE, OMPL_SEED_RANGE, PLANNER_HDRRT_STAR, PLANNER_IDS,
@@ -186,6 +187,8 @@ class PlanRequest:
         MoveIt scaling factors in (0, 1]; 0 = 1.0.
     seed : int or None
         None = draw one (reported in the outcome).
+    timing : str
+        ``'human'`` or ``'time_optimal'``; '' = ``PlanningConfig.default_timing``.
     cancel : threading.Event, optional
         Set from another thread to stop planning (answer PREEMPTED).
     progress_callback : callable, optional
@@ -206,6 +209,7 @@ class PlanRequest:
     velocity_scaling: float = 0.0
     acceleration_scaling: float = 0.0
     seed: int | None = None
+    timing: str = ''
     cancel: threading.Event | None = None
     progress_callback: Callable[['PlanProgress'], None] | None = None
     start_missing_reason: str = 'the request has no start state'
@@ -224,6 +228,7 @@ class ValidatedRequest:
     seed: int | None
     q_start: np.ndarray
     q_goal: np.ndarray
+    timing: str = 'human'
 
 
 class RequestValidator:
@@ -298,9 +303,15 @@ class RequestValidator:
                                  f'expected one in [{low}, {high}] (or none: drawn at '
                                  'random)')
             seed = int(seed)
+        timing = request.timing or cfg.default_timing
+        if timing not in TIMING_MODES:
+            raise CodedError(ErrorCode.INVALID_MOTION_PLAN,
+                             f'timing={request.timing!r} is unknown; expected one of '
+                             f'{list(TIMING_MODES)} or "" (= {cfg.default_timing})')
         return dict(planner_id=planner_id, planning_space=space, time_limit_s=float(budget),
                     max_iterations=None if iterations is None else int(iterations),
-                    velocity_scaling=v_scale, acceleration_scaling=a_scale, seed=seed)
+                    velocity_scaling=v_scale, acceleration_scaling=a_scale, seed=seed,
+                    timing=timing)
 
     def _check_state(self, q: np.ndarray | None, what: str, missing: str) -> np.ndarray:
         start = what == 'start'

@@ -12,7 +12,10 @@ The one entry point for the data products of the repository, all made from
    phases of the assembly task's demonstrations (:data:`DEMONSTRATIONS`);
 4. ``cells``: ``config/cells/free_movements.npz`` and ``docs/synergies/``
    (``synergy_report`` on the bags just made);
-5. ``docs``: ``docs/mapping/`` (``mapping_report``: bars per trial, figure of
+5. ``timing``: ``config/timing/human_timing.yaml`` and ``docs/timing/timing_loo.md``
+   (``timing_report``: the human timing model fitted to the demonstration bags
+   just made, with its leave-one-out test);
+6. ``docs``: ``docs/mapping/`` (``mapping_report``: bars per trial, figure of
    62_04).
 
 Each bag is written to a scratch folder first and replaces the old one only
@@ -56,14 +59,14 @@ from ..capture.motion import MocapParams
 from ..core.errors import HdrrtError
 from ..io.bags import bag_topics, read_custom_metadata, read_messages
 from ..robot.model import DualArmRobot
-from . import mapping_report, synergy_report
+from . import mapping_report, synergy_report, timing_report
 from .bvh2bag import write_tracker_bag
 from .map_bag import map_tracker_bag, min_within_fraction, write_demonstration_bag
 
 __all__ = ['compare_bags', 'compare_trees', 'DEMONSTRATIONS', 'main', 'regenerate', 'STEPS']
 
 #: The steps, in order.
-STEPS = ('raw', 'mapped', 'demonstrations', 'cells', 'docs')
+STEPS = ('raw', 'mapped', 'demonstrations', 'cells', 'timing', 'docs')
 #: The bolt and screwing trials whose approach phases are the assembly task's demonstrations.
 DEMONSTRATIONS = ('62_01', '62_02', '62_23', '62_04', '62_05')
 #: Sample rate [Hz] and low-pass cut-off [Hz] of the raw bags (bvh2bag's defaults).
@@ -72,6 +75,7 @@ CUTOFF_HZ = 6.0
 #: Demonstration drawn in docs/mapping.
 FIGURE_TRIAL = '62_04'
 CELLS_FILE = Path('config/cells/free_movements.npz')
+TIMING_FILE = Path('config/timing/human_timing.yaml')
 
 
 class RegenerationError(HdrrtError):
@@ -186,6 +190,11 @@ def regenerate(data: Path, out: Path, *, trials: Sequence[str] | None = None,
                 ['--demonstrations', 'bags/demonstrations', '--free', 'bags/mapped',
                  '--tasks', 'bags/mapped', '--out', 'docs/synergies',
                  '--cells', str(CELLS_FILE)], log)
+        if 'timing' in steps:
+            failures += _run_tool(
+                'timing', timing_report.main,
+                ['--demonstrations', 'bags/demonstrations', '--model', str(TIMING_FILE),
+                 '--out', 'docs/timing'], log)
         if 'docs' in steps:
             failures += _run_tool(
                 'docs', mapping_report.main,
@@ -322,6 +331,13 @@ def compare_trees(expected: Path, actual: Path, *, steps: Sequence[str] = STEPS,
         name = 'docs/synergies/synergies.md'
         if (expected / name).read_text() != (actual / name).read_text():
             out.append(f'{name}: differs from a fresh regeneration')
+    if 'timing' in steps:
+        out += _compare_values(yaml.safe_load((expected / TIMING_FILE).read_text()),
+                               yaml.safe_load((actual / TIMING_FILE).read_text()),
+                               str(TIMING_FILE), atol)
+        name = 'docs/timing/timing_loo.md'
+        if (expected / name).read_text() != (actual / name).read_text():
+            out.append(f'{name}: differs from a fresh regeneration')
     if 'docs' in steps:
         # the mapping tables carry the time the mapping took: compared without it
         name = 'docs/mapping/mapping_bars.csv'
@@ -343,6 +359,8 @@ def _seed_inputs(clone: Path, fresh: Path, steps: Sequence[str]) -> None:
         needed.add('raw')
     if 'cells' in steps:
         needed |= {'mapped', 'demonstrations'}
+    if 'timing' in steps:
+        needed.add('demonstrations')
     for step in sorted(needed - set(steps)):
         shutil.copytree(clone / 'bags' / step, fresh / 'bags' / step)
 

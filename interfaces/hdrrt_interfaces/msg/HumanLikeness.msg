@@ -23,3 +23,19 @@ float64 local_likeness
 # Q_L of each trajectory segment (p-1 values: length-weighted mean over its resampled
 # pieces), in [0, 1]; NaN for zero-length segments; empty without a Q_L model.
 float64[] local_likeness_segments
+# Timing metrics of the trajectory (hdrrt_ros.core.human_timing.timing_metrics), from its
+# points (velocities when every point has them, else differences of the positions); NaN when
+# the trajectory has fewer than 3 points or the evaluator has no timing model (correlation,
+# range).
+# Pearson correlation of the normalised joint-speed profile ||qdot|| (T/L) against
+# normalised time with the demonstrations' mean profile, in [-1, 1].
+float64 speed_profile_correlation
+# Peak / mean joint speed, max ||qdot|| / (L/T) (a minimum-jerk reach: 1.875).
+float64 peak_to_mean_speed
+# Dimensionless jerk (T^5 / L^2) * integral of ||qdddot||^2 dt (minimum jerk: 720).
+float64 dimensionless_jerk
+# Duration T [s] and T / L [s/rad] of the trajectory.
+float64 duration
+float64 duration_per_length
+# The demonstrations' [min, max] of T / L [s/rad] (empty without a timing model).
+float64[] demonstrated_duration_per_length

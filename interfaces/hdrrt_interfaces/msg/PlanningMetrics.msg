@@ -28,3 +28,10 @@ float64 human_likeness
 # and which way the operator moves), in [0, 1]; NaN when no Q_L model sits beside the cells
 # (or without a path).
 float64 local_likeness
+# Timing of the trajectory: "human" or "time_optimal" ("" without a trajectory).
+string timing
+# Uniform slow-down k >= 1 applied because a velocity or acceleration limit bound (1.0: none);
+# NaN without a trajectory.
+float64 time_stretch
+# Duration of the trajectory [s]; NaN without a trajectory.
+float64 trajectory_duration

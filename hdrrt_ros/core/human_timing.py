@@ -1,0 +1,937 @@
+"""Human-like timing of planned paths, learned from the demonstrations' approach phases.
+
+A human point-to-point reach starts and ends at rest with one smooth,
+single-peaked speed (Flash and Hogan [2]: the minimum-jerk bell). This
+module learns that timing from the mapped demonstrations and applies it to
+planned paths; :mod:`hdrrt_ros.core.timing` keeps the time-optimal TOPP-RA
+timing (``time_optimal``).
+
+**The demonstrations' timing.** For each approach phase (times t, mapped
+12-joint motion q) :func:`demonstration_timing` smooths q (Savitzky-Golay,
+``smoothing_s`` wide), takes the joint speed ‖q̇‖₂, its length L = ∫‖q̇‖dt
+[rad] and duration T [s], and the normalised profile
+
+.. math:: \\sigma(\\tau) = \\lVert \\dot q(\\tau T) \\rVert \\, T / L,
+          \\qquad \\tau \\in [0, 1], \\quad \\int_0^1 \\sigma\\, d\\tau = 1 .
+
+**The model** (:class:`HumanTimingModel`) has two parts:
+
+* the profile, a beta bell σ(τ) = τ^(α−1)(1−τ)^(β−1) / B(α, β), zero with
+  zero slope at both ends for α, β ≥ 2; (α, β) = (3, 3) is the
+  minimum-jerk bell 30τ²(1−τ)² of [2]; ``fitted`` fits (α, β) to the mean
+  profile of the demonstrations by least squares;
+* the duration rule T(L): ``linear`` T = a + bL (Fitts-like, in the
+  joint-space length), ``power`` T = cL^p, or ``constant`` T = mean T.
+  Beyond the demonstrated lengths [L_min, L_max] the rule is not
+  extrapolated: T/L is held at its value at the nearest end (the mean speed
+  of the nearest demonstrated length), so T/L of a timed path always lies
+  in the rule's range over the demonstrated lengths.
+
+:func:`fit_human_timing` fits every candidate, runs a leave-one-out test
+(each demonstration predicted from the others) against TOPP-RA's profile
+(the time-optimal timing of the held-out path under the joint limits) and
+a constant speed (T = L / mean speed of the others), and keeps the
+candidate with the smallest mean error (profile: RMS of σ; duration: |ΔT|).
+
+**Timing a path** (:func:`time_parameterize_human`): a piecewise-linear
+path has velocity corners, so one smooth speed along it would need infinite
+accelerations. The corners are blended first (:class:`BlendedPath`): a
+clamped cubic B-spline whose control polygon is the path with two extra
+points at distance d_i before and after each corner. Where four consecutive
+control points are collinear the curve *is* the planner's segment, so the
+curve leaves the checked segments only within d_i of a corner (by at most
+d_i/3). The curve is sampled at joint steps ≤ the resolution and checked
+with the scene; where it collides, the blends of the corners concerned are
+halved and the check is repeated (bounded rounds). Along the curve's arc
+length ℓ the timing is ℓ(t) = L F(t/T) with F the profile's CDF, so
+‖q̇‖ = ℓ̇ = (L/T) σ(t/T) exactly. If a limit |q̇_j| ≤ k_v v_j or
+|q̈_j| ≤ k_a a_j binds, the whole trajectory is slowed down uniformly,
+t → k t (velocities / k, accelerations / k²), and the factor is reported.
+
+**Timing metrics** (:func:`timing_metrics`) of a trajectory: the
+correlation of its normalised speed profile with the demonstrations' mean,
+the peak/mean speed, the dimensionless jerk (T⁵/L²)∫‖q⃛‖²dt (720 for a
+minimum-jerk reach along a straight line [3]) and T/L against the
+demonstrations'.
+
+References
+----------
+[1] N. García, R. Suárez, J. Rosell, "Motion planning by demonstration with
+    human-likeness evaluation for dual-arm robots", IEEE T-SMC: Systems, 2019.
+[2] T. Flash, N. Hogan, "The coordination of arm movements: an
+    experimentally confirmed mathematical model", J. Neurosci. 5(7), 1985.
+[3] N. Hogan, D. Sternad, "Sensitivity of smoothness measures to movement
+    duration, amplitude, and arrests", J. Motor Behavior 41(6), 2009.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+import logging
+import math
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+from scipy import interpolate, optimize, signal, special
+
+from .errors import HdrrtError, InvalidParameterError, InvalidProblemError
+from .timing import (JointLimits, LIMIT_TOLERANCE, TimedTrajectory, TimingError,
+                     TrajectoryRepairError, Validity, _check_max_points, _check_path,
+                     _check_period, _dedup, _sample_times, _validity_function,
+                     sample_path_densely, time_parameterize)
+
+__all__ = [
+    'BlendedPath', 'DemonstrationTiming', 'DURATION_RULES', 'HumanTimingModel',
+    'LeaveOneOutReport', 'PROFILE_FAMILIES', 'TIMING_HUMAN', 'TIMING_MODES',
+    'TIMING_TIME_OPTIMAL', 'TimingMetrics', 'TimingModelError', 'beta_profile',
+    'demonstration_timing', 'fit_human_timing', 'speed_profile', 'time_parameterize_human',
+    'timing_metrics',
+]
+
+_LOG = logging.getLogger(__name__)
+
+#: Timing modes of a plan request.
+TIMING_HUMAN = 'human'
+TIMING_TIME_OPTIMAL = 'time_optimal'
+TIMING_MODES = (TIMING_HUMAN, TIMING_TIME_OPTIMAL)
+#: Profile candidates: the demonstrations' mean (tabulated), the minimum-jerk
+#: bell, a beta bell fitted to the mean.
+PROFILE_FAMILIES = ('mean', 'minimum_jerk', 'fitted')
+#: Duration rules T(L).
+DURATION_RULES = ('linear', 'power', 'constant')
+#: Points of the normalised time grid τ of the profiles.
+PROFILE_POINTS = 101
+#: Bounds of the beta bell's exponents (≥ 2: zero speed and zero slope at both ends).
+BETA_BOUNDS = (2.0, 40.0)
+
+
+class TimingModelError(HdrrtError, ValueError):
+    """A human timing model cannot be fitted or read (too few or bad demonstrations, bad file)."""
+
+
+# -- profiles -----------------------------------------------------------------------------
+def _tau_grid(n: int = PROFILE_POINTS) -> np.ndarray:
+    return np.linspace(0.0, 1.0, n)
+
+
+def beta_profile(tau: np.ndarray, alpha: float, beta: float) -> np.ndarray:
+    """Return the beta bell σ(τ) = τ^(α−1)(1−τ)^(β−1) / B(α, β) (∫σ = 1 on [0, 1])."""
+    tau = np.clip(np.asarray(tau, dtype=float), 0.0, 1.0)
+    return np.exp((alpha - 1) * np.log(np.maximum(tau, 1e-300))
+                  + (beta - 1) * np.log(np.maximum(1 - tau, 1e-300))
+                  - special.betaln(alpha, beta)) * ((tau > 0) & (tau < 1))
+
+
+def _beta_slope(tau: np.ndarray, alpha: float, beta: float) -> np.ndarray:
+    """Return dσ/dτ of the beta bell."""
+    tau = np.clip(np.asarray(tau, dtype=float), 1e-12, 1 - 1e-12)
+    return beta_profile(tau, alpha, beta) * ((alpha - 1) / tau - (beta - 1) / (1 - tau))
+
+
+def _normalise(profile: np.ndarray, tau: np.ndarray) -> np.ndarray:
+    area = float(np.trapezoid(profile, tau))
+    if not area > 0:
+        raise TimingModelError('speed profile has no area (a motion at rest)')
+    return profile / area
+
+
+def speed_profile(times: np.ndarray, speed: np.ndarray,
+                  n: int = PROFILE_POINTS) -> tuple[np.ndarray, float, float]:
+    """Return the normalised profile σ on τ ∈ [0, 1] (n points), the length L and duration T.
+
+    Parameters
+    ----------
+    times : ndarray of shape (m,)
+        Increasing times [s].
+    speed : ndarray of shape (m,)
+        ‖q̇‖ [rad/s] at ``times``.
+    """
+    times = np.asarray(times, dtype=float)
+    speed = np.asarray(speed, dtype=float)
+    duration = float(times[-1] - times[0])
+    if not duration > 0:
+        raise TimingModelError(f'speed profile over a duration of {duration} s')
+    length = float(np.trapezoid(speed, times))
+    tau = _tau_grid(n)
+    sigma = np.interp(tau, (times - times[0]) / duration, speed) * duration / max(length, 1e-300)
+    return _normalise(sigma, tau), length, duration
+
+
+@dataclass(frozen=True)
+class DemonstrationTiming:
+    """The timing of one demonstration (see :func:`demonstration_timing`).
+
+    Attributes
+    ----------
+    name : str
+    duration : float
+        T [s].
+    length : float
+        L = ∫‖q̇‖dt of the smoothed motion [rad].
+    profile : ndarray of shape (PROFILE_POINTS,)
+        σ on the τ grid.
+    q : ndarray of shape (m, n)
+        The smoothed motion [rad] (for the TOPP-RA comparison).
+    times : ndarray of shape (m,)
+    """
+
+    name: str
+    duration: float
+    length: float
+    profile: np.ndarray = field(repr=False)
+    q: np.ndarray = field(repr=False)
+    times: np.ndarray = field(repr=False)
+
+
+def demonstration_timing(name: str, times: np.ndarray, q: np.ndarray,
+                         smoothing_s: float = 0.1) -> DemonstrationTiming:
+    """Return the duration, length and normalised speed profile of a demonstration.
+
+    q is smoothed by a Savitzky-Golay filter (cubic, ``smoothing_s`` wide,
+    at least 5 samples) that also gives q̇; the capture noise would
+    otherwise inflate L and roughen σ.
+
+    Raises
+    ------
+    TimingModelError
+        For fewer than 8 samples or times that are not strictly increasing.
+    """
+    times = np.asarray(times, dtype=float)
+    q = np.asarray(q, dtype=float)
+    if len(times) < 8 or q.shape[0] != len(times):
+        raise TimingModelError(f'{name}: {len(times)} samples; a timing needs at least 8')
+    dt = np.diff(times)
+    if not np.all(dt > 0):
+        raise TimingModelError(f'{name}: times are not strictly increasing')
+    h = float(np.median(dt))
+    window = max(5, int(round(smoothing_s / h)) | 1)
+    if window > len(times):
+        window = len(times) if len(times) % 2 else len(times) - 1
+    q_s = signal.savgol_filter(q, window, 3, axis=0, mode='interp')
+    qd = signal.savgol_filter(q, window, 3, deriv=1, delta=h, axis=0, mode='interp')
+    sigma, length, duration = speed_profile(times, np.linalg.norm(qd, axis=1))
+    return DemonstrationTiming(name, duration, length, sigma, q_s, times - times[0])
+
+
+def _fit_beta(mean_profile: np.ndarray) -> tuple[float, float]:
+    """Least-squares (α, β) of a beta bell to a normalised profile on the τ grid."""
+    tau = _tau_grid(len(mean_profile))
+    m = float(np.trapezoid(tau * mean_profile, tau))
+    v = float(np.trapezoid((tau - m) ** 2 * mean_profile, tau))
+    c = max(m * (1 - m) / max(v, 1e-9) - 1, 2.0)
+    lo, hi = BETA_BOUNDS
+    x0 = np.clip([m * c, (1 - m) * c], lo + 1e-6, hi - 1e-6)
+    res = optimize.least_squares(lambda x: beta_profile(tau, *x) - mean_profile, x0,
+                                 bounds=([lo, lo], [hi, hi]))
+    return float(res.x[0]), float(res.x[1])
+
+
+# -- duration rules -----------------------------------------------------------------------
+def _fit_duration(rule: str, lengths: np.ndarray, durations: np.ndarray) -> tuple[float, ...]:
+    if rule == 'linear':
+        if len(lengths) < 2 or np.ptp(lengths) == 0:
+            return (float(np.mean(durations)), 0.0)
+        b, a = np.polyfit(lengths, durations, 1)
+        return (float(a), float(b))
+    if rule == 'power':
+        if len(lengths) < 2 or np.ptp(lengths) == 0:
+            return (float(np.mean(durations)), 0.0)
+        p, logc = np.polyfit(np.log(lengths), np.log(durations), 1)
+        return (float(math.exp(logc)), float(p))
+    if rule == 'constant':
+        return (float(np.mean(durations)),)
+    raise InvalidParameterError(f'duration rule {rule!r}: expected one of {list(DURATION_RULES)}')
+
+
+def _rule_duration(rule: str, coefficients: Sequence[float], length: float) -> float:
+    if rule == 'linear':
+        return coefficients[0] + coefficients[1] * length
+    if rule == 'power':
+        return coefficients[0] * length ** coefficients[1]
+    return coefficients[0]
+
+
+# -- the model ----------------------------------------------------------------------------
+@dataclass(frozen=True)
+class HumanTimingModel:
+    """Duration rule T(L) and speed profile σ(τ) of human reaches (module docstring).
+
+    Attributes
+    ----------
+    profile_family : str
+        One of :data:`PROFILE_FAMILIES` (``mean`` is never used for timing:
+        it does not start and end at rest).
+    alpha, beta : float
+        The bell's exponents (3, 3 for ``minimum_jerk``).
+    duration_rule : str
+        One of :data:`DURATION_RULES`.
+    duration_coefficients : tuple of float
+        (a, b) of T = a + bL, (c, p) of T = cL^p, or (T̄,).
+    length_range : (float, float)
+        Demonstrated lengths [L_min, L_max] [rad].
+    duration_per_length_range : (float, float)
+        Demonstrated T/L [min, max] [s/rad].
+    mean_profile : ndarray of shape (PROFILE_POINTS,)
+        The demonstrations' mean normalised profile (the evaluator's reference).
+    demonstrations : tuple of str
+        Names of the demonstrations fitted.
+    """
+
+    profile_family: str
+    alpha: float
+    beta: float
+    duration_rule: str
+    duration_coefficients: tuple
+    length_range: tuple
+    duration_per_length_range: tuple
+    mean_profile: np.ndarray = field(repr=False)
+    demonstrations: tuple = ()
+
+    def __post_init__(self) -> None:
+        if self.profile_family not in ('minimum_jerk', 'fitted'):
+            raise TimingModelError(f'profile_family={self.profile_family!r}: a timing needs '
+                                   "'minimum_jerk' or 'fitted' (a bell at rest at both ends)")
+        lo, hi = BETA_BOUNDS
+        if not (lo <= self.alpha <= hi and lo <= self.beta <= hi):
+            raise TimingModelError(f'alpha={self.alpha}, beta={self.beta}: expected both in '
+                                   f'[{lo}, {hi}]')
+        if self.duration_rule not in DURATION_RULES:
+            raise TimingModelError(f'duration_rule={self.duration_rule!r}: expected one of '
+                                   f'{list(DURATION_RULES)}')
+        l_lo, l_hi = (float(v) for v in self.length_range)
+        if not 0 < l_lo <= l_hi:
+            raise TimingModelError(f'length_range={self.length_range}: expected 0 < min ≤ max')
+        mp = np.asarray(self.mean_profile, dtype=float)
+        if mp.ndim != 1 or mp.size < 3 or not np.all(np.isfinite(mp)):
+            raise TimingModelError('mean_profile: expected a finite 1-D profile')
+        mp.setflags(write=False)
+        object.__setattr__(self, 'mean_profile', mp)
+        object.__setattr__(self, 'length_range', (l_lo, l_hi))
+        object.__setattr__(self, 'duration_coefficients',
+                           tuple(float(c) for c in self.duration_coefficients))
+        object.__setattr__(self, 'duration_per_length_range',
+                           tuple(float(c) for c in self.duration_per_length_range))
+        object.__setattr__(self, 'demonstrations', tuple(self.demonstrations))
+        for end in (l_lo, l_hi):
+            if not _rule_duration(self.duration_rule, self.duration_coefficients, end) > 0:
+                raise TimingModelError(f'duration rule {self.duration_rule} '
+                                       f'{self.duration_coefficients} gives T ≤ 0 at L = {end}')
+
+    def duration(self, length: float) -> float:
+        """Return T(L) [s]; beyond the demonstrated lengths T/L is held at the nearest end."""
+        l_lo, l_hi = self.length_range
+        if length <= 0:
+            return 0.0
+        end = min(max(length, l_lo), l_hi)
+        t_end = _rule_duration(self.duration_rule, self.duration_coefficients, end)
+        return t_end if end == length else t_end / end * length
+
+    def profile(self, tau: np.ndarray) -> np.ndarray:
+        """Return σ(τ)."""
+        return beta_profile(tau, self.alpha, self.beta)
+
+    def cdf(self, tau: np.ndarray) -> np.ndarray:
+        """Return F(τ) = ∫₀^τ σ."""
+        return special.betainc(self.alpha, self.beta, np.clip(tau, 0.0, 1.0))
+
+    def inverse_cdf(self, fraction: np.ndarray) -> np.ndarray:
+        """Return τ with F(τ) = fraction."""
+        return special.betaincinv(self.alpha, self.beta, np.clip(fraction, 0.0, 1.0))
+
+    def slope(self, tau: np.ndarray) -> np.ndarray:
+        """Return dσ/dτ."""
+        return _beta_slope(tau, self.alpha, self.beta)
+
+    # -- files ------------------------------------------------------------------------
+    def to_dict(self) -> dict[str, Any]:
+        """Return the model as plain YAML-able values."""
+        return {
+            'profile_family': self.profile_family,
+            'alpha': round(self.alpha, 6), 'beta': round(self.beta, 6),
+            'duration_rule': self.duration_rule,
+            'duration_coefficients': [round(c, 6) for c in self.duration_coefficients],
+            'length_range': [round(v, 6) for v in self.length_range],
+            'duration_per_length_range': [round(v, 6) for v in self.duration_per_length_range],
+            'mean_profile': [round(float(v), 6) for v in self.mean_profile],
+            'demonstrations': list(self.demonstrations),
+        }
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], source: str = 'timing model'
+                  ) -> HumanTimingModel:
+        """Build a model from :meth:`to_dict`'s values.
+
+        Raises
+        ------
+        TimingModelError
+            Naming ``source`` and the missing or bad key.
+        """
+        if not isinstance(data, Mapping):
+            raise TimingModelError(f'{source}: expected a mapping, got {type(data).__name__}')
+        keys = ('profile_family', 'alpha', 'beta', 'duration_rule', 'duration_coefficients',
+                'length_range', 'duration_per_length_range', 'mean_profile')
+        missing = [k for k in keys if k not in data]
+        if missing:
+            raise TimingModelError(f'{source}: missing keys {missing}')
+        try:
+            return cls(str(data['profile_family']), float(data['alpha']), float(data['beta']),
+                       str(data['duration_rule']), tuple(data['duration_coefficients']),
+                       tuple(data['length_range']), tuple(data['duration_per_length_range']),
+                       np.asarray(data['mean_profile'], dtype=float),
+                       tuple(data.get('demonstrations', ())))
+        except (TypeError, ValueError) as err:
+            if isinstance(err, TimingModelError):
+                raise TimingModelError(f'{source}: {err}') from err
+            raise TimingModelError(f'{source}: {err}') from err
+
+
+# -- leave-one-out ------------------------------------------------------------------------
+@dataclass(frozen=True)
+class LeaveOneOutReport:
+    """Errors of each candidate on each held-out demonstration.
+
+    Attributes
+    ----------
+    names : tuple of str
+        Held-out demonstrations, in order.
+    profile_rms : dict of str to ndarray of shape (d,)
+        RMS of σ_pred − σ on the τ grid, per profile candidate (the families,
+        ``toppra`` and ``constant_speed``).
+    profile_correlation : dict of str to ndarray of shape (d,)
+        Pearson correlation of σ_pred with σ (NaN for a constant prediction).
+    duration_error : dict of str to ndarray of shape (d,)
+        |T_pred − T| [s] per duration candidate (the rules, ``toppra`` and
+        ``constant_speed``).
+    durations, lengths : ndarray of shape (d,)
+        The held-out T [s] and L [rad].
+    predicted_durations : dict of str to ndarray of shape (d,)
+    profile_choice, duration_choice : str
+        The candidates kept (smallest mean error among those that can time a path).
+    """
+
+    names: tuple
+    profile_rms: dict
+    profile_correlation: dict
+    duration_error: dict
+    durations: np.ndarray
+    lengths: np.ndarray
+    predicted_durations: dict
+    profile_choice: str
+    duration_choice: str
+
+
+def _correlation(a: np.ndarray, b: np.ndarray) -> float:
+    a = np.asarray(a, dtype=float) - np.mean(a)
+    b = np.asarray(b, dtype=float) - np.mean(b)
+    den = math.sqrt(float(np.dot(a, a) * np.dot(b, b)))
+    return float(np.dot(a, b) / den) if den > 0 else math.nan
+
+
+def _toppra_timing(demo: DemonstrationTiming, limits: JointLimits,
+                   stride: int) -> tuple[np.ndarray, float]:
+    """Return the normalised profile and duration of TOPP-RA along a demonstration's path."""
+    path = demo.q[::stride]
+    if len(demo.q) - 1 not in range(0, len(demo.q), stride):
+        path = np.vstack([path, demo.q[-1]])
+    traj = time_parameterize(path, limits, sample_period=0.002)
+    sigma, _, duration = speed_profile(traj.times, np.linalg.norm(traj.velocities, axis=1))
+    return sigma, duration
+
+
+def _profile_candidates(train: Sequence[DemonstrationTiming]) -> dict[str, np.ndarray]:
+    mean = _normalise(np.mean([d.profile for d in train], axis=0), _tau_grid())
+    tau = _tau_grid()
+    alpha, beta = _fit_beta(mean)
+    return {'mean': mean, 'minimum_jerk': beta_profile(tau, 3.0, 3.0),
+            'fitted': beta_profile(tau, alpha, beta)}
+
+
+def fit_human_timing(demos: Sequence[DemonstrationTiming], limits: JointLimits | None = None,
+                     *, toppra_stride: int = 4
+                     ) -> tuple[HumanTimingModel, LeaveOneOutReport | None]:
+    """Fit the human timing model and select its candidates by leave-one-out (module docstring).
+
+    Parameters
+    ----------
+    demos : sequence of DemonstrationTiming
+        At least two demonstrations (one for the fit alone, no test).
+    limits : JointLimits, optional
+        Joint limits of the TOPP-RA baseline; None leaves it out.
+    toppra_stride : int
+        The baseline times every ``toppra_stride``-th sample of a smoothed
+        demonstration (a spline through all of them follows its residual
+        noise).
+
+    Returns
+    -------
+    model : HumanTimingModel
+        The kept candidates, fitted on all demonstrations.
+    report : LeaveOneOutReport or None
+        None for a single demonstration.
+
+    Raises
+    ------
+    TimingModelError
+        For no demonstration.
+    """
+    demos = list(demos)
+    if not demos:
+        raise TimingModelError('no demonstration to fit a timing model to')
+    lengths = np.array([d.length for d in demos])
+    durations = np.array([d.duration for d in demos])
+    report = None
+    profile_choice, duration_choice = 'fitted', 'linear'
+    if len(demos) >= 2:
+        names = tuple(d.name for d in demos)
+        p_rms: dict[str, list] = {k: [] for k in (*PROFILE_FAMILIES, 'toppra', 'constant_speed')}
+        p_cor: dict[str, list] = {k: [] for k in p_rms}
+        d_pred: dict[str, list] = {k: [] for k in (*DURATION_RULES, 'toppra', 'constant_speed')}
+        for i, held in enumerate(demos):
+            train = [d for j, d in enumerate(demos) if j != i]
+            tl, td = lengths[np.arange(len(demos)) != i], durations[np.arange(len(demos)) != i]
+            preds = _profile_candidates(train)
+            preds['constant_speed'] = np.ones(PROFILE_POINTS)
+            if limits is not None:
+                preds['toppra'], t_toppra = _toppra_timing(held, limits, toppra_stride)
+            for key in p_rms:
+                if key not in preds:
+                    p_rms[key].append(math.nan)
+                    p_cor[key].append(math.nan)
+                    continue
+                diff = preds[key] - held.profile
+                p_rms[key].append(float(np.sqrt(np.mean(diff ** 2))))
+                p_cor[key].append(_correlation(preds[key], held.profile))
+            for rule in DURATION_RULES:
+                coef = _fit_duration(rule, tl, td)
+                model = _model_for(rule, coef, tl, td, train)
+                d_pred[rule].append(model.duration(held.length))
+            d_pred['constant_speed'].append(held.length / float(np.mean(tl / td)))
+            d_pred['toppra'].append(t_toppra if limits is not None else math.nan)
+        d_err = {k: np.abs(np.array(v) - durations) for k, v in d_pred.items()}
+        profile_choice = min(('minimum_jerk', 'fitted'), key=lambda k: np.mean(p_rms[k]))
+        duration_choice = min(DURATION_RULES, key=lambda k: np.mean(d_err[k]))
+        report = LeaveOneOutReport(
+            names, {k: np.array(v) for k, v in p_rms.items()},
+            {k: np.array(v) for k, v in p_cor.items()}, d_err, durations, lengths,
+            {k: np.array(v) for k, v in d_pred.items()}, profile_choice, duration_choice)
+    coef = _fit_duration(duration_choice, lengths, durations)
+    model = _model_for(duration_choice, coef, lengths, durations, demos, profile_choice)
+    return model, report
+
+
+def _model_for(rule: str, coef: Sequence[float], lengths: np.ndarray, durations: np.ndarray,
+               demos: Sequence[DemonstrationTiming], family: str = 'minimum_jerk'
+               ) -> HumanTimingModel:
+    mean = _normalise(np.mean([d.profile for d in demos], axis=0), _tau_grid())
+    alpha, beta = (3.0, 3.0) if family == 'minimum_jerk' else _fit_beta(mean)
+    ratio = durations / lengths
+    lo, hi = float(lengths.min()), float(lengths.max())
+    if _rule_duration(rule, coef, lo) <= 0 or _rule_duration(rule, coef, hi) <= 0:
+        rule, coef = 'constant', (float(np.mean(durations)),)   # a rule that extrapolates < 0
+    return HumanTimingModel(family, alpha, beta, rule, tuple(coef), (lo, hi),
+                            (float(ratio.min()), float(ratio.max())), mean,
+                            tuple(d.name for d in demos))
+
+
+# -- blended paths ------------------------------------------------------------------------
+class BlendedPath:
+    """A piecewise-linear path with its corners blended by a cubic B-spline (module docstring).
+
+    Parameters
+    ----------
+    waypoints : ndarray of shape (p, n)
+        Deduplicated waypoints [rad].
+    blend : ndarray of shape (p − 2,)
+        d_i [rad] of each interior corner (0: the corner is kept sharp, which
+        no smooth speed can pass; only a fallback).
+
+    Attributes
+    ----------
+    spline : scipy.interpolate.BSpline
+        q(u), u ∈ [0, 1].
+    length : float
+        Arc length of the curve [rad].
+    corner_u : ndarray of shape (p − 2,)
+        Parameter of the curve's point nearest each corner.
+    """
+
+    #: Curve samples per B-spline span of the arc-length table.
+    SAMPLES_PER_SPAN = 64
+
+    def __init__(self, waypoints: np.ndarray, blend: np.ndarray) -> None:
+        w = np.asarray(waypoints, dtype=float)
+        blend = np.asarray(blend, dtype=float)
+        seg = np.diff(w, axis=0)
+        seg_len = np.linalg.norm(seg, axis=1)
+        unit = seg / seg_len[:, None]
+        points = [w[0]]
+        owners = [-1]
+        for i in range(1, len(w) - 1):
+            d = float(blend[i - 1])
+            if d > 0:
+                points += [w[i] - d * unit[i - 1], w[i], w[i] + d * unit[i]]
+                owners += [i - 1, i - 1, i - 1]
+            else:   # a sharp corner: a triple control point
+                points += [w[i], w[i], w[i]]
+                owners += [i - 1, i - 1, i - 1]
+        points.append(w[-1])
+        owners.append(-1)
+        ctrl = np.array(points)
+        m = len(ctrl)
+        k = 3 if m >= 4 else m - 1
+        inner = np.linspace(0.0, 1.0, m - k + 1)
+        knots = np.concatenate([[0.0] * k, inner, [1.0] * k])
+        self.waypoints = w
+        self.blend = blend
+        self.control_points = ctrl
+        self.spline = interpolate.BSpline(knots, ctrl, k)
+        self._d1 = self.spline.derivative(1)
+        self._d2 = self.spline.derivative(2) if k >= 2 else None
+        self.knots = inner
+        # each corner's middle control point sits at the knot of its Greville abscissa
+        greville = np.array([knots[j + 1:j + k + 1].mean() for j in range(m)])
+        owners = np.array(owners)
+        self.corner_u = np.array([greville[np.flatnonzero(owners == c)[1]]
+                                  for c in range(len(w) - 2)])
+        u = np.union1d(np.linspace(0.0, 1.0, (m - k) * self.SAMPLES_PER_SPAN + 1), inner)
+        speed = np.linalg.norm(self._d1(u), axis=1)
+        if np.min(speed) <= 1e-9 * max(1.0, float(np.max(speed))):
+            raise TimingError('blended path has a point of zero parametric speed (a sharp '
+                              'corner or a reversal): it cannot be timed along its length')
+        ell = np.concatenate([[0.0], np.cumsum(0.5 * (speed[1:] + speed[:-1]) * np.diff(u))])
+        self._u, self._ell = u, ell
+        self.length = float(ell[-1])
+
+    def u_of_length(self, ell: np.ndarray) -> np.ndarray:
+        """Return the parameter u at arc length ℓ [rad] (table inversion)."""
+        return np.interp(ell, self._ell, self._u)
+
+    def length_of_u(self, u: np.ndarray) -> np.ndarray:
+        """Return the arc length ℓ(u) [rad]."""
+        return np.interp(u, self._u, self._ell)
+
+    def derivatives(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Return q, q_u, q_uu at ``u``, each of shape (m, n)."""
+        u = np.clip(u, 0.0, 1.0)
+        d2 = self._d2(u) if self._d2 is not None else np.zeros((len(u), self.waypoints.shape[1]))
+        return self.spline(u), self._d1(u), d2
+
+    def table_u(self) -> np.ndarray:
+        """Return the parameters of the arc-length table (dense, all knots)."""
+        return self._u
+
+    def corners_of(self, u: np.ndarray) -> np.ndarray:
+        """Return the corners (0-based interior waypoint index) whose blend holds ``u``."""
+        if not len(self.corner_u):
+            return np.zeros(0, dtype=np.intp)
+        return np.unique(np.argmin(np.abs(np.asarray(u)[:, None] - self.corner_u[None]), axis=1))
+
+    def deviation(self) -> float:
+        """Return the largest distance of the curve's table points from the polyline [rad]."""
+        from .polyline import resample_polyline   # noqa: PLC0415 - local, rarely used
+        q = self.spline(self._u)
+        poly = resample_polyline(self.waypoints, 0.005)
+        best = np.full(len(q), np.inf)
+        for chunk in np.array_split(np.arange(len(poly)), max(1, len(poly) // 500)):
+            d = np.linalg.norm(q[:, None, :] - poly[None, chunk, :], axis=2).min(axis=1)
+            best = np.minimum(best, d)
+        return float(best.max())
+
+
+def _initial_blend(waypoints: np.ndarray, fraction: float, max_blend: float) -> np.ndarray:
+    seg_len = np.linalg.norm(np.diff(waypoints, axis=0), axis=1)
+    return np.minimum(max_blend, fraction * np.minimum(seg_len[:-1], seg_len[1:]))
+
+
+# -- timing -------------------------------------------------------------------------------
+class _HumanProfile:
+    """ℓ(t) = L F(t/T) along a blended path, and q, q̇, q̈ at times."""
+
+    def __init__(self, curve: BlendedPath, model: HumanTimingModel, duration: float) -> None:
+        self.curve, self.model, self.duration = curve, model, duration
+
+    def __call__(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        T, L = self.duration, self.curve.length
+        tau = np.clip(np.asarray(times, dtype=float) / T, 0.0, 1.0)
+        # ℓ = L F(τ), ℓ̇ = (L/T) σ(τ), ℓ̈ = (L/T²) σ'(τ)
+        ell = L * self.model.cdf(tau)
+        ell_d = L / T * self.model.profile(tau)
+        ell_dd = L / T ** 2 * self.model.slope(tau)
+        return self.at_length(ell, ell_d, ell_dd)
+
+    def at_length(self, ell: np.ndarray, ell_d: np.ndarray, ell_dd: np.ndarray
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        u = self.curve.u_of_length(ell)
+        q, qu, quu = self.curve.derivatives(u)
+        speed = np.linalg.norm(qu, axis=1)
+        # u̇ = ℓ̇/‖q_u‖, ü = ℓ̈/‖q_u‖ − ℓ̇ u̇ (q_u·q_uu)/‖q_u‖³
+        ud = ell_d / speed
+        udd = ell_dd / speed - ell_d * ud * np.einsum('ij,ij->i', qu, quu) / speed ** 3
+        qd = qu * ud[:, None]
+        qdd = quu * (ud ** 2)[:, None] + qu * udd[:, None]
+        return q, qd, qdd
+
+    def times_of_u(self, u: np.ndarray) -> np.ndarray:
+        """Return the times [s] at which the curve passes the parameters ``u``."""
+        frac = self.curve.length_of_u(u) / self.curve.length
+        return self.duration * self.model.inverse_cdf(frac)
+
+
+def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Validity,
+                            model: HumanTimingModel, *, velocity_scaling: float = 1.0,
+                            acceleration_scaling: float = 1.0,
+                            sample_period: float | None = 0.01, resolution: float = 0.01,
+                            max_rounds: int = 8, space: Any = None,
+                            max_points: int | None = None, blend_fraction: float = 0.45,
+                            max_blend: float = 1.0) -> TimedTrajectory:
+    """Time a path like the demonstrations: blend its corners, then follow the human profile.
+
+    Parameters
+    ----------
+    path : ndarray of shape (p, n)
+        Waypoints [rad] of a collision-free piecewise-linear path.
+    limits : JointLimits
+        Velocity [rad/s] and acceleration [rad/s²] limits before scaling.
+    validity : Scene or callable
+        As in :func:`hdrrt_ros.core.timing.time_parameterize_checked`.
+    model : HumanTimingModel
+    velocity_scaling, acceleration_scaling, sample_period, max_points, resolution, space
+        As in :func:`hdrrt_ros.core.timing.time_parameterize_checked`.
+    max_rounds : int
+        Rounds of blend halving where the curve collides.
+    blend_fraction : float
+        Initial d_i as a fraction of the shorter adjacent segment, in (0, 0.5).
+    max_blend : float
+        Largest initial d_i [rad].
+
+    Returns
+    -------
+    TimedTrajectory
+        ``timing='human'``; ``time_stretch`` > 1 when a limit bound (the
+        uniform slow-down); ``repair_rounds`` the blend-halving rounds;
+        ``notes`` says both.
+
+    Raises
+    ------
+    InvalidProblemError
+        If a waypoint of the input path is invalid.
+    TrajectoryRepairError
+        If the curve still collides after ``max_rounds`` rounds (the caller
+        falls back to the time-optimal timing).
+    TimingError
+        If the path cannot be timed along its length.
+    """
+    scaled = limits.scaled(velocity_scaling, acceleration_scaling)
+    period = _check_period(sample_period)
+    points = _check_max_points(max_points)
+    if not 0.0 < blend_fraction < 0.5:
+        raise InvalidParameterError(f'blend_fraction={blend_fraction!r}: expected a number '
+                                    'in (0, 0.5)')
+    if isinstance(max_rounds, bool) or not isinstance(max_rounds, int) or max_rounds < 0:
+        raise InvalidParameterError(f'max_rounds={max_rounds!r}: expected an integer ≥ 0')
+    check = _validity_function(validity, space)
+    waypoints = _dedup(_check_path(path, limits.n_joints))
+    bad_wp = np.flatnonzero(~check(waypoints))
+    if bad_wp.size:
+        raise InvalidProblemError(
+            f'path: waypoint(s) {bad_wp[:5].tolist()} (after removing duplicates) are in '
+            'collision or outside the joint limits; the planner\'s path must be valid')
+    n = limits.n_joints
+    if len(waypoints) == 1:
+        zero = np.zeros((1, n))
+        return TimedTrajectory(limits.joint_names, np.zeros(1), waypoints.copy(), zero,
+                               zero.copy(), waypoints.copy(), np.zeros(1), scaled,
+                               timing=TIMING_HUMAN)
+    blend = _initial_blend(waypoints, blend_fraction, max_blend)
+    halved = 0
+    for round_ in range(max_rounds + 1):
+        curve = BlendedPath(waypoints, blend)
+        u_dense, q = sample_path_densely(curve.spline, curve.knots, resolution)
+        colliding = np.flatnonzero(~check(q))
+        if not colliding.size:
+            break
+        corners = curve.corners_of(u_dense[colliding])
+        if round_ == max_rounds:
+            raise TrajectoryRepairError(
+                f'blended path still collides after {max_rounds} rounds of halving the '
+                f'blends: {colliding.size} of {len(q)} dense samples (resolution '
+                f'{resolution} rad) near corners {corners[:10].tolist()} of '
+                f'{len(waypoints) - 2}')
+        blend = blend.copy()
+        blend[corners] *= 0.5
+        halved += len(corners)
+    duration0 = model.duration(curve.length)
+    profile = _HumanProfile(curve, model, duration0)
+    # dense limit check: every arc-length table point and a uniform time grid
+    u_table = curve.table_u()
+    dense_t = np.union1d(profile.times_of_u(u_table), np.linspace(0.0, duration0, 2001))
+    _, qd, qdd = profile(dense_t)
+    v_ratio = float(np.max(np.abs(qd) / scaled.velocity))
+    a_ratio = float(np.max(np.abs(qdd) / scaled.acceleration))
+    stretch = max(1.0, v_ratio, math.sqrt(a_ratio))
+    notes = []
+    if halved:
+        notes.append(f'corner blends halved {halved} times in {round_} rounds where the '
+                     'curve collided')
+    if stretch > 1.0:
+        stretch *= 1.0 + LIMIT_TOLERANCE
+        which = 'velocity' if v_ratio >= math.sqrt(a_ratio) else 'acceleration'
+        j = int(np.argmax(np.max(np.abs(qd) / scaled.velocity, axis=0))) if which == 'velocity' \
+            else int(np.argmax(np.max(np.abs(qdd) / scaled.acceleration, axis=0)))
+        notes.append(f'{which} limit of {limits.joint_names[j]} binds: human timing slowed '
+                     f'down uniformly by {stretch:.3f} ({duration0:.2f} s -> '
+                     f'{duration0 * stretch:.2f} s)')
+    for _ in range(4):
+        total = duration0 * stretch
+        if period is None:
+            times = profile.times_of_u(np.concatenate([[0.0], curve.corner_u, [1.0]])) * stretch
+        else:
+            times = _sample_times(total, period, points)
+        times[-1] = total
+        positions, velocities, accelerations = profile(times / stretch)
+        velocities /= stretch
+        accelerations /= stretch ** 2
+        ratio = max(float(np.max(np.abs(velocities) / scaled.velocity)),
+                    math.sqrt(float(np.max(np.abs(accelerations) / scaled.acceleration))))
+        if ratio <= 1.0:
+            break
+        stretch *= ratio * (1.0 + LIMIT_TOLERANCE)
+    else:
+        raise TimingError('human timing exceeds the limits after the slow-down '
+                          f'(stretch {stretch:.6f}, ratio {ratio:.6f}); report this path')
+    positions[0], positions[-1] = waypoints[0], waypoints[-1]
+    velocities[0] = velocities[-1] = 0.0
+    wp_u = np.concatenate([[0.0], curve.corner_u, [1.0]])
+    wp_times = profile.times_of_u(wp_u) * stretch
+    return TimedTrajectory(scaled.joint_names, times, positions, velocities, accelerations,
+                           waypoints.copy(), wp_times, scaled, stretch, round_,
+                           0, timing=TIMING_HUMAN, notes=tuple(notes))
+
+
+# -- metrics ------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class TimingMetrics:
+    """Timing metrics of a trajectory (module docstring); NaN where undefined.
+
+    Attributes
+    ----------
+    profile_correlation : float
+        Pearson correlation of σ with the demonstrations' mean profile.
+    peak_to_mean_speed : float
+        max ‖q̇‖ / (L/T).
+    dimensionless_jerk : float
+        (T⁵/L²) ∫‖q⃛‖² dt.
+    duration : float
+        T [s].
+    path_length : float
+        L [rad] of the trajectory's positions.
+    duration_per_length : float
+        T/L [s/rad].
+    demonstrated_duration_per_length : (float, float)
+        [min, max] of the demonstrations' T/L [s/rad].
+    profile : ndarray of shape (PROFILE_POINTS,)
+        σ on the τ grid.
+    """
+
+    profile_correlation: float
+    peak_to_mean_speed: float
+    dimensionless_jerk: float
+    duration: float
+    path_length: float
+    duration_per_length: float
+    demonstrated_duration_per_length: tuple
+    profile: np.ndarray = field(repr=False)
+
+    @property
+    def within_demonstrated(self) -> bool:
+        """Tell whether T/L lies in the demonstrations' [min, max]."""
+        lo, hi = self.demonstrated_duration_per_length
+        return bool(lo <= self.duration_per_length <= hi)
+
+
+def timing_metrics(times: np.ndarray, positions: np.ndarray,
+                   velocities: np.ndarray | None = None,
+                   model: HumanTimingModel | None = None) -> TimingMetrics:
+    """Return the timing metrics of trajectory samples (module docstring).
+
+    Parameters
+    ----------
+    times : ndarray of shape (m,)
+        Strictly increasing [s], m ≥ 3.
+    positions : ndarray of shape (m, n)
+        q [rad].
+    velocities : ndarray of shape (m, n), optional
+        q̇ [rad/s]; None (or a wrong shape) = central differences of the
+        positions.
+    model : HumanTimingModel, optional
+        Gives the demonstrations' mean profile and T/L range; None: NaN
+        correlation and range.
+
+    Raises
+    ------
+    InvalidProblemError
+        For fewer than 3 samples, times not strictly increasing, or a path of
+        length 0.
+    """
+    t = np.asarray(times, dtype=float)
+    q = np.asarray(positions, dtype=float)
+    if len(t) < 3 or q.shape[0] != len(t):
+        raise InvalidProblemError(f'timing metrics need ≥ 3 samples with positions; got '
+                                  f'{len(t)} times and {q.shape[0]} positions')
+    if not np.all(np.diff(t) > 0):
+        raise InvalidProblemError('timing metrics: times are not strictly increasing')
+    v = None if velocities is None else np.asarray(velocities, dtype=float)
+    if v is None or v.shape != q.shape or not np.all(np.isfinite(v)):
+        v = np.gradient(q, t, axis=0)
+    duration = float(t[-1] - t[0])
+    length = float(np.linalg.norm(np.diff(q, axis=0), axis=1).sum())
+    if not length > 0:
+        raise InvalidProblemError('timing metrics: the trajectory does not move (length 0)')
+    speed = np.linalg.norm(v, axis=1)
+    sigma, _, _ = speed_profile(t, speed)
+    # q⃛ = d²q̇/dt²
+    jerk = np.gradient(np.gradient(v, t, axis=0), t, axis=0)
+    dlj = duration ** 5 / length ** 2 * float(np.trapezoid(np.sum(jerk ** 2, axis=1), t))
+    corr = _correlation(sigma, np.interp(_tau_grid(), np.linspace(0, 1, len(model.mean_profile)),
+                                         model.mean_profile)) if model is not None else math.nan
+    rng = model.duration_per_length_range if model is not None else (math.nan, math.nan)
+    return TimingMetrics(corr, float(speed.max() / (length / duration)), dlj, duration, length,
+                         duration / length, tuple(rng), sigma)
+
+
+def load_timing_model(path: Any) -> HumanTimingModel:
+    """Read a model file written by :func:`write_timing_model` (YAML).
+
+    Raises
+    ------
+    TimingModelError
+        For an unreadable or incomplete file (named).
+    """
+    import yaml   # noqa: PLC0415 - files only
+    try:
+        with open(path, encoding='utf-8') as f:
+            data = yaml.safe_load(f)
+    except (OSError, yaml.YAMLError) as err:
+        raise TimingModelError(f'{path}: cannot read the timing model ({err})') from err
+    return HumanTimingModel.from_dict((data or {}).get('human_timing', data), str(path))
+
+
+def model_yaml(model: HumanTimingModel, report: LeaveOneOutReport | None,
+               header: str = '') -> str:
+    """Return the YAML text of a model file (the model and its leave-one-out summary)."""
+    import yaml   # noqa: PLC0415 - files only
+    data: dict[str, Any] = {'human_timing': model.to_dict()}
+    if report is not None:
+        data['leave_one_out'] = {
+            'held_out': list(report.names),
+            'profile_rms': {k: [round(float(x), 4) for x in v]
+                            for k, v in report.profile_rms.items()},
+            'profile_correlation': {k: [round(float(x), 4) for x in v]
+                                    for k, v in report.profile_correlation.items()},
+            'duration_error_s': {k: [round(float(x), 4) for x in v]
+                                 for k, v in report.duration_error.items()},
+            'profile_choice': report.profile_choice,
+            'duration_choice': report.duration_choice,
+        }
+    return header + yaml.safe_dump(data, sort_keys=False, width=100)
+

@@ -1,0 +1,145 @@
+"""Fit the human timing model to the demonstrations and write it with its leave-one-out report.
+
+Reads the approach phases in ``--demonstrations`` (``bags/demonstrations``:
+whatever they hold, so a re-cut of the phases is refitted by the next
+``hdrrt_regenerate``), fits :func:`hdrrt_ros.core.human_timing.fit_human_timing`
+against TOPP-RA under the robot's joint limits and writes
+
+* ``--model`` (``config/timing/human_timing.yaml``): the model the planner
+  and the evaluator load, with the leave-one-out errors;
+* ``--out``/``timing_loo.md`` (``docs/timing/timing_loo.md``): the
+  leave-one-out tables.
+
+Usage::
+
+    hdrrt_timing_report --demonstrations bags/demonstrations \\
+        --model config/timing/human_timing.yaml --out docs/timing
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+import sys
+from typing import Sequence
+
+import numpy as np
+
+from ..core.errors import HdrrtError
+from ..core.human_timing import (demonstration_timing, DURATION_RULES, fit_human_timing,
+                                 HumanTimingModel, LeaveOneOutReport, model_yaml,
+                                 PROFILE_FAMILIES)
+from ..io.demonstrations import load_trials
+from ..io.resources import find_share_file
+from ..robot.limits import load_joint_limits
+from ..robot.model import DualArmRobot
+
+__all__ = ['fit_timing_model', 'loo_markdown', 'main']
+
+_HEADER = ('# Human timing model of hdrrt_ros.core.human_timing, fitted to the approach phases\n'
+           '# of bags/demonstrations by hdrrt_timing_report (hdrrt_regenerate, step "timing").\n'
+           '# Do not edit: regenerate. Leave-one-out tables: docs/timing/timing_loo.md.\n')
+
+_PROFILE_LABELS = {'mean': 'mean of the others', 'minimum_jerk': 'minimum-jerk bell',
+                   'fitted': 'beta bell fitted to the others', 'toppra': 'TOPP-RA (time-optimal)',
+                   'constant_speed': 'constant speed'}
+_DURATION_LABELS = {'linear': 'T = a + bL', 'power': 'T = cL^p', 'constant': 'T = mean T',
+                    'toppra': 'TOPP-RA (time-optimal)',
+                    'constant_speed': 'constant speed (L / mean speed)'}
+
+
+def fit_timing_model(demonstrations: Path, joint_limits: Path | None = None
+                     ) -> tuple[HumanTimingModel, LeaveOneOutReport | None]:
+    """Fit the model to the demonstration bags under ``demonstrations``.
+
+    Raises
+    ------
+    HdrrtError
+        An unreadable bag, no demonstration, or unusable limits.
+    """
+    robot = DualArmRobot()
+    names = tuple(robot.joint_names)
+    limits_file = joint_limits if joint_limits is not None and joint_limits.is_file() \
+        else find_share_file('config/joint_limits.yaml')
+    limits = load_joint_limits(limits_file, names, robot.velocity_limit)
+    trials = load_trials(str(demonstrations), roles=('demonstration', 'task_*'),
+                         joint_names=names)
+    demos = [demonstration_timing(t.name, t.times, t.q) for t in trials]
+    return fit_human_timing(demos, limits)
+
+
+def _row(label: str, values: np.ndarray, fmt: str = '{:.3f}') -> str:
+    cells = ' | '.join(fmt.format(v) for v in values)
+    return f'| {label} | {cells} | {fmt.format(np.nanmean(values))} |'
+
+
+def loo_markdown(model: HumanTimingModel, report: LeaveOneOutReport | None) -> str:
+    """Return the leave-one-out tables as markdown."""
+    lines = ['# Human timing: leave-one-out test', '',
+             'Written by `hdrrt_timing_report` (`hdrrt_regenerate`, step `timing`) from '
+             '`bags/demonstrations`; the model is `config/timing/human_timing.yaml` '
+             '(method: `hdrrt_ros.core.human_timing`, discussion: `docs/timing.md`).', '',
+             f'Model kept: profile **{model.profile_family}** (beta bell α = {model.alpha:.3f}, '
+             f'β = {model.beta:.3f}), duration rule **{model.duration_rule}** '
+             f'(coefficients {", ".join(f"{c:.4g}" for c in model.duration_coefficients)}); '
+             f'demonstrated L ∈ [{model.length_range[0]:.3f}, {model.length_range[1]:.3f}] '
+             f'rad, T/L ∈ [{model.duration_per_length_range[0]:.4f}, '
+             f'{model.duration_per_length_range[1]:.4f}] s/rad.', '']
+    if report is None:
+        return '\n'.join(lines + ['A single demonstration: no leave-one-out test.', ''])
+    head = '| candidate | ' + ' | '.join(report.names) + ' | mean |'
+    sep = '|' + '---|' * (len(report.names) + 2)
+    lines += ['Held-out demonstrations: '
+              + ', '.join(f'{n} (T = {t:.3f} s, L = {ell:.3f} rad)'
+                          for n, t, ell in zip(report.names, report.durations, report.lengths))
+              + '.', '',
+              '## Profile: RMS error of the normalised speed profile σ(τ)', '', head, sep]
+    for key in (*PROFILE_FAMILIES, 'toppra', 'constant_speed'):
+        lines.append(_row(_PROFILE_LABELS[key], report.profile_rms[key]))
+    lines += ['', '## Profile: correlation with the held-out σ(τ) (NaN: a constant)', '',
+              head, sep]
+    for key in (*PROFILE_FAMILIES, 'toppra', 'constant_speed'):
+        lines.append(_row(_PROFILE_LABELS[key], report.profile_correlation[key]))
+    lines += ['', '## Duration: |T_pred − T| [s]', '', head, sep]
+    for key in (*DURATION_RULES, 'toppra', 'constant_speed'):
+        lines.append(_row(_DURATION_LABELS[key], report.duration_error[key]))
+    kept_p, kept_d = report.profile_choice, report.duration_choice
+    p_wins = [bool(report.profile_rms[kept_p][i] < min(report.profile_rms['toppra'][i],
+                                                      report.profile_rms['constant_speed'][i]))
+              for i in range(len(report.names))]
+    d_wins = [bool(report.duration_error[kept_d][i] < min(
+        report.duration_error['toppra'][i], report.duration_error['constant_speed'][i]))
+        for i in range(len(report.names))]
+    lines += ['', '## Does the kept model beat both baselines on each held-out demonstration?',
+              '', head.replace(' mean |', ' all |'), sep,
+              '| profile (RMS) | ' + ' | '.join('yes' if w else 'no' for w in p_wins)
+              + f' | {"yes" if all(p_wins) else "no"} |',
+              '| duration | ' + ' | '.join('yes' if w else 'no' for w in d_wins)
+              + f' | {"yes" if all(d_wins) else "no"} |', '']
+    return '\n'.join(lines)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of ``hdrrt_timing_report``: 0 on success, 1 on an error."""
+    ap = argparse.ArgumentParser(prog='hdrrt_timing_report',
+                                 description=__doc__.split('\n\n')[0])
+    ap.add_argument('--demonstrations', type=Path, default=Path('bags/demonstrations'))
+    ap.add_argument('--joint-limits', type=Path, default=Path('config/joint_limits.yaml'))
+    ap.add_argument('--model', type=Path, default=Path('config/timing/human_timing.yaml'))
+    ap.add_argument('--out', type=Path, default=Path('docs/timing'))
+    args = ap.parse_args(argv)
+    try:
+        model, report = fit_timing_model(args.demonstrations, args.joint_limits)
+    except HdrrtError as err:
+        print(f'hdrrt_timing_report: {err}', file=sys.stderr)
+        return 1
+    args.model.parent.mkdir(parents=True, exist_ok=True)
+    args.model.write_text(model_yaml(model, report, _HEADER), encoding='utf-8')
+    args.out.mkdir(parents=True, exist_ok=True)
+    (args.out / 'timing_loo.md').write_text(loo_markdown(model, report), encoding='utf-8')
+    print(f'Saved to `{args.model}` and `{args.out / "timing_loo.md"}`')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
