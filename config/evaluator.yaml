@@ -16,6 +16,10 @@ evaluator:
       # synergy_report --cells); "" = the shipped config/cells/free_movements.npz. A missing or
       # corrupt file stops the node at start (configuration exit code 2, the file named).
       cells_file: ""
+      # Human timing model: the demonstrations' mean speed profile and T/L range that the
+      # timing metrics compare with; "" = the shipped config/timing/human_timing.yaml, "none" =
+      # no model (NaN correlation and range). Read at start.
+      timing_model_file: ""
       # Joints of the cells' columns (the 12 joints of the dual-UR5 robot, DualArmRobot order);
       # incoming trajectories are matched by name, in any order, and must name all of them.
       joint_names:

@@ -84,7 +84,8 @@ __all__ = [
     'BlendedPath', 'DemonstrationTiming', 'DURATION_RULES', 'HumanTimingModel',
     'LeaveOneOutReport', 'PROFILE_FAMILIES', 'TIMING_HUMAN', 'TIMING_MODES',
     'TIMING_TIME_OPTIMAL', 'TimingMetrics', 'TimingModelError', 'beta_profile',
-    'demonstration_timing', 'fit_human_timing', 'speed_profile', 'time_parameterize_human',
+    'demonstration_timing', 'fit_human_timing', 'load_timing_model', 'model_yaml',
+    'rest_profile', 'speed_profile', 'time_parameterize_human',
     'timing_metrics',
 ]
 
@@ -213,6 +214,23 @@ def demonstration_timing(name: str, times: np.ndarray, q: np.ndarray,
     return DemonstrationTiming(name, duration, length, sigma, q_s, times - times[0])
 
 
+def rest_profile(profile: np.ndarray, taper: float = 0.1, degree: int = 8) -> np.ndarray:
+    """Return a profile smoothed and brought to rest at both ends (the ``mean`` family).
+
+    The profile (on the τ grid) is fitted by a Legendre polynomial of
+    ``degree`` (least squares; it drops the capture's joint-space jitter),
+    clipped at 0, multiplied by sin²(πτ/2w) within w = ``taper`` of each end
+    (zero speed and zero slope at τ = 0 and 1) and normalised to ∫σ = 1.
+    """
+    tau = _tau_grid(len(profile))
+    fit = np.polynomial.legendre.Legendre.fit(tau, profile, degree)(tau)
+    ramp = np.ones_like(tau)
+    for x in (tau, 1.0 - tau):
+        inside = x < taper
+        ramp[inside] *= np.sin(0.5 * np.pi * x[inside] / taper) ** 2
+    return _normalise(np.maximum(fit, 0.0) * ramp, tau)
+
+
 def _fit_beta(mean_profile: np.ndarray) -> tuple[float, float]:
     """Least-squares (α, β) of a beta bell to a normalised profile on the τ grid."""
     tau = _tau_grid(len(mean_profile))
@@ -259,10 +277,12 @@ class HumanTimingModel:
     Attributes
     ----------
     profile_family : str
-        One of :data:`PROFILE_FAMILIES` (``mean`` is never used for timing:
-        it does not start and end at rest).
+        One of :data:`PROFILE_FAMILIES`: ``mean`` follows :func:`rest_profile`
+        of the demonstrations' mean (tabulated, ``profile_values``), the
+        others a beta bell.
     alpha, beta : float
-        The bell's exponents (3, 3 for ``minimum_jerk``).
+        The bell's exponents (3, 3 for ``minimum_jerk``; a fitted bell's for
+        ``mean``, unused).
     duration_rule : str
         One of :data:`DURATION_RULES`.
     duration_coefficients : tuple of float
@@ -286,11 +306,13 @@ class HumanTimingModel:
     duration_per_length_range: tuple
     mean_profile: np.ndarray = field(repr=False)
     demonstrations: tuple = ()
+    profile_values: np.ndarray | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
-        if self.profile_family not in ('minimum_jerk', 'fitted'):
-            raise TimingModelError(f'profile_family={self.profile_family!r}: a timing needs '
-                                   "'minimum_jerk' or 'fitted' (a bell at rest at both ends)")
+        if self.profile_family not in PROFILE_FAMILIES:
+            raise TimingModelError(f'profile_family={self.profile_family!r}: expected one of '
+                                   f'{list(PROFILE_FAMILIES)}')
+        self._tabulate()
         lo, hi = BETA_BOUNDS
         if not (lo <= self.alpha <= hi and lo <= self.beta <= hi):
             raise TimingModelError(f'alpha={self.alpha}, beta={self.beta}: expected both in '
@@ -326,20 +348,54 @@ class HumanTimingModel:
         t_end = _rule_duration(self.duration_rule, self.duration_coefficients, end)
         return t_end if end == length else t_end / end * length
 
+    def _tabulate(self) -> None:
+        if self.profile_family != 'mean':
+            object.__setattr__(self, '_table', None)
+            return
+        values = self.profile_values
+        if values is None:
+            raise TimingModelError("profile_family 'mean' needs profile_values")
+        values = np.asarray(values, dtype=float)
+        if values.ndim != 1 or values.size < 5 or not np.all(np.isfinite(values)) \
+                or np.any(values < 0) or values[0] != 0 or values[-1] != 0:
+            raise TimingModelError('profile_values: expected ≥ 5 finite values ≥ 0, zero at '
+                                   'both ends (a profile at rest)')
+        values.setflags(write=False)
+        object.__setattr__(self, 'profile_values', values)
+        tau = np.linspace(0.0, 1.0, values.size)
+        # PCHIP: C¹, keeps σ ≥ 0 between non-negative values
+        sigma = interpolate.PchipInterpolator(tau, values / np.trapezoid(values, tau))
+        cdf = sigma.antiderivative()
+        total = float(cdf(1.0))
+        fine = np.linspace(0.0, 1.0, 4001)
+        object.__setattr__(self, '_table', (sigma, cdf, total, fine, cdf(fine) / total))
+
     def profile(self, tau: np.ndarray) -> np.ndarray:
         """Return σ(τ)."""
+        if self._table is not None:
+            sigma, _, total, _, _ = self._table
+            return np.maximum(sigma(np.clip(tau, 0.0, 1.0)), 0.0) / total
         return beta_profile(tau, self.alpha, self.beta)
 
     def cdf(self, tau: np.ndarray) -> np.ndarray:
         """Return F(τ) = ∫₀^τ σ."""
+        if self._table is not None:
+            _, cdf, total, _, _ = self._table
+            return np.clip(cdf(np.clip(tau, 0.0, 1.0)) / total, 0.0, 1.0)
         return special.betainc(self.alpha, self.beta, np.clip(tau, 0.0, 1.0))
 
     def inverse_cdf(self, fraction: np.ndarray) -> np.ndarray:
         """Return τ with F(τ) = fraction."""
+        if self._table is not None:
+            _, _, _, fine, f_fine = self._table
+            return np.interp(np.clip(fraction, 0.0, 1.0), f_fine, fine)
         return special.betaincinv(self.alpha, self.beta, np.clip(fraction, 0.0, 1.0))
 
     def slope(self, tau: np.ndarray) -> np.ndarray:
         """Return dσ/dτ."""
+        if self._table is not None:
+            sigma, _, total, _, _ = self._table
+            return sigma.derivative()(np.clip(tau, 0.0, 1.0)) / total
         return _beta_slope(tau, self.alpha, self.beta)
 
     # -- files ------------------------------------------------------------------------
@@ -354,6 +410,8 @@ class HumanTimingModel:
             'duration_per_length_range': [round(v, 6) for v in self.duration_per_length_range],
             'mean_profile': [round(float(v), 6) for v in self.mean_profile],
             'demonstrations': list(self.demonstrations),
+            **({'profile_values': [round(float(v), 6) for v in self.profile_values]}
+               if self.profile_values is not None else {}),
         }
 
     @classmethod
@@ -378,7 +436,9 @@ class HumanTimingModel:
                        str(data['duration_rule']), tuple(data['duration_coefficients']),
                        tuple(data['length_range']), tuple(data['duration_per_length_range']),
                        np.asarray(data['mean_profile'], dtype=float),
-                       tuple(data.get('demonstrations', ())))
+                       tuple(data.get('demonstrations', ())),
+                       None if data.get('profile_values') is None
+                       else np.asarray(data['profile_values'], dtype=float))
         except (TypeError, ValueError) as err:
             if isinstance(err, TimingModelError):
                 raise TimingModelError(f'{source}: {err}') from err
@@ -442,7 +502,7 @@ def _profile_candidates(train: Sequence[DemonstrationTiming]) -> dict[str, np.nd
     mean = _normalise(np.mean([d.profile for d in train], axis=0), _tau_grid())
     tau = _tau_grid()
     alpha, beta = _fit_beta(mean)
-    return {'mean': mean, 'minimum_jerk': beta_profile(tau, 3.0, 3.0),
+    return {'mean': rest_profile(mean), 'minimum_jerk': beta_profile(tau, 3.0, 3.0),
             'fitted': beta_profile(tau, alpha, beta)}
 
 
@@ -508,7 +568,7 @@ def fit_human_timing(demos: Sequence[DemonstrationTiming], limits: JointLimits |
             d_pred['constant_speed'].append(held.length / float(np.mean(tl / td)))
             d_pred['toppra'].append(t_toppra if limits is not None else math.nan)
         d_err = {k: np.abs(np.array(v) - durations) for k, v in d_pred.items()}
-        profile_choice = min(('minimum_jerk', 'fitted'), key=lambda k: np.mean(p_rms[k]))
+        profile_choice = min(PROFILE_FAMILIES, key=lambda k: np.mean(p_rms[k]))
         duration_choice = min(DURATION_RULES, key=lambda k: np.mean(d_err[k]))
         report = LeaveOneOutReport(
             names, {k: np.array(v) for k, v in p_rms.items()},
@@ -524,13 +584,14 @@ def _model_for(rule: str, coef: Sequence[float], lengths: np.ndarray, durations:
                ) -> HumanTimingModel:
     mean = _normalise(np.mean([d.profile for d in demos], axis=0), _tau_grid())
     alpha, beta = (3.0, 3.0) if family == 'minimum_jerk' else _fit_beta(mean)
+    values = rest_profile(mean) if family == 'mean' else None
     ratio = durations / lengths
     lo, hi = float(lengths.min()), float(lengths.max())
     if _rule_duration(rule, coef, lo) <= 0 or _rule_duration(rule, coef, hi) <= 0:
         rule, coef = 'constant', (float(np.mean(durations)),)   # a rule that extrapolates < 0
     return HumanTimingModel(family, alpha, beta, rule, tuple(coef), (lo, hi),
                             (float(ratio.min()), float(ratio.max())), mean,
-                            tuple(d.name for d in demos))
+                            tuple(d.name for d in demos), values)
 
 
 # -- blended paths ------------------------------------------------------------------------
@@ -775,12 +836,9 @@ def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Val
                      'curve collided')
     if stretch > 1.0:
         stretch *= 1.0 + LIMIT_TOLERANCE
-        which = 'velocity' if v_ratio >= math.sqrt(a_ratio) else 'acceleration'
-        j = int(np.argmax(np.max(np.abs(qd) / scaled.velocity, axis=0))) if which == 'velocity' \
-            else int(np.argmax(np.max(np.abs(qdd) / scaled.acceleration, axis=0)))
-        notes.append(f'{which} limit of {limits.joint_names[j]} binds: human timing slowed '
-                     f'down uniformly by {stretch:.3f} ({duration0:.2f} s -> '
-                     f'{duration0 * stretch:.2f} s)')
+    which = 'velocity' if v_ratio >= math.sqrt(a_ratio) else 'acceleration'
+    j = int(np.argmax(np.max(np.abs(qd) / scaled.velocity, axis=0))) if which == 'velocity' \
+        else int(np.argmax(np.max(np.abs(qdd) / scaled.acceleration, axis=0)))
     for _ in range(4):
         total = duration0 * stretch
         if period is None:
@@ -791,14 +849,24 @@ def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Val
         positions, velocities, accelerations = profile(times / stretch)
         velocities /= stretch
         accelerations /= stretch ** 2
+        # the returned samples and their differences (a client may check either)
+        dt = np.diff(times)[:, None] if len(times) > 1 else np.ones((0, 1))
         ratio = max(float(np.max(np.abs(velocities) / scaled.velocity)),
-                    math.sqrt(float(np.max(np.abs(accelerations) / scaled.acceleration))))
+                    math.sqrt(float(np.max(np.abs(accelerations) / scaled.acceleration))),
+                    float(np.max(np.abs(np.diff(positions, axis=0)) / dt / scaled.velocity,
+                                 initial=0.0)),
+                    math.sqrt(float(np.max(np.abs(np.diff(velocities, axis=0)) / dt
+                                           / scaled.acceleration, initial=0.0))))
         if ratio <= 1.0:
             break
         stretch *= ratio * (1.0 + LIMIT_TOLERANCE)
     else:
         raise TimingError('human timing exceeds the limits after the slow-down '
                           f'(stretch {stretch:.6f}, ratio {ratio:.6f}); report this path')
+    if stretch > 1.0:
+        notes.append(f'{which} limit of {limits.joint_names[j]} binds: human timing slowed '
+                     f'down uniformly by {stretch:.3f} ({duration0:.2f} s -> '
+                     f'{duration0 * stretch:.2f} s)')
     positions[0], positions[-1] = waypoints[0], waypoints[-1]
     velocities[0] = velocities[-1] = 0.0
     wp_u = np.concatenate([[0.0], curve.corner_u, [1.0]])

@@ -23,6 +23,12 @@ scored (times are only checked to be strictly increasing).
 * Beside Q_P, both carry the local index Q_L
   (:mod:`hdrrt_ros.core.likeness_model`) when its model file sits beside the
   cells file (``<cells stem>_likeness.npz``); NaN and no segments otherwise.
+* Both also carry the timing metrics of the trajectory
+  (:func:`hdrrt_ros.core.human_timing.timing_metrics`, from its times and
+  positions): the correlation of its normalised speed profile with the
+  demonstrations' mean (``evaluation.timing_model_file``), peak/mean speed,
+  dimensionless jerk, duration and T/L with the demonstrations' range; NaN
+  for a trajectory of fewer than 3 points.
 
 Every input is bounded before it is converted (names, points, resampled
 points: :class:`~hdrrt_ros.pipeline.evaluation.TrajectoryScorer`); a refused
@@ -63,11 +69,13 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from trajectory_msgs.msg import JointTrajectory
 
+from ..core.human_timing import TimingMetrics
 from ..core.likeness import LikenessReport
 from ..core.likeness_model import LocalLikenessReport
 from ..pipeline.error_codes import CodedError, ErrorCode
 from ..pipeline.evaluation import (EvaluatorParams, load_cells, load_local_model,
-                                   RUNTIME_PARAMETERS, TrajectoryScorer)
+                                   load_timing_model_file, RUNTIME_PARAMETERS, score_timing,
+                                   TrajectoryScorer)
 from .messages import path_from_trajectory
 from .parameters import ParamsBinding, refuse_renamed
 from .runtime import run_node, Throttle
@@ -86,6 +94,21 @@ def _local_fields(local: LocalLikenessReport | None) -> dict[str, Any]:
         return {'local_likeness': math.nan, 'local_likeness_segments': []}
     return {'local_likeness': local.q_l,
             'local_likeness_segments': local.segment_score.tolist()}
+
+
+def _timing_fields(timing: TimingMetrics | None) -> dict[str, Any]:
+    """Timing fields of HumanLikeness / EvaluatePath: NaN when the trajectory has none."""
+    if timing is None:
+        return {'speed_profile_correlation': math.nan, 'peak_to_mean_speed': math.nan,
+                'dimensionless_jerk': math.nan, 'duration': math.nan,
+                'duration_per_length': math.nan, 'demonstrated_duration_per_length': []}
+    rng = [float(v) for v in timing.demonstrated_duration_per_length]
+    return {'speed_profile_correlation': float(timing.profile_correlation),
+            'peak_to_mean_speed': float(timing.peak_to_mean_speed),
+            'dimensionless_jerk': float(timing.dimensionless_jerk),
+            'duration': float(timing.duration),
+            'duration_per_length': float(timing.duration_per_length),
+            'demonstrated_duration_per_length': [] if any(map(math.isnan, rng)) else rng}
 
 
 class EvaluatorNode(Node):
@@ -126,6 +149,7 @@ class EvaluatorNode(Node):
         self.joint_names = p.joint_names
         self.scorer = TrajectoryScorer.from_params(
             cells, p, load_local_model(self.cells_path, len(p.joint_names)))
+        self.timing_model = load_timing_model_file(p.timing_model_file)
         self.counts: dict[str, Counter[str]] = {
             'received': Counter(), 'scored': Counter(), 'rejected': Counter(),
             'from_history': Counter()}
@@ -174,15 +198,16 @@ class EvaluatorNode(Node):
     # -- scoring -----------------------------------------------------------------------------
 
     def _score(self, msg: JointTrajectory, source: str
-               ) -> tuple[LikenessReport, LocalLikenessReport | None]:
-        """Score ``msg`` (Q_P, Q_L) and count it; raise the CodedError of a refusal."""
+               ) -> tuple[LikenessReport, LocalLikenessReport | None, TimingMetrics | None]:
+        """Score ``msg`` (Q_P, Q_L, timing) and count it; raise the CodedError of a refusal."""
         with self._lock:
             self.counts['received'][source] += 1
             try:
                 self.scorer.check_size(len(msg.joint_names), len(msg.points))
-                _, path = path_from_trajectory(msg, self.joint_names)
+                times, path = path_from_trajectory(msg, self.joint_names)
                 report = self.scorer.score(path)
                 local = self.scorer.score_local(path)
+                timing = score_timing(times, path, self.timing_model)
             except CodedError as err:
                 self.counts['rejected'][err.code.name] += 1
                 raise
@@ -191,7 +216,7 @@ class EvaluatorNode(Node):
                 raise CodedError(ErrorCode.FAILURE, f'internal error scoring the trajectory: '
                                  f'{type(err).__name__}: {err}') from err
             self.counts['scored'][source] += 1
-            return report, local
+            return report, local, timing
 
     def _make_trajectory_callback(self, topic: str) -> Callable[[JointTrajectory], None]:
         def trajectory_callback(msg: JointTrajectory) -> None:
@@ -208,7 +233,7 @@ class EvaluatorNode(Node):
                 self.get_logger().info(f'{topic}: scoring trajectories planned before this '
                                        f'evaluator started (the publisher\'s history)')
         try:
-            report, local = self._score(msg, topic)
+            report, local, timing = self._score(msg, topic)
         except CodedError as err:
             suppressed = self._throttle(topic)
             if suppressed is not None:
@@ -222,7 +247,7 @@ class EvaluatorNode(Node):
                             human_likeness=report.q_p,
                             misalignment=report.segment_misalignment.tolist(),
                             path_length=report.length, outside_fraction=report.outside_fraction,
-                            **_local_fields(local))
+                            **_local_fields(local), **_timing_fields(timing))
         out.header.stamp = self.get_clock().now().to_msg()
         out.header.frame_id = msg.header.frame_id
         self._publisher.publish(out)
@@ -240,13 +265,15 @@ class EvaluatorNode(Node):
     def _evaluate_callback(self, request: EvaluatePath.Request,
                            response: EvaluatePath.Response) -> EvaluatePath.Response:
         try:
-            report, local = self._score(request.trajectory, '~/evaluate')
+            report, local, timing = self._score(request.trajectory, '~/evaluate')
         except CodedError as err:
             self.get_logger().info(f'~/evaluate refused: {err.code.name}: {err}')
             response.human_likeness = math.nan
             response.local_likeness = math.nan
             response.outside_fraction = math.nan
             response.path_length = math.nan
+            for name, value in _timing_fields(None).items():
+                setattr(response, name, value)
             response.error_code = MoveItErrorCodes(val=int(err.code))
             response.message = str(err)
             return response
@@ -254,7 +281,7 @@ class EvaluatorNode(Node):
         response.misalignment = report.segment_misalignment.tolist()
         response.outside_fraction = report.outside_fraction
         response.path_length = report.length
-        for name, value in _local_fields(local).items():
+        for name, value in {**_local_fields(local), **_timing_fields(timing)}.items():
             setattr(response, name, value)
         response.error_code = MoveItErrorCodes(val=MoveItErrorCodes.SUCCESS)
         step = 'raw vertices' if report.step is None else f'δ_Q = {report.step:g} rad'

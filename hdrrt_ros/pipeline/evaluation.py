@@ -9,7 +9,10 @@ everything else, without ROS:
   ``evaluation``), among them the size bounds of every input;
 * :func:`load_cells`: the first-order synergy cells of the evaluation;
 * :class:`TrajectoryScorer`: the size checks (before any conversion work) and
-  Q_P of a path of shape ``(p, n)``, resampled at δ_Q.
+  Q_P of a path of shape ``(p, n)``, resampled at δ_Q;
+* :func:`load_timing_model_file` and :func:`score_timing`: the timing metrics
+  of :mod:`hdrrt_ros.core.human_timing` beside the path indices (NaN where a
+  trajectory has too few points to time; never a refusal).
 
 A refused input raises :class:`~hdrrt_ros.pipeline.error_codes.CodedError`
 with the code of its answer. The checks run in this order, so an input with
@@ -44,6 +47,8 @@ import zipfile
 import numpy as np
 
 from ..core.errors import HdrrtError, InvalidParameterError
+from ..core.human_timing import (HumanTimingModel, load_timing_model, timing_metrics,
+                                 TimingMetrics)
 from ..core.likeness import DEFAULT_STEP, evaluate_likeness, LikenessReport
 from ..core.likeness_model import (evaluate_local_likeness, load_beside_cells,
                                    LocalLikenessModel, LocalLikenessReport)
@@ -61,11 +66,15 @@ __all__ = [
     'TrajectoryScorer',
     'load_cells',
     'load_local_model',
+    'load_timing_model_file',
     'resampled_points',
+    'score_timing',
 ]
 
 DEFAULT_CELLS_FILE = 'config/cells/free_movements.npz'
 """Cells shipped with the package (the mapped free movements), share-relative."""
+DEFAULT_TIMING_MODEL_FILE = 'config/timing/human_timing.yaml'
+"""Human timing model shipped with the package (hdrrt_regenerate writes it), share-relative."""
 DEFAULT_JOINT_NAMES = tuple(f'{side}_{joint}_joint' for side in ('left', 'right') for joint in (
     'shoulder_pan', 'shoulder_lift', 'elbow', 'wrist_1', 'wrist_2', 'wrist_3'))
 """The 12 joints of :class:`~hdrrt_ros.robot.model.DualArmRobot`, in its order (a test checks)."""
@@ -119,6 +128,11 @@ class EvaluatorParams(ParamsBase):
                              'paths that resample into more points (about L / δ_Q) are '
                              'refused before resampling (INVALID_MOTION_PLAN): bounds the '
                              'time and memory of one evaluation')
+    timing_model_file: str = param('', None, None,
+                                   "human timing model (the demonstrations' mean speed profile "
+                                   "and T/L range of the timing metrics); '' for the shipped "
+                                   + DEFAULT_TIMING_MODEL_FILE + "; 'none' = no model (NaN "
+                                   'correlation and range)')
     log_throttle_s: float = param(1.0, 0.0, 3600.0,
                                   'at most one rejection log line per topic in this time [s]')
 
@@ -222,6 +236,41 @@ def load_local_model(cells_path: Path, n_joints: int) -> LocalLikenessModel | No
         raise EvaluatorError(f'Q_L model beside {str(cells_path)!r}: {model.n_joints} joints; '
                              f'expected {n_joints}')
     return model
+
+
+def load_timing_model_file(timing_model_file: str) -> HumanTimingModel | None:
+    """Load the timing model ('' = the shipped one, 'none' = None).
+
+    Raises
+    ------
+    EvaluatorError
+        The file is missing, unreadable or incomplete (named).
+    """
+    if timing_model_file == 'none':
+        return None
+    try:
+        if timing_model_file:
+            path = Path(os.path.expanduser(timing_model_file))
+            if not path.is_absolute():
+                path = find_share_file(timing_model_file)
+        else:
+            path = find_share_file(DEFAULT_TIMING_MODEL_FILE)
+        return load_timing_model(path)
+    except HdrrtError as err:
+        raise EvaluatorError(f'timing_model_file={timing_model_file!r}: {err}') from err
+
+
+def score_timing(times: np.ndarray, path: np.ndarray,
+                 model: HumanTimingModel | None) -> TimingMetrics | None:
+    """Return the timing metrics of a scored trajectory; None when it cannot be timed.
+
+    From the points' times and positions alone (velocities by differences):
+    a trajectory of fewer than 3 points, or at rest, has none.
+    """
+    try:
+        return timing_metrics(times, path, None, model)
+    except HdrrtError:
+        return None
 
 
 class TrajectoryScorer:

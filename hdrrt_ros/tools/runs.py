@@ -47,7 +47,9 @@ class RunRecord:
     Q_P of Eq. (13) of [1] and ``outside_box`` the share of the path length
     outside B(⁰S_G), ``planner_cost`` the c_P the planner reported (``cost``
     may be a re-evaluation with a common objective), ``error_code`` the
-    pipeline's answer, ``progress`` the (time [s], iterations, best cost)
+    pipeline's answer, ``timing`` … ``duration_per_length`` the timing of
+    the trajectory (:func:`hdrrt_ros.core.human_timing.timing_metrics`),
+    ``progress`` the (time [s], iterations, best cost)
     samples of the anytime profile (JSON only, not a CSV column).
     """
 
@@ -78,6 +80,13 @@ class RunRecord:
     local_likeness: float = math.nan
     planner_cost: float = math.nan
     error_code: str = ''
+    timing: str = ''
+    trajectory_duration: float = math.nan
+    time_stretch: float = math.nan
+    speed_profile_correlation: float = math.nan
+    peak_to_mean_speed: float = math.nan
+    dimensionless_jerk: float = math.nan
+    duration_per_length: float = math.nan
     progress: tuple = field(default=(), compare=True)
 
     @property

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from ...core.errors import HdrrtError
+from ...core.human_timing import TIMING_HUMAN, TIMING_TIME_OPTIMAL
 from ...io.resources import find_share_file
 from ...pipeline.config import PLANNER_HDRRT_STAR, PlanningConfig, SPACE_FULL, SPACE_SYNERGY
 
@@ -56,6 +57,9 @@ class CaseSpec:
         OMPL path simplification.
     first_solution : bool
         Stop at the first solution.
+    timing : str
+        Timing of the trajectory: ``'time_optimal'`` (TOPP-RA, the rows of
+        [1]) or ``'human'`` (:mod:`hdrrt_ros.core.human_timing`).
     """
 
     key: str
@@ -65,11 +69,14 @@ class CaseSpec:
     budget: str
     simplify: bool = False
     first_solution: bool = False
+    timing: str = TIMING_TIME_OPTIMAL
 
 
 def _cases() -> dict[str, CaseSpec]:
     cases = [
         CaseSpec('a', 'a) HD-RRT* in C', PLANNER_HDRRT_STAR, SPACE_FULL, 'c'),
+        CaseSpec('a+human', 'HD-RRT* + human timing', PLANNER_HDRRT_STAR, SPACE_FULL, 'c',
+                 timing=TIMING_HUMAN),
         CaseSpec('b', 'b) HD-RRT* in B_k', PLANNER_HDRRT_STAR, SPACE_SYNERGY, 'bk'),
         CaseSpec('c', 'c) [34]: RRTConnect in ⁰S of all tasks (4-D)', 'RRTConnect', 'pooled',
                  'bk', first_solution=True),

@@ -38,6 +38,12 @@ _TABLE_COLUMNS = [
     ('tree_growing_success', 'Tree growing success', 3),
     ('human_likeness', 'Q_P', 3),
     ('local_likeness', 'Q_L', 3),
+    ('trajectory_duration', 'T [s]', 2),
+    ('time_stretch', 'Slow-down k', 2),
+    ('speed_profile_correlation', 'ρ(σ, demos)', 3),
+    ('peak_to_mean_speed', 'Peak/mean ‖q̇‖', 2),
+    ('dimensionless_jerk', 'Dimensionless jerk', 0),
+    ('duration_per_length', 'T/L [s/rad]', 3),
     ('iterations', 'Iterations', 0),
 ]
 
@@ -294,7 +300,12 @@ def write_outputs(records: Sequence[RunRecord], out: Path, header: str) -> dict[
           f'free-movement cells, δ_Q = {DEFAULT_STEP} rad. Paths are raw planner paths '
           'unless "+ simplify". Dense re-check at '
           f'{DENSE_STEP} rad: {sum(r.dense_valid for r in dense)}/{len(dense)} paths passed. '
-          'For f), Iterations = candidates q_m examined (:func:`artificial_path`).\n'
+          'For f), Iterations = candidates q_m examined (:func:`artificial_path`). '
+          'Trajectories: TOPP-RA (time_optimal) except "+ human timing" '
+          '(hdrrt_ros.core.human_timing); ρ(σ, demos) correlates the normalised joint-speed '
+          'profile with the demonstrations\' mean, T/L is to be compared with the '
+          'demonstrations\' range (config/timing/human_timing.yaml), k > 1 is the uniform '
+          'slow-down where a limit bound.\n'
           + _anytime_markdown(anytime_summary(records))
           + (f'\nThe paper (Tables II and III, 2.13 GHz PC):\n\n{paper}\n' if paper else ''))
     files['markdown'].write_text(md)

@@ -21,6 +21,7 @@ import numpy as np
 
 from ...core.cost import MotionCost
 from ...core.likeness import DEFAULT_STEP, evaluate_likeness
+from ...core.human_timing import timing_metrics
 from ...core.likeness_model import local_likeness
 from ...core.metrics import joint_movement, path_length, unit_cost
 from ...pipeline.artificial import artificial_path
@@ -76,6 +77,19 @@ def _score(record: RunRecord, path: np.ndarray | None, cost: MotionCost, cells,
                    c_p=float(scored.components[0]), c_i=float(scored.components[1]),
                    c_d=float(scored.components[2]), human_likeness=q_p, outside_box=outside,
                    local_likeness=q_l, dense_valid=dense)
+
+
+def _timing(record: RunRecord, traj, model) -> RunRecord:
+    """Add the trajectory's timing metrics (NaN without a trajectory of ≥ 3 points)."""
+    if traj is None or len(traj.times) < 3:
+        return record
+    m = timing_metrics(traj.times, traj.positions, traj.velocities, model)
+    return replace(record, timing=traj.timing, trajectory_duration=float(traj.duration),
+                   time_stretch=float(traj.time_stretch),
+                   speed_profile_correlation=float(m.profile_correlation),
+                   peak_to_mean_speed=float(m.peak_to_mean_speed),
+                   dimensionless_jerk=float(m.dimensionless_jerk),
+                   duration_per_length=float(m.duration_per_length))
 
 
 def run_artificial(job: dict[str, Any], pipeline: PlanningPipeline) -> RunRecord:
@@ -153,7 +167,8 @@ def run_case(job: dict[str, Any]) -> RunRecord:
     outcome = planner_pipeline.plan(PlanRequest(
         q_goal=q_goal, q_start=q_start, planner_id=spec.planner_id, planning_space=space,
         time_limit_s=float(job['time_limit_s']), max_iterations=job['max_iterations'],
-        stop_at_first_solution=spec.first_solution, seed=int(job['seed'])))
+        stop_at_first_solution=spec.first_solution, seed=int(job['seed']),
+        timing=spec.timing))
     result = outcome.result
     if result is None:
         raise BenchError(f'case {spec.key} run {job["run"]}: the pipeline refused the request: '
@@ -164,5 +179,6 @@ def run_case(job: dict[str, Any]) -> RunRecord:
         error_code=outcome.code.name, message=outcome.message,
         progress=tuple((float(p.time_s), int(p.iterations), float(p.best_cost))
                        for p in result.progress))
+    record = _timing(record, outcome.trajectory, pipeline.timing_model)
     return _score(record, result.path if result.solved else None, cost, pipeline.cells,
                   pipeline.likeness_model)
