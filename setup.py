@@ -70,6 +70,7 @@ setup(
             'hdrrt_map_bag = hdrrt_ros.tools.map_bag:main',
             'hdrrt_mapping_report = hdrrt_ros.tools.mapping_report:main',
             'hdrrt_synergy_report = hdrrt_ros.tools.synergy_report:main',
+            'hdrrt_timing_probe = hdrrt_ros.tools.timing_probe:main',
             'hdrrt_timing_report = hdrrt_ros.tools.timing_report:main',
             'hdrrt_mocap_report = hdrrt_ros.tools.mocap_report:main',
             'hdrrt_urdf_gen = hdrrt_ros.tools.urdf_gen:main',

@@ -1,4 +1,4 @@
-"""Human-like timing of planned paths, learned from the demonstrations' approach phases.
+r"""Human-like timing of planned paths, learned from the demonstrations' approach phases.
 
 A human point-to-point reach starts and ends at rest with one smooth,
 single-peaked speed (Flash and Hogan [2]: the minimum-jerk bell). This
@@ -11,8 +11,8 @@ timing (``time_optimal``).
 ``smoothing_s`` wide), takes the joint speed ‖q̇‖₂, its length L = ∫‖q̇‖dt
 [rad] and duration T [s], and the normalised profile
 
-.. math:: \\sigma(\\tau) = \\lVert \\dot q(\\tau T) \\rVert \\, T / L,
-          \\qquad \\tau \\in [0, 1], \\quad \\int_0^1 \\sigma\\, d\\tau = 1 .
+.. math:: \sigma(\tau) = \lVert \dot q(\tau T) \rVert \, T / L,
+          \qquad \tau \in [0, 1], \quad \int_0^1 \sigma\, d\tau = 1 .
 
 **The model** (:class:`HumanTimingModel`) has two parts:
 
@@ -81,7 +81,7 @@ from .timing import (JointLimits, LIMIT_TOLERANCE, TimedTrajectory, TimingError,
                      sample_path_densely, time_parameterize)
 
 __all__ = [
-    'BlendedPath', 'DemonstrationTiming', 'DURATION_RULES', 'HumanTimingModel',
+    'BlendedPath', 'DemonstrationTiming', 'DURATION_RULES', 'HumanTimingModel', 'MEAN_SMOOTHINGS',
     'LeaveOneOutReport', 'PROFILE_FAMILIES', 'TIMING_HUMAN', 'TIMING_MODES',
     'TIMING_TIME_OPTIMAL', 'TimingMetrics', 'TimingModelError', 'beta_profile',
     'demonstration_timing', 'fit_human_timing', 'load_timing_model', 'model_yaml',
@@ -102,6 +102,8 @@ PROFILE_FAMILIES = ('mean', 'minimum_jerk', 'fitted')
 DURATION_RULES = ('linear', 'power', 'constant')
 #: Points of the normalised time grid τ of the profiles.
 PROFILE_POINTS = 101
+#: Smoothings (Legendre degree, end taper) of the ``mean`` family tried by the leave-one-out.
+MEAN_SMOOTHINGS = ((2, 0.05), (2, 0.1), (4, 0.05), (4, 0.1), (8, 0.05), (8, 0.1))
 #: Bounds of the beta bell's exponents (≥ 2: zero speed and zero slope at both ends).
 BETA_BOUNDS = (2.0, 40.0)
 
@@ -146,6 +148,8 @@ def speed_profile(times: np.ndarray, speed: np.ndarray,
         Increasing times [s].
     speed : ndarray of shape (m,)
         ‖q̇‖ [rad/s] at ``times``.
+    n : int
+        Points of the τ grid.
     """
     times = np.asarray(times, dtype=float)
     speed = np.asarray(speed, dtype=float)
@@ -467,6 +471,10 @@ class LeaveOneOutReport:
     predicted_durations : dict of str to ndarray of shape (d,)
     profile_choice, duration_choice : str
         The candidates kept (smallest mean error among those that can time a path).
+    mean_smoothing : (int, float)
+        Legendre degree and end taper of the ``mean`` family (of
+        :data:`MEAN_SMOOTHINGS`, the smallest mean RMS); its errors are those of
+        ``mean`` in ``profile_rms``, each smoothing's under ``mean_d<degree>_w<taper>``.
     """
 
     names: tuple
@@ -478,6 +486,7 @@ class LeaveOneOutReport:
     predicted_durations: dict
     profile_choice: str
     duration_choice: str
+    mean_smoothing: tuple = (4, 0.1)
 
 
 def _correlation(a: np.ndarray, b: np.ndarray) -> float:
@@ -498,11 +507,16 @@ def _toppra_timing(demo: DemonstrationTiming, limits: JointLimits,
     return sigma, duration
 
 
+def _smoothing_key(degree: int, taper: float) -> str:
+    return f'mean_d{degree}_w{taper:g}'
+
+
 def _profile_candidates(train: Sequence[DemonstrationTiming]) -> dict[str, np.ndarray]:
     mean = _normalise(np.mean([d.profile for d in train], axis=0), _tau_grid())
     tau = _tau_grid()
     alpha, beta = _fit_beta(mean)
-    return {'mean': rest_profile(mean), 'minimum_jerk': beta_profile(tau, 3.0, 3.0),
+    smoothed = {_smoothing_key(d, w): rest_profile(mean, w, d) for d, w in MEAN_SMOOTHINGS}
+    return {**smoothed, 'minimum_jerk': beta_profile(tau, 3.0, 3.0),
             'fitted': beta_profile(tau, alpha, beta)}
 
 
@@ -541,9 +555,12 @@ def fit_human_timing(demos: Sequence[DemonstrationTiming], limits: JointLimits |
     durations = np.array([d.duration for d in demos])
     report = None
     profile_choice, duration_choice = 'fitted', 'linear'
+    smoothing = (4, 0.1)
     if len(demos) >= 2:
         names = tuple(d.name for d in demos)
-        p_rms: dict[str, list] = {k: [] for k in (*PROFILE_FAMILIES, 'toppra', 'constant_speed')}
+        smoothing_keys = [_smoothing_key(d, w) for d, w in MEAN_SMOOTHINGS]
+        p_rms: dict[str, list] = {k: [] for k in (*PROFILE_FAMILIES, *smoothing_keys,
+                                                  'toppra', 'constant_speed')}
         p_cor: dict[str, list] = {k: [] for k in p_rms}
         d_pred: dict[str, list] = {k: [] for k in (*DURATION_RULES, 'toppra', 'constant_speed')}
         for i, held in enumerate(demos):
@@ -568,23 +585,29 @@ def fit_human_timing(demos: Sequence[DemonstrationTiming], limits: JointLimits |
             d_pred['constant_speed'].append(held.length / float(np.mean(tl / td)))
             d_pred['toppra'].append(t_toppra if limits is not None else math.nan)
         d_err = {k: np.abs(np.array(v) - durations) for k, v in d_pred.items()}
+        # the mean family's smoothing: the one that predicts the held-out profiles best
+        best = min(range(len(MEAN_SMOOTHINGS)), key=lambda j: np.mean(p_rms[smoothing_keys[j]]))
+        smoothing = MEAN_SMOOTHINGS[best]
+        p_rms['mean'], p_cor['mean'] = p_rms[smoothing_keys[best]], p_cor[smoothing_keys[best]]
         profile_choice = min(PROFILE_FAMILIES, key=lambda k: np.mean(p_rms[k]))
         duration_choice = min(DURATION_RULES, key=lambda k: np.mean(d_err[k]))
         report = LeaveOneOutReport(
             names, {k: np.array(v) for k, v in p_rms.items()},
             {k: np.array(v) for k, v in p_cor.items()}, d_err, durations, lengths,
-            {k: np.array(v) for k, v in d_pred.items()}, profile_choice, duration_choice)
+            {k: np.array(v) for k, v in d_pred.items()}, profile_choice, duration_choice,
+            smoothing)
     coef = _fit_duration(duration_choice, lengths, durations)
-    model = _model_for(duration_choice, coef, lengths, durations, demos, profile_choice)
+    model = _model_for(duration_choice, coef, lengths, durations, demos, profile_choice,
+                       smoothing)
     return model, report
 
 
 def _model_for(rule: str, coef: Sequence[float], lengths: np.ndarray, durations: np.ndarray,
-               demos: Sequence[DemonstrationTiming], family: str = 'minimum_jerk'
-               ) -> HumanTimingModel:
+               demos: Sequence[DemonstrationTiming], family: str = 'minimum_jerk',
+               smoothing: tuple = (4, 0.1)) -> HumanTimingModel:
     mean = _normalise(np.mean([d.profile for d in demos], axis=0), _tau_grid())
     alpha, beta = (3.0, 3.0) if family == 'minimum_jerk' else _fit_beta(mean)
-    values = rest_profile(mean) if family == 'mean' else None
+    values = rest_profile(mean, smoothing[1], smoothing[0]) if family == 'mean' else None
     ratio = durations / lengths
     lo, hi = float(lengths.min()), float(lengths.max())
     if _rule_duration(rule, coef, lo) <= 0 or _rule_duration(rule, coef, hi) <= 0:
@@ -743,7 +766,7 @@ def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Val
                             acceleration_scaling: float = 1.0,
                             sample_period: float | None = 0.01, resolution: float = 0.01,
                             max_rounds: int = 8, space: Any = None,
-                            max_points: int | None = None, blend_fraction: float = 0.45,
+                            max_points: int | None = None, blend_fraction: float = 0.49,
                             max_blend: float = 1.0) -> TimedTrajectory:
     """Time a path like the demonstrations: blend its corners, then follow the human profile.
 
@@ -756,6 +779,7 @@ def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Val
     validity : Scene or callable
         As in :func:`hdrrt_ros.core.timing.time_parameterize_checked`.
     model : HumanTimingModel
+        The duration rule and speed profile.
     velocity_scaling, acceleration_scaling, sample_period, max_points, resolution, space
         As in :func:`hdrrt_ros.core.timing.time_parameterize_checked`.
     max_rounds : int
@@ -1000,6 +1024,7 @@ def model_yaml(model: HumanTimingModel, report: LeaveOneOutReport | None,
                                  for k, v in report.duration_error.items()},
             'profile_choice': report.profile_choice,
             'duration_choice': report.duration_choice,
+            'mean_smoothing': {'degree': int(report.mean_smoothing[0]),
+                               'taper': float(report.mean_smoothing[1])},
         }
     return header + yaml.safe_dump(data, sort_keys=False, width=100)
-

@@ -97,7 +97,7 @@ def _local_fields(local: LocalLikenessReport | None) -> dict[str, Any]:
 
 
 def _timing_fields(timing: TimingMetrics | None) -> dict[str, Any]:
-    """Timing fields of HumanLikeness / EvaluatePath: NaN when the trajectory has none."""
+    """Return the timing fields of HumanLikeness / EvaluatePath (NaN: no timing)."""
     if timing is None:
         return {'speed_profile_correlation': math.nan, 'peak_to_mean_speed': math.nan,
                 'dimensionless_jerk': math.nan, 'duration': math.nan,

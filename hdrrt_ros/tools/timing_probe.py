@@ -29,7 +29,6 @@ Usage::
 from __future__ import annotations
 
 import argparse
-import math
 from pathlib import Path
 import sys
 from typing import Sequence
@@ -68,7 +67,8 @@ def dense_recheck(pipeline: PlanningPipeline, positions: np.ndarray, resolution:
     return int(np.count_nonzero(~np.asarray(pipeline.scene.query(q).valid, dtype=bool)))
 
 
-def _figure(path: Path, demo, human: TimedTrajectory, optimal: TimedTrajectory) -> None:
+def _figure(path: Path, demo, human: TimedTrajectory, optimal: TimedTrajectory,
+            mean_profile: np.ndarray) -> None:
     import matplotlib   # noqa: PLC0415 - figures only
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt   # noqa: PLC0415
@@ -86,6 +86,8 @@ def _figure(path: Path, demo, human: TimedTrajectory, optimal: TimedTrajectory) 
     ax = axes[1]
     tau = np.linspace(0, 1, 101)
     ax.plot(tau, demo.profile, color='0.4', label=demo.name)
+    ax.plot(np.linspace(0, 1, len(mean_profile)), mean_profile, color='k', ls='--',
+            label='mean of the demonstrations')
     for traj, label, color in ((human, 'human', 'C0'), (optimal, 'time_optimal', 'C3')):
         m = timing_metrics(traj.times, traj.positions, traj.velocities)
         ax.plot(tau, m.profile, color=color, label=label)
@@ -148,7 +150,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                      ratio <= 1 + 1e-6, collisions == 0, identical, human.time_stretch,
                      mh.peak_to_mean_speed, mh.dimensionless_jerk, mo.profile_correlation,
                      fell_back, check_limits(optimal)))
-        print(f'{seed:4d}  {human.duration:6.2f} {mh.path_length:6.2f} {mh.duration_per_length:.3f} '
+        print(f'{seed:4d}  {human.duration:6.2f} {mh.path_length:6.2f} '
+              f'{mh.duration_per_length:.3f} '
               f'{"yes" if mh.within_demonstrated else "no ":3s}      {mh.profile_correlation:.3f} '
               f'{mh.peak_to_mean_speed:5.2f}     {mh.dimensionless_jerk:8.3g} '
               f'{human.time_stretch:6.3f}  {ratio:.4f}  {collisions:5d}   '
@@ -159,7 +162,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                                       joint_names=pipeline.joint_names)[0]
                           if args.figure_demonstrations else pipeline.trials[0])
             demo = demonstration_timing(demo_trial.name, demo_trial.times, demo_trial.q)
-            _figure(args.figure, demo, human, optimal)
+            _figure(args.figure, demo, human, optimal, model.mean_profile)
             drawn = True
     if not rows:
         print('no seed gave a trajectory')

@@ -1,4 +1,4 @@
-"""Fit the human timing model to the demonstrations and write it with its leave-one-out report.
+r"""Fit the human timing model to the demonstrations and write it with its leave-one-out report.
 
 Reads the approach phases in ``--demonstrations`` (``bags/demonstrations``:
 whatever they hold, so a re-cut of the phases is refitted by the next
@@ -12,13 +12,14 @@ against TOPP-RA under the robot's joint limits and writes
 
 Usage::
 
-    hdrrt_timing_report --demonstrations bags/demonstrations \\
+    hdrrt_timing_report --demonstrations bags/demonstrations \
         --model config/timing/human_timing.yaml --out docs/timing
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 import sys
 from typing import Sequence
@@ -27,8 +28,8 @@ import numpy as np
 
 from ..core.errors import HdrrtError
 from ..core.human_timing import (demonstration_timing, DURATION_RULES, fit_human_timing,
-                                 HumanTimingModel, LeaveOneOutReport, model_yaml,
-                                 PROFILE_FAMILIES)
+                                 HumanTimingModel, LeaveOneOutReport, MEAN_SMOOTHINGS,
+                                 model_yaml, PROFILE_FAMILIES)
 from ..io.demonstrations import load_trials
 from ..io.resources import find_share_file
 from ..robot.limits import load_joint_limits
@@ -70,7 +71,8 @@ def fit_timing_model(demonstrations: Path, joint_limits: Path | None = None
 
 def _row(label: str, values: np.ndarray, fmt: str = '{:.3f}') -> str:
     cells = ' | '.join(fmt.format(v) for v in values)
-    return f'| {label} | {cells} | {fmt.format(np.nanmean(values))} |'
+    mean = np.nanmean(values) if np.any(np.isfinite(values)) else math.nan
+    return f'| {label} | {cells} | {fmt.format(mean)} |'
 
 
 def loo_markdown(model: HumanTimingModel, report: LeaveOneOutReport | None) -> str:
@@ -96,6 +98,12 @@ def loo_markdown(model: HumanTimingModel, report: LeaveOneOutReport | None) -> s
               '## Profile: RMS error of the normalised speed profile σ(τ)', '', head, sep]
     for key in (*PROFILE_FAMILIES, 'toppra', 'constant_speed'):
         lines.append(_row(_PROFILE_LABELS[key], report.profile_rms[key]))
+    deg, taper = report.mean_smoothing
+    lines += ['', f'The mean of the others is smoothed (Legendre degree d) and brought to rest '
+              f'within w of both ends (`rest_profile`); the leave-one-out kept d = {deg}, '
+              f'w = {taper:g}:', '', head, sep]
+    for d, w in MEAN_SMOOTHINGS:
+        lines.append(_row(f'mean, d = {d}, w = {w:g}', report.profile_rms[f'mean_d{d}_w{w:g}']))
     lines += ['', '## Profile: correlation with the held-out σ(τ) (NaN: a constant)', '',
               head, sep]
     for key in (*PROFILE_FAMILIES, 'toppra', 'constant_speed'):
@@ -104,9 +112,9 @@ def loo_markdown(model: HumanTimingModel, report: LeaveOneOutReport | None) -> s
     for key in (*DURATION_RULES, 'toppra', 'constant_speed'):
         lines.append(_row(_DURATION_LABELS[key], report.duration_error[key]))
     kept_p, kept_d = report.profile_choice, report.duration_choice
-    p_wins = [bool(report.profile_rms[kept_p][i] < min(report.profile_rms['toppra'][i],
-                                                      report.profile_rms['constant_speed'][i]))
-              for i in range(len(report.names))]
+    p_wins = [bool(report.profile_rms[kept_p][i] < min(
+        report.profile_rms['toppra'][i], report.profile_rms['constant_speed'][i]))
+        for i in range(len(report.names))]
     d_wins = [bool(report.duration_error[kept_d][i] < min(
         report.duration_error['toppra'][i], report.duration_error['constant_speed'][i]))
         for i in range(len(report.names))]

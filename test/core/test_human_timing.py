@@ -23,7 +23,7 @@ def _limits(v: float = 3.0, a: float = 5.0, n: int = N) -> JointLimits:
 
 
 def _minimum_jerk_motion(q0, q1, duration, rate=120.0):
-    """A straight reach with the minimum-jerk time course x(τ) = 10τ³ − 15τ⁴ + 6τ⁵."""
+    """Return a straight reach with the minimum-jerk time course x(τ) = 10τ³ − 15τ⁴ + 6τ⁵."""
     t = np.arange(0.0, duration + 1e-12, 1.0 / rate)
     tau = t / duration
     x = 10 * tau ** 3 - 15 * tau ** 4 + 6 * tau ** 5

@@ -30,12 +30,14 @@ from hdrrt_interfaces.srv import EvaluatePath
 from builtin_interfaces.msg import Time
 from trajectory_msgs.msg import JointTrajectory
 
+from hdrrt_ros.core.human_timing import timing_metrics
 from hdrrt_ros.core.likeness import evaluate_likeness
 from hdrrt_ros.core.synergies import SynergyCells
 from hdrrt_ros.nodes.messages import trajectory_to_msg
 from hdrrt_ros.nodes.runtime import EXIT_CONFIGURATION_ERROR
 from hdrrt_ros.pipeline.error_codes import ErrorCode
-from hdrrt_ros.pipeline.evaluation import DEFAULT_JOINT_NAMES, load_cells
+from hdrrt_ros.pipeline.evaluation import (DEFAULT_JOINT_NAMES, load_cells,
+                                           load_timing_model_file)
 
 REPO = Path(__file__).resolve().parents[2]
 DEMONSTRATION = REPO / 'bags' / 'demonstrations' / '62_04_approach'
@@ -196,6 +198,16 @@ def test_scores_topics_and_requests_and_survives_bad_trajectories(
         # Q_L beside Q_P: the shipped model sits beside the shipped cells
         assert 0.0 <= res.local_likeness <= 1.0 and 0.0 <= msg.local_likeness <= 1.0
         assert len(res.local_likeness_segments) == len(res.misalignment)
+        # the timing metrics beside them, equal to the library's on the same points
+        timing = timing_metrics(times, q, None, load_timing_model_file(''))
+        for out in (res, msg):
+            assert out.duration == pytest.approx(times[-1] - times[0])
+            assert out.speed_profile_correlation == pytest.approx(timing.profile_correlation)
+            assert out.peak_to_mean_speed == pytest.approx(timing.peak_to_mean_speed)
+            assert out.dimensionless_jerk == pytest.approx(timing.dimensionless_jerk, rel=1e-3)
+            assert out.duration_per_length == pytest.approx(timing.duration_per_length)
+            assert list(out.demonstrated_duration_per_length) == pytest.approx(
+                list(timing.demonstrated_duration_per_length))
 
         # bad trajectories: the code and a message saying what was wrong
         unknown = _shuffled_msg(rng, times, q, 101)

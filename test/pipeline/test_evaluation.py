@@ -109,3 +109,22 @@ def test_a_core_error_while_scoring_is_failure(cells, path):
     scorer = TrajectoryScorer(cells)
     err = _refusal(scorer.score, path[:, :5])          # wrong number of joints for the cells
     assert err.code is ErrorCode.FAILURE and 'cannot be scored' in str(err)
+
+
+def test_timing_metrics_of_the_evaluator(tmp_path):
+    from hdrrt_ros.pipeline.evaluation import (EvaluatorError, load_timing_model_file,
+                                               score_timing)
+    model = load_timing_model_file('')          # the shipped model
+    assert load_timing_model_file('none') is None
+    with pytest.raises(EvaluatorError, match='timing_model_file'):
+        load_timing_model_file(str(tmp_path / 'missing.yaml'))
+    t = np.linspace(0.0, 2.0, 201)
+    x = 10 * (t / 2) ** 3 - 15 * (t / 2) ** 4 + 6 * (t / 2) ** 5
+    q = np.outer(x, np.linspace(0.1, 1.2, 12))
+    timing = score_timing(t, q, model)
+    assert timing.duration == pytest.approx(2.0)
+    assert timing.peak_to_mean_speed == pytest.approx(1.875, rel=1e-3)
+    assert -1.0 <= timing.profile_correlation <= 1.0
+    assert timing.demonstrated_duration_per_length == model.duration_per_length_range
+    assert score_timing(t[:2], q[:2], model) is None        # too few points to time
+    assert score_timing(t, np.zeros_like(q), model) is None  # at rest

@@ -10,6 +10,8 @@ import time
 import numpy as np
 import pytest
 
+from hdrrt_ros.core.human_timing import timing_metrics
+from hdrrt_ros.core.timing import time_parameterize_checked
 from hdrrt_ros.pipeline.error_codes import ErrorCode
 from hdrrt_ros.core.errors import InvalidParameterError
 from hdrrt_ros.pipeline.planning import (PLANNER_HDRRT_STAR, PlanningConfig, PlanningPipeline,
@@ -88,6 +90,7 @@ TABLE = [
      ErrorCode.INVALID_MOTION_PLAN),
     ('OMPL seed 0', dict(seed=0), ErrorCode.INVALID_MOTION_PLAN),
     ('negative seed', dict(seed=-5, planner_id=''), ErrorCode.INVALID_MOTION_PLAN),
+    ('unknown timing', dict(timing='fast'), ErrorCode.INVALID_MOTION_PLAN),
     ('no start', dict(q_start=None), ErrorCode.START_STATE_INVALID),
     ('start of 11 joints', dict(q_start=np.zeros(11)), ErrorCode.INVALID_ROBOT_STATE),
     ('start with NaN', 'start_nan', ErrorCode.INVALID_ROBOT_STATE),
@@ -315,3 +318,53 @@ def test_tiny_scaling_gets_a_bounded_trajectory_or_a_clear_refusal(pipeline, sca
     else:
         assert out.trajectory is None
         assert 'max_velocity_scaling_factor' in out.message and 'int32' in out.message
+
+
+def test_time_optimal_is_todays_toppra_bit_for_bit(pipeline):
+    """timing='time_optimal' gives exactly what time_parameterize_checked gives the path."""
+    out = pipeline.plan(_request(pipeline, seed=3, timing='time_optimal',
+                                 velocity_scaling=0.8, acceleration_scaling=0.6))
+    assert out.code is ErrorCode.SUCCESS, out.message
+    cfg = pipeline.config
+    direct = time_parameterize_checked(
+        out.path, pipeline.limits, pipeline.scene, velocity_scaling=0.8,
+        acceleration_scaling=0.6, sample_period=cfg.trajectory_sample_period,
+        resolution=cfg.timing_resolution, max_rounds=cfg.timing_repair_rounds,
+        space=pipeline.configuration_space, max_points=cfg.max_trajectory_points)
+    traj = out.trajectory
+    assert traj.timing == 'time_optimal' and out.metrics.timing == 'time_optimal'
+    for key in ('times', 'positions', 'velocities', 'accelerations', 'waypoints'):
+        np.testing.assert_array_equal(getattr(traj, key), getattr(direct, key), err_msg=key)
+    assert traj.time_stretch == direct.time_stretch
+
+
+def test_human_timing_is_the_default_and_holds_the_scaled_limits(pipeline):
+    q_start, q_goal = pipeline.default_query()
+    out = pipeline.plan(_request(pipeline, seed=3, velocity_scaling=0.7,
+                                 acceleration_scaling=0.5))
+    assert out.code is ErrorCode.SUCCESS, out.message
+    traj = out.trajectory
+    assert traj.timing == 'human' and out.metrics.timing == 'human', out.message
+    check_trajectory(traj.times, traj.positions, q_start, q_goal, pipeline,
+                     velocities=traj.velocities)
+    v_max, a_max = 0.7 * pipeline.limits.velocity, 0.5 * pipeline.limits.acceleration
+    dt = np.diff(traj.times)[:, None]
+    assert np.all(np.abs(traj.velocities) <= v_max * (1 + 1e-9))
+    assert np.all(np.abs(traj.accelerations) <= a_max * (1 + 1e-9))
+    assert np.all(np.abs(np.diff(traj.positions, axis=0)) / dt <= v_max * (1 + 1e-9))
+    assert np.all(np.abs(np.diff(traj.velocities, axis=0)) / dt <= a_max * (1 + 1e-9))
+    assert out.metrics.trajectory_duration == traj.duration
+    if traj.time_stretch > 1.0:     # a limit bound: the answer says so
+        assert 'slowed down uniformly' in out.message
+    m = timing_metrics(traj.times, traj.positions, traj.velocities, pipeline.timing_model)
+    expected = pipeline.timing_model.profile(np.linspace(0.0, 1.0, 101))
+    assert np.corrcoef(m.profile, expected)[0, 1] > 0.98     # the model's profile
+
+
+def test_human_timing_needs_a_model(tmp_path):
+    pipeline = PlanningPipeline(PlanningConfig(timing_model_file=''))
+    out = pipeline.plan(_request(pipeline, seed=3))
+    assert out.code is ErrorCode.INVALID_MOTION_PLAN
+    assert 'timing_model_file' in out.message
+    out = pipeline.plan(_request(pipeline, seed=3, timing='time_optimal'))
+    assert out.code is ErrorCode.SUCCESS, out.message

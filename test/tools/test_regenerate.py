@@ -43,6 +43,22 @@ def test_committed_cells_and_synergy_tables_equal_a_fresh_fit(capsys):
     assert first.split('|')[4].strip() == '1'
 
 
+def test_committed_timing_model_equals_a_fresh_fit(capsys, tmp_path):
+    # timing_report on the committed demonstration bags, as hdrrt_regenerate runs it
+    assert regenerate.main(['--check', '--steps', 'timing']) == 0, capsys.readouterr().err
+    # a changed model is a difference
+    for name in ('bags', 'config/timing', 'docs/timing'):
+        (tmp_path / name).mkdir(parents=True)
+    for name in ('config/timing/human_timing.yaml', 'docs/timing/timing_loo.md'):
+        (tmp_path / name).write_text((ROOT / name).read_text())
+    model = yaml.safe_load((tmp_path / 'config/timing/human_timing.yaml').read_text())
+    model['human_timing']['duration_coefficients'][0] += 0.01
+    (tmp_path / 'config/timing/human_timing.yaml').write_text(
+        yaml.safe_dump(model, sort_keys=False))
+    diff = compare_trees(ROOT, tmp_path, steps=('timing',))
+    assert len(diff) == 1 and 'duration_coefficients' in diff[0]
+
+
 def test_every_trial_of_the_data_has_its_bags_and_they_meet_the_bars():
     trials = _trials()
     sums = dict(reversed(line.split()) for line in
