@@ -30,7 +30,10 @@ The one entry point for the data products of the repository, all made from
 7. ``likeness``: ``config/cells/free_movements_likeness.npz``, the Q_L model of
    the default cells' free movements (``hdrrt_validate --fit-only
    --save-model``);
-8. ``docs``: ``docs/mapping/`` (``mapping_report``: bars per trial, figure of
+8. ``timing``: ``config/timing/human_timing.yaml`` and ``docs/timing/timing_loo.md``
+   (``timing_report``: the human timing model fitted to the demonstration bags
+   just made, with its leave-one-out test);
+9. ``docs``: ``docs/mapping/`` (``mapping_report``: bars per trial, figure of
    62_04).
 
 Each bag is written to a scratch folder first and replaces the old one only
@@ -80,14 +83,16 @@ from ..io.bags import bag_topics, read_custom_metadata, read_messages
 from ..robot.model import DualArmRobot
 from ..io.demonstrations import load_trial
 from ..robot.scene import load_assembly_task
-from . import mapping_report, primitives_gen, synergy_report, task_endpoints, validate
+from . import (mapping_report, primitives_gen, synergy_report, task_endpoints, timing_report,
+               validate)
 from .bvh2bag import write_tracker_bag
 from .map_bag import map_tracker_bag, min_within_fraction, write_demonstration_bag
 
 __all__ = ['compare_bags', 'compare_trees', 'DEMONSTRATIONS', 'main', 'regenerate', 'STEPS']
 
 #: The steps, in order.
-STEPS = ('calibration', 'raw', 'mapped', 'demonstrations', 'task', 'cells', 'likeness', 'docs')
+STEPS = ('calibration', 'raw', 'mapped', 'demonstrations', 'task', 'cells', 'likeness', 'timing',
+         'docs')
 #: The bolt and screwing trials whose approach phases are the assembly task's demonstrations.
 DEMONSTRATIONS = ('62_01', '62_02', '62_23', '62_04', '62_05')
 #: Sample rate [Hz] and low-pass cut-off [Hz] of the raw bags (bvh2bag's defaults).
@@ -108,6 +113,8 @@ TASK_OPERATOR = '62'
 #: The assembly task and the primitive backend's model of it.
 TASK_FILE = Path('config/assembly_task.yaml')
 PRIMITIVES_FILE = Path('config/robot/assembly_task_primitives.yaml')
+#: The human timing model fitted to the demonstrations.
+TIMING_FILE = Path('config/timing/human_timing.yaml')
 
 
 def _set_task_endpoints(out: Path, log: Callable[[str], None]) -> list[str]:
@@ -312,6 +319,11 @@ def regenerate(data: Path, out: Path, *, trials: Sequence[str] | None = None,
                 ['--free', 'bags/mapped', '--free-roles', *synergy_report.FREE_ROLES,
                  '--operator', TASK_OPERATOR, '--fit-only', '--save-model', str(LIKENESS_FILE)],
                 log)
+        if 'timing' in steps:
+            failures += _run_tool(
+                'timing', timing_report.main,
+                ['--demonstrations', 'bags/demonstrations', '--model', str(TIMING_FILE),
+                 '--out', 'docs/timing'], log)
         if 'docs' in steps:
             failures += _run_tool(
                 'docs', mapping_report.main,
@@ -456,6 +468,11 @@ def compare_trees(expected: Path, actual: Path, *, steps: Sequence[str] = STEPS,
         out += _compare_files(expected / TASK_FILE, actual / TASK_FILE, TASK_FILE, atol, _text)
         out += _compare_files(expected / PRIMITIVES_FILE, actual / PRIMITIVES_FILE,
                               PRIMITIVES_FILE, atol, _model)
+    if 'timing' in steps:
+        out += _compare_files(expected / TIMING_FILE, actual / TIMING_FILE, TIMING_FILE, atol,
+                              _yaml_value)
+        name = Path('docs/timing/timing_loo.md')
+        out += _compare_files(expected / name, actual / name, name, atol, _text)
     if 'docs' in steps:
         # the mapping tables carry the time the mapping took: compared without it
         name = 'docs/mapping/mapping_bars.csv'
@@ -517,6 +534,8 @@ def _seed_inputs(clone: Path, fresh: Path, steps: Sequence[str]) -> None:
         needed.add('demonstrations')
         (fresh / TASK_FILE).parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(clone / TASK_FILE, fresh / TASK_FILE)
+    if 'timing' in steps:
+        needed.add('demonstrations')
     for step in sorted(needed - set(steps)):
         shutil.copytree(clone / 'bags' / step, fresh / 'bags' / step)
     if 'raw' in steps and 'calibration' not in steps:
