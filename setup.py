@@ -28,9 +28,10 @@ setup(
     packages=find_packages(exclude=['test', 'test.*']),
     # The primitive scene backend's kernel (hdrrt_ros.robot.primitives): plain C against
     # the Python headers, no other dependency; `setup.py develop` (colcon's symlink
-    # install) builds it in place next to its source.
+    # install) builds it in place next to its source. -fno-math-errno: sqrt inlines to one
+    # instruction (the kernel never reads errno; results are unchanged).
     ext_modules=[Extension('hdrrt_ros.robot._primitives', ['hdrrt_ros/robot/_primitives.c'],
-                           extra_compile_args=['-O3', '-std=c11'])],
+                           extra_compile_args=['-O3', '-std=c11', '-fno-math-errno'])],
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),

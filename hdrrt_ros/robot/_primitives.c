@@ -28,6 +28,7 @@ enum { T_SPHERE = 0, T_CAPSULE = 1, T_BOX = 2, T_CYLINDER = 3, T_HALFSPACE = 4 }
 #define MAX_JOINTS 64
 #define MAX_BODIES 128
 #define MAX_PAIRS 2048
+#define MAX_GROUPS 256
 #define GJK_TOL 1e-7
 #define GJK_MAX_IT 48
 #define MAX_DEFERRED 64
@@ -350,7 +351,8 @@ static inline void to_box_frame(const double *w, const double *x, double *out)
 
 /* squared distance from the segment p0 + t d, t in [0, 1] (box frame) to the box [-h, h]:
  * f(t) = Σ_i max(0, |p0_i + t d_i| − h_i)² is convex and quadratic between the
- * breakpoints p0_i + t d_i = ±h_i; the minimum over each piece is closed form */
+ * breakpoints p0_i + t d_i = ±h_i; the minimum over each piece is closed form, and the
+ * pieces are visited from t = 0 until one has its minimum before its right end */
 static double segment_box_sq_local(const double *p0, const double *d, const double *h)
 {
     double ts[8];
@@ -393,7 +395,8 @@ static double segment_box_sq_local(const double *p0, const double *d, const doub
             f += x * x;
         }
         if (f < best) best = f;
-        if (best == 0.0) break;
+        /* f is convex: a minimum short of the piece's right end is the global one */
+        if (best == 0.0 || t < hi) break;
     }
     return best;
 }
@@ -455,7 +458,13 @@ static int pair_distance(int ta, const double *wa, int tb, const double *wb, dou
         return 0;
     }
     if (tb <= T_CAPSULE) {
-        *est = *low = sqrt(capsule_core_sq(wa, wb)) - ra - rb;
+        double sq = capsule_core_sq(wa, wb), reach = cutoff + ra + rb;
+        if (reach > 0.0 && sq >= reach * reach) {
+            /* at least cutoff away: cannot lower a group's minimum, no square root */
+            *est = *low = cutoff;
+            return 0;
+        }
+        *est = *low = sqrt(sq) - ra - rb;
         return 0;
     }
     if (tb == T_BOX && ta <= T_CAPSULE) {
@@ -680,6 +689,54 @@ static void fixed_bodies(const int *mi, const double *md, double *world)
             place_body(bt[2 * b], bd + BODY_STRIDE * b, &IDENTITY, world + WORLD_STRIDE * b);
 }
 
+/* A collision pair as query_one reads it, built once per kernel call (pair_table):
+ * the bodies' offsets into the world array, their kinds, whether the broad phase is a
+ * point–box distance (b a box, a not), and the pair's reach: the bounding radii that the
+ * broad phase subtracts (w[3] of both bodies, or of a alone against a box). The bounding
+ * radii do not depend on q, so reach and reach² are the same numbers query_one used to
+ * recompute per configuration. */
+typedef struct {
+    int wa, wb, ta, tb, box;
+    double reach, reach2;
+} pair_t;
+
+/* bounding radius w[3] of a body record, as place_body writes it */
+static double body_reach(int type, const double *p)
+{
+    switch (type) {
+    case T_SPHERE: return p[3];
+    case T_CAPSULE: return p[7] + p[6];
+    case T_BOX: return p[15];
+    case T_CYLINDER: return p[14];
+    default: return 1e150;
+    }
+}
+
+/* the pair table, and each group's first pair (group_start[g] .. group_start[g + 1]) */
+static void pair_table(const int *mi, const double *md, pair_t *pairs, int *group_start)
+{
+    int nj = mi[0], nb = mi[1], np = mi[2], ng = mi[3];
+    const int *bt = mi + 5 + 3 * nj, *pt = bt + 2 * nb;
+    const double *bd = md + JOINT_STRIDE * nj;
+    int k = 0;
+    for (int g = 0; g < ng; ++g) {
+        group_start[g] = k;
+        for (; k < np && pt[3 * k + 2] == g; ++k) {
+            int a = pt[3 * k], b = pt[3 * k + 1];
+            pair_t *p = &pairs[k];
+            p->wa = WORLD_STRIDE * a;
+            p->wb = WORLD_STRIDE * b;
+            p->ta = bt[2 * a];
+            p->tb = bt[2 * b];
+            p->box = p->tb == T_BOX && p->ta != T_BOX;
+            double ra = body_reach(p->ta, bd + BODY_STRIDE * a);
+            p->reach = p->box ? ra : ra + body_reach(p->tb, bd + BODY_STRIDE * b);
+            p->reach2 = p->reach * p->reach;
+        }
+    }
+    group_start[ng] = k;
+}
+
 /* One configuration: every group's minimum distance, est and low.
  *
  * Pairs are pruned exactly: a pair is evaluated only when its bounding spheres (or bounding sphere
@@ -688,51 +745,48 @@ static void fixed_bodies(const int *mi, const double *md, double *world)
  * pair has lowered that estimate. A skipped pair's distance is at least the best
  * estimate, so est stays the minimum of the evaluated pairs' estimates and low a
  * lower bound of every pair's distance. */
-static void query_one(const int *mi, const double *md, const double *q, double *world,
+static void query_one(const int *mi, const double *md, const pair_t *pairs,
+                      const int *group_start, const double *q, double *world,
                       double *est, double *low)
 {
-    int nj = mi[0], nb = mi[1], np = mi[2], ng = mi[3];
-    const int *bt = mi + 5 + 3 * nj, *pt = bt + 2 * nb;
-    double gap2[MAX_PAIRS], reach[MAX_PAIRS];
+    int ng = mi[3];
+    double gap2[MAX_PAIRS];
     place_bodies(mi, md, q, world);
-    int k0 = 0;
     for (int g = 0; g < ng; ++g) {
         double best_e = INFINITY, best_l = INFINITY;
-        int k = k0;
-        int k1 = k, first = -1;
+        int k = group_start[g], k1 = group_start[g + 1], first = -1;
         double first_key = INFINITY;
-        for (; k1 < np && pt[3 * k1 + 2] == g; ++k1) {
-            int a = pt[3 * k1], b = pt[3 * k1 + 1];
-            const double *wa = world + WORLD_STRIDE * a, *wb = world + WORLD_STRIDE * b;
+        for (int j = k; j < k1; ++j) {
+            const pair_t *p = &pairs[j];
+            const double *wa = world + p->wa, *wb = world + p->wb;
             double d2;
-            if (bt[2 * b] == T_BOX && bt[2 * a] != T_BOX) {
-                double p[3];
-                to_box_frame(wb, wa, p);
-                d2 = point_box_sq_local(p, wb + 17);
-                reach[k1] = wa[3];
+            if (p->box) {
+                double c[3];
+                to_box_frame(wb, wa, c);
+                d2 = point_box_sq_local(c, wb + 17);
             } else {
-                double dc[3] = {wa[0] - wb[0], wa[1] - wb[1], wa[2] - wb[2]};
-                d2 = dot3(dc, dc);
-                reach[k1] = wa[3] + wb[3];
+                double dx = wa[0] - wb[0], dy = wa[1] - wb[1], dz = wa[2] - wb[2];
+                d2 = dx * dx + dy * dy + dz * dz;
             }
-            gap2[k1] = d2;
-            double key = d2 - reach[k1] * reach[k1];
-            if (key < first_key) { first_key = key; first = k1; }
+            gap2[j] = d2;
+            double key = d2 - p->reach2;
+            if (key < first_key) { first_key = key; first = j; }
         }
         int deferred[MAX_DEFERRED], n_deferred = 0;
         double deferred_low[MAX_DEFERRED];
         for (int pass = 0; pass < 2 && first >= 0; ++pass) {
             int lo = pass ? k : first, hi = pass ? k1 : first + 1;
             for (int j = lo; j < hi; ++j) {
-                if (best_e <= 0.0 || (pass && j == first))
+                if (best_e <= 0.0)
+                    break;
+                if (pass && j == first)
                     continue;
-                double r = best_e + reach[j];   /* skip: centres ≥ best + radii apart */
+                const pair_t *p = &pairs[j];
+                double r = best_e + p->reach;   /* skip: centres ≥ best + radii apart */
                 if (r > 0.0 && gap2[j] >= r * r)
                     continue;
-                int a = pt[3 * j], b = pt[3 * j + 1];
                 double e, l;
-                int later = pair_distance(bt[2 * a], world + WORLD_STRIDE * a, bt[2 * b],
-                                          world + WORLD_STRIDE * b, best_e,
+                int later = pair_distance(p->ta, world + p->wa, p->tb, world + p->wb, best_e,
                                           n_deferred < MAX_DEFERRED, &e, &l);
                 if (later) {
                     deferred[n_deferred] = j;
@@ -745,10 +799,9 @@ static void query_one(const int *mi, const double *md, const double *q, double *
         for (int j = 0; j < n_deferred; ++j) {
             double l = deferred_low[j];
             if (l < best_e && best_e > 0.0) {
-                int kk = deferred[j], a = pt[3 * kk], b = pt[3 * kk + 1];
+                const pair_t *p = &pairs[deferred[j]];
                 double e;
-                pair_distance(bt[2 * a], world + WORLD_STRIDE * a, bt[2 * b],
-                              world + WORLD_STRIDE * b, best_e, 0, &e, &l);
+                pair_distance(p->ta, world + p->wa, p->tb, world + p->wb, best_e, 0, &e, &l);
                 if (e < best_e) best_e = e;
             }
             if (l < best_l) best_l = l;
@@ -756,7 +809,6 @@ static void query_one(const int *mi, const double *md, const double *q, double *
         est[g] = best_e;
         /* a margin for the rounding of the placements (~1e-15 m) */
         low[g] = (best_l < best_e ? best_l : best_e) - LOW_MARGIN;
-        k0 = k1;
     }
 }
 
@@ -804,7 +856,7 @@ static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t 
     }
     int nj = mi[0], nb = mi[1], np = mi[2], ng = mi[3], nq = mi[4];
     if (nj < 0 || nj > MAX_JOINTS || nb < 0 || nb > MAX_BODIES || np < 0 || np > MAX_PAIRS
-        || ng <= 0 || nq <= 0
+        || ng <= 0 || ng > MAX_GROUPS || nq <= 0
         || b[0].len != (Py_ssize_t)sizeof(int) * (5 + 3 * nj + 2 * nb + 3 * np)
         || b[1].len != (Py_ssize_t)sizeof(double) * (JOINT_STRIDE * nj + BODY_STRIDE * nb)) {
         PyErr_SetString(PyExc_ValueError, "mi, md: inconsistent model arrays");
@@ -830,11 +882,14 @@ static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t 
     }
     if (result == 0) {
         double world[MAX_BODIES * WORLD_STRIDE];
+        pair_t pairs[MAX_PAIRS];
+        int group_start[MAX_GROUPS + 1];
         PyThreadState *ts = m >= 32 ? PyEval_SaveThread() : NULL;
         fixed_bodies(mi, md, world);
+        pair_table(mi, md, pairs, group_start);
         for (Py_ssize_t i = 0; i < m; ++i) {
             double *e = est + i * ng, *l = low + i * ng, e_min = INFINITY, l_min = INFINITY;
-            query_one(mi, md, q + i * nq, world, e, l);
+            query_one(mi, md, pairs, group_start, q + i * nq, world, e, l);
             for (int g = 0; g < ng; ++g) {
                 e_min = e[g] < e_min ? e[g] : e_min;
                 l_min = l[g] < l_min ? l[g] : l_min;
