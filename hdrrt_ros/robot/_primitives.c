@@ -1,7 +1,9 @@
 /* Batched clearance kernel of a robot and scene made of primitives.
  *
  * See hdrrt_ros/robot/primitives.py for the model layout and the contracts.
- *   distances(mi, md, q, est, low, low_min, valid) -> n_unsure (or -1 - first bad row)
+ *   pair_table(mi, md) -> bytes: the pairs as query_one reads them (see pair_t), made
+ *                         once per model by the caller
+ *   distances(mi, md, table, q, est, low, low_min, valid) -> n_unsure (or -1 - first bad row)
  *     mi   int32 model:   header [n_joints, n_bodies, n_pairs, n_groups, nq],
  *                         joints [parent, q_index, axis (0 x, 1 y, 2 z)] per joint,
  *                         bodies [type, joint (-1: fixed)] per body,
@@ -689,7 +691,7 @@ static void fixed_bodies(const int *mi, const double *md, double *world)
             place_body(bt[2 * b], bd + BODY_STRIDE * b, &IDENTITY, world + WORLD_STRIDE * b);
 }
 
-/* A collision pair as query_one reads it, built once per kernel call (pair_table):
+/* A collision pair as query_one reads it, built once per model (pair_table):
  * the bodies' offsets into the world array, their kinds, whether the broad phase is a
  * point–box distance (b a box, a not), and the pair's reach: the bounding radii that the
  * broad phase subtracts (w[3] of both bodies, or of a alone against a box). The bounding
@@ -812,6 +814,44 @@ static void query_one(const int *mi, const double *md, const pair_t *pairs,
     }
 }
 
+/* the model arrays' header and sizes (ValueError when inconsistent) */
+static int check_model(const int *mi, Py_ssize_t len_i, Py_ssize_t len_d)
+{
+    if (len_i < 5 * (Py_ssize_t)sizeof(int)) {
+        PyErr_SetString(PyExc_ValueError, "mi: model header missing");
+        return -1;
+    }
+    int nj = mi[0], nb = mi[1], np = mi[2], ng = mi[3], nq = mi[4];
+    if (nj < 0 || nj > MAX_JOINTS || nb < 0 || nb > MAX_BODIES || np < 0 || np > MAX_PAIRS
+        || ng <= 0 || ng > MAX_GROUPS || nq <= 0
+        || len_i != (Py_ssize_t)sizeof(int) * (5 + 3 * nj + 2 * nb + 3 * np)
+        || len_d != (Py_ssize_t)sizeof(double) * (JOINT_STRIDE * nj + BODY_STRIDE * nb)) {
+        PyErr_SetString(PyExc_ValueError, "mi, md: inconsistent model arrays");
+        return -1;
+    }
+    return 0;
+}
+
+static Py_ssize_t table_size(int np, int ng)
+{
+    return (Py_ssize_t)sizeof(pair_t) * np + (Py_ssize_t)sizeof(int) * (ng + 1);
+}
+
+/* a table that cannot index outside the world array or the pair range */
+static int table_fits(const pair_t *pairs, const int *group_start, int np, int nb, int ng)
+{
+    int ok = group_start[0] == 0 && group_start[ng] == np;
+    for (int g = 0; g < ng; ++g)
+        ok &= group_start[g] <= group_start[g + 1];
+    for (int k = 0; k < np; ++k) {
+        const pair_t *p = &pairs[k];
+        ok &= p->wa >= 0 && p->wa < WORLD_STRIDE * nb && p->wb >= 0
+            && p->wb < WORLD_STRIDE * nb && p->ta >= 0 && p->ta <= T_HALFSPACE
+            && p->tb >= 0 && p->tb <= T_HALFSPACE;
+    }
+    return ok;
+}
+
 static int get_buffer(PyObject *obj, Py_buffer *view, int writable, char fmt, const char *name)
 {
     if (PyObject_GetBuffer(obj, view, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT
@@ -829,50 +869,47 @@ static int get_buffer(PyObject *obj, Py_buffer *view, int writable, char fmt, co
     return 0;
 }
 
-#define N_ARGS 7
+#define N_ARGS 8
 
-/* distances(mi, md, q, est, low, low_min, valid) -> number of unsure rows, or -1 - row
- * of the first configuration with a non-finite value (nothing computed then) */
+/* distances(mi, md, table, q, est, low, low_min, valid) -> number of unsure rows, or
+ * -1 - row of the first configuration with a non-finite value (nothing computed then) */
 static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
     (void)self;
-    static const char *names[N_ARGS] = {"mi", "md", "q", "est", "low", "low_min", "valid"};
-    static const char fmts[N_ARGS] = {'i', 'd', 'd', 'd', 'd', 'd', '?'};
-    static const int writable[N_ARGS] = {0, 0, 0, 1, 1, 1, 1};
+    static const char *names[N_ARGS] = {"mi", "md", "table", "q", "est", "low", "low_min", "valid"};
+    static const char fmts[N_ARGS] = {'i', 'd', 'B', 'd', 'd', 'd', 'd', '?'};
+    static const int writable[N_ARGS] = {0, 0, 0, 0, 1, 1, 1, 1};
     Py_buffer b[N_ARGS];
     int got = 0;
     if (nargs != N_ARGS) {
         PyErr_SetString(PyExc_TypeError,
-                        "distances(mi, md, q, est, low, low_min, valid) takes 7 arguments");
+                        "distances(mi, md, table, q, est, low, low_min, valid) takes 8 arguments");
         return NULL;
     }
     for (; got < N_ARGS; ++got)
         if (get_buffer(args[got], &b[got], writable[got], fmts[got], names[got]) < 0)
             goto fail;
     const int *mi = b[0].buf;
-    if (b[0].len < 5 * (Py_ssize_t)sizeof(int)) {
-        PyErr_SetString(PyExc_ValueError, "mi: model header missing");
+    if (check_model(mi, b[0].len, b[1].len) < 0)
+        goto fail;
+    int nb = mi[1], np = mi[2], ng = mi[3], nq = mi[4];
+    const pair_t *pairs = b[2].buf;
+    const int *group_start = (const int *)(pairs + np);
+    if (b[2].len != table_size(np, ng) || !table_fits(pairs, group_start, np, nb, ng)) {
+        PyErr_SetString(PyExc_ValueError, "table: not the pair_table of this model");
         goto fail;
     }
-    int nj = mi[0], nb = mi[1], np = mi[2], ng = mi[3], nq = mi[4];
-    if (nj < 0 || nj > MAX_JOINTS || nb < 0 || nb > MAX_BODIES || np < 0 || np > MAX_PAIRS
-        || ng <= 0 || ng > MAX_GROUPS || nq <= 0
-        || b[0].len != (Py_ssize_t)sizeof(int) * (5 + 3 * nj + 2 * nb + 3 * np)
-        || b[1].len != (Py_ssize_t)sizeof(double) * (JOINT_STRIDE * nj + BODY_STRIDE * nb)) {
-        PyErr_SetString(PyExc_ValueError, "mi, md: inconsistent model arrays");
-        goto fail;
-    }
-    Py_ssize_t m = b[2].len / (Py_ssize_t)(sizeof(double) * nq);
-    if (b[2].len != m * nq * (Py_ssize_t)sizeof(double)
-        || b[3].len != m * ng * (Py_ssize_t)sizeof(double) || b[4].len != b[3].len
-        || b[5].len != m * (Py_ssize_t)sizeof(double) || b[6].len != m) {
+    Py_ssize_t m = b[3].len / (Py_ssize_t)(sizeof(double) * nq);
+    if (b[3].len != m * nq * (Py_ssize_t)sizeof(double)
+        || b[4].len != m * ng * (Py_ssize_t)sizeof(double) || b[5].len != b[4].len
+        || b[6].len != m * (Py_ssize_t)sizeof(double) || b[7].len != m) {
         PyErr_SetString(PyExc_ValueError, "q, est, low, low_min, valid: shapes (m, nq), "
                         "(m, n_groups), (m, n_groups), (m,), (m,) expected");
         goto fail;
     }
-    const double *md = b[1].buf, *q = b[2].buf;
-    double *est = b[3].buf, *low = b[4].buf, *low_min = b[5].buf;
-    char *valid = b[6].buf;
+    const double *md = b[1].buf, *q = b[3].buf;
+    double *est = b[4].buf, *low = b[5].buf, *low_min = b[6].buf;
+    char *valid = b[7].buf;
     Py_ssize_t result = 0;
     for (Py_ssize_t i = 0; i < m * nq; ++i) {
         if (!isfinite(q[i])) {
@@ -882,11 +919,8 @@ static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t 
     }
     if (result == 0) {
         double world[MAX_BODIES * WORLD_STRIDE];
-        pair_t pairs[MAX_PAIRS];
-        int group_start[MAX_GROUPS + 1];
         PyThreadState *ts = m >= 32 ? PyEval_SaveThread() : NULL;
         fixed_bodies(mi, md, world);
-        pair_table(mi, md, pairs, group_start);
         for (Py_ssize_t i = 0; i < m; ++i) {
             double *e = est + i * ng, *l = low + i * ng, e_min = INFINITY, l_min = INFINITY;
             query_one(mi, md, pairs, group_start, q + i * nq, world, e, l);
@@ -911,9 +945,40 @@ fail:
     return NULL;
 }
 
+static PyObject *py_pair_table(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    (void)self;
+    Py_buffer b[2];
+    if (nargs != 2) {
+        PyErr_SetString(PyExc_TypeError, "pair_table(mi, md) takes 2 arguments");
+        return NULL;
+    }
+    if (get_buffer(args[0], &b[0], 0, 'i', "mi") < 0)
+        return NULL;
+    if (get_buffer(args[1], &b[1], 0, 'd', "md") < 0) {
+        PyBuffer_Release(&b[0]);
+        return NULL;
+    }
+    PyObject *out = NULL;
+    const int *mi = b[0].buf;
+    if (check_model(mi, b[0].len, b[1].len) == 0) {
+        int np = mi[2], ng = mi[3];
+        out = PyBytes_FromStringAndSize(NULL, table_size(np, ng));
+        if (out != NULL) {
+            pair_t *pairs = (pair_t *)PyBytes_AS_STRING(out);
+            pair_table(mi, b[1].buf, pairs, (int *)(pairs + np));
+        }
+    }
+    PyBuffer_Release(&b[0]);
+    PyBuffer_Release(&b[1]);
+    return out;
+}
+
 static PyMethodDef methods[] = {
+    {"pair_table", (PyCFunction)(void (*)(void))py_pair_table, METH_FASTCALL,
+     "pair_table(mi, md): the model's pairs as distances reads them (bytes)"},
     {"distances", (PyCFunction)(void (*)(void))py_distances, METH_FASTCALL,
-     "distances(mi, md, q, est, low, low_min, valid): every group's minimum distance"},
+     "distances(mi, md, table, q, est, low, low_min, valid): every group's minimum distance"},
     {NULL, NULL, 0, NULL}
 };
 

@@ -301,6 +301,8 @@ class PrimitiveScene:
         self._obstacle_slice = (slice(int(flat[0]), int(flat[0]) + flat.size)
                                 if flat.size and np.all(np.diff(flat) == 1) else None)
         self._mi, self._md = self.model.mi, self.model.md
+        # the pairs as the kernel reads them, made once (not on every call)
+        self._table = _primitives.pair_table(self._mi, self._md)
         self._n_groups = self.model.n_groups
         self._identity_order = exact._identity_order
         self.fallbacks = 0
@@ -321,7 +323,8 @@ class PrimitiveScene:
         low = np.empty((m, self._n_groups))
         low_min = np.empty(m)
         valid = np.empty(m, dtype=bool)
-        n_unsure = _primitives.distances(self._mi, self._md, qk, est, low, low_min, valid)
+        n_unsure = _primitives.distances(self._mi, self._md, self._table, qk, est, low, low_min,
+                                         valid)
         if n_unsure < 0:
             rows = np.flatnonzero(~np.isfinite(q).all(axis=1))
             raise InvalidProblemError(f'{self.name}: non-finite q in rows {rows[:5].tolist()}')
