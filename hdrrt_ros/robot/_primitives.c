@@ -68,7 +68,12 @@ static inline void fast_sincos(double x, double *s_out, double *c_out)
     const double two_over_pi = 0.63661977236758134308;
     const double p1 = 1.5707963267341256e+00, p2 = 6.0771005065061922e-11,
                  p3 = 2.0222662487959506e-21;
-    double k = nearbyint(x * two_over_pi);
+    /* round to nearest even without a libm call (SSE2 has no rounding instruction):
+     * adding and subtracting 1.5·2⁵² leaves the rounded value for |x·2/π| < 2⁵¹,
+     * the same number nearbyint returns in the default rounding mode */
+    const double shift = 6755399441055744.0;
+    double y = x * two_over_pi + shift;   /* not folded: no -ffast-math */
+    double k = y - shift;
     double r = ((x - k * p1) - k * p2) - k * p3;
     double r2 = r * r;
     double s = r * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040
