@@ -132,6 +132,21 @@ def test_bad_input_is_refused(prim):
         prim.query(q)
 
 
+def test_kernel_refuses_a_pair_table_of_another_model(prim, task):
+    # the table is made once per scene; distances checks it fits the model it is given
+    kernel = primitives._primitives
+    q = _samples(task, 4, 12)
+    ng = prim.model.n_groups
+    out = (np.empty((4, ng)), np.empty((4, ng)), np.empty(4), np.empty(4, dtype=bool))
+    assert kernel.distances(prim._mi, prim._md, prim._table, q, *out) >= 0
+    with pytest.raises(ValueError, match='not the pair_table of this model'):
+        kernel.distances(prim._mi, prim._md, prim._table[:-4], q, *out)
+    bad = bytearray(prim._table)
+    bad[:4] = (10 ** 6).to_bytes(4, 'little')      # the first pair's body offset
+    with pytest.raises(ValueError, match='not the pair_table of this model'):
+        kernel.distances(prim._mi, prim._md, bytes(bad), q, *out)
+
+
 def test_model_follows_the_scene(task):
     model = primitive_model(task.scene)
     assert model.body_kinds.count('cylinder') == 2       # the held box and can
