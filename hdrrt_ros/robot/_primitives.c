@@ -1,7 +1,9 @@
 /* Batched clearance kernel of a robot and scene made of primitives.
  *
  * See hdrrt_ros/robot/primitives.py for the model layout and the contracts.
- *   distances(mi, md, q, est, low, low_min, valid) -> n_unsure (or -1 - first bad row)
+ *   pair_table(mi, md) -> bytes: the pairs as query_one reads them (see pair_t), made
+ *                         once per model by the caller
+ *   distances(mi, md, table, q, est, low, low_min, valid) -> n_unsure (or -1 - first bad row)
  *     mi   int32 model:   header [n_joints, n_bodies, n_pairs, n_groups, nq],
  *                         joints [parent, q_index, axis (0 x, 1 y, 2 z)] per joint,
  *                         bodies [type, joint (-1: fixed)] per body,
@@ -28,6 +30,7 @@ enum { T_SPHERE = 0, T_CAPSULE = 1, T_BOX = 2, T_CYLINDER = 3, T_HALFSPACE = 4 }
 #define MAX_JOINTS 64
 #define MAX_BODIES 128
 #define MAX_PAIRS 2048
+#define MAX_GROUPS 256
 #define GJK_TOL 1e-7
 #define GJK_MAX_IT 48
 #define MAX_DEFERRED 64
@@ -65,7 +68,12 @@ static inline void fast_sincos(double x, double *s_out, double *c_out)
     const double two_over_pi = 0.63661977236758134308;
     const double p1 = 1.5707963267341256e+00, p2 = 6.0771005065061922e-11,
                  p3 = 2.0222662487959506e-21;
-    double k = nearbyint(x * two_over_pi);
+    /* round to nearest even without a libm call (SSE2 has no rounding instruction):
+     * adding and subtracting 1.5·2⁵² leaves the rounded value for |x·2/π| < 2⁵¹,
+     * the same number nearbyint returns in the default rounding mode */
+    const double shift = 6755399441055744.0;
+    double y = x * two_over_pi + shift;   /* not folded: no -ffast-math */
+    double k = y - shift;
     double r = ((x - k * p1) - k * p2) - k * p3;
     double r2 = r * r;
     double s = r * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040
@@ -350,7 +358,8 @@ static inline void to_box_frame(const double *w, const double *x, double *out)
 
 /* squared distance from the segment p0 + t d, t in [0, 1] (box frame) to the box [-h, h]:
  * f(t) = Σ_i max(0, |p0_i + t d_i| − h_i)² is convex and quadratic between the
- * breakpoints p0_i + t d_i = ±h_i; the minimum over each piece is closed form */
+ * breakpoints p0_i + t d_i = ±h_i; the minimum over each piece is closed form, and the
+ * pieces are visited from t = 0 until one has its minimum before its right end */
 static double segment_box_sq_local(const double *p0, const double *d, const double *h)
 {
     double ts[8];
@@ -393,7 +402,8 @@ static double segment_box_sq_local(const double *p0, const double *d, const doub
             f += x * x;
         }
         if (f < best) best = f;
-        if (best == 0.0) break;
+        /* f is convex: a minimum short of the piece's right end is the global one */
+        if (best == 0.0 || t < hi) break;
     }
     return best;
 }
@@ -455,7 +465,13 @@ static int pair_distance(int ta, const double *wa, int tb, const double *wb, dou
         return 0;
     }
     if (tb <= T_CAPSULE) {
-        *est = *low = sqrt(capsule_core_sq(wa, wb)) - ra - rb;
+        double sq = capsule_core_sq(wa, wb), reach = cutoff + ra + rb;
+        if (reach > 0.0 && sq >= reach * reach) {
+            /* at least cutoff away: cannot lower a group's minimum, no square root */
+            *est = *low = cutoff;
+            return 0;
+        }
+        *est = *low = sqrt(sq) - ra - rb;
         return 0;
     }
     if (tb == T_BOX && ta <= T_CAPSULE) {
@@ -680,6 +696,54 @@ static void fixed_bodies(const int *mi, const double *md, double *world)
             place_body(bt[2 * b], bd + BODY_STRIDE * b, &IDENTITY, world + WORLD_STRIDE * b);
 }
 
+/* A collision pair as query_one reads it, built once per model (pair_table):
+ * the bodies' offsets into the world array, their kinds, whether the broad phase is a
+ * point–box distance (b a box, a not), and the pair's reach: the bounding radii that the
+ * broad phase subtracts (w[3] of both bodies, or of a alone against a box). The bounding
+ * radii do not depend on q, so reach and reach² are the same numbers query_one used to
+ * recompute per configuration. */
+typedef struct {
+    int wa, wb, ta, tb, box;
+    double reach, reach2;
+} pair_t;
+
+/* bounding radius w[3] of a body record, as place_body writes it */
+static double body_reach(int type, const double *p)
+{
+    switch (type) {
+    case T_SPHERE: return p[3];
+    case T_CAPSULE: return p[7] + p[6];
+    case T_BOX: return p[15];
+    case T_CYLINDER: return p[14];
+    default: return 1e150;
+    }
+}
+
+/* the pair table, and each group's first pair (group_start[g] .. group_start[g + 1]) */
+static void pair_table(const int *mi, const double *md, pair_t *pairs, int *group_start)
+{
+    int nj = mi[0], nb = mi[1], np = mi[2], ng = mi[3];
+    const int *bt = mi + 5 + 3 * nj, *pt = bt + 2 * nb;
+    const double *bd = md + JOINT_STRIDE * nj;
+    int k = 0;
+    for (int g = 0; g < ng; ++g) {
+        group_start[g] = k;
+        for (; k < np && pt[3 * k + 2] == g; ++k) {
+            int a = pt[3 * k], b = pt[3 * k + 1];
+            pair_t *p = &pairs[k];
+            p->wa = WORLD_STRIDE * a;
+            p->wb = WORLD_STRIDE * b;
+            p->ta = bt[2 * a];
+            p->tb = bt[2 * b];
+            p->box = p->tb == T_BOX && p->ta != T_BOX;
+            double ra = body_reach(p->ta, bd + BODY_STRIDE * a);
+            p->reach = p->box ? ra : ra + body_reach(p->tb, bd + BODY_STRIDE * b);
+            p->reach2 = p->reach * p->reach;
+        }
+    }
+    group_start[ng] = k;
+}
+
 /* One configuration: every group's minimum distance, est and low.
  *
  * Pairs are pruned exactly: a pair is evaluated only when its bounding spheres (or bounding sphere
@@ -688,51 +752,48 @@ static void fixed_bodies(const int *mi, const double *md, double *world)
  * pair has lowered that estimate. A skipped pair's distance is at least the best
  * estimate, so est stays the minimum of the evaluated pairs' estimates and low a
  * lower bound of every pair's distance. */
-static void query_one(const int *mi, const double *md, const double *q, double *world,
+static void query_one(const int *mi, const double *md, const pair_t *pairs,
+                      const int *group_start, const double *q, double *world,
                       double *est, double *low)
 {
-    int nj = mi[0], nb = mi[1], np = mi[2], ng = mi[3];
-    const int *bt = mi + 5 + 3 * nj, *pt = bt + 2 * nb;
-    double gap2[MAX_PAIRS], reach[MAX_PAIRS];
+    int ng = mi[3];
+    double gap2[MAX_PAIRS];
     place_bodies(mi, md, q, world);
-    int k0 = 0;
     for (int g = 0; g < ng; ++g) {
         double best_e = INFINITY, best_l = INFINITY;
-        int k = k0;
-        int k1 = k, first = -1;
+        int k = group_start[g], k1 = group_start[g + 1], first = -1;
         double first_key = INFINITY;
-        for (; k1 < np && pt[3 * k1 + 2] == g; ++k1) {
-            int a = pt[3 * k1], b = pt[3 * k1 + 1];
-            const double *wa = world + WORLD_STRIDE * a, *wb = world + WORLD_STRIDE * b;
+        for (int j = k; j < k1; ++j) {
+            const pair_t *p = &pairs[j];
+            const double *wa = world + p->wa, *wb = world + p->wb;
             double d2;
-            if (bt[2 * b] == T_BOX && bt[2 * a] != T_BOX) {
-                double p[3];
-                to_box_frame(wb, wa, p);
-                d2 = point_box_sq_local(p, wb + 17);
-                reach[k1] = wa[3];
+            if (p->box) {
+                double c[3];
+                to_box_frame(wb, wa, c);
+                d2 = point_box_sq_local(c, wb + 17);
             } else {
-                double dc[3] = {wa[0] - wb[0], wa[1] - wb[1], wa[2] - wb[2]};
-                d2 = dot3(dc, dc);
-                reach[k1] = wa[3] + wb[3];
+                double dx = wa[0] - wb[0], dy = wa[1] - wb[1], dz = wa[2] - wb[2];
+                d2 = dx * dx + dy * dy + dz * dz;
             }
-            gap2[k1] = d2;
-            double key = d2 - reach[k1] * reach[k1];
-            if (key < first_key) { first_key = key; first = k1; }
+            gap2[j] = d2;
+            double key = d2 - p->reach2;
+            if (key < first_key) { first_key = key; first = j; }
         }
         int deferred[MAX_DEFERRED], n_deferred = 0;
         double deferred_low[MAX_DEFERRED];
         for (int pass = 0; pass < 2 && first >= 0; ++pass) {
             int lo = pass ? k : first, hi = pass ? k1 : first + 1;
             for (int j = lo; j < hi; ++j) {
-                if (best_e <= 0.0 || (pass && j == first))
+                if (best_e <= 0.0)
+                    break;
+                if (pass && j == first)
                     continue;
-                double r = best_e + reach[j];   /* skip: centres ≥ best + radii apart */
+                const pair_t *p = &pairs[j];
+                double r = best_e + p->reach;   /* skip: centres ≥ best + radii apart */
                 if (r > 0.0 && gap2[j] >= r * r)
                     continue;
-                int a = pt[3 * j], b = pt[3 * j + 1];
                 double e, l;
-                int later = pair_distance(bt[2 * a], world + WORLD_STRIDE * a, bt[2 * b],
-                                          world + WORLD_STRIDE * b, best_e,
+                int later = pair_distance(p->ta, world + p->wa, p->tb, world + p->wb, best_e,
                                           n_deferred < MAX_DEFERRED, &e, &l);
                 if (later) {
                     deferred[n_deferred] = j;
@@ -745,10 +806,9 @@ static void query_one(const int *mi, const double *md, const double *q, double *
         for (int j = 0; j < n_deferred; ++j) {
             double l = deferred_low[j];
             if (l < best_e && best_e > 0.0) {
-                int kk = deferred[j], a = pt[3 * kk], b = pt[3 * kk + 1];
+                const pair_t *p = &pairs[deferred[j]];
                 double e;
-                pair_distance(bt[2 * a], world + WORLD_STRIDE * a, bt[2 * b],
-                              world + WORLD_STRIDE * b, best_e, 0, &e, &l);
+                pair_distance(p->ta, world + p->wa, p->tb, world + p->wb, best_e, 0, &e, &l);
                 if (e < best_e) best_e = e;
             }
             if (l < best_l) best_l = l;
@@ -756,8 +816,45 @@ static void query_one(const int *mi, const double *md, const double *q, double *
         est[g] = best_e;
         /* a margin for the rounding of the placements (~1e-15 m) */
         low[g] = (best_l < best_e ? best_l : best_e) - LOW_MARGIN;
-        k0 = k1;
     }
+}
+
+/* the model arrays' header and sizes (ValueError when inconsistent) */
+static int check_model(const int *mi, Py_ssize_t len_i, Py_ssize_t len_d)
+{
+    if (len_i < 5 * (Py_ssize_t)sizeof(int)) {
+        PyErr_SetString(PyExc_ValueError, "mi: model header missing");
+        return -1;
+    }
+    int nj = mi[0], nb = mi[1], np = mi[2], ng = mi[3], nq = mi[4];
+    if (nj < 0 || nj > MAX_JOINTS || nb < 0 || nb > MAX_BODIES || np < 0 || np > MAX_PAIRS
+        || ng <= 0 || ng > MAX_GROUPS || nq <= 0
+        || len_i != (Py_ssize_t)sizeof(int) * (5 + 3 * nj + 2 * nb + 3 * np)
+        || len_d != (Py_ssize_t)sizeof(double) * (JOINT_STRIDE * nj + BODY_STRIDE * nb)) {
+        PyErr_SetString(PyExc_ValueError, "mi, md: inconsistent model arrays");
+        return -1;
+    }
+    return 0;
+}
+
+static Py_ssize_t table_size(int np, int ng)
+{
+    return (Py_ssize_t)sizeof(pair_t) * np + (Py_ssize_t)sizeof(int) * (ng + 1);
+}
+
+/* a table that cannot index outside the world array or the pair range */
+static int table_fits(const pair_t *pairs, const int *group_start, int np, int nb, int ng)
+{
+    int ok = group_start[0] == 0 && group_start[ng] == np;
+    for (int g = 0; g < ng; ++g)
+        ok &= group_start[g] <= group_start[g + 1];
+    for (int k = 0; k < np; ++k) {
+        const pair_t *p = &pairs[k];
+        ok &= p->wa >= 0 && p->wa < WORLD_STRIDE * nb && p->wb >= 0
+            && p->wb < WORLD_STRIDE * nb && p->ta >= 0 && p->ta <= T_HALFSPACE
+            && p->tb >= 0 && p->tb <= T_HALFSPACE;
+    }
+    return ok;
 }
 
 static int get_buffer(PyObject *obj, Py_buffer *view, int writable, char fmt, const char *name)
@@ -777,50 +874,47 @@ static int get_buffer(PyObject *obj, Py_buffer *view, int writable, char fmt, co
     return 0;
 }
 
-#define N_ARGS 7
+#define N_ARGS 8
 
-/* distances(mi, md, q, est, low, low_min, valid) -> number of unsure rows, or -1 - row
- * of the first configuration with a non-finite value (nothing computed then) */
+/* distances(mi, md, table, q, est, low, low_min, valid) -> number of unsure rows, or
+ * -1 - row of the first configuration with a non-finite value (nothing computed then) */
 static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
     (void)self;
-    static const char *names[N_ARGS] = {"mi", "md", "q", "est", "low", "low_min", "valid"};
-    static const char fmts[N_ARGS] = {'i', 'd', 'd', 'd', 'd', 'd', '?'};
-    static const int writable[N_ARGS] = {0, 0, 0, 1, 1, 1, 1};
+    static const char *names[N_ARGS] = {"mi", "md", "table", "q", "est", "low", "low_min", "valid"};
+    static const char fmts[N_ARGS] = {'i', 'd', 'B', 'd', 'd', 'd', 'd', '?'};
+    static const int writable[N_ARGS] = {0, 0, 0, 0, 1, 1, 1, 1};
     Py_buffer b[N_ARGS];
     int got = 0;
     if (nargs != N_ARGS) {
         PyErr_SetString(PyExc_TypeError,
-                        "distances(mi, md, q, est, low, low_min, valid) takes 7 arguments");
+                        "distances(mi, md, table, q, est, low, low_min, valid) takes 8 arguments");
         return NULL;
     }
     for (; got < N_ARGS; ++got)
         if (get_buffer(args[got], &b[got], writable[got], fmts[got], names[got]) < 0)
             goto fail;
     const int *mi = b[0].buf;
-    if (b[0].len < 5 * (Py_ssize_t)sizeof(int)) {
-        PyErr_SetString(PyExc_ValueError, "mi: model header missing");
+    if (check_model(mi, b[0].len, b[1].len) < 0)
+        goto fail;
+    int nb = mi[1], np = mi[2], ng = mi[3], nq = mi[4];
+    const pair_t *pairs = b[2].buf;
+    const int *group_start = (const int *)(pairs + np);
+    if (b[2].len != table_size(np, ng) || !table_fits(pairs, group_start, np, nb, ng)) {
+        PyErr_SetString(PyExc_ValueError, "table: not the pair_table of this model");
         goto fail;
     }
-    int nj = mi[0], nb = mi[1], np = mi[2], ng = mi[3], nq = mi[4];
-    if (nj < 0 || nj > MAX_JOINTS || nb < 0 || nb > MAX_BODIES || np < 0 || np > MAX_PAIRS
-        || ng <= 0 || nq <= 0
-        || b[0].len != (Py_ssize_t)sizeof(int) * (5 + 3 * nj + 2 * nb + 3 * np)
-        || b[1].len != (Py_ssize_t)sizeof(double) * (JOINT_STRIDE * nj + BODY_STRIDE * nb)) {
-        PyErr_SetString(PyExc_ValueError, "mi, md: inconsistent model arrays");
-        goto fail;
-    }
-    Py_ssize_t m = b[2].len / (Py_ssize_t)(sizeof(double) * nq);
-    if (b[2].len != m * nq * (Py_ssize_t)sizeof(double)
-        || b[3].len != m * ng * (Py_ssize_t)sizeof(double) || b[4].len != b[3].len
-        || b[5].len != m * (Py_ssize_t)sizeof(double) || b[6].len != m) {
+    Py_ssize_t m = b[3].len / (Py_ssize_t)(sizeof(double) * nq);
+    if (b[3].len != m * nq * (Py_ssize_t)sizeof(double)
+        || b[4].len != m * ng * (Py_ssize_t)sizeof(double) || b[5].len != b[4].len
+        || b[6].len != m * (Py_ssize_t)sizeof(double) || b[7].len != m) {
         PyErr_SetString(PyExc_ValueError, "q, est, low, low_min, valid: shapes (m, nq), "
                         "(m, n_groups), (m, n_groups), (m,), (m,) expected");
         goto fail;
     }
-    const double *md = b[1].buf, *q = b[2].buf;
-    double *est = b[3].buf, *low = b[4].buf, *low_min = b[5].buf;
-    char *valid = b[6].buf;
+    const double *md = b[1].buf, *q = b[3].buf;
+    double *est = b[4].buf, *low = b[5].buf, *low_min = b[6].buf;
+    char *valid = b[7].buf;
     Py_ssize_t result = 0;
     for (Py_ssize_t i = 0; i < m * nq; ++i) {
         if (!isfinite(q[i])) {
@@ -834,7 +928,7 @@ static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t 
         fixed_bodies(mi, md, world);
         for (Py_ssize_t i = 0; i < m; ++i) {
             double *e = est + i * ng, *l = low + i * ng, e_min = INFINITY, l_min = INFINITY;
-            query_one(mi, md, q + i * nq, world, e, l);
+            query_one(mi, md, pairs, group_start, q + i * nq, world, e, l);
             for (int g = 0; g < ng; ++g) {
                 e_min = e[g] < e_min ? e[g] : e_min;
                 l_min = l[g] < l_min ? l[g] : l_min;
@@ -856,9 +950,40 @@ fail:
     return NULL;
 }
 
+static PyObject *py_pair_table(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    (void)self;
+    Py_buffer b[2];
+    if (nargs != 2) {
+        PyErr_SetString(PyExc_TypeError, "pair_table(mi, md) takes 2 arguments");
+        return NULL;
+    }
+    if (get_buffer(args[0], &b[0], 0, 'i', "mi") < 0)
+        return NULL;
+    if (get_buffer(args[1], &b[1], 0, 'd', "md") < 0) {
+        PyBuffer_Release(&b[0]);
+        return NULL;
+    }
+    PyObject *out = NULL;
+    const int *mi = b[0].buf;
+    if (check_model(mi, b[0].len, b[1].len) == 0) {
+        int np = mi[2], ng = mi[3];
+        out = PyBytes_FromStringAndSize(NULL, table_size(np, ng));
+        if (out != NULL) {
+            pair_t *pairs = (pair_t *)PyBytes_AS_STRING(out);
+            pair_table(mi, b[1].buf, pairs, (int *)(pairs + np));
+        }
+    }
+    PyBuffer_Release(&b[0]);
+    PyBuffer_Release(&b[1]);
+    return out;
+}
+
 static PyMethodDef methods[] = {
+    {"pair_table", (PyCFunction)(void (*)(void))py_pair_table, METH_FASTCALL,
+     "pair_table(mi, md): the model's pairs as distances reads them (bytes)"},
     {"distances", (PyCFunction)(void (*)(void))py_distances, METH_FASTCALL,
-     "distances(mi, md, q, est, low, low_min, valid): every group's minimum distance"},
+     "distances(mi, md, table, q, est, low, low_min, valid): every group's minimum distance"},
     {NULL, NULL, 0, NULL}
 };
 
