@@ -17,9 +17,9 @@ DEMONSTRATIONS = REPO / 'bags' / 'demonstrations'
 
 def test_a_demonstration_comes_with_the_human_arms_from_its_raw_bag():
     m = load_bag_motion(DEMONSTRATIONS / '62_04_approach')
-    assert m.positions.shape == (114, 12) and m.times_s[0] == 0.0
+    assert m.positions.shape == (307, 12) and m.times_s[0] == 0.0
     assert np.all(np.diff(m.times_s) > 0)
-    assert m.human is not None and m.human.points.shape == (114, 6, 3)
+    assert m.human is not None and m.human.points.shape == (307, 6, 3)
     assert 1.3 < m.human.scale < 1.6                      # σ of the mapping report
     # forearm lengths of the subject's calibration (0.1995 m and 0.2026 m), ±1 cm
     forearm = np.linalg.norm(m.human.points[:, [2, 5]] - m.human.points[:, [1, 4]], axis=2)

@@ -19,7 +19,7 @@ def test_html_and_mcap_files_of_a_demonstration_and_planned_paths(tmp_path, caps
     text = html.read_text(encoding='utf-8')
     assert '__VISER_EMBED_DATA__' in text and len(text) > 100_000
     out = capsys.readouterr().out
-    assert f'viewer: {html}' in out and '62_04_approach: 114 samples' in out
+    assert f'viewer: {html}' in out and '62_04_approach: 307 samples' in out
     assert 'with the human' in out and 'plan in B_k' in out
     assert view.main([str(DEMO), '--mcap', str(tmp_path / 'mcap')]) == 0
     assert (tmp_path / 'mcap' / '62_04_approach.mcap').stat().st_size > 10_000
