@@ -19,10 +19,24 @@ scored (times are only checked to be strictly increasing).
 * Serves ``~/evaluate`` (``hdrrt_interfaces/EvaluatePath``): the same
   numbers, or an error code and a message. The service queue holds
   ``evaluation.service_queue_depth`` requests, so a burst up to that size is
-  answered in full, in arrival order.
+  answered in full.
 * Beside Q_P, both carry the local index Q_L
   (:mod:`hdrrt_ros.core.likeness_model`) when its model file sits beside the
   cells file (``<cells stem>_likeness.npz``); NaN and no segments otherwise.
+
+Concurrency: a MultiThreadedExecutor of ``evaluation.service_queue_depth +
+2`` threads (:func:`executor_threads`; Python starts them only as requests
+arrive). ``~/evaluate`` sits in a reentrant callback group, so every request
+the middleware holds can get a thread at once: its size checks and its
+conversion run and a refusal is answered without waiting for other requests'
+scoring. The topics
+share one mutually exclusive group (scored in arrival order, one at a time),
+parameters the node's default group. Scoring itself (topics and service) runs
+one trajectory at a time in a worker process
+(:class:`~hdrrt_ros.pipeline.scoring.ScoringProcess`): the requests waiting
+for it sleep without the GIL, so Q_L's Python (about 0.1 s for a 200-point
+path) does not delay the refusals, and at most one resampled path is in
+memory. The worker dies with the node.
 
 Every input is bounded before it is converted (names, points, resampled
 points: :class:`~hdrrt_ros.pipeline.evaluation.TrajectoryScorer`); a refused
@@ -57,8 +71,9 @@ from typing import Any, Callable, Sequence
 from hdrrt_interfaces.msg import HumanLikeness, MoveItErrorCodes
 from hdrrt_interfaces.srv import EvaluatePath
 import rclpy
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
 from rclpy.event_handler import SubscriptionEventCallbacks
-from rclpy.executors import SingleThreadedExecutor
+from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from trajectory_msgs.msg import JointTrajectory
@@ -68,16 +83,26 @@ from ..core.likeness_model import LocalLikenessReport
 from ..pipeline.error_codes import CodedError, ErrorCode
 from ..pipeline.evaluation import (EvaluatorParams, load_cells, load_local_model,
                                    RUNTIME_PARAMETERS, TrajectoryScorer)
+from ..pipeline.scoring import ScoringProcess
 from .messages import path_from_trajectory
 from .parameters import ParamsBinding, refuse_renamed
 from .runtime import run_node, Throttle
 
-__all__ = ['EvaluatorNode', 'NAMESPACE', 'RENAMED_PARAMETERS', 'main']
+__all__ = ['EvaluatorNode', 'NAMESPACE', 'RENAMED_PARAMETERS', 'executor_threads', 'main']
 
 NAMESPACE = 'evaluation'
 """Namespace of the evaluator's ROS parameters (``evaluation.resample_step``, …)."""
 RENAMED_PARAMETERS = {f.name: f'{NAMESPACE}.{f.name}' for f in fields(EvaluatorParams)}
 """Old (flat) parameter name → new name; an old name given at start is refused."""
+
+
+def executor_threads(params: EvaluatorParams) -> int:
+    """Return the executor's thread count: one per request the service queue holds, plus 2.
+
+    The two spare threads serve the topics and the parameters while every
+    queued request holds a thread (waiting for the scoring lock).
+    """
+    return params.service_queue_depth + 2
 
 
 def _local_fields(local: LocalLikenessReport | None) -> dict[str, Any]:
@@ -131,7 +156,12 @@ class EvaluatorNode(Node):
             'from_history': Counter()}
         self._started_ns = self.get_clock().now().nanoseconds
         self._throttle = Throttle(p.log_throttle_s)
+        # _lock guards the counts, the scorer and the throttle (held for microseconds);
+        # the worker process scores one path at a time
         self._lock = threading.Lock()
+        self.scoring_process = ScoringProcess(self.scorer)
+        self._services_group = ReentrantCallbackGroup()
+        self._topics_group = MutuallyExclusiveCallbackGroup()
         reliable = ReliabilityPolicy.RELIABLE
         out_qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=p.queue_depth,
                              reliability=reliable, durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -145,6 +175,7 @@ class EvaluatorNode(Node):
         for topic in p.trajectory_topics:
             sub = self.create_subscription(
                 JointTrajectory, topic, self._make_trajectory_callback(topic), in_qos,
+                callback_group=self._topics_group,
                 event_callbacks=SubscriptionEventCallbacks(
                     incompatible_qos=self._make_incompatible_qos_callback(topic)))
             self._trajectory_subscriptions.append(sub)
@@ -153,7 +184,8 @@ class EvaluatorNode(Node):
         service_qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=p.service_queue_depth,
                                  reliability=reliable, durability=DurabilityPolicy.VOLATILE)
         self._service = self.create_service(EvaluatePath, '~/evaluate', self._evaluate_callback,
-                                            qos_profile=service_qos)
+                                            qos_profile=service_qos,
+                                            callback_group=self._services_group)
         self.get_logger().info(
             f'scoring {list(p.trajectory_topics)} ({p.durability}) with the '
             f'{cells.n_cells_} cells of {self.cells_path} over {len(p.joint_names)} joints, '
@@ -169,29 +201,42 @@ class EvaluatorNode(Node):
             self.params = params
             self.scorer = TrajectoryScorer.from_params(self.scorer.cells, params,
                                                        self.scorer.model)
+            self.scoring_process.set_scorer(self.scorer)
             self._throttle.period_s = params.log_throttle_s
 
     # -- scoring -----------------------------------------------------------------------------
 
     def _score(self, msg: JointTrajectory, source: str
                ) -> tuple[LikenessReport, LocalLikenessReport | None]:
-        """Score ``msg`` (Q_P, Q_L) and count it; raise the CodedError of a refusal."""
+        """Score ``msg`` (Q_P, Q_L) and count it; raise the CodedError of a refusal.
+
+        The size checks (O(1)) and the conversion (O(p n), bounded by them)
+        run at once, so a malformed message is refused without waiting;
+        scoring (resampling, Eq. 13, Q_L) waits for the worker process. Safe
+        to call from several threads.
+        """
         with self._lock:
             self.counts['received'][source] += 1
-            try:
-                self.scorer.check_size(len(msg.joint_names), len(msg.points))
-                _, path = path_from_trajectory(msg, self.joint_names)
-                report = self.scorer.score(path)
-                local = self.scorer.score_local(path)
-            except CodedError as err:
-                self.counts['rejected'][err.code.name] += 1
-                raise
-            except Exception as err:   # noqa: BLE001 - a bug must not stop the node
-                self.counts['rejected'][ErrorCode.FAILURE.name] += 1
-                raise CodedError(ErrorCode.FAILURE, f'internal error scoring the trajectory: '
-                                 f'{type(err).__name__}: {err}') from err
-            self.counts['scored'][source] += 1
-            return report, local
+            scorer = self.scorer
+        try:
+            scorer.check_size(len(msg.joint_names), len(msg.points))
+            _, path = path_from_trajectory(msg, self.joint_names)
+            report, local = self.scoring_process.score(path)
+        except CodedError as err:
+            self._count('rejected', err.code.name)
+            raise
+        except Exception as err:   # noqa: BLE001 - a bug must not stop the node
+            self._count('rejected', ErrorCode.FAILURE.name)
+            raise CodedError(ErrorCode.FAILURE, f'internal error scoring the trajectory: '
+                             f'{type(err).__name__}: {err}') from err
+        self._count('scored', source)
+        return report, local
+
+    def _count(self, what: str, key: str) -> int:
+        """Add one to ``counts[what][key]`` and return the new count (thread-safe)."""
+        with self._lock:
+            self.counts[what][key] += 1
+            return self.counts[what][key]
 
     def _make_trajectory_callback(self, topic: str) -> Callable[[JointTrajectory], None]:
         def trajectory_callback(msg: JointTrajectory) -> None:
@@ -201,16 +246,14 @@ class EvaluatorNode(Node):
     def _trajectory_callback(self, topic: str, msg: JointTrajectory) -> None:
         stamp = msg.header.stamp
         if stamp.sec * 1_000_000_000 + stamp.nanosec < self._started_ns:
-            with self._lock:
-                self.counts['from_history'][topic] += 1
-                first = self.counts['from_history'][topic] == 1
-            if first:
+            if self._count('from_history', topic) == 1:
                 self.get_logger().info(f'{topic}: scoring trajectories planned before this '
                                        f'evaluator started (the publisher\'s history)')
         try:
             report, local = self._score(msg, topic)
         except CodedError as err:
-            suppressed = self._throttle(topic)
+            with self._lock:
+                suppressed = self._throttle(topic)
             if suppressed is not None:
                 more = f' ({suppressed} more rejections since the last report)' \
                     if suppressed else ''
@@ -263,9 +306,15 @@ class EvaluatorNode(Node):
                             f'{report.outside_fraction:.1%} outside the synergy box)')
         return response
 
+    def destroy_node(self) -> None:
+        """Stop the scoring process, then destroy the node."""
+        self.scoring_process.close()
+        super().destroy_node()
+
     def summary(self) -> str:
         """Return the counts as one line (logged at shutdown)."""
-        c = self.counts
+        with self._lock:
+            c = {k: Counter(v) for k, v in self.counts.items()}
         return (f'received {dict(c["received"]) or 0}, scored {dict(c["scored"]) or 0}, '
                 f'rejected {dict(c["rejected"]) or 0}, from history '
                 f'{dict(c["from_history"]) or 0}')
@@ -283,7 +332,8 @@ def main(args: Sequence[str] | None = None) -> int:
         rclpy.logging.get_logger('evaluator').info(f'shutdown: {node.summary()}')
 
     return run_node('evaluator', EvaluatorNode,
-                    lambda node: SingleThreadedExecutor(context=node.context),
+                    lambda node: MultiThreadedExecutor(num_threads=executor_threads(node.params),
+                                                       context=node.context),
                     args=args, before_shutdown=log_counts)
 
 

@@ -19,7 +19,10 @@ import math
 import multiprocessing as mp
 import os
 from pathlib import Path
+import shutil
 import sys
+import tempfile
+import threading
 from typing import Any, Callable, Iterable, Sequence
 
 import numpy as np
@@ -31,7 +34,11 @@ from ..core.polyline import resample_polyline
 
 __all__ = ['RunRecord', 'RunsError', 'record_from_result', 'dense_path_valid', 'run_jobs',
            'summarise', 'write_csv', 'append_jsonl', 'write_jsonl', 'read_jsonl', 'markdown_table',
-           'fmt_stat', 'COLUMNS']
+           'fmt_stat', 'COLUMNS', 'RAY_START_TIMEOUT_S', 'start_ray']
+
+
+RAY_START_TIMEOUT_S = 120.0
+"""Default bound of :func:`start_ray` [s] (a local start takes 5-20 s on a loaded machine)."""
 
 
 class RunsError(HdrrtError):
@@ -127,7 +134,8 @@ def run_jobs(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *,
              processes: int | None = None, progress: bool = True,
              on_record: Callable[[RunRecord], None] | None = None,
              ray_address: str | None = None,
-             timeout_s: float | None = None) -> list[RunRecord]:
+             timeout_s: float | None = None,
+             ray_start_timeout_s: float = RAY_START_TIMEOUT_S) -> list[RunRecord]:
     """Run ``worker(job)`` for every job, each in a fresh process.
 
     Parameters
@@ -146,10 +154,14 @@ def run_jobs(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *,
         :func:`append_jsonl`, so that an interrupted run can resume).
     ray_address : str, optional
         Run the jobs as Ray tasks instead (``ray.init(address=...)``;
-        ``'local'`` starts a local instance): the same ``worker``, one task
-        per job, each in a fresh worker process (``max_calls=1``).
+        ``'local'`` starts a local instance of its own, :func:`start_ray`):
+        the same ``worker``, one task per job, each in a fresh worker process
+        (``max_calls=1``).
     timeout_s : float, optional
         Give up (:class:`RunsError`) when no job finished for this long [s].
+    ray_start_timeout_s : float
+        Give up (:class:`RunsError`) when Ray has not started or connected
+        within this time [s].
 
     Returns
     -------
@@ -163,7 +175,8 @@ def run_jobs(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *,
     """
     if ray_address is not None:
         return _run_jobs_ray(worker, jobs, ray_address, processes=processes,
-                             progress=progress, on_record=on_record, timeout_s=timeout_s)
+                             progress=progress, on_record=on_record, timeout_s=timeout_s,
+                             start_timeout_s=ray_start_timeout_s)
     processes = processes or os.cpu_count() or 1
     ctx = mp.get_context('spawn')
     records: list[RunRecord | None] = [None] * len(jobs)
@@ -196,27 +209,109 @@ def run_jobs(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *,
     return [r for r in records if r is not None]
 
 
-def _run_jobs_ray(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], address: str, *,
-                  processes: int | None, progress: bool,
-                  on_record: Callable[[RunRecord], None] | None,
-                  timeout_s: float | None) -> list[RunRecord]:
-    """:func:`run_jobs` on Ray: one task per job, results gathered as they finish."""
+def start_ray(address: str, *, processes: int | None = None,
+              timeout_s: float = RAY_START_TIMEOUT_S) -> Callable[[], None]:
+    """Start or connect to Ray within ``timeout_s``; return the function that stops it.
+
+    ``'local'`` starts an instance of this process's own (``ray.init(address=
+    'local')``: never one found through ``RAY_ADDRESS`` or
+    ``/tmp/ray/ray_current_cluster``), with its own temporary directory and
+    namespace, so other Ray instances on the machine neither receive its tasks
+    nor share its sockets; the returned function shuts it down and removes the
+    directory. Another address connects to that cluster (the returned
+    function disconnects).
+
+    Raises
+    ------
+    RunsError
+        Ray is not installed, refuses the address, or has not started or
+        connected within ``timeout_s`` (the message says which).
+    """
     try:
         import ray
     except ImportError as err:
         raise RunsError(f'--ray {address}: Ray is not installed; install the optional extra '
                         '(pip install "hdrrt_ros[ray]", i.e. ray==2.60.0)') from err
-    if not ray.is_initialized():
+    temp_dir = None
+    if address == 'local':
+        temp_dir = tempfile.mkdtemp(prefix='hdrrt_ray_', dir='/tmp')   # short: socket paths
+        kwargs = dict(address='local', num_cpus=processes or os.cpu_count() or 1,
+                      include_dashboard=False, log_to_driver=False, _temp_dir=temp_dir,
+                      namespace=f'hdrrt_ros_{os.getpid()}')
+    else:
+        kwargs = dict(address=address, log_to_driver=False)
+    outcome: dict[str, BaseException | None] = {}
+    started, release = threading.Event(), threading.Event()
+
+    def init() -> None:
         try:
-            if address == 'local':
-                ray.init(num_cpus=processes or os.cpu_count() or 1, include_dashboard=False,
-                         log_to_driver=False)
-            else:
-                ray.init(address=address, log_to_driver=False)
-        except (ConnectionError, RuntimeError, ValueError) as err:
-            raise RunsError(f'--ray {address}: cannot connect to Ray ({err}); give a '
-                            'running cluster\'s address (ray start --head prints it) or '
-                            '"local"') from err
+            ray.init(**kwargs)
+            outcome['error'] = None
+        except BaseException as err:   # noqa: BLE001 - reported by the caller's thread
+            outcome['error'] = err
+        started.set()
+        # Ray ties its GCS and raylet to the thread that started them (PR_SET_PDEATHSIG):
+        # this thread lives until Ray is stopped
+        release.wait()
+
+    # ray.init has no timeout of its own: a raylet that never comes up blocks it
+    starter = threading.Thread(target=init, name='ray-init', daemon=True)
+    starter.start()
+    started.wait(timeout_s)
+
+    def stop() -> None:
+        ray.shutdown()
+        release.set()
+        if temp_dir is not None:
+            shutil.rmtree(temp_dir, ignore_errors=True)
+
+    if not started.is_set():
+        where = temp_dir or "Ray's default /tmp/ray"
+        raise RunsError(f'--ray {address}: Ray did not start within {timeout_s:g} s '
+                        f'(temporary directory {where}); see its '
+                        'logs under session_latest/logs there, and check that the machine has '
+                        'free memory and /dev/shm space')
+    err = outcome.get('error')
+    if err is not None:
+        stop()
+        raise RunsError(f'--ray {address}: cannot start or connect to Ray ({err}); give a '
+                        'running cluster\'s address (ray start --head prints it) or '
+                        '"local"') from err
+    return stop
+
+
+def _run_jobs_ray(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], address: str, *,
+                  processes: int | None, progress: bool,
+                  on_record: Callable[[RunRecord], None] | None,
+                  timeout_s: float | None, start_timeout_s: float) -> list[RunRecord]:
+    """:func:`run_jobs` on Ray: one task per job, results gathered as they finish.
+
+    Ray is started (or connected) here unless it already is, and stopped at
+    the end if it was started here.
+    """
+    stop = None
+    if not _ray_initialized():
+        stop = start_ray(address, processes=processes, timeout_s=start_timeout_s)
+    try:
+        return _gather_ray(worker, jobs, progress=progress, on_record=on_record,
+                           timeout_s=timeout_s)
+    finally:
+        if stop is not None:
+            stop()
+
+
+def _ray_initialized() -> bool:
+    try:
+        import ray
+    except ImportError:
+        return False
+    return ray.is_initialized()
+
+
+def _gather_ray(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *, progress: bool,
+                on_record: Callable[[RunRecord], None] | None,
+                timeout_s: float | None) -> list[RunRecord]:
+    import ray
     # max_calls=1: a fresh worker process per task (OMPL seeds only before first use)
     task = ray.remote(num_cpus=1, max_calls=1)(worker)
     refs = {task.remote(job): i for i, job in enumerate(jobs)}

@@ -27,6 +27,7 @@ from hdrrt_interfaces.srv import EvaluatePath
 from trajectory_msgs.msg import JointTrajectory
 
 from hdrrt_ros.pipeline.error_codes import ErrorCode
+from hdrrt_ros.pipeline.evaluation import TrajectoryScorer
 from hdrrt_ros.nodes.evaluator_node import EvaluatorNode
 from hdrrt_ros.nodes.messages import trajectory_to_msg
 from hdrrt_ros.pipeline.evaluation import DEFAULT_JOINT_NAMES
@@ -74,23 +75,44 @@ def test_bad_trajectories_and_internal_errors_are_answered_and_counted(ros_conte
             assert res.error_code.val == code, f'{what}: {res.message}'
             assert 'expected' in res.message and math.isnan(res.human_likeness), what
             node._trajectory_callback(TOPIC, msg)          # logged (throttled), counted
-        # a bug inside the scorer: answered FAILURE with its name, counted, still serving
-        score = node.scorer.score
-        node.scorer.score = lambda path: 1 / 0
+        # a bug inside the scorer (in the scoring process: a scorer without cells): answered
+        # FAILURE with its name, counted, still serving
+        node.scoring_process.set_scorer(TrajectoryScorer(None, model=node.scorer.model))
         res = node._evaluate_callback(EvaluatePath.Request(trajectory=good),
                                       EvaluatePath.Response())
         node._trajectory_callback(TOPIC, good)
         assert res.error_code.val == MoveItErrorCodes.FAILURE
-        assert 'ZeroDivisionError' in res.message
-        node.scorer.score = score
+        assert 'AttributeError' in res.message, res.message
+        # the scoring process killed (say by the OOM killer): FAILURE saying so, and the next
+        # trajectory is scored by a new one
+        node.scoring_process.set_scorer(node.scorer)
+        worker = node.scoring_process.worker_pid()
+        os.kill(worker, signal.SIGKILL)
+        deadline = time.monotonic() + 60.0
+        while Path(f'/proc/{worker}').exists() and _state(worker) != 'Z' \
+                and time.monotonic() < deadline:
+            time.sleep(0.05)
+        res = node._evaluate_callback(EvaluatePath.Request(trajectory=good),
+                                      EvaluatePath.Response())
+        assert res.error_code.val == MoveItErrorCodes.FAILURE
+        assert 'scoring process died' in res.message, res.message
         res = node._evaluate_callback(EvaluatePath.Request(trajectory=good),
                                       EvaluatePath.Response())
         assert res.error_code.val == MoveItErrorCodes.SUCCESS, res.message
+        assert node.scoring_process.worker_pid() != worker
         rejected = node.counts['rejected']
-        assert rejected == {'INVALID_MOTION_PLAN': 6, 'INVALID_ROBOT_STATE': 6, 'FAILURE': 2}
+        assert rejected == {'INVALID_MOTION_PLAN': 6, 'INVALID_ROBOT_STATE': 6, 'FAILURE': 3}
         assert node.counts['received'][TOPIC] == 7 and node.counts['scored']['~/evaluate'] == 1
     finally:
         node.destroy_node()
+
+
+def _state(pid: int) -> str:
+    """Return the state letter of process ``pid`` (``Z``: exited, not yet reaped)."""
+    try:
+        return Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()[0]
+    except (OSError, IndexError):
+        return 'gone'
 
 
 def _rss_mb(pid: int) -> float:

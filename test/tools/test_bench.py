@@ -159,16 +159,22 @@ def test_ray_backend_matches_the_local_pool(tiny, monkeypatch):
     local = {r.key: r for r in read_jsonl(tiny / 'runs.jsonl') if r.case == 'e'}
     # one job keeps the test short: run 1 of e) (seed 2), against the pool's run 1
     jobs = bench.make_jobs(['e'], 2, iterations=ITERATIONS)[1:]
-    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    # run_jobs starts a Ray instance of its own (address 'local', own temporary directory
+    # and namespace: never another instance on the machine, whatever RAY_ADDRESS says),
+    # within a bounded time, and stops it at the end
+    monkeypatch.delenv('RAY_ADDRESS', raising=False)
     try:
         got = []
         refs = run_jobs(bench.run_case, jobs, progress=False, ray_address='local',
-                        on_record=got.append, timeout_s=120.0)
+                        processes=2, on_record=got.append, timeout_s=120.0,
+                        ray_start_timeout_s=120.0)
         assert [r.key for r in refs] == [r.key for r in got] == [('e', 1)]
         for r in refs:
             assert _same(r, local[r.key]), r.key
+        assert not ray.is_initialized()
     finally:
-        ray.shutdown()
+        if ray.is_initialized():
+            ray.shutdown()
 
 
 def test_small_suite_solves_a_b_and_f_with_valid_paths(tmp_path):
