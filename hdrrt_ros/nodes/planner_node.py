@@ -37,7 +37,9 @@ as its spare threads answer them. Requests beyond the size bounds
 (``planning.max_request_joints``, ``planning.max_string_length``) are
 refused before their states are read.
 
-Concurrency: a MultiThreadedExecutor of
+Concurrency: a MultiThreadedExecutor
+(:class:`~hdrrt_ros.nodes.runtime.ArrivalTimedExecutor`: the log line of a
+``~/plan`` answer also gives the time since the request reached the node) of
 ``planning.max_queued_requests + 1 + 4`` threads (:func:`executor_threads`);
 the plan service, the action, reload and joint states sit in a reentrant
 callback group, parameters in the node's default group. Service and action
@@ -75,7 +77,6 @@ from hdrrt_interfaces.srv import PlanPath
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
-from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -93,7 +94,7 @@ from ..pipeline.planning import PlanningPipeline
 from ..pipeline.requests import check_request_size, PlanRequest
 from .messages import positions_from_joint_state, trajectory_to_msg
 from .parameters import ParamsBinding
-from .runtime import run_node
+from .runtime import ArrivalTimedExecutor, request_arrival_ns, run_node
 
 __all__ = ['PlannerNode', 'SPARE_THREADS', 'executor_threads', 'request_from_msg',
            'request_qos', 'fill_response', 'main']
@@ -131,7 +132,12 @@ _DEFAULT_CONFIG = PlanningConfig()
 
 
 def _ms_since(t0: float) -> str:
-    return f'{1000 * (time.perf_counter() - t0):.1f} ms'
+    """``<t> ms`` since ``t0`` (perf_counter), and since the request's arrival when known."""
+    text = f'{1000 * (time.perf_counter() - t0):.1f} ms'
+    arrival = request_arrival_ns()
+    if arrival is not None:
+        text += f' ({(time.time_ns() - arrival) / 1e6:.1f} ms since arrival)'
+    return text
 
 
 def _is_empty(msg: JointState) -> bool:
@@ -428,7 +434,7 @@ def main(args: Sequence[str] | None = None) -> int:
         node.cancel_all()
 
     return run_node('planner', PlannerNode,
-                    lambda node: MultiThreadedExecutor(
+                    lambda node: ArrivalTimedExecutor(
                         num_threads=executor_threads(node.pipeline.config)),
                     args=args, before_shutdown=cancel)
 

@@ -16,6 +16,12 @@ Exit codes (every node: planner, evaluator, recorder):
   cannot parse, or an :class:`~hdrrt_ros.core.errors.HdrrtError` while the
   node is built (a missing file, a bad field, a parameter of an old name).
   2 is also what argparse and ``hdrrt_replay`` use for bad input.
+
+:class:`ArrivalTimedExecutor` tells a service callback when its request
+arrived in the node (:func:`request_arrival_ns`), so that the node can log
+the time from arrival, which includes rclpy's conversion of the request into
+Python objects (about 30 ms for 80 000 joint names on an idle core) before any
+node code runs.
 """
 
 from __future__ import annotations
@@ -27,18 +33,65 @@ import time
 from typing import Any, Callable, Sequence
 
 import rclpy
-from rclpy.executors import Executor, ExternalShutdownException
+from rclpy.exceptions import InvalidHandle
+from rclpy.executors import (await_or_execute, Executor, ExternalShutdownException,
+                             MultiThreadedExecutor)
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
 from ..core.errors import HdrrtError
 
-__all__ = ['EXIT_CONFIGURATION_ERROR', 'EXIT_OK', 'Throttle', 'run_node']
+__all__ = ['ArrivalTimedExecutor', 'EXIT_CONFIGURATION_ERROR', 'EXIT_OK', 'Throttle',
+           'request_arrival_ns', 'run_node']
 
 EXIT_OK = 0
 """Exit code of a node stopped by SIGINT/SIGTERM."""
 EXIT_CONFIGURATION_ERROR = 2
 """Exit code of a node that cannot start: bad parameters or configuration files."""
+
+
+_ARRIVAL = threading.local()
+
+
+def request_arrival_ns() -> int | None:
+    """Return when the request this thread serves reached the middleware [ns, system clock].
+
+    Set by :class:`ArrivalTimedExecutor` for the duration of a service
+    callback (compare with :func:`time.time_ns`); None elsewhere, or when the
+    middleware gives no reception time.
+    """
+    return getattr(_ARRIVAL, 'ns', None)
+
+
+class ArrivalTimedExecutor(MultiThreadedExecutor):
+    """A MultiThreadedExecutor whose service callbacks know their request's arrival time.
+
+    It takes service requests as rclpy's executor does (the same take, call
+    and response), and keeps the middleware's reception time of the request
+    (``rmw_service_info_t.received_timestamp``) for :func:`request_arrival_ns`
+    in the thread that runs the callback. Action services are served by
+    rclpy as usual (no arrival time).
+    """
+
+    def _take_service(self, srv: Any) -> Any:
+        try:
+            with srv.handle:
+                request, header = srv.handle.service_take_request(srv.srv_type.Request)
+        except InvalidHandle:      # the service was destroyed: nothing to do (as rclpy)
+            return None
+        arrival = getattr(header, 'received_timestamp', 0) or None
+
+        async def execute() -> None:
+            if header is None:
+                return
+            _ARRIVAL.ns = arrival
+            try:
+                response = await await_or_execute(srv.callback, request,
+                                                  srv.srv_type.Response())
+            finally:
+                _ARRIVAL.ns = None
+            srv.send_response(response, header)
+        return execute
 
 
 class Throttle:

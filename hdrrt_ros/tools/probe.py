@@ -15,10 +15,11 @@ the server's. The probe sends:
    goals to ``~/plan_path``. Each must get an
    answer: planned (SUCCESS, TIMED_OUT), or refused FAILURE "busy: …".
 2. **Refusals while a plan runs and oversize requests arrive:** one client
-   keeps a long plan running, another sends requests of ``--oversize-names``
-   joint names, and a third sends ``--refusals`` requests with an unknown
-   planner id one after the other (``--quick``: 20); their round trips give
-   the p99.
+   keeps a long plan running, another, in a process of its own (so that its
+   serialisation, about 20-60 ms of GIL per request, does not delay the
+   timing client's), sends requests of ``--oversize-names`` joint names back
+   to back, and a third sends ``--refusals`` requests with an unknown planner
+   id one after the other (``--quick``: 20); their round trips give the p99.
 3. **Oversize:** the round trip of one request with ``--oversize-names``
    names (refused INVALID_ROBOT_STATE by the size bound).
 4. **Tiny scaling:** an RRTConnect request with velocity and acceleration
@@ -37,6 +38,7 @@ import argparse
 from collections import Counter
 from dataclasses import dataclass, field
 import math
+import os
 from pathlib import Path
 import re
 import signal
@@ -48,7 +50,7 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from .soak import rss_mb, start_node
+from .soak import REPO, rss_mb, start_node
 
 __all__ = ['BurstResult', 'ProbeClient', 'burst', 'main', 'oversize_request', 'plan_request',
            'refusal_round_trips']
@@ -309,18 +311,71 @@ class _LongPlan:
             self._client.spin_until(handle.get_result_async().done, 30.0)
 
 
-def node_times_ms(log: Path, code: str, contains: str) -> list[float]:
-    """Return the times the planner logged for its answers with ``code`` [ms].
+def node_times_ms(log: Path, code: str, contains: str,
+                  since_arrival: bool = False, offset: int = 0) -> list[float]:
+    """Return the times the planner logged for its answers with ``code`` [s].
 
-    The node logs ``<CODE> in <t> ms: <message>`` per request, ``t`` from the
-    start of its callback (after rclpy built the request object).
+    The node logs ``<CODE> in <t> ms (<a> ms since arrival): <message>`` per
+    ``~/plan`` request: ``t`` from the start of its callback (after rclpy built
+    the request object), ``a`` from the request's arrival in the node (before
+    that conversion). ``since_arrival`` returns the ``a`` values; ``offset``
+    skips the log's first bytes (the lines of earlier steps).
     """
-    pattern = re.compile(rf'{code} in ([0-9.]+) ms: .*{re.escape(contains)}')
+    pattern = re.compile(rf'{code} in ([0-9.]+) ms(?: \(([0-9.]+) ms since arrival\))?: '
+                         rf'.*{re.escape(contains)}')
     try:
-        text = log.read_text(errors='replace')
+        text = log.read_bytes()[offset:].decode(errors='replace')
     except OSError:
         return []
-    return [float(m[1]) / 1000 for m in pattern.finditer(text)]
+    group = 2 if since_arrival else 1
+    return [float(m[group]) / 1000 for m in pattern.finditer(text) if m[group] is not None]
+
+
+def _log_size(log: Path | None) -> int:
+    try:
+        return log.stat().st_size if log is not None else 0
+    except OSError:
+        return 0
+
+
+def _flood(planner: str, n_names: int) -> int:
+    """Send oversize requests back to back until stdin closes; print the codes (a child)."""
+    names, task = _names_and_task()
+    client = ProbeClient('hdrrt_probe_flood', planner)
+    stop = threading.Event()
+    threading.Thread(target=lambda: (sys.stdin.read(), stop.set()), daemon=True).start()
+    codes: Counter[str] = Counter()
+    try:
+        if not client.wait_ready(60.0):
+            print('not ready', flush=True)
+            return 2
+        request = oversize_request(names, task.q_start, n_names)
+        print('ready', flush=True)
+        while not stop.is_set():
+            response, _ = client.call(request, 30.0)
+            codes['none' if response is None else str(response.error_code.val)] += 1
+    finally:
+        client.close()
+    print(' '.join(f'{k}:{v}' for k, v in codes.items()), flush=True)
+    return 0
+
+
+class _Flooder:
+    """The oversize client in a process of its own (``hdrrt_probe --flood``)."""
+
+    def __init__(self, planner: str, n_names: int) -> None:
+        env = dict(os.environ)
+        env['PYTHONPATH'] = os.pathsep.join([str(REPO), env.get('PYTHONPATH', '')])
+        self.proc = subprocess.Popen(
+            [sys.executable, '-m', 'hdrrt_ros.tools.probe', '--flood', '--planner', planner,
+             '--oversize-names', str(n_names)],
+            stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, env=env)
+        self.ready = self.proc.stdout.readline().strip() == 'ready'
+
+    def stop(self) -> Counter[str]:
+        """End the flood; return the codes of its answers ('none': unanswered)."""
+        out, _ = self.proc.communicate(input='', timeout=120)
+        return Counter({k: int(v) for k, v in (item.split(':') for item in out.split())})
 
 
 def _ms(values: Sequence[float]) -> str:
@@ -348,15 +403,19 @@ def _parse(argv: Sequence[str] | None) -> argparse.Namespace:
                     help='steps to run, comma-separated (default: all four)')
     ap.add_argument('--timeout', type=float, default=120.0,
                     help='longest wait for the answers of one burst [s]')
+    ap.add_argument('--flood', action='store_true',
+                    help='(internal) be the oversize client of step 2 until stdin closes')
     return ap.parse_args(argv)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the probe (module docstring); return its exit code."""
     args = _parse(argv)
+    if args.flood:
+        return _flood(args.planner, args.oversize_names)
     proc = None
     pid = args.pid
-    log = Path('/tmp/hdrrt_probe_planner.log')
+    log = Path(f'/tmp/hdrrt_probe_planner_{os.getpid()}.log')
     if args.start:
         proc = start_node('hdrrt_ros.nodes.planner_node', 'planner.yaml', log)
         pid = proc.pid
@@ -407,32 +466,32 @@ def _probe(args: argparse.Namespace, pid: int | None,  # noqa: C901 - one script
             return plan_request(names, q_start, q_goal, planner_id='PRM')
 
         n = 20 if args.quick else args.refusals
-        for with_flood in (False, True) if 'refusals' in steps else ():
-            long_plan = _LongPlan(clients[1], plan_request(
+        # the idle node first: the baseline of this machine's load, in this process
+        for phase in ('idle', 'plan', 'flood') if 'refusals' in steps else ():
+            with_flood = phase == 'flood'
+            mark = _log_size(log)
+            long_plan = None if phase == 'idle' else _LongPlan(clients[1], plan_request(
                 names, q_start, q_goal, budget_s=120.0, seed=7))
-            stop = threading.Event()
-            oversize_answers: list[str] = []
-
-            def flood() -> None:
-                request = oversize_request(names, q_start, args.oversize_names)
-                while not stop.is_set():
-                    response, _ = clients[2].call(request, 30.0)
-                    oversize_answers.append('none' if response is None
-                                            else str(response.error_code.val))
-
-            flooder = threading.Thread(target=flood)
-            if with_flood:
-                flooder.start()
+            flooder = _Flooder(args.planner, args.oversize_names) if with_flood else None
+            if flooder is not None and not flooder.ready:
+                failures.append('flood client')
             time.sleep(1.0)
             times, wrong = refusal_round_trips(clients[3], refused, n,
                                                expected='INVALID_GROUP_NAME')
-            stop.set()
-            if with_flood:
-                flooder.join()
-            long_plan.stop()
-            what = (f'a plan runs and {len(oversize_answers)} requests of '
-                    f'{args.oversize_names} names arrive' if with_flood else 'a plan runs')
+            flood_codes = flooder.stop() if flooder is not None else Counter()
+            if long_plan is not None:
+                long_plan.stop()
+            oversize_answers = list(flood_codes.elements())
+            what = {'idle': 'the node is idle (baseline)', 'plan': 'a plan runs',
+                    'flood': f'a plan runs and {len(oversize_answers)} requests of '
+                             f'{args.oversize_names} names arrive'}[phase]
             print(f'refusals while {what}: {_ms(times)}', flush=True)
+            if log is not None:
+                print('  in the node, from arrival to answer: refusals '
+                      + _ms(node_times_ms(log, 'INVALID_GROUP_NAME', 'planner_id=', True, mark))
+                      + (f'; {args.oversize_names}-name requests '
+                         + _ms(node_times_ms(log, 'INVALID_ROBOT_STATE', 'joint names; expected',
+                                             True, mark)) if with_flood else ''), flush=True)
             bad_oversize = [a for a in oversize_answers if a != '-17']
             if wrong or bad_oversize:
                 failures.append('refusals')
@@ -440,12 +499,16 @@ def _probe(args: argparse.Namespace, pid: int | None,  # noqa: C901 - one script
 
         # 3. one oversize request, idle node
         if 'oversize' in steps:
+            mark = _log_size(log)
             response, dt = clients[0].call(oversize_request(names, q_start, args.oversize_names),
                                            30.0)
             code = None if response is None else response.error_code.val
             print(f'{args.oversize_names} joint names: code {code} in {1000 * dt:.1f} ms '
                   f'(round trip): {"" if response is None else response.message[:100]}',
                   flush=True)
+            if log is not None:
+                print('  in the node, from arrival to answer: ' + _ms(node_times_ms(
+                    log, 'INVALID_ROBOT_STATE', 'joint names; expected', True, mark)), flush=True)
             if code != -17:
                 failures.append('oversize')
 
