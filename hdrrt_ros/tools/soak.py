@@ -1,30 +1,42 @@
-"""Soak test of the planner and evaluator nodes (not run in CI).
+"""Soak test of the planner and evaluator nodes at their defaults (not run in CI).
 
 Starts ``planner`` and ``evaluator`` as child processes (``python -m``, with
-``config/planner.yaml`` and ``config/evaluator.yaml``), then, from one client
-process, sends ``--plans`` mixed plan requests (about half valid: RRTConnect,
-or HD-RRT* with a short budget; the others with one defect of
-``docs/error_codes.md``) and ``--evaluations`` evaluations (a third through
-``~/evaluate``, the rest published on the evaluator's topic at up to
-``--rate`` trajectories/s, 200 points each, one in ten malformed). It keeps
-the load going until both counts are reached and at least ``--minutes`` have
-passed, samples the resident memory (VmRSS in ``/proc``) of both nodes every
-5 s, and prints:
+``config/planner.yaml`` and ``config/evaluator.yaml``) and runs four clients
+for ``--minutes``, each a node of its own in its own thread (request QoS
+depth 1000, so a lost answer is the server's):
 
-* answers per error code (plans and evaluations);
-* latencies: the budget overrun of plans that ran their whole budget
-  (``metrics.planning_time - allowed_planning_time``, target ≤ 100 ms) and
-  the answer time of refusals and of ``~/evaluate``;
-* memory growth of each node between minute 1 and the end (target
-  ≤ 20 MB between minutes 1 and 5).
+1. **mixed plans**, one at a time: about half valid (RRTConnect, or HD-RRT*
+   with ``--hdrrt-budget``), the others with one defect of
+   ``docs/error_codes.md``;
+2. **bursts**: every ``--burst-period`` s, ``--burst-size`` valid HD-RRT*
+   requests (0.5 s budgets) at once; each must be answered (planned or
+   "busy");
+3. **oversize**: every 2 s a request of 80 000 joint names or a planner id of
+   100 000 characters (refused INVALID_ROBOT_STATE / INVALID_GROUP_NAME);
+4. **evaluations**: one ``~/evaluate`` at a time and trajectories published
+   on the evaluator's topic at up to ``--rate``/s (200 points, one in ten
+   malformed).
+
+Every ``--restart-period`` s the evaluator is killed (SIGKILL, a crash) and
+started again; the evaluation client pauses meanwhile. A request without an
+answer within ``--answer-timeout`` s is *unanswered*. A node that dies
+otherwise is a *crash*. The resident memory (VmRSS in ``/proc``; the
+evaluator with its scoring process) is sampled every 5 s. Printed: answers
+per client and code, unanswered requests, crashes, restarts and scoring
+processes left behind, the budget overrun of HD-RRT* plans
+(``metrics.planning_time - allowed_planning_time``), the answer times of
+refusals, and the RSS per minute.
+
+Targets (exit 0 when all are met, 1 when not, 2 when a node could not
+start): 0 crashes, 0 unanswered, planner RSS growth ≤ 20 MB from minute
+``--rss-from`` to the end, budget overrun p99 ≤ 100 ms.
 
 Usage::
 
-    python -m hdrrt_ros.tools.soak                      # 1000 plans, 10 000 evaluations
-    python -m hdrrt_ros.tools.soak --plans 200 --evaluations 2000 --minutes 2
+    python -m hdrrt_ros.tools.soak --minutes 30          # the soak of record
+    python -m hdrrt_ros.tools.soak --minutes 3 --restart-period 60
 
-Needs the built interfaces (``. install/setup.bash``). Exit code 0 when the
-targets are met, 1 when not, 2 when a node could not start or died.
+Needs the built interfaces (``. install/setup.bash``).
 """
 
 from __future__ import annotations
@@ -37,8 +49,9 @@ from pathlib import Path
 import signal
 import subprocess
 import sys
+import threading
 import time
-from typing import Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
 
@@ -57,6 +70,20 @@ def rss_mb(pid: int) -> float:
     return math.nan
 
 
+def children(pid: int) -> list[int]:
+    """Return the process ids of the children of ``pid`` (empty if it is gone)."""
+    try:
+        return [int(c) for c in
+                Path(f'/proc/{pid}/task/{pid}/children').read_text().split()]
+    except OSError:
+        return []
+
+
+def tree_rss_mb(pid: int) -> float:
+    """Return the RSS of ``pid`` and its children [MB] (the evaluator and its worker)."""
+    return rss_mb(pid) + sum(rss_mb(c) for c in children(pid) if not math.isnan(rss_mb(c)))
+
+
 def start_node(module: str, params: str, log: Path) -> subprocess.Popen:
     """Start ``python -m module`` with ``config/<params>`` of this tree; log to ``log``."""
     env = dict(os.environ)
@@ -72,24 +99,58 @@ def _percentiles(values: Sequence[float]) -> str:
         return 'none'
     a = 1000 * np.asarray(values)
     return (f'n={a.size} median {np.median(a):.0f} ms, p95 {np.percentile(a, 95):.0f} ms, '
-            f'max {a.max():.0f} ms')
+            f'p99 {np.percentile(a, 99):.0f} ms, max {a.max():.0f} ms')
 
 
 def _parse(argv: Sequence[str] | None) -> argparse.Namespace:
-    parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    parser.add_argument('--plans', type=int, default=1000, help='plan requests to send')
-    parser.add_argument('--evaluations', type=int, default=10_000,
-                        help='trajectories to evaluate (service and topic)')
-    parser.add_argument('--minutes', type=float, default=5.0,
-                        help='least duration; memory growth from minute 1 to the end')
-    parser.add_argument('--rate', type=float, default=100.0,
-                        help='trajectories/s published on the evaluator topic')
+    parser = argparse.ArgumentParser(prog='hdrrt_soak', description=__doc__.split('\n')[0])
+    parser.add_argument('--minutes', type=float, default=30.0, help='duration [min]')
+    parser.add_argument('--rate', type=float, default=20.0,
+                        help='trajectories published per second on the evaluator\'s topic')
     parser.add_argument('--hdrrt-budget', type=float, default=0.3,
-                        help='budget of the valid HD-RRT* requests [s]')
+                        help='budget of the mixed client\'s HD-RRT* requests [s]')
+    parser.add_argument('--burst-size', type=int, default=20, help='requests per burst')
+    parser.add_argument('--burst-period', type=float, default=60.0, help='between bursts [s]')
+    parser.add_argument('--restart-period', type=float, default=300.0,
+                        help='between evaluator kills and restarts [s]; 0: none')
+    parser.add_argument('--answer-timeout', type=float, default=120.0,
+                        help='a request unanswered for this long is lost [s]')
+    parser.add_argument('--rss-from', type=float, default=5.0,
+                        help='minute from which RSS growth is measured')
     parser.add_argument('--seed', type=int, default=1, help='seed of the request mix')
     parser.add_argument('--log-dir', type=Path, default=Path('/tmp/hdrrt_soak'),
-                        help='where the nodes\' logs are written')
+                        help='node logs go here')
     return parser.parse_args(argv)
+
+
+class _Tally:
+    """Thread-safe counts of one soak run."""
+
+    def __init__(self) -> None:
+        self.lock = threading.Lock()
+        self.codes: dict[str, Counter[str]] = {}
+        self.unanswered: Counter[str] = Counter()
+        self.unexpected: list[str] = []
+        self.overruns: list[float] = []
+        self.refusal_s: list[float] = []
+        self.evaluate_s: list[float] = []
+        self.published = 0
+
+    def answer(self, client: str, code: str) -> None:
+        with self.lock:
+            self.codes.setdefault(client, Counter())[code] += 1
+
+    def lost(self, client: str) -> None:
+        with self.lock:
+            self.unanswered[client] += 1
+
+
+def _code_name(response: Any) -> str:
+    from ..pipeline.error_codes import ErrorCode
+    try:
+        return ErrorCode(response.error_code.val).name
+    except ValueError:
+        return str(response.error_code.val)
 
 
 def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear script
@@ -97,16 +158,16 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
     args = _parse(argv)
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
-    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
     from sensor_msgs.msg import JointState
     from trajectory_msgs.msg import JointTrajectory
 
     from hdrrt_interfaces.srv import EvaluatePath, PlanPath
 
     from ..robot.scene import load_assembly_task
-    from ..pipeline.error_codes import ErrorCode
     from ..pipeline.evaluation import DEFAULT_JOINT_NAMES
     from ..nodes.messages import trajectory_to_msg
+    from .probe import burst, oversize_request, plan_request as probe_request, ProbeClient
 
     args.log_dir.mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng(args.seed)
@@ -116,168 +177,283 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
     samples = rng.uniform(cs.lower, cs.upper, (300, cs.dim))
     colliding = samples[~task.scene.query(samples).valid]
 
-    procs = {'planner': start_node('hdrrt_ros.nodes.planner_node', 'planner.yaml',
-                                   args.log_dir / 'planner.log'),
-             'evaluator': start_node('hdrrt_ros.nodes.evaluator_node', 'evaluator.yaml',
-                                     args.log_dir / 'evaluator.log')}
-    rclpy.init()
-    node = rclpy.create_node('hdrrt_soak')
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
-    plan = node.create_client(PlanPath, '/planner/plan')
-    evaluate = node.create_client(EvaluatePath, '/evaluator/evaluate')
-    qos = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
-                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
-    pub = node.create_publisher(JointTrajectory, '/planner/planned_trajectory', qos)
-    code = 0
-    try:
-        deadline = time.monotonic() + 60.0
-        while not (plan.service_is_ready() and evaluate.service_is_ready()):
-            for name, p in procs.items():
-                if p.poll() is not None:
-                    print(f'{name} exited with {p.returncode}; see {args.log_dir}')
-                    return 2
-            if time.monotonic() > deadline:
-                print('the nodes did not start within 60 s')
-                return 2
-            executor.spin_once(timeout_sec=0.1)
+    planner = start_node('hdrrt_ros.nodes.planner_node', 'planner.yaml',
+                         args.log_dir / 'planner.log')
+    evaluator_logs = [args.log_dir / 'evaluator_0.log']
+    evaluator = start_node('hdrrt_ros.nodes.evaluator_node', 'evaluator.yaml',
+                           evaluator_logs[0])
+    tally = _Tally()
+    stop = threading.Event()
+    eval_run = threading.Event()     # set: the evaluation client may send
+    eval_idle = threading.Event()    # set: the evaluation client has nothing pending
+    eval_run.set()
+    clients = [ProbeClient(f'hdrrt_soak_{k}') for k in range(3)]
 
-        def joint_state(q, order=None) -> JointState:
-            order = order if order is not None else range(len(names))
-            return JointState(name=[names[i] for i in order],
-                              position=[float(q[i]) for i in order])
+    def joint_state(q, order=None) -> JointState:
+        order = order if order is not None else range(len(names))
+        return JointState(name=[names[i] for i in order], position=[float(q[i]) for i in order])
 
-        def plan_request(i: int) -> tuple[PlanPath.Request, str]:
-            msg = PlanPath.Request()
-            msg.start = joint_state(task.q_start, rng.permutation(len(names)))
-            msg.goal = joint_state(task.q_goal)
-            msg.seed = int(rng.integers(1, 2 ** 31))
-            msg.planner_id, msg.allowed_planning_time = 'RRTConnect', 5.0
-            kind = ['valid', 'hdrrt', 'bad_budget', 'bad_planner', 'unknown_joint',
-                    'nan', 'collision', 'outside'][i % 8]
-            if kind == 'hdrrt':
-                msg.planner_id, msg.allowed_planning_time = 'HDRRTstar', args.hdrrt_budget
-            elif kind == 'bad_budget':
-                msg.allowed_planning_time = float(rng.choice([0.0, -1.0, 1e9, math.nan]))
-            elif kind == 'bad_planner':
-                msg.planner_id = 'PRM'
-            elif kind == 'unknown_joint':
-                msg.goal.name[3] = 'left_gripper_joint'
-            elif kind == 'nan':
-                msg.goal.position[5] = math.nan
-            elif kind == 'collision':
-                msg.goal = joint_state(colliding[i % len(colliding)])
-            elif kind == 'outside':
-                q = task.q_goal.copy()
-                q[2] = cs.upper[2] + 1.0
-                msg.goal = joint_state(q)
-            return msg, kind
+    def mixed_request(i: int, r: np.random.Generator) -> tuple[PlanPath.Request, str]:
+        msg = PlanPath.Request()
+        msg.start = joint_state(task.q_start, r.permutation(len(names)))
+        msg.goal = joint_state(task.q_goal)
+        msg.seed = int(r.integers(1, 2 ** 31))
+        msg.planner_id, msg.allowed_planning_time = 'RRTConnect', 5.0
+        kind = ['valid', 'hdrrt', 'bad_budget', 'bad_planner', 'unknown_joint',
+                'nan', 'collision', 'outside'][i % 8]
+        if kind == 'hdrrt':
+            msg.planner_id, msg.allowed_planning_time = 'HDRRTstar', args.hdrrt_budget
+        elif kind == 'bad_budget':
+            msg.allowed_planning_time = float(r.choice([0.0, -1.0, 1e9, math.nan]))
+        elif kind == 'bad_planner':
+            msg.planner_id = 'PRM'
+        elif kind == 'unknown_joint':
+            msg.goal.name[3] = 'left_gripper_joint'
+        elif kind == 'nan':
+            msg.goal.position[5] = math.nan
+        elif kind == 'collision':
+            msg.goal = joint_state(colliding[i % len(colliding)])
+        elif kind == 'outside':
+            q = task.q_goal.copy()
+            q[2] = cs.upper[2] + 1.0
+            msg.goal = joint_state(q)
+        return msg, kind
 
+    def guarded(body: Callable[[], None], name: str) -> Callable[[], None]:
+        def run() -> None:
+            try:
+                body()
+            except Exception as err:   # noqa: BLE001 - reported, the soak fails
+                with tally.lock:
+                    tally.unexpected.append(f'{name} client: {type(err).__name__}: {err}')
+                stop.set()
+        return run
+
+    def mixed() -> None:
+        r = np.random.default_rng(args.seed + 1)
+        i = 0
+        while not stop.is_set():
+            msg, kind = mixed_request(i, r)
+            i += 1
+            response, dt = clients[0].call(msg, args.answer_timeout)
+            if response is None:
+                tally.lost('mixed')
+                continue
+            code = _code_name(response)
+            tally.answer('mixed', code)
+            with tally.lock:
+                if kind == 'hdrrt' and code in ('SUCCESS', 'TIMED_OUT'):
+                    tally.overruns.append(response.metrics.planning_time
+                                          - msg.allowed_planning_time)
+                elif kind not in ('valid', 'hdrrt'):
+                    tally.refusal_s.append(dt)
+
+    def bursts() -> None:
+        k = 0
+        while not stop.wait(args.burst_period):
+            result = burst(clients[1:2], args.burst_size,
+                           lambda i: probe_request(names, task.q_start, task.q_goal,
+                                                   budget_s=0.5, seed=1 + k * 1000 + i),
+                           label=f'burst {k}', timeout_s=args.answer_timeout)
+            k += 1
+            for code, n in result.codes.items():
+                for _ in range(n):
+                    tally.answer('bursts', code)
+            for _ in range(result.sent - result.answered):
+                tally.lost('bursts')
+            with tally.lock:
+                tally.unexpected += result.unexpected
+
+    def oversize() -> None:
+        names_request = oversize_request(names, task.q_start, 80_000)
+        string_request = probe_request(names, task.q_start, task.q_goal)
+        string_request.planner_id = 'X' * 100_000
+        expected = {0: 'INVALID_ROBOT_STATE', 1: 'INVALID_GROUP_NAME'}
+        i = 0
+        while not stop.wait(2.0):
+            response, _ = clients[2].call(names_request if i % 2 == 0 else string_request,
+                                          args.answer_timeout)
+            if response is None:
+                tally.lost('oversize')
+            else:
+                code = _code_name(response)
+                tally.answer('oversize', code)
+                if code != expected[i % 2]:
+                    with tally.lock:
+                        tally.unexpected.append(f'oversize: {code}: {response.message[:80]}')
+            i += 1
+
+    def evaluations() -> None:
+        rclpy_context = rclpy.Context()
+        rclpy.init(context=rclpy_context)
+        node = rclpy.create_node('hdrrt_soak_evaluations', context=rclpy_context)
+        executor = SingleThreadedExecutor(context=rclpy_context)
+        executor.add_node(node)
+        deep = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1000,
+                          reliability=ReliabilityPolicy.RELIABLE)
+        evaluate = node.create_client(EvaluatePath, '/evaluator/evaluate', qos_profile=deep)
+        pub = node.create_publisher(JointTrajectory, '/planner/planned_trajectory', QoSProfile(
+            depth=10, reliability=ReliabilityPolicy.RELIABLE,
+            durability=DurabilityPolicy.TRANSIENT_LOCAL))
         q0 = task.q_start
+        r = np.random.default_rng(args.seed + 2)
         trajectories = [trajectory_to_msg(
             DEFAULT_JOINT_NAMES, 0.01 * np.arange(200),
-            q0 + np.cumsum(rng.normal(0.0, 0.005, (200, 12)), axis=0)) for _ in range(10)]
+            q0 + np.cumsum(r.normal(0.0, 0.005, (200, 12)), axis=0)) for _ in range(10)]
         bad = JointTrajectory(joint_names=list(DEFAULT_JOINT_NAMES))   # no points
+        pending = None
+        ready_since: float | None = None
+        n = 0
+        next_pub = time.monotonic()
+        try:
+            while not stop.is_set():
+                now = time.monotonic()
+                if pending is not None and pending[1].done():
+                    tally.answer('evaluate', _code_name(pending[1].result()))
+                    with tally.lock:
+                        tally.evaluate_s.append(now - pending[0])
+                    pending = None
+                elif pending is not None and now - pending[0] > args.answer_timeout:
+                    tally.lost('evaluate')
+                    pending = None
+                if pending is None and not eval_run.is_set():
+                    eval_idle.set()
+                    executor.spin_once(timeout_sec=0.1)
+                    continue
+                eval_idle.clear()
+                if not evaluate.service_is_ready():
+                    ready_since = None
+                    executor.spin_once(timeout_sec=0.1)
+                    continue
+                if ready_since is None:
+                    # discovery: the server's request reader can be matched before its
+                    # response writer has matched this client, and an answer sent then is
+                    # dropped by the middleware; a request is sent 1 s after the service
+                    # appeared (rclpy's service_is_ready sees only the request side)
+                    ready_since = now
+                if now - ready_since < 1.0:
+                    executor.spin_once(timeout_sec=0.1)
+                    continue
+                traj = bad if n % 10 == 9 else trajectories[n % 10]
+                if pending is None:
+                    pending = (now, evaluate.call_async(EvaluatePath.Request(trajectory=traj)))
+                    n += 1
+                elif now >= next_pub:
+                    pub.publish(traj)
+                    with tally.lock:
+                        tally.published += 1
+                    n += 1
+                    next_pub = max(next_pub + 1.0 / args.rate, now - 0.1)
+                executor.spin_once(timeout_sec=0.005)
+        finally:
+            node.destroy_node()
+            rclpy.shutdown(context=rclpy_context)
 
-        plan_codes: Counter[str] = Counter()
-        eval_codes: Counter[str] = Counter()
-        overruns: list[float] = []
-        refusal_latency: list[float] = []
-        eval_latency: list[float] = []
-        rss: dict[str, list[tuple[float, float]]] = {k: [] for k in procs}
-        plans_sent = evaluations = published = 0
-        plan_pending = eval_pending = None
+    crashes: list[str] = []
+    restarts = orphans = 0
+    rss: dict[str, list[tuple[float, float]]] = {'planner': [], 'evaluator': []}
+    code = 0
+    threads: list[threading.Thread] = []
+    try:
+        if not all(c.wait_ready(120.0) for c in clients):
+            print(f'the planner did not start within 120 s; see {args.log_dir}')
+            return 2
+        threads = [threading.Thread(target=guarded(body, name), name=name) for name, body in
+                   (('mixed', mixed), ('bursts', bursts), ('oversize', oversize),
+                    ('evaluations', evaluations))]
+        for t in threads:
+            t.start()
         t0 = time.monotonic()
-        next_rss = t0
-        next_pub = t0
-        service_calls = 0
-        while True:
-            now = time.monotonic()
-            elapsed = now - t0
-            if now >= next_rss:
-                for name, p in procs.items():
-                    rss[name].append((elapsed, rss_mb(p.pid)))
-                next_rss += 5.0
-            dead = [n for n, p in procs.items() if p.poll() is not None]
-            if dead:
-                print(f'{dead} died during the soak; see {args.log_dir}')
-                return 2
-            done = (plans_sent >= args.plans and evaluations >= args.evaluations
-                    and plan_pending is None and eval_pending is None)
-            if done and elapsed >= 60.0 * args.minutes:
+        next_restart = t0 + args.restart_period if args.restart_period > 0 else math.inf
+        while not stop.is_set():
+            elapsed = time.monotonic() - t0
+            rss['planner'].append((elapsed, rss_mb(planner.pid)))
+            rss['evaluator'].append((elapsed, tree_rss_mb(evaluator.pid)))
+            if planner.poll() is not None:
+                crashes.append(f'planner exited with {planner.returncode}')
                 break
-            # plans: one at a time (the queue itself is exercised by the tests)
-            if plan_pending is None and (plans_sent < args.plans
-                                         or elapsed < 60.0 * args.minutes):
-                msg, kind = plan_request(plans_sent)
-                plan_pending = (time.monotonic(), msg, kind, plan.call_async(msg))
-                plans_sent += 1
-            elif plan_pending is not None and plan_pending[3].done():
-                sent_at, msg, kind, future = plan_pending
-                res = future.result()
-                latency = time.monotonic() - sent_at
-                name = ErrorCode(res.error_code.val).name
-                plan_codes[name] += 1
-                if name == 'TIMED_OUT':
-                    overruns.append(res.metrics.planning_time - msg.allowed_planning_time)
-                elif kind not in ('valid', 'hdrrt'):
-                    refusal_latency.append(latency)
-                plan_pending = None
-            # evaluations: a third through the service, the rest on the topic at --rate
-            want = evaluations < args.evaluations or elapsed < 60.0 * args.minutes
-            if eval_pending is not None and eval_pending[1].done():
-                eval_latency.append(time.monotonic() - eval_pending[0])
-                eval_codes[ErrorCode(eval_pending[1].result().error_code.val).name] += 1
-                eval_pending = None
-            traj = bad if evaluations % 10 == 9 else trajectories[evaluations % 10]
-            if want and eval_pending is None and 3 * service_calls <= evaluations:
-                eval_pending = (time.monotonic(), evaluate.call_async(
-                    EvaluatePath.Request(trajectory=traj)))
-                service_calls += 1
-                evaluations += 1
-            elif want and now >= next_pub:
-                pub.publish(traj)
-                published += 1
-                evaluations += 1
-                next_pub = max(next_pub + 1.0 / args.rate, now - 0.1)
-            executor.spin_once(timeout_sec=0.001)
-
+            if evaluator.poll() is not None:
+                crashes.append(f'evaluator exited with {evaluator.returncode}')
+                break
+            if elapsed >= 60.0 * args.minutes:
+                break
+            if time.monotonic() >= next_restart:
+                eval_run.clear()
+                eval_idle.wait(args.answer_timeout)
+                workers = children(evaluator.pid)
+                evaluator.kill()
+                evaluator.wait()
+                time.sleep(2.0)           # the scoring process ends within a second
+                orphans += sum(1 for w in workers if Path(f'/proc/{w}').exists()
+                               and 'Z' not in Path(f'/proc/{w}/stat').read_text().split()[2])
+                evaluator_logs.append(args.log_dir / f'evaluator_{len(evaluator_logs)}.log')
+                evaluator = start_node('hdrrt_ros.nodes.evaluator_node', 'evaluator.yaml',
+                                       evaluator_logs[-1])
+                restarts += 1
+                eval_run.set()
+                next_restart += args.restart_period
+            time.sleep(5.0)
+        stop.set()
+        for t in threads:
+            t.join(timeout=args.answer_timeout + 30.0)
         elapsed = time.monotonic() - t0
-        print(f'soak: {elapsed / 60:.1f} min, {plans_sent} plan requests, {evaluations} '
-              f'evaluations ({published} on the topic, {evaluations - published} through '
-              f'~/evaluate)')
-        print(f'plan answers by code: {dict(sorted(plan_codes.items()))}')
-        print(f'~/evaluate answers by code: {dict(sorted(eval_codes.items()))}')
-        over = max(overruns) if overruns else math.nan
-        print(f'budget overrun of TIMED_OUT plans: {_percentiles(overruns)} (target <= 100 ms)')
-        print(f'refusal answer time: {_percentiles(refusal_latency)}')
-        print(f'~/evaluate answer time: {_percentiles(eval_latency)}')
-        ok = not overruns or over <= 0.1
-        for name, series in rss.items():
-            after = [m for t, m in series if t >= 60.0]
-            start = after[0] if after else math.nan
-            growth = series[-1][1] - start
-            print(f'{name} RSS: {series[0][1]:.1f} MB at start, {start:.1f} MB at minute 1, '
-                  f'{series[-1][1]:.1f} MB at {series[-1][0] / 60:.1f} min: growth '
-                  f'{growth:+.1f} MB (target <= 20 MB)')
-            ok = ok and not growth > 20.0
+
+        print(f'soak: {elapsed / 60:.1f} min, planner + evaluator at their defaults, 4 clients')
+        total = 0
+        for client, codes in sorted(tally.codes.items()):
+            total += sum(codes.values())
+            print(f'  {client}: {sum(codes.values())} answered: {dict(sorted(codes.items()))}')
+        lost = sum(tally.unanswered.values())
+        print(f'answered {total}, unanswered {lost} {dict(tally.unanswered) or ""}; '
+              f'{tally.published} trajectories published on the topic')
+        print(f'crashes {len(crashes)} {crashes or ""}; evaluator restarts {restarts} '
+              f'(SIGKILL), scoring processes left behind {orphans}')
+        if tally.unexpected:
+            print(f'UNEXPECTED answers or errors ({len(tally.unexpected)}): '
+                  f'{tally.unexpected[:5]}')
+        overrun_p99 = (float(np.percentile(tally.overruns, 99)) if tally.overruns
+                       else math.nan)
+        print(f'budget overrun of HD-RRT* plans: {_percentiles(tally.overruns)} '
+              f'(target p99 <= 100 ms)')
+        print(f'refusal answer time (mixed client): {_percentiles(tally.refusal_s)}')
+        print(f'~/evaluate answer time: {_percentiles(tally.evaluate_s)}')
+        print('RSS per minute [MB] (evaluator: with its scoring process; restarted every '
+              f'{args.restart_period:g} s):')
+        print('| minute | planner | evaluator |\n|---|---|---|')
+        for minute in range(int(elapsed // 60) + 1):
+            row = []
+            for name in ('planner', 'evaluator'):
+                at = [m for t, m in rss[name] if t >= 60.0 * minute]
+                row.append(f'{at[0]:.1f}' if at else '-')
+            print(f'| {minute} | {row[0]} | {row[1]} |')
+        after = [m for t, m in rss['planner'] if t >= 60.0 * args.rss_from]
+        growth = (rss['planner'][-1][1] - after[0]) if after else math.nan
+        print(f'planner RSS growth from minute {args.rss_from:g} to the end: {growth:+.1f} MB '
+              f'(target <= 20 MB)')
+        ok = (not crashes and lost == 0 and not tally.unexpected and not growth > 20.0
+              and not overrun_p99 > 0.1)
         code = 0 if ok else 1
         print('targets met' if ok else 'targets NOT met')
     finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-        for name, p in procs.items():
+        stop.set()
+        eval_run.set()
+        for t in threads:
+            t.join(timeout=10.0)
+        for c in clients:
+            c.close()
+        for p in (planner, evaluator):
             if p.poll() is None:
                 p.send_signal(signal.SIGINT)
-        for name, p in procs.items():
+        for p in (planner, evaluator):
             try:
                 p.wait(timeout=20)
             except subprocess.TimeoutExpired:
                 p.kill()
-        summary = [line for line in (args.log_dir / 'evaluator.log').read_text().splitlines()
-                   if 'shutdown:' in line]
-        if summary:
-            print(f'evaluator {summary[-1].split("]: ", 1)[-1]}')
+        for log in evaluator_logs:
+            summary = [line for line in log.read_text(errors='replace').splitlines()
+                       if 'shutdown:' in line] if log.exists() else []
+            if summary:
+                print(f'{log.name}: {summary[-1].split("]: ", 1)[-1]}')
     return code
 
 

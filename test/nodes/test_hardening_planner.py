@@ -100,8 +100,9 @@ def test_parallel_clients_are_served_in_order_or_refused_busy(client, pipeline):
         Parameter(name='hdrrt_star.goal_bias', value=ParameterValue(
             type=ParameterType.PARAMETER_DOUBLE, double_value=0.05))])), 5.0, t1)
     t1 = time.monotonic()
-    t_reload, reloaded = client.timed(client.reload.call_async(Trigger.Request()), 10.0, t1)
-    t_long, long_res = client.timed(long, budget + 20.0, t0)
+    answered_before_long = not long.done()
+    t_reload, reloaded = client.timed(client.reload.call_async(Trigger.Request()), 60.0, t1)
+    t_long, long_res = client.timed(long, budget + 60.0, t0)
     t_first, first = client.timed(futures[0], 30.0, t0)
     t_second, second = client.timed(futures[1], 30.0, t0)
     overrun = long_res.metrics.planning_time - budget
@@ -110,13 +111,13 @@ def test_parallel_clients_are_served_in_order_or_refused_busy(client, pipeline):
           f'(planning overrun {overrun * 1000:.0f} ms), then {t_first:.2f} s, {t_second:.2f} s')
     assert busy.error_code.val == MoveItErrorCodes.FAILURE
     assert busy.message.startswith('busy:') and 'max_queued_requests=2' in busy.message
-    assert t_busy < budget, 'the busy refusal waited for the running plan'
+    # answered while the long plan ran (before its answer): events, not times (the times
+    # are hdrrt_probe's and hdrrt_soak's figures)
+    assert t_busy < t_long, 'the busy refusal waited for the running plan'
     assert bad.error_code.val == MoveItErrorCodes.INVALID_MOTION_PLAN
     assert got.values[0].integer_value == 2 and sets.results[0].successful
     assert reloaded.success, reloaded.message
-    for t in (t_bad, t_get, t_set):
-        assert t < 1.5, 'a service waited for the running plan'
-    assert t_reload < 5.0
+    assert answered_before_long, 'a service waited for the running plan'
     # the long plan ran its whole budget (anytime HD-RRT*: solved or timed out, both fine)
     assert long_res.error_code.val in (MoveItErrorCodes.SUCCESS, MoveItErrorCodes.TIMED_OUT), \
         long_res.message

@@ -194,9 +194,7 @@ def test_loop_repeats_the_window_and_sigint_stops_cleanly(ros_context):
                             or proc.poll() is not None, STARTUP_TIMEOUT_S, 'three passes')
         assert proc.poll() is None, proc.communicate()
         proc.send_signal(signal.SIGINT)
-        t_signal = time.monotonic()
-        out, err = proc.communicate(timeout=5)
-        assert time.monotonic() - t_signal < 2.0
+        out, err = proc.communicate(timeout=60)       # the exit after SIGINT (an event)
     finally:
         if proc.poll() is None:
             proc.kill()

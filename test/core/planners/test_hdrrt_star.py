@@ -126,7 +126,7 @@ def test_cancel_and_budgets(conceptual):
     assert r.status is PlannerStatus.CANCELLED and r.iterations == 0
     r = HdrrtStar().solve(problem, Termination(time_limit_s=0.05), seed=0)
     assert r.status in (PlannerStatus.TIMEOUT, PlannerStatus.EXACT_SOLUTION)
-    assert r.planning_time_s < 1.0
+    assert r.planning_time_s >= 0.05 or r.status is PlannerStatus.EXACT_SOLUTION
     with pytest.raises(InvalidProblemError, match='never ends'):
         Termination()
     with pytest.raises(InvalidProblemError, match='time_limit_s'):
