@@ -7,8 +7,9 @@ Starts ``python -m hdrrt_ros.nodes.evaluator_node`` with ``config/evaluator.yaml
   them refusals): how many are answered, and the p99 round trip of the
   refusals;
 * an 80k-name trajectory, and a 2-point path of Δ = 1e6 rad: the code and the
-  round trip of each answer;
-* the evaluator's RSS before and after (``/proc``).
+  round trip of each answer, and the evaluator's RSS (with its scoring
+  process, ``/proc``) just before and after each;
+* the evaluator's RSS after a first scored request and at the end.
 
 The figures are printed; they are measurements of this machine, not
 assertions (the tests assert answers and codes only). Usage::
@@ -34,13 +35,6 @@ __all__ = ['main']
 REPO = Path(__file__).resolve().parents[2]
 
 
-def _rss_mb(pid: int) -> float:
-    for line in Path(f'/proc/{pid}/status').read_text().splitlines():
-        if line.startswith('VmRSS:'):
-            return int(line.split()[1]) / 1024
-    return float('nan')
-
-
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the probe; return the exit code (0, or 1 when a request went unanswered)."""
     ap = argparse.ArgumentParser(prog='evaluator_probe', description=__doc__.split('\n\n')[0])
@@ -60,6 +54,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     from ..nodes.messages import trajectory_to_msg
     from ..pipeline.evaluation import DEFAULT_JOINT_NAMES
+    from .soak import tree_rss_mb
 
     proc = None
     if not args.running:
@@ -96,7 +91,6 @@ def main(argv: Sequence[str] | None = None) -> int:
                 print('evaluator_probe: the evaluator did not come up', file=sys.stderr)
                 return 1
             executors[0].spin_once(timeout_sec=0.05)
-        rss0 = _rss_mb(proc.pid) if proc else float('nan')
 
         def call(k: int, msgs: list) -> list[tuple[int, float]]:
             sent = [(time.monotonic(), clients[k].call_async(EvaluatePath.Request(trajectory=m)))
@@ -111,6 +105,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             return [(f.result().error_code.val if f.done() else 0, done[i] - t0 if i in done
                      else float('nan')) for i, (t0, f) in enumerate(sent)]
 
+        # a first scored request: the scoring process is up before memory is measured
+        (warm_code, _), = call(0, [good])
+        rss0 = tree_rss_mb(proc.pid) if proc else float('nan')
+        print(f'first request: code {warm_code}; evaluator RSS {rss0:.1f} MB', flush=True)
         for clients_n, size in ((1, 40), (4, 5), (4, 20)):
             out: list[list] = [[] for _ in range(clients_n)]
             batch = [refused if i % 2 == 0 else good for i in range(size)]
@@ -128,10 +126,15 @@ def main(argv: Sequence[str] | None = None) -> int:
                   f'round trip p50 {1e3 * np.nanpercentile(refusals, 50):.1f} ms, p99 '
                   f'{1e3 * np.nanpercentile(refusals, 99):.1f} ms', flush=True)
         for what, msg in (('80k names', names), ('delta 1e6 rad', far)):
+            before = tree_rss_mb(proc.pid) if proc else float('nan')
             (code, dt), = call(0, [msg])
-            print(f'{what}: code {code}, round trip {1e3 * dt:.1f} ms', flush=True)
+            after = tree_rss_mb(proc.pid) if proc else float('nan')
+            lost += code == 0
+            print(f'{what}: code {code}, round trip {1e3 * dt:.1f} ms; evaluator RSS '
+                  f'{before:.1f} -> {after:.1f} MB ({after - before:+.1f} MB)', flush=True)
         if proc:
-            print(f'evaluator RSS {rss0:.1f} -> {_rss_mb(proc.pid):.1f} MB', flush=True)
+            print(f'evaluator RSS {rss0:.1f} -> {tree_rss_mb(proc.pid):.1f} MB over the probe',
+                  flush=True)
     finally:
         for e, n in zip(executors, nodes):
             e.shutdown(timeout_sec=1.0)

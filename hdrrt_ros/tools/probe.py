@@ -331,6 +331,23 @@ def node_times_ms(log: Path, code: str, contains: str,
     return [float(m[group]) / 1000 for m in pattern.finditer(text) if m[group] is not None]
 
 
+def conversion_times(request: Any, n: int = 5) -> list[float]:
+    """Time rclpy's conversion of a serialised request into Python objects, ``n`` times [s].
+
+    ``deserialize_message`` does what a service's take does after the
+    middleware: CDR into the C message, then into Python objects (holding the
+    GIL), before any node code runs.
+    """
+    from rclpy.serialization import deserialize_message, serialize_message
+    data = serialize_message(request)
+    times = []
+    for _ in range(n):
+        t0 = time.perf_counter()
+        deserialize_message(data, type(request))
+        times.append(time.perf_counter() - t0)
+    return times
+
+
 def _log_size(log: Path | None) -> int:
     try:
         return log.stat().st_size if log is not None else 0
@@ -509,6 +526,9 @@ def _probe(args: argparse.Namespace, pid: int | None,  # noqa: C901 - one script
             if log is not None:
                 print('  in the node, from arrival to answer: ' + _ms(node_times_ms(
                     log, 'INVALID_ROBOT_STATE', 'joint names; expected', True, mark)), flush=True)
+            big = oversize_request(names, q_start, args.oversize_names)
+            print(f'  rclpy\'s conversion of that request alone, in this process now: '
+                  f'{_ms(conversion_times(big))}', flush=True)
             if code != -17:
                 failures.append('oversize')
 
