@@ -18,7 +18,10 @@ depth 1000, so a lost answer is the server's):
    malformed).
 
 Every ``--restart-period`` s the evaluator is killed (SIGKILL, a crash) and
-started again; the evaluation client pauses meanwhile. A request without an
+started again; the evaluation client pauses from before the kill until the
+new evaluator serves (its start-up log line; the killed one stays in
+discovery until its lease ends, so ``service_is_ready`` cannot tell), then
+waits 1 s more. A request without an
 answer within ``--answer-timeout`` s is *unanswered*. A node that dies
 otherwise is a *crash*. The resident memory (VmRSS in ``/proc``; the
 evaluator with its scoring process) is sampled every 5 s. Printed: answers
@@ -143,6 +146,16 @@ class _Tally:
     def lost(self, client: str) -> None:
         with self.lock:
             self.unanswered[client] += 1
+
+
+def _wait_for_line(log: Path, text: str, proc: subprocess.Popen, timeout_s: float) -> bool:
+    """Wait until ``log`` holds ``text`` (or ``proc`` exits, or the timeout); tell which."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline and proc.poll() is None:
+        if log.exists() and text in log.read_text(errors='replace'):
+            return True
+        time.sleep(0.1)
+    return False
 
 
 def _code_name(response: Any) -> str:
@@ -317,6 +330,7 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
                     tally.lost('evaluate')
                     pending = None
                 if pending is None and not eval_run.is_set():
+                    ready_since = None          # settle again after the restart
                     eval_idle.set()
                     executor.spin_once(timeout_sec=0.1)
                     continue
@@ -390,6 +404,9 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
                 evaluator = start_node('hdrrt_ros.nodes.evaluator_node', 'evaluator.yaml',
                                        evaluator_logs[-1])
                 restarts += 1
+                # the killed server stays in discovery until its lease ends, so the client's
+                # service_is_ready() is no sign of the new one: resume once it serves
+                _wait_for_line(evaluator_logs[-1], 'publishing on', evaluator, 120.0)
                 eval_run.set()
                 next_restart += args.restart_period
             time.sleep(5.0)
