@@ -230,8 +230,10 @@ def test_without_subscribers_it_says_so_and_plays_nothing():
 
 def test_waits_for_every_topic_and_names_those_nobody_subscribed(ros_context):
     listener = Listener(ros_context, {'/tracker/left_wrist': 'geometry_msgs/msg/PoseStamped'})
+    # the wait must end for /glove/left (nobody subscribes), so it is a window, not an event:
+    # 10 s leaves discovery of the listener on /tracker/left_wrist time under load (2 s did not)
     proc = _start(str(BAG), '--topics', '/tracker/left_wrist', '/glove/left', '--duration',
-                  '0.1', '--wait-for-subscribers', '2', '--progress', '0')
+                  '0.1', '--wait-for-subscribers', '10', '--progress', '0')
     try:
         listener.spin_until(lambda: proc.poll() is not None, STARTUP_TIMEOUT_S, 'the replay')
     finally:
@@ -240,7 +242,7 @@ def test_waits_for_every_topic_and_names_those_nobody_subscribed(ros_context):
         out, err = proc.communicate(timeout=10)
         listener.close()
     assert proc.returncode == 0, out + err
-    assert 'no subscriber after 2 s on /glove/left; playing anyway' in out, out
+    assert 'no subscriber after 10 s on /glove/left; playing anyway' in out, out
     assert '/tracker/left_wrist: 13 messages, 13 while a subscriber was matched' in out, out
     assert '/glove/left: 13 messages, 0 while a subscriber was matched' in out, out
     assert len(listener.received['/tracker/left_wrist']) == 13
