@@ -29,14 +29,14 @@ Concurrency: a MultiThreadedExecutor of ``evaluation.service_queue_depth +
 arrive). ``~/evaluate`` sits in a reentrant callback group, so every request
 the middleware holds can get a thread at once: its size checks and its
 conversion run and a refusal is answered without waiting for other requests'
-scoring. The topics
-share one mutually exclusive group (scored in arrival order, one at a time),
-parameters the node's default group. Scoring itself (topics and service) runs
-one trajectory at a time in a worker process
+scoring. The topics share one mutually exclusive group (scored in arrival
+order, one at a time), parameters the node's default group. Scoring itself
+(topics and service) runs one trajectory at a time in a worker process
 (:class:`~hdrrt_ros.pipeline.scoring.ScoringProcess`): the requests waiting
 for it sleep without the GIL, so Q_L's Python (about 0.1 s for a 200-point
 path) does not delay the refusals, and at most one resampled path is in
-memory. The worker dies with the node.
+memory. The worker ends within a second of the node, and a new one is
+started when it dies (the path it was scoring is answered FAILURE).
 
 Every input is bounded before it is converted (names, points, resampled
 points: :class:`~hdrrt_ros.pipeline.evaluation.TrajectoryScorer`); a refused
@@ -100,7 +100,7 @@ def executor_threads(params: EvaluatorParams) -> int:
     """Return the executor's thread count: one per request the service queue holds, plus 2.
 
     The two spare threads serve the topics and the parameters while every
-    queued request holds a thread (waiting for the scoring lock).
+    queued request holds a thread (waiting for the scoring process).
     """
     return params.service_queue_depth + 2
 
@@ -201,8 +201,9 @@ class EvaluatorNode(Node):
             self.params = params
             self.scorer = TrajectoryScorer.from_params(self.scorer.cells, params,
                                                        self.scorer.model)
-            self.scoring_process.set_scorer(self.scorer)
             self._throttle.period_s = params.log_throttle_s
+            scorer = self.scorer
+        self.scoring_process.set_scorer(scorer)      # outside _lock: it never waits
 
     # -- scoring -----------------------------------------------------------------------------
 

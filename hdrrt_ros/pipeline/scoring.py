@@ -95,7 +95,8 @@ class ScoringProcess:
     """
 
     def __init__(self, scorer: Any) -> None:
-        self._lock = threading.Lock()
+        self._lock = threading.Lock()          # the worker: one path at a time
+        self._scorer_lock = threading.Lock()   # _scorer and _token (held for microseconds)
         self._scorer = scorer
         self._token = 0
         self._sent: int | None = None
@@ -105,16 +106,21 @@ class ScoringProcess:
             self._start()
 
     def _start(self) -> None:
-        """Start a worker and send it the scorer (lock held)."""
+        """Start a worker and send it the scorer (``_lock`` held)."""
         self._pool = cf.ProcessPoolExecutor(max_workers=1, mp_context=mp.get_context('spawn'),
                                             initializer=_init_worker,
                                             initargs=(os.getpid(),))
-        self._warmup = self._pool.submit(_score_in_worker, self._token, self._scorer, None)
-        self._sent = self._token
+        with self._scorer_lock:
+            token, scorer = self._token, self._scorer
+        self._warmup = self._pool.submit(_score_in_worker, token, scorer, None)
+        self._sent = token
 
     def set_scorer(self, scorer: Any) -> None:
-        """Score the next paths with ``scorer`` (sent to the worker with the next path)."""
-        with self._lock:
+        """Score the next paths with ``scorer`` (sent to the worker with the next path).
+
+        Does not wait for the path being scored.
+        """
+        with self._scorer_lock:
             self._scorer = scorer
             self._token += 1
 
@@ -130,10 +136,12 @@ class ScoringProcess:
         with self._lock:
             if self._pool is None:
                 self._start()
-            send = self._scorer if self._sent != self._token else None
+            with self._scorer_lock:
+                token, scorer = self._token, self._scorer
+            send = scorer if self._sent != token else None
             try:
-                out = self._pool.submit(_score_in_worker, self._token, send, path).result()
-                self._sent = self._token
+                out = self._pool.submit(_score_in_worker, token, send, path).result()
+                self._sent = token
             except BrokenProcessPool as err:
                 self._pool.shutdown(wait=False, cancel_futures=True)
                 self._pool = None
@@ -141,8 +149,8 @@ class ScoringProcess:
                                  f'the scoring process died while scoring this trajectory '
                                  f'({err}); a new one scores the next') from err
             if out[0] == 'stale':        # the worker was replaced since the scorer was sent
-                out = self._pool.submit(_score_in_worker, self._token, self._scorer,
-                                        path).result()
+                out = self._pool.submit(_score_in_worker, token, scorer, path).result()
+                self._sent = token
         if out[0] == 'refused':
             raise CodedError(ErrorCode(out[1]), out[2])
         return out[1], out[2]
