@@ -130,8 +130,8 @@ def test_known_motion_ends_are_not_queried_again(rng):
     cs = task.scene.robot.configuration_space()
     demo = np.linspace(task.q_start, task.q_goal, 10)
     cost = MotionCost(PotentialField([demo], task.q_goal, task.scene), cs, resolution=0.1)
-    q_to = task.q_goal.copy()               # next to the table: some motions collide
-    q_from = q_to + rng.normal(scale=0.3, size=(48, 12))
+    q_to = task.q_goal.copy()               # next to the table: with 0.5 rad spread some collide
+    q_from = q_to + rng.normal(scale=0.5, size=(48, 12))
     start_states, ok = cost.evaluate_states(q_from)
     q_from, start_states = q_from[ok], cost.field.evaluate(q_from[ok])
     end_state, end_ok = cost.evaluate_states(q_to[None])

@@ -104,7 +104,7 @@ SHIPPED_CELLS = Path(__file__).resolve().parents[2] / 'config' / 'cells' / 'free
 
 def test_shipped_cells_load_and_score_the_demonstrations():
     cells = SynergyCells.load(SHIPPED_CELLS)
-    assert len(cells.cells_) == 31 and cells.zero_order_.axes_.shape == (12, 12)
+    assert len(cells.cells_) == 87 and cells.zero_order_.axes_.shape == (12, 12)
     assert cells.params == CellParams()          # made with the defaults, unchanged
     from hdrrt_ros.core.likeness import human_likeness
     from hdrrt_ros.io.demonstrations import load_trial

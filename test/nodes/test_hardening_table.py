@@ -271,13 +271,14 @@ def test_outcome_rows(pipeline, pools):
         runner.join(timeout=10.0)
         pipeline.config = old
     # timing failed: without repair rounds about one RRTConnect path in six collides once
-    # time-parameterised (raw OMPL paths, seeds are not reproducible within a process)
+    # time-parameterised by TOPP-RA (raw OMPL paths, seeds are not reproducible within a
+    # process); human timing re-checks its blended curve and falls back to fewer blends
     pipeline.config = dataclasses.replace(old, timing_repair_rounds=0)
     try:
         codes = []
         for seed in range(1, 41):
             out = pipeline.plan(PlanRequest(planner_id='RRTConnect', seed=seed,
-                                            time_limit_s=5.0, **base))
+                                            time_limit_s=5.0, timing='time_optimal', **base))
             codes.append(out.code)
             if out.code is not ErrorCode.SUCCESS:
                 break
