@@ -44,6 +44,7 @@ import re
 import signal
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 from typing import Any, Callable, Sequence
@@ -432,7 +433,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _flood(args.planner, args.oversize_names)
     proc = None
     pid = args.pid
-    log = Path(f'/tmp/hdrrt_probe_planner_{os.getpid()}.log')
+    log = Path(tempfile.gettempdir()) / f'hdrrt_probe_planner_{os.getpid()}.log'
     if args.start:
         proc = start_node('hdrrt_ros.nodes.planner_node', 'planner.yaml', log)
         pid = proc.pid
