@@ -112,6 +112,10 @@ $(BUILD_STAMP): $(VENV_STAMP) $(BUILD_INPUTS)
 			"CMake >= 3.8 and a C/C++ compiler (Debian/Ubuntu: apt-get install cmake g++)" >&2; \
 		exit 1; }; done
 	$(RUN) "$(COLCON)" build $(COLCON_BUILD_ARGS)
+	@# --symlink-install keeps links to files the sources no longer have (a bag that a
+	@# regeneration removed): drop the dangling links and the folders left empty
+	@d=install/hdrrt_ros/share/hdrrt_ros; [ ! -d "$$d" ] || { \
+		find "$$d" -xtype l -delete; find "$$d" -mindepth 1 -type d -empty -delete; }
 	@touch $@
 
 # Runs the console scripts from the install space exactly as

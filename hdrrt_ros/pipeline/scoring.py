@@ -141,6 +141,8 @@ class ScoringProcess:
             send = scorer if self._sent != token else None
             try:
                 out = self._pool.submit(_score_in_worker, token, send, path).result()
+                if out[0] == 'stale':    # the worker was replaced since the scorer was sent
+                    out = self._pool.submit(_score_in_worker, token, scorer, path).result()
                 self._sent = token
             except BrokenProcessPool as err:
                 self._pool.shutdown(wait=False, cancel_futures=True)
@@ -148,9 +150,6 @@ class ScoringProcess:
                 raise CodedError(ErrorCode.FAILURE,
                                  f'the scoring process died while scoring this trajectory '
                                  f'({err}); a new one scores the next') from err
-            if out[0] == 'stale':        # the worker was replaced since the scorer was sent
-                out = self._pool.submit(_score_in_worker, token, scorer, path).result()
-                self._sent = token
         if out[0] == 'refused':
             raise CodedError(ErrorCode(out[1]), out[2])
         return out[1], out[2]
