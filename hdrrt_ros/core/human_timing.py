@@ -76,8 +76,8 @@ from scipy import interpolate, optimize, signal, special
 
 from .errors import HdrrtError, InvalidParameterError, InvalidProblemError
 from .timing import (JointLimits, LIMIT_TOLERANCE, TimedTrajectory, TimingError,
-                     TrajectoryRepairError, Validity, _check_max_points, _check_path,
-                     _check_period, _dedup, _sample_times, _validity_function,
+                     TrajectoryRepairError, Validity, _check_max_points, _check_period,
+                     _check_rounds, _sample_times, _valid_waypoints, _validity_function,
                      sample_path_densely, time_parameterize)
 
 __all__ = [
@@ -812,15 +812,9 @@ def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Val
     if not 0.0 < blend_fraction < 0.5:
         raise InvalidParameterError(f'blend_fraction={blend_fraction!r}: expected a number '
                                     'in (0, 0.5)')
-    if isinstance(max_rounds, bool) or not isinstance(max_rounds, int) or max_rounds < 0:
-        raise InvalidParameterError(f'max_rounds={max_rounds!r}: expected an integer ≥ 0')
+    _check_rounds(max_rounds)
     check = _validity_function(validity, space)
-    waypoints = _dedup(_check_path(path, limits.n_joints))
-    bad_wp = np.flatnonzero(~check(waypoints))
-    if bad_wp.size:
-        raise InvalidProblemError(
-            f'path: waypoint(s) {bad_wp[:5].tolist()} (after removing duplicates) are in '
-            'collision or outside the joint limits; the planner\'s path must be valid')
+    waypoints = _valid_waypoints(path, limits.n_joints, check)
     n = limits.n_joints
     if len(waypoints) == 1:
         zero = np.zeros((1, n))

@@ -553,6 +553,24 @@ def _validity_function(validity: Validity, space: ConfigurationSpace | None
     return check
 
 
+def _check_rounds(max_rounds: int) -> int:
+    if isinstance(max_rounds, bool) or not isinstance(max_rounds, int) or max_rounds < 0:
+        raise InvalidParameterError(f'max_rounds={max_rounds!r}: expected an integer ≥ 0')
+    return max_rounds
+
+
+def _valid_waypoints(path: Any, n_joints: int,
+                     check: Callable[[np.ndarray], np.ndarray]) -> np.ndarray:
+    """Return the path's waypoints without duplicates; raise if one of them is invalid."""
+    waypoints = _dedup(_check_path(path, n_joints))
+    bad_wp = np.flatnonzero(~check(waypoints))
+    if bad_wp.size:
+        raise InvalidProblemError(
+            f'path: waypoint(s) {bad_wp[:5].tolist()} (after removing duplicates) are in '
+            'collision or outside the joint limits; the planner\'s path must be valid')
+    return waypoints
+
+
 def time_parameterize_checked(path: np.ndarray, limits: JointLimits, validity: Validity, *,
                               velocity_scaling: float = 1.0, acceleration_scaling: float = 1.0,
                               sample_period: float | None = 0.01, resolution: float = 0.01,
@@ -606,15 +624,9 @@ def time_parameterize_checked(path: np.ndarray, limits: JointLimits, validity: V
             and resolution > 0):
         raise InvalidParameterError(f'resolution={resolution!r}: expected a positive number '
                                     'of radians')
-    if isinstance(max_rounds, bool) or not isinstance(max_rounds, int) or max_rounds < 0:
-        raise InvalidParameterError(f'max_rounds={max_rounds!r}: expected an integer ≥ 0')
+    _check_rounds(max_rounds)
     check = _validity_function(validity, space)
-    waypoints = _dedup(_check_path(path, limits.n_joints))
-    bad_wp = np.flatnonzero(~check(waypoints))
-    if bad_wp.size:
-        raise InvalidProblemError(
-            f'path: waypoint(s) {bad_wp[:5].tolist()} (after removing duplicates) are in '
-            'collision or outside the joint limits; the planner\'s path must be valid')
+    waypoints = _valid_waypoints(path, limits.n_joints, check)
     n_input = len(waypoints)
     for round_ in range(max_rounds + 1):
         geo = _geometric_path(waypoints)
