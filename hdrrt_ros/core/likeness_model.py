@@ -138,7 +138,6 @@ import logging
 import math
 from pathlib import Path
 from typing import Sequence
-import zipfile
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -148,7 +147,8 @@ from .errors import InvalidProblemError, NotFittedError
 from .likeness import DEFAULT_STEP
 from .params import param, ParamsBase
 from .polyline import path_pieces
-from .synergies import box_scale, finite_difference_velocities, ZeroOrderSynergies
+from .synergies import (box_scale, finite_difference_velocities, load_bounded_npz,
+                        ZeroOrderSynergies)
 
 __all__ = ['LIKENESS_MODEL_FORMAT_VERSION', 'LocalLikenessParams', 'LocalLikenessModel',
            'LocalLikenessReport', 'evaluate_local_likeness', 'local_likeness',
@@ -567,21 +567,7 @@ class LocalLikenessModel:
     @classmethod
     def load(cls, path: str | Path) -> 'LocalLikenessModel':
         """Load a model stored by :meth:`save`; errors name the file and the key."""
-        try:
-            size = Path(path).stat().st_size
-            if size > MAX_MODEL_FILE_BYTES:
-                raise InvalidProblemError(f'{path}: {size} bytes; a likeness model file is '
-                                          f'expected to be at most {MAX_MODEL_FILE_BYTES}')
-            if zipfile.is_zipfile(path):
-                with zipfile.ZipFile(path) as archive:
-                    unpacked = sum(info.file_size for info in archive.infolist())
-                if unpacked > 4 * MAX_MODEL_FILE_BYTES:
-                    raise InvalidProblemError(f'{path}: its arrays unpack to {unpacked} '
-                                              'bytes')
-            with np.load(path, allow_pickle=False) as data:
-                d = {k: data[k] for k in data.files}
-        except (OSError, ValueError, zipfile.BadZipFile, EOFError) as err:
-            raise InvalidProblemError(f'{path}: not a readable likeness model ({err})') from err
+        d = load_bounded_npz(path, MAX_MODEL_FILE_BYTES, 'likeness model file')
         if str(d.get('kind', '')) != _KIND:
             raise InvalidProblemError(f'{path}: not a local likeness model file (kind '
                                       f'{str(d.get("kind", "missing"))!r})')

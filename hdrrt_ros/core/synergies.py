@@ -46,7 +46,8 @@ from .params import ParamsBase, param
 from .space import ConfigurationSpace, PlanningSpace
 
 __all__ = ['CELLS_FORMAT_VERSION', 'ZeroOrderSynergies', 'FirstOrderBasis', 'CellParams',
-           'SynergyCells', 'finite_difference_velocities', 'box_scale', 'fit_cells']
+           'SynergyCells', 'finite_difference_velocities', 'box_scale', 'fit_cells',
+           'load_bounded_npz']
 
 _LOG = logging.getLogger(__name__)
 
@@ -270,6 +271,35 @@ class CellParams(ParamsBase):
     box_coverage: float = param(0.95, 1e-6, 0.999999, 'Gaussian mass held by B(⁰S_G)')
 
 
+def load_bounded_npz(path: str | Path, max_bytes: int, what: str) -> dict[str, np.ndarray]:
+    """Return the arrays of the ``.npz`` file ``path``, read within bounds.
+
+    A file above ``max_bytes``, or whose arrays would decompress to more
+    than 4 times that, is refused before reading; pickled objects are never
+    loaded.
+
+    Raises
+    ------
+    InvalidProblemError
+        Naming the file: too large, or not a readable ``what``.
+    """
+    try:
+        size = Path(path).stat().st_size
+        if size > max_bytes:
+            raise InvalidProblemError(f'{path}: {size} bytes; a {what} is expected to be at '
+                                      f'most {max_bytes} bytes')
+        if zipfile.is_zipfile(path):
+            with zipfile.ZipFile(path) as archive:
+                unpacked = sum(info.file_size for info in archive.infolist())
+            if unpacked > 4 * max_bytes:
+                raise InvalidProblemError(f'{path}: its arrays unpack to {unpacked} bytes; '
+                                          f'expected at most {4 * max_bytes}')
+        with np.load(path, allow_pickle=False) as data:
+            return {k: data[k] for k in data.files}
+    except (OSError, ValueError, zipfile.BadZipFile, EOFError) as err:
+        raise InvalidProblemError(f'{path}: not a readable {what} ({err})') from err
+
+
 class SynergyCells:
     """Cells of B(⁰S_G), each with its first-order basis; FOSBASIS(q) of Alg. 2.
 
@@ -464,22 +494,7 @@ class SynergyCells:
         Files above :data:`MAX_CELLS_FILE_BYTES`, or whose arrays would
         decompress to more than 4 times that, are refused before reading.
         """
-        try:
-            size = Path(path).stat().st_size
-            if size > MAX_CELLS_FILE_BYTES:
-                raise InvalidProblemError(f'{path}: {size} bytes; a cells file is expected '
-                                          f'to be at most {MAX_CELLS_FILE_BYTES} bytes')
-            if zipfile.is_zipfile(path):
-                with zipfile.ZipFile(path) as archive:
-                    unpacked = sum(info.file_size for info in archive.infolist())
-                if unpacked > 4 * MAX_CELLS_FILE_BYTES:
-                    raise InvalidProblemError(
-                        f'{path}: its arrays unpack to {unpacked} bytes; expected at most '
-                        f'{4 * MAX_CELLS_FILE_BYTES}')
-            with np.load(path, allow_pickle=False) as data:
-                d = {k: data[k] for k in data.files}
-        except (OSError, ValueError, zipfile.BadZipFile, EOFError) as err:
-            raise InvalidProblemError(f'{path}: not a readable cells file ({err})') from err
+        d = load_bounded_npz(path, MAX_CELLS_FILE_BYTES, 'cells file')
         required = ('barycenter', 'axes', 'variances', 'box_coverage', 'axis', 'value', 'left',
                     'right', 'leaf', 'lower', 'upper', 'means', 'covs', 'counts', 'params')
         missing = [k for k in required if k not in d]
