@@ -134,9 +134,24 @@ def dense_path_valid(path: np.ndarray, states_valid: Callable[[np.ndarray], np.n
 
 
 def _describe(record: Any, done: int, total: int) -> str:
-    r = record
-    return (f'[{done}/{total}] {r.case} run {r.run}: {r.status} '
-            f'{r.planning_time_s:.2f} s')
+    return ', '.join(f'[{done}/{total}] {r.case} run {r.run}: {r.status} '
+                     f'{r.planning_time_s:.2f} s' for r in _as_tuple(record))
+
+
+def _as_tuple(result: RunRecord | tuple[RunRecord, ...]) -> tuple[RunRecord, ...]:
+    """The records of one job: a worker returns one record or a tuple of them."""
+    return result if isinstance(result, tuple) else (result,)
+
+
+def _deliver(result: RunRecord | tuple[RunRecord, ...],
+             on_record: Callable[[RunRecord], None] | None) -> None:
+    if on_record is not None:
+        for record in _as_tuple(result):
+            on_record(record)
+
+
+def _flatten(results: Sequence[Any]) -> list[RunRecord]:
+    return [r for result in results if result is not None for r in _as_tuple(result)]
 
 
 def run_jobs(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *,
@@ -150,7 +165,8 @@ def run_jobs(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *,
     Parameters
     ----------
     worker : callable
-        A module-level function (it is pickled by reference).
+        A module-level function (it is pickled by reference) returning a
+        RunRecord, or a tuple of them (one job measuring several cases).
     jobs : sequence
         Picklable job descriptions.
     processes : int, optional
@@ -175,7 +191,7 @@ def run_jobs(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *,
     Returns
     -------
     list of RunRecord
-        In the order of ``jobs``.
+        In the order of ``jobs`` (a job's tuple in its order).
 
     Notes
     -----
@@ -188,7 +204,7 @@ def run_jobs(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *,
                              start_timeout_s=ray_start_timeout_s)
     processes = processes or os.cpu_count() or 1
     ctx = mp.get_context('spawn')
-    records: list[RunRecord | None] = [None] * len(jobs)
+    records: list[Any] = [None] * len(jobs)
     pool = cf.ProcessPoolExecutor(max_workers=processes, mp_context=ctx,
                                   max_tasks_per_child=1)
     try:
@@ -198,8 +214,7 @@ def run_jobs(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *,
             for done, fut in finished:
                 i = futures[fut]
                 records[i] = fut.result()
-                if on_record is not None:
-                    on_record(records[i])
+                _deliver(records[i], on_record)
                 if progress:
                     print(_describe(records[i], done, len(jobs)), file=sys.stderr,
                           flush=True)
@@ -215,7 +230,7 @@ def run_jobs(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *,
                 proc.terminate()
         raise
     pool.shutdown(wait=True)
-    return [r for r in records if r is not None]
+    return _flatten(records)
 
 
 def start_ray(address: str, *, processes: int | None = None,
@@ -324,7 +339,7 @@ def _gather_ray(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *, prog
     # max_calls=1: a fresh worker process per task (OMPL seeds only before first use)
     task = ray.remote(num_cpus=1, max_calls=1)(worker)
     refs = {task.remote(job): i for i, job in enumerate(jobs)}
-    records: list[RunRecord | None] = [None] * len(jobs)
+    records: list[Any] = [None] * len(jobs)
     pending = list(refs)
     try:
         done = 0
@@ -336,15 +351,14 @@ def _gather_ray(worker: Callable[[Any], RunRecord], jobs: Sequence[Any], *, prog
                 i = refs[ref]
                 records[i] = ray.get(ref)
                 done += 1
-                if on_record is not None:
-                    on_record(records[i])
+                _deliver(records[i], on_record)
                 if progress:
                     print(_describe(records[i], done, len(jobs)), file=sys.stderr, flush=True)
     except BaseException:
         for ref in pending:
             ray.cancel(ref, force=True)
         raise
-    return [r for r in records if r is not None]
+    return _flatten(records)
 
 
 def fmt_stat(values: Iterable[float], digits: int = 3) -> str:

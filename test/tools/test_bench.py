@@ -237,3 +237,41 @@ def test_merge_writes_one_table_of_separate_folders(tiny, tmp_path, capsys):
     (Path(parts[1]) / 'settings.json').write_text(json.dumps(settings))
     assert bench.main(['--merge', *parts, '--out', str(out)]) == 2
     assert 'one scene' in capsys.readouterr().err
+
+
+def test_paired_simplify_run_measures_both_rows_like_separate_runs(tiny, tmp_path, capsys):
+    """One run per seed gives the raw and the '+simplify' row; the raw row equals an
+    unpaired run of the same seed, the simplified one is no longer than it."""
+    out = tmp_path / 'paired'
+    args = ['--cases', 'RRTConnect,RRTConnect+simplify', '--runs', '2', '--iterations',
+            str(ITERATIONS), '--out', str(out), '--quiet']
+    assert bench.main(args) == 0
+    assert '2 runs to do (0 already in' in capsys.readouterr().err
+    records = {r.key: r for r in read_jsonl(out / 'runs.jsonl')}
+    assert set(records) == {(c, i) for c in ('RRTConnect', 'RRTConnect+simplify')
+                            for i in (0, 1)}
+    separate = {r.key: r for r in read_jsonl(tiny / 'runs.jsonl')}
+    assert any(r.solved for r in separate.values() if r.case == 'RRTConnect')
+    for i in (0, 1):
+        raw, simple = records[('RRTConnect', i)], records[('RRTConnect+simplify', i)]
+        assert _same(raw, separate[('RRTConnect', i)])
+        assert (raw.seed, raw.iterations, raw.solved) == \
+            (simple.seed, simple.iterations, simple.solved)
+        if not raw.solved:
+            continue
+        assert raw.dense_valid and simple.dense_valid
+        assert raw.time_to_first_solution_s == simple.time_to_first_solution_s
+        assert simple.path_length <= raw.path_length + 1e-9
+        assert raw.planning_time_s <= simple.planning_time_s
+        assert np.isnan(raw.trajectory_duration) and simple.trajectory_duration > 0
+    # half a pair (the raw row missing) is measured again whole, without duplicates
+    lines = (out / 'runs.jsonl').read_text().splitlines()
+    kept = [ln for ln in lines if (json.loads(ln)['case'], json.loads(ln)['run'])
+            != ('RRTConnect', 1)]
+    (out / 'runs.jsonl').write_text('\n'.join(kept) + '\n')
+    assert bench.main(args + ['--resume']) == 0
+    assert '1 runs to do (1 already in' in capsys.readouterr().err
+    keys = [r.key for r in read_jsonl(out / 'runs.jsonl')]
+    assert sorted(keys) == sorted(records) and len(keys) == len(set(keys))
+    for key, rec in records.items():
+        assert _same(rec, {r.key: r for r in read_jsonl(out / 'runs.jsonl')}[key]), key

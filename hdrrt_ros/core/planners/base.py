@@ -231,6 +231,12 @@ class PlanResult:
         Tree vertices lifted to C (for plots), when the planner exposes them.
     tree_parents : ndarray of shape (t,) or None
         Parent index of each vertex (−1 for the root).
+    unsimplified_path : ndarray of shape (p', n) or None
+        The planner's own path before a shortening post-processing (OMPL
+        path simplification), when one ran; ``path`` is then the shortened
+        one. None otherwise.
+    simplify_time_s : float
+        Time of that post-processing, included in ``planning_time_s``.
     """
 
     status: PlannerStatus
@@ -250,6 +256,8 @@ class PlanResult:
     message: str = ''
     tree_nodes: np.ndarray | None = None
     tree_parents: np.ndarray | None = None
+    unsimplified_path: np.ndarray | None = None
+    simplify_time_s: float = 0.0
 
     @property
     def solved(self) -> bool:

@@ -140,6 +140,7 @@ class _Run:
     approximate: bool = False
     approximate_gap: float = float('nan')
     x_path: np.ndarray | None = None
+    x_path_unsimplified: np.ndarray | None = None
     path_length: float = float('nan')
     simplified_length: float = float('nan')
     simplify_time_s: float = 0.0
@@ -148,6 +149,12 @@ class _Run:
     time_to_first_solution_s: float = float('nan')
     progress: list[ProgressSample] = field(default_factory=list)
     error: BaseException | None = None
+
+
+def _states(path: Any, k: int) -> np.ndarray:
+    """Copy the states of an OMPL geometric path into a (p, k) array."""
+    return np.array([[s[i] for i in range(k)] for s in path.getStates()],
+                    dtype=float).reshape(-1, k)
 
 
 def _batched_motion_validator(ob: ModuleType, si: Any, problem: PlanningProblem,
@@ -391,6 +398,8 @@ class OmplPlanner:
             result.cost = path_cost.cost
             result.cost_components = path_cost.components
             if self.simplify:
+                result.unsimplified_path = problem.to_path(run.x_path_unsimplified)
+                result.simplify_time_s = run.simplify_time_s
                 notes.append(f'simplified: length {run.path_length:.4g} -> '
                              f'{run.simplified_length:.4g} rad in '
                              f'{run.simplify_time_s:.3g} s')
@@ -561,12 +570,12 @@ class OmplPlanner:
                     record(out.iterations, out.path_length)
                 out.time_to_first_solution_s = min(out.time_to_first_solution_s, solve_end)
                 if self.simplify:
+                    out.x_path_unsimplified = _states(path, k)
                     t_simplify = time.perf_counter()
                     og.PathSimplifier(si, None, objective).simplifyMax(path)
                     out.simplify_time_s = time.perf_counter() - t_simplify
                     out.simplified_length = float(path.length())
-                out.x_path = np.array([[s[i] for i in range(k)] for s in path.getStates()],
-                                      dtype=float).reshape(-1, k)
+                out.x_path = _states(path, k)
             if self.planner_id != 'BITstar':
                 data = ob.PlannerData(si)
                 planner.getPlannerData(data)

@@ -20,7 +20,7 @@ from ...io.resources import find_share_file
 from ...pipeline.config import PLANNER_HDRRT_STAR, PlanningConfig, SPACE_FULL, SPACE_SYNERGY
 
 __all__ = ['BenchError', 'CASES', 'CaseSpec', 'DENSE_STEP', 'ITERATION_TIME_CAP_S',
-           'POOLED_DIMENSION', 'make_jobs', 'pooled_config', 'resolve_file', 'sha256']
+           'POOLED_DIMENSION', 'job_keys', 'make_jobs', 'pooled_config', 'resolve_file', 'sha256']
 
 #: Step of the dense collision re-check [rad] (δ_Q of Eq. (13) is likeness.DEFAULT_STEP).
 DENSE_STEP = 0.01
@@ -60,6 +60,10 @@ class CaseSpec:
     timing : str
         Timing of the trajectory: ``'time_optimal'`` (TOPP-RA, the rows of
         [1]) or ``'human'`` (:mod:`hdrrt_ros.core.human_timing`).
+    unsimplified : str
+        For a ``+simplify`` row: the key of the row of the same planner
+        without simplification. When both rows are asked for, one run
+        measures both (:func:`make_jobs`).
     """
 
     key: str
@@ -70,6 +74,7 @@ class CaseSpec:
     simplify: bool = False
     first_solution: bool = False
     timing: str = TIMING_TIME_OPTIMAL
+    unsimplified: str = ''
 
 
 def _cases() -> dict[str, CaseSpec]:
@@ -87,7 +92,7 @@ def _cases() -> dict[str, CaseSpec]:
     for pid in ('RRTConnect', 'RRTstar', 'InformedRRTstar', 'BITstar'):
         cases.append(CaseSpec(pid, f'{pid} (OMPL) in C', pid, SPACE_FULL, 'c'))
         cases.append(CaseSpec(f'{pid}+simplify', f'{pid} (OMPL) + simplify in C', pid,
-                              SPACE_FULL, 'c', simplify=True))
+                              SPACE_FULL, 'c', simplify=True, unsimplified=pid))
     return {c.key: c for c in cases}
 
 
@@ -130,11 +135,19 @@ def make_jobs(cases: Sequence[str], runs: int, *, seed0: int = 1, budget_c: floa
               scene_file: str = 'config/assembly_task.yaml',
               cells_file: str = 'config/cells/free_movements.npz',
               scene_sha256: str | None = None,
-              cells_sha256: str | None = None) -> list[dict[str, Any]]:
+              cells_sha256: str | None = None,
+              paired: bool = True) -> list[dict[str, Any]]:
     """Build the job list: ``runs`` runs of each case (one of case f), seed ``seed0 + i``.
 
     With ``iterations`` every run is bounded by that many iterations (and a
     time cap of :data:`ITERATION_TIME_CAP_S`): reproducible per seed.
+
+    With ``paired`` (the default), an OMPL planner asked for with and without
+    simplification runs once per seed: the job of the ``+simplify`` row
+    carries ``also`` (the raw row's key), and its run reports both the
+    planner's path (raw row) and that path simplified (``+simplify`` row).
+    The two rows then differ by the simplification alone, and the anytime
+    planners' 100 s budgets are spent once instead of twice.
     """
     unknown = [c for c in cases if c not in CASES]
     if unknown:
@@ -148,14 +161,27 @@ def make_jobs(cases: Sequence[str], runs: int, *, seed0: int = 1, budget_c: floa
             raise BenchError(f'{name} {value}: expected a budget in (0, 86400] s')
     if iterations is not None and iterations < 1:
         raise BenchError(f'--iterations {iterations}: expected >= 1')
+    pairs = {CASES[k].unsimplified: k for k in cases
+             if paired and CASES[k].unsimplified in cases}
     jobs = []
     for key in cases:
+        if key in pairs:
+            continue                      # measured by the job of pairs[key]
         spec = CASES[key]
         budget = budget_c if spec.budget == 'c' else budget_bk
+        also = spec.unsimplified if spec.unsimplified in pairs else None
         for i in range(1 if key == 'f' else runs):
             jobs.append(dict(case=key, run=i, seed=seed0 + i,
                              time_limit_s=ITERATION_TIME_CAP_S if iterations else budget,
                              max_iterations=iterations, scene_file=scene_file,
                              cells_file=cells_file, scene_sha256=scene_sha256,
-                             cells_sha256=cells_sha256))
+                             cells_sha256=cells_sha256, also=also))
     return jobs
+
+
+def job_keys(job: dict[str, Any]) -> tuple[tuple[str, int], ...]:
+    """The (case, run) keys of the records a job produces."""
+    keys = ((job['case'], job['run']),)
+    if job.get('also'):
+        keys += ((job['also'], job['run']),)
+    return keys

@@ -13,7 +13,7 @@ from typing import Any, Iterator, Sequence
 
 from ...core.errors import HdrrtError
 from ..runs import append_jsonl, read_jsonl, run_jobs, RunRecord, write_jsonl
-from .cases import BenchError, CASES, make_jobs, resolve_file, sha256
+from .cases import BenchError, CASES, job_keys, make_jobs, resolve_file, sha256
 from .report import header, merge_runs, write_outputs
 from .runner import run_case
 
@@ -44,6 +44,9 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument('--scene', default='config/assembly_task.yaml', help='task scene YAML')
     ap.add_argument('--cells', default='config/cells/free_movements.npz',
                     help='first-order synergy cells of the free movements (Q_P, case f)')
+    ap.add_argument('--unpaired', action='store_true',
+                    help='run an OMPL planner\'s raw and "+simplify" rows as separate '
+                    'runs (default: one run per seed measures both)')
     ap.add_argument('--out', default='results/bench', help='output folder')
     ap.add_argument('--resume', action='store_true',
                     help='keep the runs in OUT/runs.jsonl and run only the missing ones')
@@ -90,7 +93,7 @@ def _main(args: argparse.Namespace) -> int:
                      budget_bk=args.budget_bk, iterations=args.iterations,
                      scene_file=args.scene, cells_file=args.cells,
                      scene_sha256=settings['scene_sha256'],
-                     cells_sha256=settings['cells_sha256'])
+                     cells_sha256=settings['cells_sha256'], paired=not args.unpaired)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     with _locked(out / '.lock'):
@@ -128,14 +131,19 @@ def _run(args: argparse.Namespace, cases: list[str], scene: Path, cells: Path,
         jsonl.unlink(missing_ok=True)
         meta.write_text(json.dumps(settings, indent=1))
     finished = {r.key for r in done}
-    todo = [j for j in jobs if (j['case'], j['run']) not in finished]
+    todo = [j for j in jobs if not all(k in finished for k in job_keys(j))]
+    redone = {k for j in todo for k in job_keys(j)}
+    if any(r.key in redone for r in done):
+        # half of a pair (say, from an --unpaired run): its job measures both again
+        done = [r for r in done if r.key not in redone]
+        write_jsonl(done, jsonl)
     backend = f'Ray ({args.ray})' if args.ray else f'{args.jobs or os.cpu_count()} processes'
     print(f'hdrrt_bench: {len(todo)} runs to do ({len(jobs) - len(todo)} already in '
           f'{jsonl}) on {backend}; scene sha256 {settings["scene_sha256"][:16]}…, cells '
           f'sha256 {settings["cells_sha256"][:16]}…', file=sys.stderr, flush=True)
     new = run_jobs(run_case, todo, processes=args.jobs, progress=not args.quiet,
                    on_record=lambda r: append_jsonl(r, jsonl), ray_address=args.ray)
-    wanted = {(j['case'], j['run']) for j in jobs}
+    wanted = {k for j in jobs for k in job_keys(j)}
     records = [r for r in done if r.key in wanted] + new
     files = write_outputs(records, out, header(settings, scene, cells, len(records)))
     print(files['markdown'].read_text())

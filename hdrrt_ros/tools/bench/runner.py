@@ -133,7 +133,7 @@ def _check_files(job: dict[str, Any]) -> None:
                              'same hdrrt_ros on every node')
 
 
-def run_case(job: dict[str, Any]) -> RunRecord:
+def run_case(job: dict[str, Any]) -> RunRecord | tuple[RunRecord, RunRecord]:
     """Run one benchmark job (a fresh process: the pool or Ray worker).
 
     Parameters
@@ -146,9 +146,11 @@ def run_case(job: dict[str, Any]) -> RunRecord:
 
     Returns
     -------
-    RunRecord
+    RunRecord, or a pair of them
         The metrics of the module docstring; ``cost`` is the common c_P,
-        ``planner_cost`` what the planner reported.
+        ``planner_cost`` what the planner reported. A job with ``also``
+        (:func:`~.cases.make_jobs`) returns the ``+simplify`` record and the
+        record of the same run's path before simplification.
     """
     spec = CASES[job['case']]
     _check_files(job)
@@ -179,6 +181,32 @@ def run_case(job: dict[str, Any]) -> RunRecord:
         error_code=outcome.code.name, message=outcome.message,
         progress=tuple((float(p.time_s), int(p.iterations), float(p.best_cost))
                        for p in result.progress))
-    record = _timing(record, outcome.trajectory, pipeline.timing_model)
-    return _score(record, result.path if result.solved else None, cost, pipeline.cells,
-                  pipeline.likeness_model)
+    timed = _timing(record, outcome.trajectory, pipeline.timing_model)
+    scored = _score(timed, result.path if result.solved else None, cost, pipeline.cells,
+                    pipeline.likeness_model)
+    if not job.get('also'):
+        return scored
+    return scored, _unsimplified(job, record, result, cost, pipeline)
+
+
+def _unsimplified(job: dict[str, Any], record: RunRecord, result, cost: MotionCost,
+                  pipeline: PlanningPipeline) -> RunRecord:
+    """The record of the raw row of a paired run: the planner's path before simplifying.
+
+    Same seed, tree, iterations and first solution as the ``+simplify``
+    record; its planning time ends before the simplification. It has no
+    trajectory (the run timed the simplified path only), so its timing
+    metrics are NaN.
+    """
+    raw = result.unsimplified_path if result.solved else None
+    base = replace(record, case=job['also'],
+                   planning_time_s=float(result.planning_time_s - result.simplify_time_s),
+                   message=(f'{record.message}; this row: the path before the '
+                            f'simplification ({job["case"]}, same run)'))
+    if raw is None:
+        return base
+    c = cost.path(raw)
+    base = replace(base, path_length=path_length(raw), joint_movement=joint_movement(raw),
+                   waypoints=int(raw.shape[0]), cost=float(c.cost),
+                   unit_cost=unit_cost(float(c.cost), path_length(raw)))
+    return _score(base, raw, cost, pipeline.cells, pipeline.likeness_model)
