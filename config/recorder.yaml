@@ -35,8 +35,10 @@ recorder:
       # Left/right samples whose header stamps differ by at most this are one pair [s]
       # (below half the 120 Hz tracker period).
       sync_tolerance_s: 0.004
-      # A sample waits at most this for its partner, then it is an 'unmatched' rejection [s].
-      max_wait_s: 0.1
+      # A sample waits at most this for its partner, then it is an 'unmatched' rejection [s,
+      # wall time at processing: a pair whose second sample waits in the queue while the
+      # process is descheduled must not expire; complete pairs never wait for it].
+      max_wait_s: 1.0
       # An elbow tracker is awaited while it delivered within this time [s]; 0: never awaited.
       elbow_timeout_s: 0.5
       # A stamp gap longer than this restarts the mapping (no continuity across trials) [s].

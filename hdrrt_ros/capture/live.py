@@ -117,9 +117,10 @@ class RecorderParams(ParamsBase):
     sync_tolerance_s: float = param(0.004, 0.0, 1.0,
                                     'largest stamp difference of samples paired as one [s] '
                                     '(below half the tracker period)')
-    max_wait_s: float = param(0.1, 0.001, 10.0,
+    max_wait_s: float = param(1.0, 0.001, 10.0,
                               'longest a sample waits for its partner before it is dropped '
-                              'as unmatched [s, wall time]')
+                              'as unmatched [s, wall time at processing: keep it above the '
+                              'longest time the process may be descheduled]')
     elbow_timeout_s: float = param(0.5, 0.0, 60.0,
                                    'an elbow tracker counts as present (its sample is awaited) '
                                    'while it delivered within this time [s, wall time]; 0: '

@@ -612,8 +612,10 @@ def make_executor(node: RecorderNode) -> Any:
     return SingleThreadedExecutor(context=node.context)
 
 
-DRAIN_TIMEOUT_S = 2.0
+DRAIN_TIMEOUT_S = 5.0
 """Longest time the recorder spends at shutdown on messages already delivered to it [s]."""
+DRAIN_IDLE_S = 0.5
+"""The drain ends when no message arrived for this long [s]."""
 
 
 def drain(node: RecorderNode, executor: Any, timeout_s: float = DRAIN_TIMEOUT_S) -> None:
@@ -621,7 +623,8 @@ def drain(node: RecorderNode, executor: Any, timeout_s: float = DRAIN_TIMEOUT_S)
 
     Called at shutdown, before the bag is finalised: a Ctrl-C right after the
     last tracker message (e.g. when a replay ends) still records it. Ends when
-    no message arrived for 0.1 s.
+    no message arrived for :data:`DRAIN_IDLE_S` (a loaded machine delivers the
+    last queued messages tens of milliseconds apart).
     """
     if executor is None:
         return
@@ -632,7 +635,7 @@ def drain(node: RecorderNode, executor: Any, timeout_s: float = DRAIN_TIMEOUT_S)
         received = sum(node.counts.received.values())
         if received != last:
             last, idle_since = received, time.monotonic()
-        elif time.monotonic() - idle_since > 0.1:
+        elif time.monotonic() - idle_since > DRAIN_IDLE_S:
             return
 
 

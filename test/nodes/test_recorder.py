@@ -414,7 +414,7 @@ def test_runtime_parameters_are_validated(ros_context, trial, tmp_path):
                                                   value='/')])[0].successful
         assert not node.set_parameters([Parameter('recording.max_wait_s',
                                                   value=-1.0)])[0].successful
-        assert node.params.max_wait_s == 0.1
+        assert node.params.max_wait_s == 1.0
         with pytest.raises(RecorderError, match='not recording'):
             node.stop_recording()
         path = node.start_recording()
