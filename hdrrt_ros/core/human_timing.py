@@ -81,11 +81,11 @@ from .timing import (JointLimits, LIMIT_TOLERANCE, TimedTrajectory, TimingError,
                      sample_path_densely, time_parameterize)
 
 __all__ = [
-    'BlendedPath', 'DemonstrationTiming', 'DURATION_RULES', 'HumanTimingModel', 'MEAN_SMOOTHINGS',
-    'LeaveOneOutReport', 'PROFILE_FAMILIES', 'TIMING_HUMAN', 'TIMING_MODES',
-    'TIMING_TIME_OPTIMAL', 'TimingMetrics', 'TimingModelError', 'beta_profile',
+    'BlendedPath', 'DemonstrationTiming', 'DURATION_RULES', 'GEOMETRIES', 'HumanTimingModel',
+    'MEAN_SMOOTHINGS', 'LeaveOneOutReport', 'PROFILE_FAMILIES', 'SmoothedPath', 'TIMING_HUMAN',
+    'TIMING_MODES', 'TIMING_TIME_OPTIMAL', 'TimingMetrics', 'TimingModelError', 'beta_profile',
     'demonstration_timing', 'fit_human_timing', 'load_timing_model', 'model_yaml',
-    'rest_profile', 'speed_profile', 'time_parameterize_human',
+    'rest_profile', 'shortcut_path', 'speed_profile', 'time_parameterize_human',
     'timing_metrics',
 ]
 
@@ -617,8 +617,55 @@ def _model_for(rule: str, coef: Sequence[float], lengths: np.ndarray, durations:
                             tuple(d.name for d in demos), values)
 
 
-# -- blended paths ------------------------------------------------------------------------
-class BlendedPath:
+# -- curves to be timed -------------------------------------------------------------------
+class _ArcLengthCurve:
+    """A C² curve q(u), u ∈ [0, 1], with its arc-length table (the base of the timed curves).
+
+    Subclasses set ``waypoints``, ``corner_u`` and call :meth:`_tabulate`.
+    """
+
+    #: Curve samples per B-spline span of the arc-length table.
+    SAMPLES_PER_SPAN = 64
+
+    waypoints: np.ndarray
+    corner_u: np.ndarray
+
+    def _tabulate(self, spline: interpolate.BSpline) -> None:
+        k = spline.k
+        self.spline = spline
+        self._d1 = spline.derivative(1)
+        self._d2 = spline.derivative(2) if k >= 2 else None
+        self.knots = np.unique(spline.t)
+        spans = len(self.knots) - 1
+        u = np.union1d(np.linspace(0.0, 1.0, spans * self.SAMPLES_PER_SPAN + 1), self.knots)
+        speed = np.linalg.norm(self._d1(u), axis=1)
+        if np.min(speed) <= 1e-9 * max(1.0, float(np.max(speed))):
+            raise TimingError(f'{type(self).__name__} has a point of zero parametric speed (a '
+                              'sharp corner or a reversal): it cannot be timed along its length')
+        ell = np.concatenate([[0.0], np.cumsum(0.5 * (speed[1:] + speed[:-1]) * np.diff(u))])
+        self._u, self._ell = u, ell
+        self.length = float(ell[-1])
+
+    def u_of_length(self, ell: np.ndarray) -> np.ndarray:
+        """Return the parameter u at arc length ℓ [rad] (table inversion)."""
+        return np.interp(ell, self._ell, self._u)
+
+    def length_of_u(self, u: np.ndarray) -> np.ndarray:
+        """Return the arc length ℓ(u) [rad]."""
+        return np.interp(u, self._u, self._ell)
+
+    def derivatives(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Return q, q_u, q_uu at ``u``, each of shape (m, n)."""
+        u = np.clip(u, 0.0, 1.0)
+        d2 = self._d2(u) if self._d2 is not None else np.zeros((len(u), self.waypoints.shape[1]))
+        return self.spline(u), self._d1(u), d2
+
+    def table_u(self) -> np.ndarray:
+        """Return the parameters of the arc-length table (dense, all knots)."""
+        return self._u
+
+
+class BlendedPath(_ArcLengthCurve):
     """A piecewise-linear path with its corners blended by a cubic B-spline (module docstring).
 
     Parameters
@@ -638,9 +685,6 @@ class BlendedPath:
     corner_u : ndarray of shape (p − 2,)
         Parameter of the curve's point nearest each corner.
     """
-
-    #: Curve samples per B-spline span of the arc-length table.
-    SAMPLES_PER_SPAN = 64
 
     def __init__(self, waypoints: np.ndarray, blend: np.ndarray) -> None:
         w = np.asarray(waypoints, dtype=float)
@@ -668,41 +712,12 @@ class BlendedPath:
         self.waypoints = w
         self.blend = blend
         self.control_points = ctrl
-        self.spline = interpolate.BSpline(knots, ctrl, k)
-        self._d1 = self.spline.derivative(1)
-        self._d2 = self.spline.derivative(2) if k >= 2 else None
-        self.knots = inner
         # each corner's middle control point sits at the knot of its Greville abscissa
         greville = np.array([knots[j + 1:j + k + 1].mean() for j in range(m)])
         owners = np.array(owners)
         self.corner_u = np.array([greville[np.flatnonzero(owners == c)[1]]
                                   for c in range(len(w) - 2)])
-        u = np.union1d(np.linspace(0.0, 1.0, (m - k) * self.SAMPLES_PER_SPAN + 1), inner)
-        speed = np.linalg.norm(self._d1(u), axis=1)
-        if np.min(speed) <= 1e-9 * max(1.0, float(np.max(speed))):
-            raise TimingError('blended path has a point of zero parametric speed (a sharp '
-                              'corner or a reversal): it cannot be timed along its length')
-        ell = np.concatenate([[0.0], np.cumsum(0.5 * (speed[1:] + speed[:-1]) * np.diff(u))])
-        self._u, self._ell = u, ell
-        self.length = float(ell[-1])
-
-    def u_of_length(self, ell: np.ndarray) -> np.ndarray:
-        """Return the parameter u at arc length ℓ [rad] (table inversion)."""
-        return np.interp(ell, self._ell, self._u)
-
-    def length_of_u(self, u: np.ndarray) -> np.ndarray:
-        """Return the arc length ℓ(u) [rad]."""
-        return np.interp(u, self._u, self._ell)
-
-    def derivatives(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Return q, q_u, q_uu at ``u``, each of shape (m, n)."""
-        u = np.clip(u, 0.0, 1.0)
-        d2 = self._d2(u) if self._d2 is not None else np.zeros((len(u), self.waypoints.shape[1]))
-        return self.spline(u), self._d1(u), d2
-
-    def table_u(self) -> np.ndarray:
-        """Return the parameters of the arc-length table (dense, all knots)."""
-        return self._u
+        self._tabulate(interpolate.BSpline(knots, ctrl, k))
 
     def corners_of(self, u: np.ndarray) -> np.ndarray:
         """Return the corners (0-based interior waypoint index) whose blend holds ``u``."""
@@ -725,6 +740,144 @@ class BlendedPath:
 def _initial_blend(waypoints: np.ndarray, fraction: float, max_blend: float) -> np.ndarray:
     seg_len = np.linalg.norm(np.diff(waypoints, axis=0), axis=1)
     return np.minimum(max_blend, fraction * np.minimum(seg_len[:-1], seg_len[1:]))
+
+
+class SmoothedPath(_ArcLengthCurve):
+    r"""A least-squares cubic B-spline through a piecewise-linear path (the smoothing stage).
+
+    The path is resampled every ``step`` rad of its length; with x_i the
+    normalised arc length of sample p_i, the spline q(u) with ``n_spans``
+    uniform spans (clamped, cubic) minimises
+
+    .. math:: \sum_i w_i \lVert q(x_i) - p_i \rVert^2
+
+    with its first and last control points fixed at the path's ends, so that
+    q(0) and q(1) are the path's start and goal exactly. Few spans give a
+    curve whose turns spread over the whole path (a small curvature, so small
+    normal accelerations κℓ̇² at the speed of a human profile); it can cut
+    the path's detours, so it is re-checked densely and refined where it
+    collides (:func:`time_parameterize_human`): the weights of the samples
+    near a collision are raised (the curve is pulled back onto the certified
+    path there) and the spans are doubled every third round.
+
+    Parameters
+    ----------
+    waypoints : ndarray of shape (p, n)
+        Deduplicated waypoints [rad], p ≥ 2.
+    n_spans : int
+        Spans of the B-spline, ≥ 1.
+    weights : ndarray of shape (m,), optional
+        w_i of the samples (:meth:`samples`); None = all 1.
+    step : float
+        Resampling step [rad].
+
+    Attributes
+    ----------
+    spline : scipy.interpolate.BSpline
+        q(u), u ∈ [0, 1].
+    length : float
+        Arc length of the curve [rad].
+    corner_u : ndarray of shape (p − 2,)
+        x of each interior waypoint (where the curve passes near it).
+    sample_u : ndarray of shape (m,)
+        x_i of the samples.
+    """
+
+    def __init__(self, waypoints: np.ndarray, n_spans: int, weights: np.ndarray | None = None,
+                 step: float = 0.02) -> None:
+        from .polyline import resample_polyline   # noqa: PLC0415 - the one resampling
+        w = np.asarray(waypoints, dtype=float)
+        if isinstance(n_spans, bool) or not isinstance(n_spans, (int, np.integer)) \
+                or n_spans < 1:
+            raise InvalidParameterError(f'n_spans={n_spans!r}: expected an integer ≥ 1')
+        samples = resample_polyline(w, step)
+        ell = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(samples, axis=0),
+                                                              axis=1))])
+        x = ell / ell[-1]
+        seg = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(w, axis=0), axis=1))])
+        # at least 4 samples per span (Schoenberg-Whitney: a unique least-squares fit)
+        n_spans = int(min(n_spans, max(1, (len(x) - 1) // 4)))
+        inner = np.linspace(0.0, 1.0, n_spans + 1)
+        knots = np.concatenate([[0.0] * 3, inner, [1.0] * 3])
+        wts = np.ones(len(x)) if weights is None else np.asarray(weights, dtype=float)
+        if wts.shape != x.shape:
+            raise InvalidParameterError(f'weights of shape {wts.shape}: expected ({len(x)},)')
+        if not np.all(wts > 0):
+            raise InvalidParameterError('weights: expected positive numbers')
+        # least squares with the end control points fixed (q(0), q(1) the path's ends):
+        # Σ w_i ‖B_i c − p_i‖², c_0 = w_0, c_last = w_last
+        design = interpolate.BSpline.design_matrix(x, knots, 3).toarray()
+        target = samples - np.outer(design[:, 0], w[0]) - np.outer(design[:, -1], w[-1])
+        root = np.sqrt(wts)[:, None]
+        inner_c = np.linalg.lstsq(design[:, 1:-1] * root, target * root, rcond=None)[0]
+        ctrl = np.vstack([w[0], inner_c, w[-1]])
+        self.waypoints = w
+        self.n_spans = n_spans
+        self.sample_u = x
+        self.weights = wts
+        self.corner_u = seg[1:-1] / seg[-1]
+        self._tabulate(interpolate.BSpline(knots, ctrl, 3))
+
+    def samples_near(self, u: np.ndarray, width: float) -> np.ndarray:
+        """Return a mask of the samples within ``width`` of arc length [rad] of any of ``u``."""
+        du = width / self.length
+        x = self.sample_u
+        near = np.zeros(len(x), dtype=bool)
+        for chunk in np.array_split(np.asarray(u, dtype=float), max(1, len(u) // 256)):
+            near |= np.min(np.abs(x[:, None] - chunk[None]), axis=1) <= du
+        return near
+
+
+def _segment_free(check: Any, a: np.ndarray, b: np.ndarray, resolution: float) -> bool:
+    """Tell whether the segment a → b is valid at joint steps ≤ resolution (coarse to fine)."""
+    pieces = max(1, math.ceil(float(np.max(np.abs(b - a))) / resolution))
+    inner = np.arange(1, pieces)
+    # every 8th point first, then the ones between: a collision is usually found early
+    order = np.concatenate([inner[(inner - 1) % 8 == r] for r in (4, 0, 6, 2, 5, 1, 7, 3)])
+    for chunk in np.array_split(order, max(1, len(order) // 32)):
+        if chunk.size and not np.all(check(a + (chunk / pieces)[:, None] * (b - a))):
+            return False
+    return True
+
+
+def shortcut_path(waypoints: np.ndarray, check: Any, resolution: float, tries: int,
+                  rng: np.random.Generator) -> np.ndarray:
+    """Return the path with random shortcuts that are valid at joint steps ≤ ``resolution``.
+
+    Each try draws two arc lengths ℓ_a < ℓ_b along the current path; if the
+    straight segment between the points there is valid (``check`` on every
+    point at joint steps ≤ resolution), it replaces the path between them.
+    The result starts and ends where the path does, and its segments are
+    valid where the input's were (a segment is kept or replaced by a
+    checked one).
+
+    Parameters
+    ----------
+    waypoints : ndarray of shape (p, n)
+        Valid, deduplicated waypoints [rad].
+    check : callable
+        (m, n) → (m,) bool validity.
+    resolution : float
+        Joint step of the segment check [rad].
+    tries : int
+        Shortcut attempts, ≥ 0.
+    rng : numpy.random.Generator
+        Source of the arc lengths (a fixed seed gives a fixed result).
+    """
+    w = np.asarray(waypoints, dtype=float).copy()
+    for _ in range(tries):
+        ell = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(w, axis=0), axis=1))])
+        la, lb = np.sort(rng.uniform(0.0, ell[-1], 2))
+        ia = min(int(np.searchsorted(ell, la, side='right')) - 1, len(w) - 2)
+        ib = min(int(np.searchsorted(ell, lb, side='right')) - 1, len(w) - 2)
+        if ia == ib:   # on one segment: nothing to cut
+            continue
+        qa = w[ia] + (la - ell[ia]) / (ell[ia + 1] - ell[ia]) * (w[ia + 1] - w[ia])
+        qb = w[ib] + (lb - ell[ib]) / (ell[ib + 1] - ell[ib]) * (w[ib + 1] - w[ib])
+        if _segment_free(check, qa, qb, resolution):
+            w = np.vstack([w[:ia + 1], qa, qb, w[ib + 1:]])
+            w = w[np.concatenate([[True], np.linalg.norm(np.diff(w, axis=0), axis=1) > 1e-9])]
+    return w
 
 
 # -- timing -------------------------------------------------------------------------------
@@ -761,14 +914,125 @@ class _HumanProfile:
         return self.duration * self.model.inverse_cdf(frac)
 
 
+#: Geometry stages of :func:`time_parameterize_human`.
+GEOMETRIES = ('smooth', 'blend')
+#: Spans of the smoothing splines' first rounds (:class:`SmoothedPath`), one candidate each.
+SMOOTHING_SPANS = (1, 2, 3)
+#: Arc length [rad] either side of a collision whose samples' weights a refinement raises.
+SMOOTHING_PULL_WIDTH = 0.3
+#: Weight factor of a refinement round.
+SMOOTHING_PULL = 10.0
+#: Shortcut attempts before the shortcut path is smoothed (fixed seed: deterministic).
+SHORTCUT_TRIES = 15
+
+
+def _blended_curve(waypoints: np.ndarray, check: Any, resolution: float, max_rounds: int,
+                   blend_fraction: float, max_blend: float) -> tuple[BlendedPath, int, int]:
+    """Return the corner-blended curve that passes the dense check, its rounds and halvings.
+
+    Raises
+    ------
+    TrajectoryRepairError
+        If it still collides after ``max_rounds`` rounds of halving the blends.
+    """
+    blend = _initial_blend(waypoints, blend_fraction, max_blend)
+    halved = 0
+    for round_ in range(max_rounds + 1):
+        curve = BlendedPath(waypoints, blend)
+        u_dense, q = sample_path_densely(curve.spline, curve.knots, resolution)
+        colliding = np.flatnonzero(~check(q))
+        if not colliding.size:
+            return curve, round_, halved
+        corners = curve.corners_of(u_dense[colliding])
+        if round_ == max_rounds:
+            break
+        blend = blend.copy()
+        blend[corners] *= 0.5
+        halved += len(corners)
+    raise TrajectoryRepairError(
+        f'blended path still collides after {max_rounds} rounds of halving the '
+        f'blends: {colliding.size} of {len(q)} dense samples (resolution '
+        f'{resolution} rad) near corners {corners[:10].tolist()} of '
+        f'{len(waypoints) - 2}')
+
+
+def _smoothed_curve(waypoints: np.ndarray, check: Any, resolution: float, max_rounds: int,
+                    n_spans: int) -> tuple[SmoothedPath | None, int]:
+    """Return the smoothing spline that passes the dense check (None after ``max_rounds``)."""
+    weights = None
+    for round_ in range(max_rounds + 1):
+        try:
+            curve = SmoothedPath(waypoints, n_spans, weights)
+        except TimingError:   # a reversal: not a curve to time
+            return None, round_
+        u_dense, q = sample_path_densely(curve.spline, curve.knots, resolution)
+        colliding = np.flatnonzero(~check(q))
+        if not colliding.size:
+            return curve, round_
+        weights = curve.weights.copy()
+        weights[curve.samples_near(u_dense[colliding], SMOOTHING_PULL_WIDTH)] *= SMOOTHING_PULL
+        if round_ % 3 == 2:
+            n_spans *= 2
+    return None, max_rounds
+
+
+@dataclass
+class _Candidate:
+    """A collision-free curve and the human timing's duration along it before sampling."""
+
+    label: str
+    curve: _ArcLengthCurve
+    rounds: int
+    profile: _HumanProfile
+    duration0: float
+    v_ratio: float
+    a_ratio: float
+    velocity: np.ndarray
+    acceleration: np.ndarray
+
+    @property
+    def stretch(self) -> float:
+        """Return the uniform slow-down k ≥ 1 the limits need."""
+        return max(1.0, self.v_ratio, math.sqrt(self.a_ratio))
+
+
+def _candidate(label: str, curve: _ArcLengthCurve, rounds: int, model: HumanTimingModel,
+               scaled: JointLimits) -> _Candidate:
+    duration0 = model.duration(curve.length)
+    profile = _HumanProfile(curve, model, duration0)
+    # dense limit check: every arc-length table point and a uniform time grid
+    dense_t = np.union1d(profile.times_of_u(curve.table_u()), np.linspace(0.0, duration0, 2001))
+    _, qd, qdd = profile(dense_t)
+    v = np.max(np.abs(qd) / scaled.velocity, axis=0)
+    a = np.max(np.abs(qdd) / scaled.acceleration, axis=0)
+    return _Candidate(label, curve, rounds, profile, duration0, float(v.max()), float(a.max()),
+                      v, a)
+
+
 def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Validity,
                             model: HumanTimingModel, *, velocity_scaling: float = 1.0,
                             acceleration_scaling: float = 1.0,
                             sample_period: float | None = 0.01, resolution: float = 0.01,
                             max_rounds: int = 8, space: Any = None,
                             max_points: int | None = None, blend_fraction: float = 0.49,
-                            max_blend: float = 1.0) -> TimedTrajectory:
-    """Time a path like the demonstrations: blend its corners, then follow the human profile.
+                            max_blend: float = 1.0, geometry: str = 'smooth',
+                            shortcut_tries: int = SHORTCUT_TRIES) -> TimedTrajectory:
+    """Time a path like the demonstrations: smooth or blend it, then follow the human profile.
+
+    The geometry stage makes a C² curve from the piecewise-linear path, each
+    candidate densely re-checked (joint steps ≤ ``resolution``) and repaired
+    where it collides:
+
+    * ``blend``: the corner-blended curve (:class:`BlendedPath`), blends
+      halved where it collides;
+    * ``smooth`` (default): the candidates are the corner-blended curve, the
+      smoothing spline of the path (:class:`SmoothedPath`, refined where it
+      collides) and the smoothing spline of the path after
+      ``shortcut_tries`` random shortcuts (:func:`shortcut_path`, seed 0);
+      each smoothing spline starts from 1, 2 and 3 spans
+      (:data:`SMOOTHING_SPANS`); the candidate with the shortest trajectory
+      after the uniform slow-down is kept (a smaller curvature lets the
+      limits bind less).
 
     Parameters
     ----------
@@ -783,26 +1047,31 @@ def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Val
     velocity_scaling, acceleration_scaling, sample_period, max_points, resolution, space
         As in :func:`hdrrt_ros.core.timing.time_parameterize_checked`.
     max_rounds : int
-        Rounds of blend halving where the curve collides.
+        Repair rounds of each candidate where its curve collides.
     blend_fraction : float
         Initial d_i as a fraction of the shorter adjacent segment, in (0, 0.5).
     max_blend : float
         Largest initial d_i [rad].
+    geometry : str
+        One of :data:`GEOMETRIES`.
+    shortcut_tries : int
+        Shortcut attempts of the ``smooth`` stage (0: no shortcut candidate).
 
     Returns
     -------
     TimedTrajectory
         ``timing='human'``; ``time_stretch`` > 1 when a limit bound (the
-        uniform slow-down); ``repair_rounds`` the blend-halving rounds;
-        ``notes`` says both.
+        uniform slow-down); ``repair_rounds`` the kept curve's repair
+        rounds; ``waypoints`` the waypoints of the kept curve (the
+        shortcut path's, if kept); ``notes`` says all three.
 
     Raises
     ------
     InvalidProblemError
         If a waypoint of the input path is invalid.
     TrajectoryRepairError
-        If the curve still collides after ``max_rounds`` rounds (the caller
-        falls back to the time-optimal timing).
+        If every candidate still collides after ``max_rounds`` rounds (the
+        caller falls back to the time-optimal timing).
     TimingError
         If the path cannot be timed along its length.
     """
@@ -812,6 +1081,12 @@ def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Val
     if not 0.0 < blend_fraction < 0.5:
         raise InvalidParameterError(f'blend_fraction={blend_fraction!r}: expected a number '
                                     'in (0, 0.5)')
+    if geometry not in GEOMETRIES:
+        raise InvalidParameterError(f'geometry={geometry!r}: expected one of {list(GEOMETRIES)}')
+    if isinstance(shortcut_tries, bool) or not isinstance(shortcut_tries, int) \
+            or shortcut_tries < 0:
+        raise InvalidParameterError(f'shortcut_tries={shortcut_tries!r}: expected an integer '
+                                    '≥ 0')
     _check_rounds(max_rounds)
     check = _validity_function(validity, space)
     waypoints = _valid_waypoints(path, limits.n_joints, check)
@@ -821,42 +1096,47 @@ def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Val
         return TimedTrajectory(limits.joint_names, np.zeros(1), waypoints.copy(), zero,
                                zero.copy(), waypoints.copy(), np.zeros(1), scaled,
                                timing=TIMING_HUMAN)
-    blend = _initial_blend(waypoints, blend_fraction, max_blend)
-    halved = 0
-    for round_ in range(max_rounds + 1):
-        curve = BlendedPath(waypoints, blend)
-        u_dense, q = sample_path_densely(curve.spline, curve.knots, resolution)
-        colliding = np.flatnonzero(~check(q))
-        if not colliding.size:
-            break
-        corners = curve.corners_of(u_dense[colliding])
-        if round_ == max_rounds:
-            raise TrajectoryRepairError(
-                f'blended path still collides after {max_rounds} rounds of halving the '
-                f'blends: {colliding.size} of {len(q)} dense samples (resolution '
-                f'{resolution} rad) near corners {corners[:10].tolist()} of '
-                f'{len(waypoints) - 2}')
-        blend = blend.copy()
-        blend[corners] *= 0.5
-        halved += len(corners)
-    duration0 = model.duration(curve.length)
-    profile = _HumanProfile(curve, model, duration0)
-    # dense limit check: every arc-length table point and a uniform time grid
-    u_table = curve.table_u()
-    dense_t = np.union1d(profile.times_of_u(u_table), np.linspace(0.0, duration0, 2001))
-    _, qd, qdd = profile(dense_t)
-    v_ratio = float(np.max(np.abs(qd) / scaled.velocity))
-    a_ratio = float(np.max(np.abs(qdd) / scaled.acceleration))
-    stretch = max(1.0, v_ratio, math.sqrt(a_ratio))
+    candidates: list[_Candidate] = []
     notes = []
-    if halved:
-        notes.append(f'corner blends halved {halved} times in {round_} rounds where the '
-                     'curve collided')
+    blend_error: TrajectoryRepairError | None = None
+    try:
+        curve, rounds, halved = _blended_curve(waypoints, check, resolution, max_rounds,
+                                               blend_fraction, max_blend)
+        candidates.append(_candidate('corners blended', curve, rounds, model, scaled))
+        if halved:
+            notes.append(f'corner blends halved {halved} times in {rounds} rounds where the '
+                         'curve collided')
+    except TrajectoryRepairError as err:
+        if geometry == 'blend':
+            raise
+        blend_error = err
+    if geometry == 'smooth':
+        bases = [('smoothed', waypoints)]
+        if shortcut_tries and len(waypoints) > 2:
+            short = shortcut_path(waypoints, check, resolution, shortcut_tries,
+                                  np.random.default_rng(0))
+            if len(short) != len(waypoints) or not np.array_equal(short, waypoints):
+                bases.append(('shortcut and smoothed', short))
+        for label, base in bases:
+            for spans in SMOOTHING_SPANS:
+                curve, rounds = _smoothed_curve(base, check, resolution, max_rounds, spans)
+                if curve is not None:
+                    candidates.append(_candidate(label, curve, rounds, model, scaled))
+        if not candidates:
+            raise TrajectoryRepairError(f'no smoothing spline passes the dense check after '
+                                        f'{max_rounds} rounds, and {blend_error}')
+    best = min(candidates, key=lambda c: c.duration0 * c.stretch)
+    curve, round_, profile, duration0 = best.curve, best.rounds, best.profile, best.duration0
+    v_ratio, a_ratio = best.v_ratio, best.a_ratio
+    if best.label != 'corners blended':
+        notes = [f'path {best.label} (least-squares cubic B-spline of {curve.n_spans} '
+                 f'span(s), {round_} refinement round(s); the shortest timing of '
+                 f'{len(candidates)} candidate curves): {curve.length:.3f} rad']
+    stretch = best.stretch
     if stretch > 1.0:
         stretch *= 1.0 + LIMIT_TOLERANCE
     which = 'velocity' if v_ratio >= math.sqrt(a_ratio) else 'acceleration'
-    j = int(np.argmax(np.max(np.abs(qd) / scaled.velocity, axis=0))) if which == 'velocity' \
-        else int(np.argmax(np.max(np.abs(qdd) / scaled.acceleration, axis=0)))
+    j = int(np.argmax(best.velocity if which == 'velocity' else best.acceleration))
     for _ in range(4):
         total = duration0 * stretch
         if period is None:
@@ -890,7 +1170,7 @@ def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Val
     wp_u = np.concatenate([[0.0], curve.corner_u, [1.0]])
     wp_times = profile.times_of_u(wp_u) * stretch
     return TimedTrajectory(scaled.joint_names, times, positions, velocities, accelerations,
-                           waypoints.copy(), wp_times, scaled, stretch, round_,
+                           curve.waypoints.copy(), wp_times, scaled, stretch, round_,
                            0, timing=TIMING_HUMAN, notes=tuple(notes))
 
 

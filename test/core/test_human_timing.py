@@ -10,8 +10,10 @@ import pytest
 from hdrrt_ros.core.human_timing import (BlendedPath, beta_profile, demonstration_timing,
                                          fit_human_timing, HumanTimingModel,
                                          load_timing_model, model_yaml, rest_profile,
-                                         timing_metrics, TimingModelError,
-                                         time_parameterize_human, TIMING_HUMAN)
+                                         shortcut_path, SmoothedPath, timing_metrics,
+                                         TimingModelError, time_parameterize_human,
+                                         TIMING_HUMAN)
+from hdrrt_ros.core.polyline import resample_polyline
 from hdrrt_ros.core.timing import JointLimits, TrajectoryRepairError
 
 N = 4
@@ -140,7 +142,8 @@ def test_human_timing_holds_the_limits_and_follows_the_profile(family):
     model = _model(family)
     limits = _limits(v=100.0, a=1e4)
     traj = time_parameterize_human(_corner_path(), limits, _free, model, sample_period=0.005)
-    assert traj.timing == TIMING_HUMAN and traj.time_stretch == 1.0 and not traj.notes
+    assert traj.timing == TIMING_HUMAN and traj.time_stretch == 1.0
+    assert not any('binds' in n for n in traj.notes)
     np.testing.assert_allclose(traj.positions[[0, -1]], _corner_path()[[0, -1]], atol=1e-12)
     np.testing.assert_allclose(traj.velocities[[0, -1]], 0.0, atol=1e-12)
     m = timing_metrics(traj.times, traj.positions, traj.velocities, model)
@@ -177,11 +180,80 @@ def test_colliding_blends_are_halved_until_the_curve_is_free():
         # the inside of the first corner is an obstacle beyond 0.005 rad of both segments
         return ~((q[:, 0] < 0.995) & (q[:, 1] > 0.005) & (q[:, 1] < 0.5))
 
-    traj = time_parameterize_human(w, _limits(100.0, 1e4), valid, _model(), max_rounds=12)
+    traj = time_parameterize_human(w, _limits(100.0, 1e4), valid, _model(), max_rounds=12,
+                                   geometry='blend')
     assert traj.repair_rounds > 0 and any('halved' in n for n in traj.notes)
     assert valid(traj.positions).all()
     with pytest.raises(TrajectoryRepairError, match='still collides'):
-        time_parameterize_human(w, _limits(100.0, 1e4), valid, _model(), max_rounds=1)
+        time_parameterize_human(w, _limits(100.0, 1e4), valid, _model(), max_rounds=1,
+                                geometry='blend')
+
+
+def _clear_of_first_corner(q):
+    """Tell the points outside the first corner (beyond 0.005 rad of its two segments)."""
+    return ~((q[:, 0] < 0.995) & (q[:, 1] > 0.005) & (q[:, 1] < 0.5))
+
+
+def test_smoothed_path_keeps_the_ends_and_cuts_the_corners():
+    w = _corner_path()
+    for spans in (1, 2, 3, 8):
+        curve = SmoothedPath(w, spans)
+        np.testing.assert_allclose(curve.spline(0.0), w[0], atol=1e-12)
+        np.testing.assert_allclose(curve.spline(1.0), w[-1], atol=1e-12)
+        assert curve.length < np.linalg.norm(np.diff(w, axis=0), axis=1).sum()
+    # more spans follow the path more closely; heavier weights pull the curve onto it there
+    samples = resample_polyline(w, 0.02)
+    one = SmoothedPath(w, 1)
+    near = one.samples_near(np.array([one.corner_u[0]]), 0.3)
+    pulled = SmoothedPath(w, 1, np.where(near, 100.0, 1.0))
+
+    def residual(c, mask):
+        return float(np.mean(np.linalg.norm(c.spline(c.sample_u[mask]) - samples[mask], axis=1)))
+
+    everywhere = np.ones(len(samples), dtype=bool)
+    assert residual(SmoothedPath(w, 8), everywhere) < residual(one, everywhere)
+    assert residual(pulled, near) < 0.5 * residual(one, near)
+    with pytest.raises(ValueError, match='n_spans'):
+        SmoothedPath(w, 0)
+
+
+def test_shortcuts_keep_the_ends_and_stay_valid():
+    w = _corner_path()
+    rng = np.random.default_rng(3)
+    free = shortcut_path(w, _free, 0.01, 50, rng)
+    length = np.linalg.norm(np.diff(free, axis=0), axis=1).sum()
+    assert length < np.linalg.norm(np.diff(w, axis=0), axis=1).sum()
+    np.testing.assert_array_equal(free[[0, -1]], w[[0, -1]])
+    blocked = shortcut_path(w, _clear_of_first_corner, 0.01, 50, np.random.default_rng(3))
+    np.testing.assert_array_equal(blocked[[0, -1]], w[[0, -1]])
+    assert _clear_of_first_corner(resample_polyline(blocked, 0.005)).all()
+    # the same seed, the same path
+    np.testing.assert_array_equal(
+        blocked, shortcut_path(w, _clear_of_first_corner, 0.01, 50, np.random.default_rng(3)))
+
+
+@pytest.mark.parametrize('family', ['minimum_jerk', 'mean'])
+def test_smoothed_timing_is_valid_within_the_limits_and_never_slower(family):
+    w, model = _corner_path(), _model(family)
+    limits = _limits(1.0, 2.0)
+    smooth = time_parameterize_human(w, limits, _clear_of_first_corner, model, max_rounds=12)
+    blend = time_parameterize_human(w, limits, _clear_of_first_corner, model, max_rounds=12,
+                                    geometry='blend')
+    assert smooth.timing == TIMING_HUMAN
+    assert smooth.duration <= blend.duration * (1 + 1e-9)
+    # the points, joined at the resolution, are valid; the ends are the path's, at rest
+    assert _clear_of_first_corner(resample_polyline(smooth.positions, 0.01)).all()
+    np.testing.assert_allclose(smooth.positions[[0, -1]], w[[0, -1]], atol=1e-12)
+    np.testing.assert_allclose(smooth.velocities[[0, -1]], 0.0, atol=1e-12)
+    # every point, and every difference of points, within the limits
+    dt = np.diff(smooth.times)[:, None]
+    tol = 1 + 1e-6
+    assert np.all(np.abs(smooth.velocities) <= 1.0 * tol)
+    assert np.all(np.abs(smooth.accelerations) <= 2.0 * tol)
+    assert np.all(np.abs(np.diff(smooth.positions, axis=0) / dt) <= 1.0 * tol)
+    assert np.all(np.abs(np.diff(smooth.velocities, axis=0) / dt) <= 2.0 * tol)
+    with pytest.raises(ValueError, match='geometry'):
+        time_parameterize_human(w, limits, _free, model, geometry='spline')
 
 
 def test_timing_metrics_of_a_minimum_jerk_reach():
