@@ -84,8 +84,8 @@ __all__ = [
     'BlendedPath', 'DemonstrationTiming', 'DURATION_RULES', 'GEOMETRIES', 'HumanTimingModel',
     'MEAN_SMOOTHINGS', 'LeaveOneOutReport', 'PROFILE_FAMILIES', 'SmoothedPath', 'TIMING_HUMAN',
     'TIMING_MODES', 'TIMING_TIME_OPTIMAL', 'TimingMetrics', 'TimingModelError', 'beta_profile',
-    'demonstration_timing', 'fit_human_timing', 'load_timing_model', 'model_yaml',
-    'rest_profile', 'shortcut_path', 'speed_profile', 'time_parameterize_human',
+    'demonstration_peaks', 'demonstration_timing', 'fit_human_timing', 'load_timing_model',
+    'model_yaml', 'rest_profile', 'shortcut_path', 'speed_profile', 'time_parameterize_human',
     'timing_metrics',
 ]
 
@@ -216,6 +216,37 @@ def demonstration_timing(name: str, times: np.ndarray, q: np.ndarray,
     qd = signal.savgol_filter(q, window, 3, deriv=1, delta=h, axis=0, mode='interp')
     sigma, length, duration = speed_profile(times, np.linalg.norm(qd, axis=1))
     return DemonstrationTiming(name, duration, length, sigma, q_s, times - times[0])
+
+
+def demonstration_peaks(times: np.ndarray, q: np.ndarray, smoothing_s: float = 0.1
+                        ) -> tuple[np.ndarray, np.ndarray]:
+    """Return the largest |q̇_j| [rad/s] and |q̈_j| [rad/s²] of a demonstration, per joint.
+
+    The derivatives of the Savitzky-Golay filter (cubic, ``smoothing_s``
+    wide, as in :func:`demonstration_timing`); a wider window gives a lower
+    bound of the peaks that is less sensitive to the capture noise.
+
+    Returns
+    -------
+    velocity, acceleration : ndarray of shape (n,)
+
+    Raises
+    ------
+    TimingModelError
+        For fewer than 8 samples or times that are not strictly increasing.
+    """
+    times = np.asarray(times, dtype=float)
+    q = np.asarray(q, dtype=float)
+    if len(times) < 8 or q.shape[0] != len(times) or not np.all(np.diff(times) > 0):
+        raise TimingModelError(f'{len(times)} samples: expected at least 8, strictly '
+                               'increasing times')
+    h = float(np.median(np.diff(times)))
+    window = max(5, int(round(smoothing_s / h)) | 1)
+    if window > len(times):
+        window = len(times) if len(times) % 2 else len(times) - 1
+    qd = signal.savgol_filter(q, window, 3, deriv=1, delta=h, axis=0, mode='interp')
+    qdd = signal.savgol_filter(q, window, 3, deriv=2, delta=h, axis=0, mode='interp')
+    return np.abs(qd).max(axis=0), np.abs(qdd).max(axis=0)
 
 
 def rest_profile(profile: np.ndarray, taper: float = 0.1, degree: int = 8) -> np.ndarray:

@@ -19,6 +19,7 @@ Usage::
 from __future__ import annotations
 
 import argparse
+from dataclasses import dataclass
 import math
 from pathlib import Path
 import sys
@@ -27,15 +28,16 @@ from typing import Sequence
 import numpy as np
 
 from ..core.errors import HdrrtError
-from ..core.human_timing import (demonstration_timing, DURATION_RULES, fit_human_timing,
-                                 HumanTimingModel, LeaveOneOutReport, MEAN_SMOOTHINGS,
-                                 model_yaml, PROFILE_FAMILIES)
+from ..core.human_timing import (demonstration_peaks, demonstration_timing, DURATION_RULES,
+                                 fit_human_timing, HumanTimingModel, LeaveOneOutReport,
+                                 MEAN_SMOOTHINGS, model_yaml, PROFILE_FAMILIES)
+from ..core.timing import JointLimits
 from ..io.demonstrations import load_trials
 from ..io.resources import find_share_file
 from ..robot.limits import load_joint_limits
 from ..robot.model import DualArmRobot
 
-__all__ = ['fit_timing_model', 'loo_markdown', 'main']
+__all__ = ['DemonstrationLimits', 'fit_timing_model', 'limits_markdown', 'loo_markdown', 'main']
 
 _HEADER = ('# Human timing model of hdrrt_ros.core.human_timing, fitted to the approach phases\n'
            '# of bags/demonstrations by hdrrt_timing_report (hdrrt_regenerate, step "timing").\n'
@@ -49,6 +51,37 @@ _DURATION_LABELS = {'linear': 'T = a + bL', 'power': 'T = cL^p', 'constant': 'T 
                     'constant_speed': 'constant speed (L / mean speed)'}
 
 
+#: Savitzky-Golay windows [s] of the demonstrations' peak velocities and accelerations.
+PEAK_SMOOTHINGS = (0.1, 0.25)
+
+
+@dataclass(frozen=True)
+class DemonstrationLimits:
+    """How far a demonstration's joint motion lies beyond the robot's limits.
+
+    Attributes
+    ----------
+    name : str
+    duration, length : float
+        T [s] and L [rad] of :func:`~hdrrt_ros.core.human_timing.demonstration_timing`.
+    velocity, acceleration : dict of float to ndarray of shape (n,)
+        Largest |q̇_j| [rad/s] and |q̈_j| [rad/s²] per smoothing window [s]
+        (:data:`PEAK_SMOOTHINGS`).
+    """
+
+    name: str
+    duration: float
+    length: float
+    velocity: dict
+    acceleration: dict
+
+    def stretch(self, limits: JointLimits, smoothing_s: float) -> float:
+        """Return the uniform slow-down k that brings the motion within ``limits``."""
+        return max(1.0, float(np.max(self.velocity[smoothing_s] / limits.velocity)),
+                   math.sqrt(float(np.max(self.acceleration[smoothing_s]
+                                          / limits.acceleration))))
+
+
 def fit_timing_model(demonstrations: Path, joint_limits: Path | None = None
                      ) -> tuple[HumanTimingModel, LeaveOneOutReport | None]:
     """Fit the model to the demonstration bags under ``demonstrations``.
@@ -58,6 +91,13 @@ def fit_timing_model(demonstrations: Path, joint_limits: Path | None = None
     HdrrtError
         An unreadable bag, no demonstration, or unusable limits.
     """
+    model, report, _, _ = _fit(demonstrations, joint_limits)
+    return model, report
+
+
+def _fit(demonstrations: Path, joint_limits: Path | None
+         ) -> tuple[HumanTimingModel, LeaveOneOutReport | None, list[DemonstrationLimits],
+                    JointLimits]:
     robot = DualArmRobot()
     names = tuple(robot.joint_names)
     limits_file = joint_limits if joint_limits is not None and joint_limits.is_file() \
@@ -66,7 +106,48 @@ def fit_timing_model(demonstrations: Path, joint_limits: Path | None = None
     trials = load_trials(str(demonstrations), roles=('demonstration', 'task_*'),
                          joint_names=names)
     demos = [demonstration_timing(t.name, t.times, t.q) for t in trials]
-    return fit_human_timing(demos, limits)
+    peaks = []
+    for t, d in zip(trials, demos):
+        both = {w: demonstration_peaks(t.times, t.q, w) for w in PEAK_SMOOTHINGS}
+        peaks.append(DemonstrationLimits(d.name, d.duration, d.length,
+                                         {w: v for w, (v, _) in both.items()},
+                                         {w: a for w, (_, a) in both.items()}))
+    model, report = fit_human_timing(demos, limits)
+    return model, report, peaks, limits
+
+
+def limits_markdown(peaks: Sequence[DemonstrationLimits], limits: JointLimits,
+                    report: LeaveOneOutReport | None) -> str:
+    """Return the table of the demonstrations' peak joint velocities and accelerations."""
+    head = '| | ' + ' | '.join(p.name for p in peaks) + ' |'
+    sep = '|' + '---|' * (len(peaks) + 1)
+    v_lim, a_lim = float(np.max(limits.velocity)), float(np.max(limits.acceleration))
+    lines = ['## The demonstrations against the robot\'s limits', '',
+             f'Largest joint velocity and acceleration of each phase (Savitzky-Golay '
+             f'derivatives, cubic, window w), against the robot\'s limits |q̇_j| ≤ '
+             f'{v_lim:g} rad/s, |q̈_j| ≤ {a_lim:g} rad/s² (`config/joint_limits.yaml`, '
+             f'scaling 1); k = the uniform slow-down that would bring the phase within '
+             f'them, and its T/L then.', '', head, sep,
+             '| T [s] / L [rad] | '
+             + ' | '.join(f'{p.duration:.3f} / {p.length:.2f}' for p in peaks) + ' |']
+    for w in PEAK_SMOOTHINGS:
+        lines.append(f'| max \\|q̇_j\\| [rad/s], w = {w:g} s | '
+                     + ' | '.join(f'{float(np.max(p.velocity[w])):.2f} '
+                                  f'({float(np.max(p.velocity[w] / limits.velocity)):.1f}×)'
+                                  for p in peaks) + ' |')
+        a_ratio = [float(np.max(p.acceleration[w] / limits.acceleration)) for p in peaks]
+        lines.append(f'| max \\|q̈_j\\| [rad/s²], w = {w:g} s | '
+                     + ' | '.join(f'{float(np.max(p.acceleration[w])):.1f} ({r:.1f}×)'
+                                  for p, r in zip(peaks, a_ratio)) + ' |')
+        lines.append(f'| k, w = {w:g} s (T/L then [s/rad]) | '
+                     + ' | '.join(f'{p.stretch(limits, w):.2f} '
+                                  f'({p.stretch(limits, w) * p.duration / p.length:.3f})'
+                                  for p in peaks) + ' |')
+    if report is not None and report.names == tuple(p.name for p in peaks):
+        lines.append('| TOPP-RA on the phase\'s path: T [s] (T/L [s/rad]) | '
+                     + ' | '.join(f'{t:.2f} ({t / p.length:.3f})' for t, p in
+                                  zip(report.predicted_durations['toppra'], peaks)) + ' |')
+    return '\n'.join(lines + [''])
 
 
 def _row(label: str, values: np.ndarray, fmt: str = '{:.3f}') -> str:
@@ -137,14 +218,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--out', type=Path, default=Path('docs/timing'))
     args = ap.parse_args(argv)
     try:
-        model, report = fit_timing_model(args.demonstrations, args.joint_limits)
+        model, report, peaks, limits = _fit(args.demonstrations, args.joint_limits)
     except HdrrtError as err:
         print(f'hdrrt_timing_report: {err}', file=sys.stderr)
         return 1
     args.model.parent.mkdir(parents=True, exist_ok=True)
     args.model.write_text(model_yaml(model, report, _HEADER), encoding='utf-8')
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / 'timing_loo.md').write_text(loo_markdown(model, report), encoding='utf-8')
+    (args.out / 'timing_loo.md').write_text(
+        loo_markdown(model, report) + '\n' + limits_markdown(peaks, limits, report),
+        encoding='utf-8')
     print(f'Saved to `{args.model}` and `{args.out / "timing_loo.md"}`')
     return 0
 
