@@ -1020,6 +1020,7 @@ class _Candidate:
     a_ratio: float
     velocity: np.ndarray
     acceleration: np.ndarray
+    binding_tau: float
 
     @property
     def stretch(self) -> float:
@@ -1034,10 +1035,13 @@ def _candidate(label: str, curve: _ArcLengthCurve, rounds: int, model: HumanTimi
     # dense limit check: every arc-length table point and a uniform time grid
     dense_t = np.union1d(profile.times_of_u(curve.table_u()), np.linspace(0.0, duration0, 2001))
     _, qd, qdd = profile(dense_t)
-    v = np.max(np.abs(qd) / scaled.velocity, axis=0)
-    a = np.max(np.abs(qdd) / scaled.acceleration, axis=0)
+    v_all = np.abs(qd) / scaled.velocity
+    a_all = np.abs(qdd) / scaled.acceleration
+    v, a = v_all.max(axis=0), a_all.max(axis=0)
+    where = dense_t[np.argmax(v_all.max(axis=1) if v.max() >= math.sqrt(a.max())
+                              else a_all.max(axis=1))] / duration0
     return _Candidate(label, curve, rounds, profile, duration0, float(v.max()), float(a.max()),
-                      v, a)
+                      v, a, float(where))
 
 
 def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Validity,
@@ -1193,9 +1197,9 @@ def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Val
         raise TimingError('human timing exceeds the limits after the slow-down '
                           f'(stretch {stretch:.6f}, ratio {ratio:.6f}); report this path')
     if stretch > 1.0:
-        notes.append(f'{which} limit of {limits.joint_names[j]} binds: human timing slowed '
-                     f'down uniformly by {stretch:.3f} ({duration0:.2f} s -> '
-                     f'{duration0 * stretch:.2f} s)')
+        notes.append(f'{which} limit of {limits.joint_names[j]} binds (at t/T = '
+                     f'{best.binding_tau:.3f}): human timing slowed down uniformly by '
+                     f'{stretch:.3f} ({duration0:.2f} s -> {duration0 * stretch:.2f} s)')
     positions[0], positions[-1] = waypoints[0], waypoints[-1]
     velocities[0] = velocities[-1] = 0.0
     wp_u = np.concatenate([[0.0], curve.corner_u, [1.0]])
