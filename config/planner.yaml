@@ -55,9 +55,10 @@ planner:
       ompl_range: 1.0
       ompl_simplify: false
       # Timing of requests with an empty timing: "human" = the duration rule and speed
-      # profile learned from the demonstrations, corners blended (docs/timing.md),
-      # "time_optimal" = TOPP-RA; and the model file (hdrrt_regenerate rewrites it; "" = none:
-      # "human" requests are refused; read at start).
+      # profile learned from the demonstrations, along the path smoothed or its corners
+      # blended (docs/timing.md), "time_optimal" = TOPP-RA; and the model file
+      # (hdrrt_regenerate rewrites it; "" = none: "human" requests are refused; read at
+      # start).
       default_timing: "human"
       timing_model_file: "config/timing/human_timing.yaml"
       # Time parameterisation: dense re-check step [rad] (pinocchio + coal), sample period [s]

@@ -35,18 +35,28 @@ candidate with the smallest mean error (profile: RMS of σ; duration: |ΔT|).
 
 **Timing a path** (:func:`time_parameterize_human`): a piecewise-linear
 path has velocity corners, so one smooth speed along it would need infinite
-accelerations. The corners are blended first (:class:`BlendedPath`): a
-clamped cubic B-spline whose control polygon is the path with two extra
-points at distance d_i before and after each corner. Where four consecutive
-control points are collinear the curve *is* the planner's segment, so the
-curve leaves the checked segments only within d_i of a corner (by at most
-d_i/3). The curve is sampled at joint steps ≤ the resolution and checked
-with the scene; where it collides, the blends of the corners concerned are
-halved and the check is repeated (bounded rounds). Along the curve's arc
-length ℓ the timing is ℓ(t) = L F(t/T) with F the profile's CDF, so
-‖q̇‖ = ℓ̇ = (L/T) σ(t/T) exactly. If a limit |q̇_j| ≤ k_v v_j or
-|q̈_j| ≤ k_a a_j binds, the whole trajectory is slowed down uniformly,
-t → k t (velocities / k, accelerations / k²), and the factor is reported.
+accelerations, and a tight curve needs large normal accelerations κℓ̇² at
+a human speed. The geometry stage makes C² curves and keeps the one the
+limits let move fastest:
+
+* the corners blended (:class:`BlendedPath`): a clamped cubic B-spline
+  whose control polygon is the path with two extra points at distance d_i
+  before and after each corner. Where four consecutive control points are
+  collinear the curve *is* the planner's segment, so the curve leaves the
+  checked segments only within d_i of a corner (by at most d_i/3); where it
+  collides, the blends of the corners concerned are halved;
+* smoothing splines (:class:`SmoothedPath`): least-squares cubic B-splines
+  of 1–3 spans through the path, and through the path after random
+  shortcuts (:func:`shortcut_path`), their ends fixed at the path's; they
+  spread the path's turns over its length; where one collides, it is
+  pulled back onto the certified path there (larger weights) and refined.
+
+Each curve is sampled at joint steps ≤ the resolution and checked with the
+scene (bounded rounds). Along the curve's arc length ℓ the timing is
+ℓ(t) = L F(t/T) with F the profile's CDF, so ‖q̇‖ = ℓ̇ = (L/T) σ(t/T)
+exactly. If a limit |q̇_j| ≤ k_v v_j or |q̈_j| ≤ k_a a_j binds, the whole
+trajectory is slowed down uniformly, t → k t (velocities / k,
+accelerations / k²), and the factor is reported.
 
 **Timing metrics** (:func:`timing_metrics`) of a trajectory: the
 correlation of its normalised speed profile with the demonstrations' mean,

@@ -541,8 +541,9 @@ class PlanningPipeline:
 
         ``time_optimal``: TOPP-RA with its repair
         (:func:`~hdrrt_ros.core.timing.time_parameterize_checked`), exactly as
-        before the human timing existed. ``human``: the corners blended and the
-        learned profile (:func:`~hdrrt_ros.core.human_timing.time_parameterize_human`);
+        before the human timing existed. ``human``: the path smoothed (or its
+        corners blended) and the learned profile
+        (:func:`~hdrrt_ros.core.human_timing.time_parameterize_human`);
         where the blended path still collides after the repair rounds, or cannot
         be timed, the time-optimal timing is used instead and its ``notes``
         say so.
