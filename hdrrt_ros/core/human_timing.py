@@ -516,6 +516,9 @@ class LeaveOneOutReport:
         Legendre degree and end taper of the ``mean`` family (of
         :data:`MEAN_SMOOTHINGS`, the smallest mean RMS); its errors are those of
         ``mean`` in ``profile_rms``, each smoothing's under ``mean_d<degree>_w<taper>``.
+    mean_correlation : ndarray of shape (d,) or None
+        Correlation of each demonstration's σ with the mean σ of all of them
+        (the evaluator's reference): how closely one human phase follows it.
     """
 
     names: tuple
@@ -528,6 +531,7 @@ class LeaveOneOutReport:
     profile_choice: str
     duration_choice: str
     mean_smoothing: tuple = (4, 0.1)
+    mean_correlation: np.ndarray | None = None
 
 
 def _correlation(a: np.ndarray, b: np.ndarray) -> float:
@@ -626,6 +630,7 @@ def fit_human_timing(demos: Sequence[DemonstrationTiming], limits: JointLimits |
             d_pred['constant_speed'].append(held.length / float(np.mean(tl / td)))
             d_pred['toppra'].append(t_toppra if limits is not None else math.nan)
         d_err = {k: np.abs(np.array(v) - durations) for k, v in d_pred.items()}
+        all_mean = _normalise(np.mean([d.profile for d in demos], axis=0), _tau_grid())
         # the mean family's smoothing: the one that predicts the held-out profiles best
         best = min(range(len(MEAN_SMOOTHINGS)), key=lambda j: np.mean(p_rms[smoothing_keys[j]]))
         smoothing = MEAN_SMOOTHINGS[best]
@@ -636,7 +641,7 @@ def fit_human_timing(demos: Sequence[DemonstrationTiming], limits: JointLimits |
             names, {k: np.array(v) for k, v in p_rms.items()},
             {k: np.array(v) for k, v in p_cor.items()}, d_err, durations, lengths,
             {k: np.array(v) for k, v in d_pred.items()}, profile_choice, duration_choice,
-            smoothing)
+            smoothing, np.array([_correlation(d.profile, all_mean) for d in demos]))
     coef = _fit_duration(duration_choice, lengths, durations)
     model = _model_for(duration_choice, coef, lengths, durations, demos, profile_choice,
                        smoothing)

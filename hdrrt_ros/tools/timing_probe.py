@@ -21,7 +21,10 @@ For each seed the pipeline plans the assembly task once (HD-RRT* in C, budget
   geometry, so a T/L bar below them cannot be met by any profile;
 * the geometry the human timing kept (its first note) and Q_P of the
   planner's path and of the human trajectory's positions (a shortcut
-  changes the path the synergies scored).
+  changes the path the synergies scored);
+* the baseline of the geometry stage, in the same process: the same path
+  timed ``human`` with the corners blended only (``geometry='blend'``, the
+  stage before the smoothing splines), its duration and slow-down.
 
 Prints one line per seed and the medians; ``--figure`` draws the speed
 profiles of a demonstration, ``human`` and ``time_optimal`` of the first
@@ -43,7 +46,8 @@ from typing import Sequence
 import numpy as np
 
 from ..core.errors import HdrrtError
-from ..core.human_timing import demonstration_timing, timing_metrics, TIMING_HUMAN
+from ..core.human_timing import (demonstration_timing, timing_metrics, TIMING_HUMAN,
+                                 time_parameterize_human)
 from ..core.likeness import evaluate_likeness
 from ..core.polyline import resample_polyline
 from ..core.timing import (LIMIT_TOLERANCE, TimedTrajectory, time_parameterize,
@@ -133,7 +137,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     q_start, q_goal = pipeline.default_query()
     rows, drawn = [], False
     print('seed  T_h[s] L[rad] T/L   in_range corr  peak/mean DLJ      stretch limits recheck '
-          'T_opt[s] corr_opt identical T/L_opt T/L_opt(curve) Q_P path->traj geometry')
+          'T_opt[s] corr_opt identical T/L_opt T/L_opt(curve) T_blend[s] k_blend '
+          'Q_P path->traj geometry')
     for seed in range(args.first_seed, args.first_seed + args.seeds):
         outcome = pipeline.plan(PlanRequest(q_goal=q_goal, q_start=q_start,
                                             time_limit_s=args.budget, seed=seed,
@@ -164,6 +169,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         bound = time_parameterize(curve, pipeline.limits, sample_period=None)
         opt_per_length = mo.duration_per_length
         curve_per_length = bound.duration / mh.path_length
+        blend = time_parameterize_human(
+            outcome.path, pipeline.limits, pipeline.scene, model,
+            sample_period=cfg.trajectory_sample_period, resolution=cfg.timing_resolution,
+            max_rounds=cfg.timing_repair_rounds, space=pipeline.configuration_space,
+            max_points=cfg.max_trajectory_points, geometry='blend')
         qp_path = qp_traj = float('nan')
         if pipeline.cells is not None:
             qp_path = evaluate_likeness(outcome.path, pipeline.cells).q_p
@@ -174,7 +184,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                      ratio <= 1 + 1e-6, collisions == 0, identical, human.time_stretch,
                      mh.peak_to_mean_speed, mh.dimensionless_jerk, mo.profile_correlation,
                      fell_back, check_limits(optimal), opt_per_length, curve_per_length,
-                     qp_path, qp_traj, human.duration / optimal.duration))
+                     qp_path, qp_traj, human.duration / optimal.duration, blend.duration,
+                     blend.time_stretch, human.duration))
         print(f'{seed:4d}  {human.duration:6.2f} {mh.path_length:6.2f} '
               f'{mh.duration_per_length:.3f} '
               f'{"yes" if mh.within_demonstrated else "no ":3s}      {mh.profile_correlation:.3f} '
@@ -182,7 +193,8 @@ def main(argv: Sequence[str] | None = None) -> int:
               f'{human.time_stretch:6.3f}  {ratio:.4f}  {collisions:5d}   '
               f'{optimal.duration:6.2f}   {mo.profile_correlation:.3f}    '
               f'{"yes" if identical else "NO "}       {opt_per_length:.3f}   '
-              f'{curve_per_length:.3f}          {qp_path:.3f}->{qp_traj:.3f} {geometry}'
+              f'{curve_per_length:.3f}          {blend.duration:6.2f}     '
+              f'{blend.time_stretch:.3f}  {qp_path:.3f}->{qp_traj:.3f} {geometry}'
               f'{"  (fell back)" if fell_back else ""}')
         if args.figure is not None and not drawn:
             demo_trial = (load_trials(args.figure_demonstrations,
@@ -217,6 +229,11 @@ def main(argv: Sequence[str] | None = None) -> int:
           f'TOPP-RA along the human curve median {np.median(r[:, 13]):.3f} '
           f'[{r[:, 13].min():.3f}, {r[:, 13].max():.3f}], within in '
           f'{int(np.sum(r[:, 13] <= hi))} of {len(rows)}')
+    print(f'geometry stage against corners blended only (same paths): duration median '
+          f'{np.median(r[:, 19]):.2f} s [{r[:, 19].min():.2f}, {r[:, 19].max():.2f}] against '
+          f'{np.median(r[:, 17]):.2f} s [{r[:, 17].min():.2f}, {r[:, 17].max():.2f}], ratio '
+          f'median {np.median(r[:, 19] / r[:, 17]):.3f}; slow-down median '
+          f'{np.median(r[:, 6]):.3f} against {np.median(r[:, 18]):.3f}')
     print(f'human duration / time_optimal duration: median {np.median(r[:, 16]):.2f} '
           f'[{r[:, 16].min():.2f}, {r[:, 16].max():.2f}]; Q_P planner path median '
           f'{np.nanmedian(r[:, 14]):.3f}, human trajectory {np.nanmedian(r[:, 15]):.3f}')

@@ -189,6 +189,12 @@ def loo_markdown(model: HumanTimingModel, report: LeaveOneOutReport | None) -> s
               head, sep]
     for key in (*PROFILE_FAMILIES, 'toppra', 'constant_speed'):
         lines.append(_row(_PROFILE_LABELS[key], report.profile_correlation[key]))
+    for d, w in MEAN_SMOOTHINGS:
+        lines.append(_row(f'mean, d = {d}, w = {w:g}',
+                          report.profile_correlation[f'mean_d{d}_w{w:g}']))
+    if report.mean_correlation is not None:
+        lines.append(_row('the held-out phase against the mean of all (itself included)',
+                          report.mean_correlation))
     lines += ['', '## Duration: |T_pred − T| [s]', '', head, sep]
     for key in (*DURATION_RULES, 'toppra', 'constant_speed'):
         lines.append(_row(_DURATION_LABELS[key], report.duration_error[key]))
