@@ -31,7 +31,10 @@ timing (``time_optimal``).
 (each demonstration predicted from the others) against TOPP-RA's profile
 (the time-optimal timing of the held-out path under the joint limits) and
 a constant speed (T = L / mean speed of the others), and keeps the
-candidate with the smallest mean error (profile: RMS of σ; duration: |ΔT|).
+candidate with the best mean score: the profile (family, and the mean's
+smoothing) with the largest mean correlation with the held-out σ, the
+measure the evaluator and the bars use (the RMS of σ is reported beside it);
+the duration rule with the smallest mean |ΔT|.
 
 **Timing a path** (:func:`time_parameterize_human`): a piecewise-linear
 path has velocity corners, so one smooth speed along it would need infinite
@@ -113,7 +116,7 @@ DURATION_RULES = ('linear', 'power', 'constant')
 #: Points of the normalised time grid τ of the profiles.
 PROFILE_POINTS = 101
 #: Smoothings (Legendre degree, end taper) of the ``mean`` family tried by the leave-one-out.
-MEAN_SMOOTHINGS = ((2, 0.05), (2, 0.1), (4, 0.05), (4, 0.1), (8, 0.05), (8, 0.1))
+MEAN_SMOOTHINGS = tuple((d, w) for d in (2, 4, 8) for w in (0.05, 0.1, 0.15, 0.2))
 #: Bounds of the beta bell's exponents (≥ 2: zero speed and zero slope at both ends).
 BETA_BOUNDS = (2.0, 40.0)
 
@@ -511,10 +514,11 @@ class LeaveOneOutReport:
         The held-out T [s] and L [rad].
     predicted_durations : dict of str to ndarray of shape (d,)
     profile_choice, duration_choice : str
-        The candidates kept (smallest mean error among those that can time a path).
+        The candidates kept (profile: the largest mean correlation; duration: the
+        smallest mean |ΔT|).
     mean_smoothing : (int, float)
         Legendre degree and end taper of the ``mean`` family (of
-        :data:`MEAN_SMOOTHINGS`, the smallest mean RMS); its errors are those of
+        :data:`MEAN_SMOOTHINGS`, the largest mean correlation); its errors are those of
         ``mean`` in ``profile_rms``, each smoothing's under ``mean_d<degree>_w<taper>``.
     mean_correlation : ndarray of shape (d,) or None
         Correlation of each demonstration's σ with the mean σ of all of them
@@ -631,11 +635,13 @@ def fit_human_timing(demos: Sequence[DemonstrationTiming], limits: JointLimits |
             d_pred['toppra'].append(t_toppra if limits is not None else math.nan)
         d_err = {k: np.abs(np.array(v) - durations) for k, v in d_pred.items()}
         all_mean = _normalise(np.mean([d.profile for d in demos], axis=0), _tau_grid())
-        # the mean family's smoothing: the one that predicts the held-out profiles best
-        best = min(range(len(MEAN_SMOOTHINGS)), key=lambda j: np.mean(p_rms[smoothing_keys[j]]))
+        # the mean family's smoothing, then the family: the one whose shape follows the
+        # held-out profiles best (the correlation the evaluator reports)
+        best = max(range(len(MEAN_SMOOTHINGS)),
+                   key=lambda j: np.nanmean(p_cor[smoothing_keys[j]]))
         smoothing = MEAN_SMOOTHINGS[best]
         p_rms['mean'], p_cor['mean'] = p_rms[smoothing_keys[best]], p_cor[smoothing_keys[best]]
-        profile_choice = min(PROFILE_FAMILIES, key=lambda k: np.mean(p_rms[k]))
+        profile_choice = max(PROFILE_FAMILIES, key=lambda k: np.nanmean(p_cor[k]))
         duration_choice = min(DURATION_RULES, key=lambda k: np.mean(d_err[k]))
         report = LeaveOneOutReport(
             names, {k: np.array(v) for k, v in p_rms.items()},

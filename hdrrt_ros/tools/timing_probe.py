@@ -15,10 +15,8 @@ For each seed the pipeline plans the assembly task once (HD-RRT* in C, budget
 * ``time_optimal``: compared sample by sample with a direct call of
   :func:`hdrrt_ros.core.timing.time_parameterize_checked` (today's TOPP-RA) on
   the same path and limits: identical (bit for bit) or not;
-* what is feasible: T/L of ``time_optimal`` on the planner's path and of
-  TOPP-RA along the human trajectory's own curve (its positions, every
-  ``--curve-stride``-th): no timing within the limits is faster along that
-  geometry, so a T/L bar below them cannot be met by any profile;
+* what is feasible: T/L of ``time_optimal`` on the planner's path (no
+  timing within the limits is faster along that geometry);
 * the geometry the human timing kept (its first note) and Q_P of the
   planner's path and of the human trajectory's positions (a shortcut
   changes the path the synergies scored);
@@ -39,6 +37,7 @@ Usage::
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 import sys
 from typing import Sequence
@@ -50,8 +49,7 @@ from ..core.human_timing import (demonstration_timing, timing_metrics, TIMING_HU
                                  time_parameterize_human)
 from ..core.likeness import evaluate_likeness
 from ..core.polyline import resample_polyline
-from ..core.timing import (LIMIT_TOLERANCE, TimedTrajectory, time_parameterize,
-                           time_parameterize_checked)
+from ..core.timing import LIMIT_TOLERANCE, TimedTrajectory, time_parameterize_checked
 from ..io.demonstrations import load_trials
 from ..pipeline.config import PlanningConfig
 from ..pipeline.planning import PlanningPipeline
@@ -120,8 +118,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--budget', type=float, default=2.0, help='planning budget per seed [s]')
     ap.add_argument('--resolution', type=float, default=0.01)
     ap.add_argument('--timing-model', default='', help='model file (default: the config\'s)')
-    ap.add_argument('--curve-stride', type=int, default=4,
-                    help='every n-th trajectory point is a waypoint of the TOPP-RA bound')
     ap.add_argument('--figure', type=Path, default=None)
     ap.add_argument('--figure-demonstrations', default='',
                     help='bags of the figure\'s demonstration (default: the pipeline\'s)')
@@ -137,7 +133,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     q_start, q_goal = pipeline.default_query()
     rows, drawn = [], False
     print('seed  T_h[s] L[rad] T/L   in_range corr  peak/mean DLJ      stretch limits recheck '
-          'T_opt[s] corr_opt identical T/L_opt T/L_opt(curve) T_blend[s] k_blend '
+          'T_opt[s] corr_opt identical T/L_opt T_blend[s] k_blend '
           'Q_P path->traj geometry')
     for seed in range(args.first_seed, args.first_seed + args.seeds):
         outcome = pipeline.plan(PlanRequest(q_goal=q_goal, q_start=q_start,
@@ -162,13 +158,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         ratio = check_limits(human)
         collisions = dense_recheck(pipeline, human.positions, args.resolution)
         fell_back = human.timing != TIMING_HUMAN
-        # the fastest timing within the limits along the human trajectory's curve
-        curve = human.positions[::max(1, args.curve_stride)]
-        if not np.array_equal(curve[-1], human.positions[-1]):
-            curve = np.vstack([curve, human.positions[-1]])
-        bound = time_parameterize(curve, pipeline.limits, sample_period=None)
         opt_per_length = mo.duration_per_length
-        curve_per_length = bound.duration / mh.path_length
         blend = time_parameterize_human(
             outcome.path, pipeline.limits, pipeline.scene, model,
             sample_period=cfg.trajectory_sample_period, resolution=cfg.timing_resolution,
@@ -183,7 +173,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         rows.append((mh.profile_correlation, mh.duration_per_length, mh.within_demonstrated,
                      ratio <= 1 + 1e-6, collisions == 0, identical, human.time_stretch,
                      mh.peak_to_mean_speed, mh.dimensionless_jerk, mo.profile_correlation,
-                     fell_back, check_limits(optimal), opt_per_length, curve_per_length,
+                     fell_back, check_limits(optimal), opt_per_length, math.nan,
                      qp_path, qp_traj, human.duration / optimal.duration, blend.duration,
                      blend.time_stretch, human.duration))
         print(f'{seed:4d}  {human.duration:6.2f} {mh.path_length:6.2f} '
@@ -193,7 +183,7 @@ def main(argv: Sequence[str] | None = None) -> int:
               f'{human.time_stretch:6.3f}  {ratio:.4f}  {collisions:5d}   '
               f'{optimal.duration:6.2f}   {mo.profile_correlation:.3f}    '
               f'{"yes" if identical else "NO "}       {opt_per_length:.3f}   '
-              f'{curve_per_length:.3f}          {blend.duration:6.2f}     '
+              f'{blend.duration:6.2f}     '
               f'{blend.time_stretch:.3f}  {qp_path:.3f}->{qp_traj:.3f} {geometry}'
               f'{"  (fell back)" if fell_back else ""}')
         if args.figure is not None and not drawn:
@@ -225,10 +215,7 @@ def main(argv: Sequence[str] | None = None) -> int:
           f'{int(r[:, 5].sum())} of {len(rows)} (limit tolerance {LIMIT_TOLERANCE:g})')
     print(f'what is feasible: time_optimal T/L on the planner\'s path median '
           f'{np.median(r[:, 12]):.3f} [{r[:, 12].min():.3f}, {r[:, 12].max():.3f}], within '
-          f'the demonstrations\' range in {int(np.sum(r[:, 12] <= hi))} of {len(rows)}; '
-          f'TOPP-RA along the human curve median {np.median(r[:, 13]):.3f} '
-          f'[{r[:, 13].min():.3f}, {r[:, 13].max():.3f}], within in '
-          f'{int(np.sum(r[:, 13] <= hi))} of {len(rows)}')
+          f'the demonstrations\' range in {int(np.sum(r[:, 12] <= hi))} of {len(rows)}')
     print(f'geometry stage against corners blended only (same paths): duration median '
           f'{np.median(r[:, 19]):.2f} s [{r[:, 19].min():.2f}, {r[:, 19].max():.2f}] against '
           f'{np.median(r[:, 17]):.2f} s [{r[:, 17].min():.2f}, {r[:, 17].max():.2f}], ratio '

@@ -124,22 +124,23 @@ def limits_markdown(peaks: Sequence[DemonstrationLimits], limits: JointLimits,
     v_lim, a_lim = float(np.max(limits.velocity)), float(np.max(limits.acceleration))
     lines = ['## The demonstrations against the robot\'s limits', '',
              f'Largest joint velocity and acceleration of each phase (Savitzky-Golay '
-             f'derivatives, cubic, window w), against the robot\'s limits |q̇_j| ≤ '
+             f'derivatives, cubic, over a window of the stated width), against the '
+             f'robot\'s limits |q̇_j| ≤ '
              f'{v_lim:g} rad/s, |q̈_j| ≤ {a_lim:g} rad/s² (`config/joint_limits.yaml`, '
              f'scaling 1); k = the uniform slow-down that would bring the phase within '
              f'them, and its T/L then.', '', head, sep,
              '| T [s] / L [rad] | '
              + ' | '.join(f'{p.duration:.3f} / {p.length:.2f}' for p in peaks) + ' |']
     for w in PEAK_SMOOTHINGS:
-        lines.append(f'| max \\|q̇_j\\| [rad/s], w = {w:g} s | '
+        lines.append(f'| max \\|q̇_j\\| [rad/s], window {w:g} s | '
                      + ' | '.join(f'{float(np.max(p.velocity[w])):.2f} '
                                   f'({float(np.max(p.velocity[w] / limits.velocity)):.1f}×)'
                                   for p in peaks) + ' |')
         a_ratio = [float(np.max(p.acceleration[w] / limits.acceleration)) for p in peaks]
-        lines.append(f'| max \\|q̈_j\\| [rad/s²], w = {w:g} s | '
+        lines.append(f'| max \\|q̈_j\\| [rad/s²], window {w:g} s | '
                      + ' | '.join(f'{float(np.max(p.acceleration[w])):.1f} ({r:.1f}×)'
                                   for p, r in zip(peaks, a_ratio)) + ' |')
-        lines.append(f'| k, w = {w:g} s (T/L then [s/rad]) | '
+        lines.append(f'| k, window {w:g} s (T/L then [s/rad]) | '
                      + ' | '.join(f'{p.stretch(limits, w):.2f} '
                                   f'({p.stretch(limits, w) * p.duration / p.length:.3f})'
                                   for p in peaks) + ' |')
@@ -156,14 +157,21 @@ def _row(label: str, values: np.ndarray, fmt: str = '{:.3f}') -> str:
     return f'| {label} | {cells} | {fmt.format(mean)} |'
 
 
+def _family_text(model: HumanTimingModel, report: LeaveOneOutReport | None) -> str:
+    if model.profile_family == 'mean' and report is not None:
+        d, w = report.mean_smoothing
+        return f'the mean of the phases, Legendre degree {d}, at rest within w = {w:g}'
+    return f'beta bell α = {model.alpha:.3f}, β = {model.beta:.3f}'
+
+
 def loo_markdown(model: HumanTimingModel, report: LeaveOneOutReport | None) -> str:
     """Return the leave-one-out tables as markdown."""
     lines = ['# Human timing: leave-one-out test', '',
              'Written by `hdrrt_timing_report` (`hdrrt_regenerate`, step `timing`) from '
              '`bags/demonstrations`; the model is `config/timing/human_timing.yaml` '
              '(method: `hdrrt_ros.core.human_timing`, discussion: `docs/timing.md`).', '',
-             f'Model kept: profile **{model.profile_family}** (beta bell α = {model.alpha:.3f}, '
-             f'β = {model.beta:.3f}), duration rule **{model.duration_rule}** '
+             f'Model kept: profile **{model.profile_family}** ({_family_text(model, report)}), '
+             f'duration rule **{model.duration_rule}** '
              f'(coefficients {", ".join(f"{c:.4g}" for c in model.duration_coefficients)}); '
              f'demonstrated L ∈ [{model.length_range[0]:.3f}, {model.length_range[1]:.3f}] '
              f'rad, T/L ∈ [{model.duration_per_length_range[0]:.4f}, '
@@ -182,11 +190,12 @@ def loo_markdown(model: HumanTimingModel, report: LeaveOneOutReport | None) -> s
     deg, taper = report.mean_smoothing
     lines += ['', f'The mean of the others is smoothed (Legendre degree d) and brought to rest '
               f'within w of both ends (`rest_profile`); the leave-one-out kept d = {deg}, '
-              f'w = {taper:g}:', '', head, sep]
+              f'w = {taper:g} (the largest mean correlation, next section):', '', head, sep]
     for d, w in MEAN_SMOOTHINGS:
         lines.append(_row(f'mean, d = {d}, w = {w:g}', report.profile_rms[f'mean_d{d}_w{w:g}']))
     lines += ['', '## Profile: correlation with the held-out σ(τ) (NaN: a constant)', '',
-              head, sep]
+              f'The score that chooses the profile (family, smoothing): kept '
+              f'**{report.profile_choice}**.', '', head, sep]
     for key in (*PROFILE_FAMILIES, 'toppra', 'constant_speed'):
         lines.append(_row(_PROFILE_LABELS[key], report.profile_correlation[key]))
     for d, w in MEAN_SMOOTHINGS:
@@ -202,6 +211,8 @@ def loo_markdown(model: HumanTimingModel, report: LeaveOneOutReport | None) -> s
     p_wins = [bool(report.profile_rms[kept_p][i] < min(
         report.profile_rms['toppra'][i], report.profile_rms['constant_speed'][i]))
         for i in range(len(report.names))]
+    c_wins = [bool(report.profile_correlation[kept_p][i] > report.profile_correlation['toppra'][i])
+              for i in range(len(report.names))]
     d_wins = [bool(report.duration_error[kept_d][i] < min(
         report.duration_error['toppra'][i], report.duration_error['constant_speed'][i]))
         for i in range(len(report.names))]
@@ -209,6 +220,9 @@ def loo_markdown(model: HumanTimingModel, report: LeaveOneOutReport | None) -> s
               '', head.replace(' mean |', ' all |'), sep,
               '| profile (RMS) | ' + ' | '.join('yes' if w else 'no' for w in p_wins)
               + f' | {"yes" if all(p_wins) else "no"} |',
+              '| profile (correlation; TOPP-RA only: constant speed has none) | '
+              + ' | '.join('yes' if w else 'no' for w in c_wins)
+              + f' | {"yes" if all(c_wins) else "no"} |',
               '| duration | ' + ' | '.join('yes' if w else 'no' for w in d_wins)
               + f' | {"yes" if all(d_wins) else "no"} |', '']
     return '\n'.join(lines)
