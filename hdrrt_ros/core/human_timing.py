@@ -1008,26 +1008,6 @@ def _blended_curve(waypoints: np.ndarray, check: Any, resolution: float, max_rou
         f'{len(waypoints) - 2}')
 
 
-def _smoothed_curve(waypoints: np.ndarray, check: Any, resolution: float, max_rounds: int,
-                    n_spans: int) -> tuple[SmoothedPath | None, int]:
-    """Return the smoothing spline that passes the dense check (None after ``max_rounds``)."""
-    weights = None
-    for round_ in range(max_rounds + 1):
-        try:
-            curve = SmoothedPath(waypoints, n_spans, weights)
-        except TimingError:   # a reversal: not a curve to time
-            return None, round_
-        u_dense, q = sample_path_densely(curve.spline, curve.knots, resolution)
-        colliding = np.flatnonzero(~check(q))
-        if not colliding.size:
-            return curve, round_
-        weights = curve.weights.copy()
-        weights[curve.samples_near(u_dense[colliding], SMOOTHING_PULL_WIDTH)] *= SMOOTHING_PULL
-        if round_ % 3 == 2:
-            n_spans *= 2
-    return None, max_rounds
-
-
 @dataclass
 class _Candidate:
     """A collision-free curve and the human timing's duration along it before sampling."""
@@ -1048,6 +1028,11 @@ class _Candidate:
         """Return the uniform slow-down k ≥ 1 the limits need."""
         return max(1.0, self.v_ratio, math.sqrt(self.a_ratio))
 
+    @property
+    def total(self) -> float:
+        """Return the duration after the uniform slow-down [s]."""
+        return self.duration0 * self.stretch
+
 
 def _candidate(label: str, curve: _ArcLengthCurve, rounds: int, model: HumanTimingModel,
                scaled: JointLimits) -> _Candidate:
@@ -1063,6 +1048,66 @@ def _candidate(label: str, curve: _ArcLengthCurve, rounds: int, model: HumanTimi
                               else a_all.max(axis=1))] / duration0
     return _Candidate(label, curve, rounds, profile, duration0, float(v.max()), float(a.max()),
                       v, a, float(where))
+
+
+def _colliding_samples(check: Any, q: np.ndarray, stride: int = 8) -> np.ndarray:
+    """Return indices of colliding samples: of every ``stride``-th one if any collides, else all.
+
+    A curve is accepted only when every sample is valid; a colliding one is
+    refined near its colliding samples, which the coarse pass locates well
+    enough (their pull width is much longer than ``stride`` samples).
+    """
+    coarse = np.arange(0, len(q), stride)
+    bad = coarse[~check(q[coarse])]
+    if bad.size:
+        return bad
+    rest = np.setdiff1d(np.arange(len(q)), coarse)
+    return rest[~check(q[rest])] if rest.size else rest
+
+
+def _smoothed_candidates(bases: Sequence[tuple[str, np.ndarray]], check: Any, resolution: float,
+                         max_rounds: int, model: HumanTimingModel, scaled: JointLimits,
+                         bound: float) -> list[_Candidate]:
+    """Return the collision-free smoothing splines that can beat ``bound`` [s] (fastest last).
+
+    The first-round curves of every base path and span count are timed first
+    (no scene query) and tried fastest first. A curve whose timing is no
+    faster than the best collision-free one so far is not checked, and its
+    refinement stops there (a refinement pulls the curve towards the path,
+    which seldom makes it faster).
+    """
+    starts = []
+    for label, base in bases:
+        for spans in SMOOTHING_SPANS:
+            try:
+                curve = SmoothedPath(base, spans)
+            except TimingError:   # a reversal: not a curve to time
+                continue
+            starts.append(_candidate(label, curve, 0, model, scaled))
+    kept: list[_Candidate] = []
+    for cand in sorted(starts, key=lambda c: c.total):
+        curve = cand.curve
+        n_spans, weights = curve.n_spans, curve.weights
+        for round_ in range(max_rounds + 1):
+            if round_:
+                try:
+                    curve = SmoothedPath(curve.waypoints, n_spans, weights)
+                except TimingError:
+                    break
+                cand = _candidate(cand.label, curve, round_, model, scaled)
+            if not cand.total < bound:
+                break
+            u_dense, q = sample_path_densely(curve.spline, curve.knots, resolution)
+            colliding = _colliding_samples(check, q)
+            if not colliding.size:
+                kept.append(cand)
+                bound = cand.total
+                break
+            weights = curve.weights.copy()
+            weights[curve.samples_near(u_dense[colliding], SMOOTHING_PULL_WIDTH)] *= \
+                SMOOTHING_PULL
+            n_spans = curve.n_spans * 2 if round_ % 3 == 2 else curve.n_spans
+    return kept
 
 
 def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Validity,
@@ -1173,21 +1218,19 @@ def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Val
                                   np.random.default_rng(0))
             if len(short) != len(waypoints) or not np.array_equal(short, waypoints):
                 bases.append(('shortcut and smoothed', short))
-        for label, base in bases:
-            for spans in SMOOTHING_SPANS:
-                curve, rounds = _smoothed_curve(base, check, resolution, max_rounds, spans)
-                if curve is not None:
-                    candidates.append(_candidate(label, curve, rounds, model, scaled))
+        bound = min((c.total for c in candidates), default=math.inf)
+        candidates += _smoothed_candidates(bases, check, resolution, max_rounds, model, scaled,
+                                           bound)
         if not candidates:
             raise TrajectoryRepairError(f'no smoothing spline passes the dense check after '
                                         f'{max_rounds} rounds, and {blend_error}')
-    best = min(candidates, key=lambda c: c.duration0 * c.stretch)
+    best = min(candidates, key=lambda c: c.total)
     curve, round_, profile, duration0 = best.curve, best.rounds, best.profile, best.duration0
     v_ratio, a_ratio = best.v_ratio, best.a_ratio
     if best.label != 'corners blended':
         notes = [f'path {best.label} (least-squares cubic B-spline of {curve.n_spans} '
-                 f'span(s), {round_} refinement round(s); the shortest timing of '
-                 f'{len(candidates)} candidate curves): {curve.length:.3f} rad']
+                 f'span(s), {round_} refinement round(s); the fastest collision-free '
+                 f'candidate curve): {curve.length:.3f} rad']
     stretch = best.stretch
     if stretch > 1.0:
         stretch *= 1.0 + LIMIT_TOLERANCE
