@@ -7,12 +7,12 @@ import math
 import numpy as np
 import pytest
 
-from hdrrt_ros.core.human_timing import (BlendedPath, beta_profile, demonstration_timing,
-                                         fit_human_timing, HumanTimingModel,
-                                         load_timing_model, model_yaml, rest_profile,
-                                         shortcut_path, SmoothedPath, timing_metrics,
-                                         TimingModelError, time_parameterize_human,
-                                         TIMING_HUMAN)
+from hdrrt_ros.core.human_timing import (BlendedPath, beta_profile, demonstration_peaks,
+                                         demonstration_timing, fit_human_timing,
+                                         HumanTimingModel, load_timing_model, model_yaml,
+                                         rest_profile, shortcut_path, SmoothedPath,
+                                         timing_metrics, TimingModelError,
+                                         time_parameterize_human, TIMING_HUMAN)
 from hdrrt_ros.core.polyline import resample_polyline
 from hdrrt_ros.core.timing import JointLimits, TrajectoryRepairError
 
@@ -54,6 +54,18 @@ def test_demonstration_timing_of_a_minimum_jerk_reach():
     assert demo.duration == pytest.approx(1.2, abs=1e-9)
     assert demo.length == pytest.approx(np.linalg.norm(q1 - q0), rel=2e-3)
     np.testing.assert_allclose(demo.profile, beta_profile(TAU, 3, 3), atol=0.03)
+
+
+def test_demonstration_peaks_of_a_minimum_jerk_reach():
+    q0, q1 = np.zeros(N), np.array([1.0, -2.0, 0.5, 1.5])
+    t, q = _minimum_jerk_motion(q0, q1, 2.0, rate=200.0)
+    velocity, acceleration = demonstration_peaks(t, q, 0.1)
+    # x(τ) = 10τ³ − 15τ⁴ + 6τ⁵: max ẋ = 1.875/T, max |ẍ| = (10/√3)/T²
+    np.testing.assert_allclose(velocity, 1.875 * np.abs(q1 - q0) / 2.0, rtol=0.01)
+    np.testing.assert_allclose(acceleration, 10 / math.sqrt(3) * np.abs(q1 - q0) / 4.0,
+                               rtol=0.03)
+    with pytest.raises(TimingModelError, match='at least 8'):
+        demonstration_peaks(t[:5], q[:5])
 
 
 def test_demonstration_timing_refuses_short_or_unordered_input():
