@@ -842,7 +842,9 @@ class SmoothedPath(_ArcLengthCurve):
         if isinstance(n_spans, bool) or not isinstance(n_spans, (int, np.integer)) \
                 or n_spans < 1:
             raise InvalidParameterError(f'n_spans={n_spans!r}: expected an integer ≥ 1')
-        samples = resample_polyline(w, step)
+        total = float(np.linalg.norm(np.diff(w, axis=0), axis=1).sum())
+        # at least 9 samples, so that every span has points to fit
+        samples = resample_polyline(w, min(step, total / 8))
         ell = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(samples, axis=0),
                                                               axis=1))])
         x = ell / ell[-1]

@@ -225,6 +225,12 @@ def test_smoothed_path_keeps_the_ends_and_cuts_the_corners():
     everywhere = np.ones(len(samples), dtype=bool)
     assert residual(SmoothedPath(w, 8), everywhere) < residual(one, everywhere)
     assert residual(pulled, near) < 0.5 * residual(one, near)
+    # a path shorter than the resampling step is fitted, not lost
+    tiny = 1e-3 * w + 0.5
+    for spans in (1, 3):
+        curve = SmoothedPath(tiny, spans)
+        q = curve.spline(np.linspace(0.0, 1.0, 201))
+        assert np.max(np.linalg.norm(q - 0.5, axis=1)) < 0.01
     with pytest.raises(ValueError, match='n_spans'):
         SmoothedPath(w, 0)
 
