@@ -31,22 +31,35 @@ timing (``time_optimal``).
 (each demonstration predicted from the others) against TOPP-RA's profile
 (the time-optimal timing of the held-out path under the joint limits) and
 a constant speed (T = L / mean speed of the others), and keeps the
-candidate with the smallest mean error (profile: RMS of σ; duration: |ΔT|).
+candidate with the best mean score: the profile (family, and the mean's
+smoothing) with the largest mean correlation with the held-out σ, the
+measure the evaluator and the bars use (the RMS of σ is reported beside it);
+the duration rule with the smallest mean |ΔT|.
 
 **Timing a path** (:func:`time_parameterize_human`): a piecewise-linear
 path has velocity corners, so one smooth speed along it would need infinite
-accelerations. The corners are blended first (:class:`BlendedPath`): a
-clamped cubic B-spline whose control polygon is the path with two extra
-points at distance d_i before and after each corner. Where four consecutive
-control points are collinear the curve *is* the planner's segment, so the
-curve leaves the checked segments only within d_i of a corner (by at most
-d_i/3). The curve is sampled at joint steps ≤ the resolution and checked
-with the scene; where it collides, the blends of the corners concerned are
-halved and the check is repeated (bounded rounds). Along the curve's arc
-length ℓ the timing is ℓ(t) = L F(t/T) with F the profile's CDF, so
-‖q̇‖ = ℓ̇ = (L/T) σ(t/T) exactly. If a limit |q̇_j| ≤ k_v v_j or
-|q̈_j| ≤ k_a a_j binds, the whole trajectory is slowed down uniformly,
-t → k t (velocities / k, accelerations / k²), and the factor is reported.
+accelerations, and a tight curve needs large normal accelerations κℓ̇² at
+a human speed. The geometry stage makes C² curves and keeps the one the
+limits let move fastest:
+
+* the corners blended (:class:`BlendedPath`): a clamped cubic B-spline
+  whose control polygon is the path with two extra points at distance d_i
+  before and after each corner. Where four consecutive control points are
+  collinear the curve *is* the planner's segment, so the curve leaves the
+  checked segments only within d_i of a corner (by at most d_i/3); where it
+  collides, the blends of the corners concerned are halved;
+* smoothing splines (:class:`SmoothedPath`): least-squares cubic B-splines
+  of 1–3 spans through the path, and through the path after random
+  shortcuts (:func:`shortcut_path`), their ends fixed at the path's; they
+  spread the path's turns over its length; where one collides, it is
+  pulled back onto the certified path there (larger weights) and refined.
+
+Each curve is sampled at joint steps ≤ the resolution and checked with the
+scene (bounded rounds). Along the curve's arc length ℓ the timing is
+ℓ(t) = L F(t/T) with F the profile's CDF, so ‖q̇‖ = ℓ̇ = (L/T) σ(t/T)
+exactly. If a limit |q̇_j| ≤ k_v v_j or |q̈_j| ≤ k_a a_j binds, the whole
+trajectory is slowed down uniformly, t → k t (velocities / k,
+accelerations / k²), and the factor is reported.
 
 **Timing metrics** (:func:`timing_metrics`) of a trajectory: the
 correlation of its normalised speed profile with the demonstrations' mean,
@@ -81,11 +94,11 @@ from .timing import (JointLimits, LIMIT_TOLERANCE, TimedTrajectory, TimingError,
                      sample_path_densely, time_parameterize)
 
 __all__ = [
-    'BlendedPath', 'DemonstrationTiming', 'DURATION_RULES', 'HumanTimingModel', 'MEAN_SMOOTHINGS',
-    'LeaveOneOutReport', 'PROFILE_FAMILIES', 'TIMING_HUMAN', 'TIMING_MODES',
-    'TIMING_TIME_OPTIMAL', 'TimingMetrics', 'TimingModelError', 'beta_profile',
-    'demonstration_timing', 'fit_human_timing', 'load_timing_model', 'model_yaml',
-    'rest_profile', 'speed_profile', 'time_parameterize_human',
+    'BlendedPath', 'DemonstrationTiming', 'DURATION_RULES', 'GEOMETRIES', 'HumanTimingModel',
+    'MEAN_SMOOTHINGS', 'LeaveOneOutReport', 'PROFILE_FAMILIES', 'SmoothedPath', 'TIMING_HUMAN',
+    'TIMING_MODES', 'TIMING_TIME_OPTIMAL', 'TimingMetrics', 'TimingModelError', 'beta_profile',
+    'demonstration_peaks', 'demonstration_timing', 'fit_human_timing', 'load_timing_model',
+    'model_yaml', 'rest_profile', 'shortcut_path', 'speed_profile', 'time_parameterize_human',
     'timing_metrics',
 ]
 
@@ -103,7 +116,7 @@ DURATION_RULES = ('linear', 'power', 'constant')
 #: Points of the normalised time grid τ of the profiles.
 PROFILE_POINTS = 101
 #: Smoothings (Legendre degree, end taper) of the ``mean`` family tried by the leave-one-out.
-MEAN_SMOOTHINGS = ((2, 0.05), (2, 0.1), (4, 0.05), (4, 0.1), (8, 0.05), (8, 0.1))
+MEAN_SMOOTHINGS = tuple((d, w) for d in (2, 4, 8) for w in (0.05, 0.1, 0.15, 0.2))
 #: Bounds of the beta bell's exponents (≥ 2: zero speed and zero slope at both ends).
 BETA_BOUNDS = (2.0, 40.0)
 
@@ -216,6 +229,37 @@ def demonstration_timing(name: str, times: np.ndarray, q: np.ndarray,
     qd = signal.savgol_filter(q, window, 3, deriv=1, delta=h, axis=0, mode='interp')
     sigma, length, duration = speed_profile(times, np.linalg.norm(qd, axis=1))
     return DemonstrationTiming(name, duration, length, sigma, q_s, times - times[0])
+
+
+def demonstration_peaks(times: np.ndarray, q: np.ndarray, smoothing_s: float = 0.1
+                        ) -> tuple[np.ndarray, np.ndarray]:
+    """Return the largest |q̇_j| [rad/s] and |q̈_j| [rad/s²] of a demonstration, per joint.
+
+    The derivatives of the Savitzky-Golay filter (cubic, ``smoothing_s``
+    wide, as in :func:`demonstration_timing`); a wider window gives a lower
+    bound of the peaks that is less sensitive to the capture noise.
+
+    Returns
+    -------
+    velocity, acceleration : ndarray of shape (n,)
+
+    Raises
+    ------
+    TimingModelError
+        For fewer than 8 samples or times that are not strictly increasing.
+    """
+    times = np.asarray(times, dtype=float)
+    q = np.asarray(q, dtype=float)
+    if len(times) < 8 or q.shape[0] != len(times) or not np.all(np.diff(times) > 0):
+        raise TimingModelError(f'{len(times)} samples: expected at least 8, strictly '
+                               'increasing times')
+    h = float(np.median(np.diff(times)))
+    window = max(5, int(round(smoothing_s / h)) | 1)
+    if window > len(times):
+        window = len(times) if len(times) % 2 else len(times) - 1
+    qd = signal.savgol_filter(q, window, 3, deriv=1, delta=h, axis=0, mode='interp')
+    qdd = signal.savgol_filter(q, window, 3, deriv=2, delta=h, axis=0, mode='interp')
+    return np.abs(qd).max(axis=0), np.abs(qdd).max(axis=0)
 
 
 def rest_profile(profile: np.ndarray, taper: float = 0.1, degree: int = 8) -> np.ndarray:
@@ -470,11 +514,15 @@ class LeaveOneOutReport:
         The held-out T [s] and L [rad].
     predicted_durations : dict of str to ndarray of shape (d,)
     profile_choice, duration_choice : str
-        The candidates kept (smallest mean error among those that can time a path).
+        The candidates kept (profile: the largest mean correlation; duration: the
+        smallest mean |ΔT|).
     mean_smoothing : (int, float)
         Legendre degree and end taper of the ``mean`` family (of
-        :data:`MEAN_SMOOTHINGS`, the smallest mean RMS); its errors are those of
+        :data:`MEAN_SMOOTHINGS`, the largest mean correlation); its errors are those of
         ``mean`` in ``profile_rms``, each smoothing's under ``mean_d<degree>_w<taper>``.
+    mean_correlation : ndarray of shape (d,) or None
+        Correlation of each demonstration's σ with the mean σ of all of them
+        (the evaluator's reference): how closely one human phase follows it.
     """
 
     names: tuple
@@ -487,6 +535,7 @@ class LeaveOneOutReport:
     profile_choice: str
     duration_choice: str
     mean_smoothing: tuple = (4, 0.1)
+    mean_correlation: np.ndarray | None = None
 
 
 def _correlation(a: np.ndarray, b: np.ndarray) -> float:
@@ -585,17 +634,20 @@ def fit_human_timing(demos: Sequence[DemonstrationTiming], limits: JointLimits |
             d_pred['constant_speed'].append(held.length / float(np.mean(tl / td)))
             d_pred['toppra'].append(t_toppra if limits is not None else math.nan)
         d_err = {k: np.abs(np.array(v) - durations) for k, v in d_pred.items()}
-        # the mean family's smoothing: the one that predicts the held-out profiles best
-        best = min(range(len(MEAN_SMOOTHINGS)), key=lambda j: np.mean(p_rms[smoothing_keys[j]]))
+        all_mean = _normalise(np.mean([d.profile for d in demos], axis=0), _tau_grid())
+        # the mean family's smoothing, then the family: the one whose shape follows the
+        # held-out profiles best (the correlation the evaluator reports)
+        best = max(range(len(MEAN_SMOOTHINGS)),
+                   key=lambda j: np.nanmean(p_cor[smoothing_keys[j]]))
         smoothing = MEAN_SMOOTHINGS[best]
         p_rms['mean'], p_cor['mean'] = p_rms[smoothing_keys[best]], p_cor[smoothing_keys[best]]
-        profile_choice = min(PROFILE_FAMILIES, key=lambda k: np.mean(p_rms[k]))
+        profile_choice = max(PROFILE_FAMILIES, key=lambda k: np.nanmean(p_cor[k]))
         duration_choice = min(DURATION_RULES, key=lambda k: np.mean(d_err[k]))
         report = LeaveOneOutReport(
             names, {k: np.array(v) for k, v in p_rms.items()},
             {k: np.array(v) for k, v in p_cor.items()}, d_err, durations, lengths,
             {k: np.array(v) for k, v in d_pred.items()}, profile_choice, duration_choice,
-            smoothing)
+            smoothing, np.array([_correlation(d.profile, all_mean) for d in demos]))
     coef = _fit_duration(duration_choice, lengths, durations)
     model = _model_for(duration_choice, coef, lengths, durations, demos, profile_choice,
                        smoothing)
@@ -617,8 +669,55 @@ def _model_for(rule: str, coef: Sequence[float], lengths: np.ndarray, durations:
                             tuple(d.name for d in demos), values)
 
 
-# -- blended paths ------------------------------------------------------------------------
-class BlendedPath:
+# -- curves to be timed -------------------------------------------------------------------
+class _ArcLengthCurve:
+    """A C² curve q(u), u ∈ [0, 1], with its arc-length table (the base of the timed curves).
+
+    Subclasses set ``waypoints``, ``corner_u`` and call :meth:`_tabulate`.
+    """
+
+    #: Curve samples per B-spline span of the arc-length table.
+    SAMPLES_PER_SPAN = 64
+
+    waypoints: np.ndarray
+    corner_u: np.ndarray
+
+    def _tabulate(self, spline: interpolate.BSpline) -> None:
+        k = spline.k
+        self.spline = spline
+        self._d1 = spline.derivative(1)
+        self._d2 = spline.derivative(2) if k >= 2 else None
+        self.knots = np.unique(spline.t)
+        spans = len(self.knots) - 1
+        u = np.union1d(np.linspace(0.0, 1.0, spans * self.SAMPLES_PER_SPAN + 1), self.knots)
+        speed = np.linalg.norm(self._d1(u), axis=1)
+        if np.min(speed) <= 1e-9 * max(1.0, float(np.max(speed))):
+            raise TimingError(f'{type(self).__name__} has a point of zero parametric speed (a '
+                              'sharp corner or a reversal): it cannot be timed along its length')
+        ell = np.concatenate([[0.0], np.cumsum(0.5 * (speed[1:] + speed[:-1]) * np.diff(u))])
+        self._u, self._ell = u, ell
+        self.length = float(ell[-1])
+
+    def u_of_length(self, ell: np.ndarray) -> np.ndarray:
+        """Return the parameter u at arc length ℓ [rad] (table inversion)."""
+        return np.interp(ell, self._ell, self._u)
+
+    def length_of_u(self, u: np.ndarray) -> np.ndarray:
+        """Return the arc length ℓ(u) [rad]."""
+        return np.interp(u, self._u, self._ell)
+
+    def derivatives(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Return q, q_u, q_uu at ``u``, each of shape (m, n)."""
+        u = np.clip(u, 0.0, 1.0)
+        d2 = self._d2(u) if self._d2 is not None else np.zeros((len(u), self.waypoints.shape[1]))
+        return self.spline(u), self._d1(u), d2
+
+    def table_u(self) -> np.ndarray:
+        """Return the parameters of the arc-length table (dense, all knots)."""
+        return self._u
+
+
+class BlendedPath(_ArcLengthCurve):
     """A piecewise-linear path with its corners blended by a cubic B-spline (module docstring).
 
     Parameters
@@ -638,9 +737,6 @@ class BlendedPath:
     corner_u : ndarray of shape (p − 2,)
         Parameter of the curve's point nearest each corner.
     """
-
-    #: Curve samples per B-spline span of the arc-length table.
-    SAMPLES_PER_SPAN = 64
 
     def __init__(self, waypoints: np.ndarray, blend: np.ndarray) -> None:
         w = np.asarray(waypoints, dtype=float)
@@ -668,41 +764,12 @@ class BlendedPath:
         self.waypoints = w
         self.blend = blend
         self.control_points = ctrl
-        self.spline = interpolate.BSpline(knots, ctrl, k)
-        self._d1 = self.spline.derivative(1)
-        self._d2 = self.spline.derivative(2) if k >= 2 else None
-        self.knots = inner
         # each corner's middle control point sits at the knot of its Greville abscissa
         greville = np.array([knots[j + 1:j + k + 1].mean() for j in range(m)])
         owners = np.array(owners)
         self.corner_u = np.array([greville[np.flatnonzero(owners == c)[1]]
                                   for c in range(len(w) - 2)])
-        u = np.union1d(np.linspace(0.0, 1.0, (m - k) * self.SAMPLES_PER_SPAN + 1), inner)
-        speed = np.linalg.norm(self._d1(u), axis=1)
-        if np.min(speed) <= 1e-9 * max(1.0, float(np.max(speed))):
-            raise TimingError('blended path has a point of zero parametric speed (a sharp '
-                              'corner or a reversal): it cannot be timed along its length')
-        ell = np.concatenate([[0.0], np.cumsum(0.5 * (speed[1:] + speed[:-1]) * np.diff(u))])
-        self._u, self._ell = u, ell
-        self.length = float(ell[-1])
-
-    def u_of_length(self, ell: np.ndarray) -> np.ndarray:
-        """Return the parameter u at arc length ℓ [rad] (table inversion)."""
-        return np.interp(ell, self._ell, self._u)
-
-    def length_of_u(self, u: np.ndarray) -> np.ndarray:
-        """Return the arc length ℓ(u) [rad]."""
-        return np.interp(u, self._u, self._ell)
-
-    def derivatives(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Return q, q_u, q_uu at ``u``, each of shape (m, n)."""
-        u = np.clip(u, 0.0, 1.0)
-        d2 = self._d2(u) if self._d2 is not None else np.zeros((len(u), self.waypoints.shape[1]))
-        return self.spline(u), self._d1(u), d2
-
-    def table_u(self) -> np.ndarray:
-        """Return the parameters of the arc-length table (dense, all knots)."""
-        return self._u
+        self._tabulate(interpolate.BSpline(knots, ctrl, k))
 
     def corners_of(self, u: np.ndarray) -> np.ndarray:
         """Return the corners (0-based interior waypoint index) whose blend holds ``u``."""
@@ -725,6 +792,146 @@ class BlendedPath:
 def _initial_blend(waypoints: np.ndarray, fraction: float, max_blend: float) -> np.ndarray:
     seg_len = np.linalg.norm(np.diff(waypoints, axis=0), axis=1)
     return np.minimum(max_blend, fraction * np.minimum(seg_len[:-1], seg_len[1:]))
+
+
+class SmoothedPath(_ArcLengthCurve):
+    r"""A least-squares cubic B-spline through a piecewise-linear path (the smoothing stage).
+
+    The path is resampled every ``step`` rad of its length; with x_i the
+    normalised arc length of sample p_i, the spline q(u) with ``n_spans``
+    uniform spans (clamped, cubic) minimises
+
+    .. math:: \sum_i w_i \lVert q(x_i) - p_i \rVert^2
+
+    with its first and last control points fixed at the path's ends, so that
+    q(0) and q(1) are the path's start and goal exactly. Few spans give a
+    curve whose turns spread over the whole path (a small curvature, so small
+    normal accelerations κℓ̇² at the speed of a human profile); it can cut
+    the path's detours, so it is re-checked densely and refined where it
+    collides (:func:`time_parameterize_human`): the weights of the samples
+    near a collision are raised (the curve is pulled back onto the certified
+    path there) and the spans are doubled every third round.
+
+    Parameters
+    ----------
+    waypoints : ndarray of shape (p, n)
+        Deduplicated waypoints [rad], p ≥ 2.
+    n_spans : int
+        Spans of the B-spline, ≥ 1.
+    weights : ndarray of shape (m,), optional
+        w_i of the samples (:meth:`samples`); None = all 1.
+    step : float
+        Resampling step [rad].
+
+    Attributes
+    ----------
+    spline : scipy.interpolate.BSpline
+        q(u), u ∈ [0, 1].
+    length : float
+        Arc length of the curve [rad].
+    corner_u : ndarray of shape (p − 2,)
+        x of each interior waypoint (where the curve passes near it).
+    sample_u : ndarray of shape (m,)
+        x_i of the samples.
+    """
+
+    def __init__(self, waypoints: np.ndarray, n_spans: int, weights: np.ndarray | None = None,
+                 step: float = 0.02) -> None:
+        from .polyline import resample_polyline   # noqa: PLC0415 - the one resampling
+        w = np.asarray(waypoints, dtype=float)
+        if isinstance(n_spans, bool) or not isinstance(n_spans, (int, np.integer)) \
+                or n_spans < 1:
+            raise InvalidParameterError(f'n_spans={n_spans!r}: expected an integer ≥ 1')
+        total = float(np.linalg.norm(np.diff(w, axis=0), axis=1).sum())
+        # at least 9 samples, so that every span has points to fit
+        samples = resample_polyline(w, min(step, total / 8))
+        ell = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(samples, axis=0),
+                                                              axis=1))])
+        x = ell / ell[-1]
+        seg = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(w, axis=0), axis=1))])
+        # at least 4 samples per span (Schoenberg-Whitney: a unique least-squares fit)
+        n_spans = int(min(n_spans, max(1, (len(x) - 1) // 4)))
+        inner = np.linspace(0.0, 1.0, n_spans + 1)
+        knots = np.concatenate([[0.0] * 3, inner, [1.0] * 3])
+        wts = np.ones(len(x)) if weights is None else np.asarray(weights, dtype=float)
+        if wts.shape != x.shape:
+            raise InvalidParameterError(f'weights of shape {wts.shape}: expected ({len(x)},)')
+        if not np.all(wts > 0):
+            raise InvalidParameterError('weights: expected positive numbers')
+        # least squares with the end control points fixed (q(0), q(1) the path's ends):
+        # Σ w_i ‖B_i c − p_i‖², c_0 = w_0, c_last = w_last
+        design = interpolate.BSpline.design_matrix(x, knots, 3).toarray()
+        target = samples - np.outer(design[:, 0], w[0]) - np.outer(design[:, -1], w[-1])
+        root = np.sqrt(wts)[:, None]
+        inner_c = np.linalg.lstsq(design[:, 1:-1] * root, target * root, rcond=None)[0]
+        ctrl = np.vstack([w[0], inner_c, w[-1]])
+        self.waypoints = w
+        self.n_spans = n_spans
+        self.sample_u = x
+        self.weights = wts
+        self.corner_u = seg[1:-1] / seg[-1]
+        self._tabulate(interpolate.BSpline(knots, ctrl, 3))
+
+    def samples_near(self, u: np.ndarray, width: float) -> np.ndarray:
+        """Return a mask of the samples within ``width`` of arc length [rad] of any of ``u``."""
+        du = width / self.length
+        x = self.sample_u
+        near = np.zeros(len(x), dtype=bool)
+        for chunk in np.array_split(np.asarray(u, dtype=float), max(1, len(u) // 256)):
+            near |= np.min(np.abs(x[:, None] - chunk[None]), axis=1) <= du
+        return near
+
+
+def _segment_free(check: Any, a: np.ndarray, b: np.ndarray, resolution: float) -> bool:
+    """Tell whether the segment a → b is valid at joint steps ≤ resolution (coarse to fine)."""
+    pieces = max(1, math.ceil(float(np.max(np.abs(b - a))) / resolution))
+    inner = np.arange(1, pieces)
+    # every 8th point first, then the ones between: a collision is usually found early
+    order = np.concatenate([inner[(inner - 1) % 8 == r] for r in (4, 0, 6, 2, 5, 1, 7, 3)])
+    for chunk in np.array_split(order, max(1, len(order) // 32)):
+        if chunk.size and not np.all(check(a + (chunk / pieces)[:, None] * (b - a))):
+            return False
+    return True
+
+
+def shortcut_path(waypoints: np.ndarray, check: Any, resolution: float, tries: int,
+                  rng: np.random.Generator) -> np.ndarray:
+    """Return the path with random shortcuts that are valid at joint steps ≤ ``resolution``.
+
+    Each try draws two arc lengths ℓ_a < ℓ_b along the current path; if the
+    straight segment between the points there is valid (``check`` on every
+    point at joint steps ≤ resolution), it replaces the path between them.
+    The result starts and ends where the path does, and its segments are
+    valid where the input's were (a segment is kept or replaced by a
+    checked one).
+
+    Parameters
+    ----------
+    waypoints : ndarray of shape (p, n)
+        Valid, deduplicated waypoints [rad].
+    check : callable
+        (m, n) → (m,) bool validity.
+    resolution : float
+        Joint step of the segment check [rad].
+    tries : int
+        Shortcut attempts, ≥ 0.
+    rng : numpy.random.Generator
+        Source of the arc lengths (a fixed seed gives a fixed result).
+    """
+    w = np.asarray(waypoints, dtype=float).copy()
+    for _ in range(tries):
+        ell = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(w, axis=0), axis=1))])
+        la, lb = np.sort(rng.uniform(0.0, ell[-1], 2))
+        ia = min(int(np.searchsorted(ell, la, side='right')) - 1, len(w) - 2)
+        ib = min(int(np.searchsorted(ell, lb, side='right')) - 1, len(w) - 2)
+        if ia == ib:   # on one segment: nothing to cut
+            continue
+        qa = w[ia] + (la - ell[ia]) / (ell[ia + 1] - ell[ia]) * (w[ia + 1] - w[ia])
+        qb = w[ib] + (lb - ell[ib]) / (ell[ib + 1] - ell[ib]) * (w[ib + 1] - w[ib])
+        if _segment_free(check, qa, qb, resolution):
+            w = np.vstack([w[:ia + 1], qa, qb, w[ib + 1:]])
+            w = w[np.concatenate([[True], np.linalg.norm(np.diff(w, axis=0), axis=1) > 1e-9])]
+    return w
 
 
 # -- timing -------------------------------------------------------------------------------
@@ -761,14 +968,174 @@ class _HumanProfile:
         return self.duration * self.model.inverse_cdf(frac)
 
 
+#: Geometry stages of :func:`time_parameterize_human`.
+GEOMETRIES = ('smooth', 'blend')
+#: Spans of the smoothing splines' first rounds (:class:`SmoothedPath`), one candidate each.
+SMOOTHING_SPANS = (1, 2, 3)
+#: Arc length [rad] either side of a collision whose samples' weights a refinement raises.
+SMOOTHING_PULL_WIDTH = 0.3
+#: Weight factor of a refinement round.
+SMOOTHING_PULL = 10.0
+#: Shortcut attempts before the shortcut path is smoothed (fixed seed: deterministic).
+SHORTCUT_TRIES = 15
+
+
+def _blended_curve(waypoints: np.ndarray, check: Any, resolution: float, max_rounds: int,
+                   blend_fraction: float, max_blend: float) -> tuple[BlendedPath, int, int]:
+    """Return the corner-blended curve that passes the dense check, its rounds and halvings.
+
+    Raises
+    ------
+    TrajectoryRepairError
+        If it still collides after ``max_rounds`` rounds of halving the blends.
+    """
+    blend = _initial_blend(waypoints, blend_fraction, max_blend)
+    halved = 0
+    for round_ in range(max_rounds + 1):
+        curve = BlendedPath(waypoints, blend)
+        u_dense, q = sample_path_densely(curve.spline, curve.knots, resolution)
+        colliding = np.flatnonzero(~check(q))
+        if not colliding.size:
+            return curve, round_, halved
+        corners = curve.corners_of(u_dense[colliding])
+        if round_ == max_rounds:
+            break
+        blend = blend.copy()
+        blend[corners] *= 0.5
+        halved += len(corners)
+    raise TrajectoryRepairError(
+        f'blended path still collides after {max_rounds} rounds of halving the '
+        f'blends: {colliding.size} of {len(q)} dense samples (resolution '
+        f'{resolution} rad) near corners {corners[:10].tolist()} of '
+        f'{len(waypoints) - 2}')
+
+
+@dataclass
+class _Candidate:
+    """A collision-free curve and the human timing's duration along it before sampling."""
+
+    label: str
+    curve: _ArcLengthCurve
+    rounds: int
+    profile: _HumanProfile
+    duration0: float
+    v_ratio: float
+    a_ratio: float
+    velocity: np.ndarray
+    acceleration: np.ndarray
+    binding_tau: float
+
+    @property
+    def stretch(self) -> float:
+        """Return the uniform slow-down k ≥ 1 the limits need."""
+        return max(1.0, self.v_ratio, math.sqrt(self.a_ratio))
+
+    @property
+    def total(self) -> float:
+        """Return the duration after the uniform slow-down [s]."""
+        return self.duration0 * self.stretch
+
+
+def _candidate(label: str, curve: _ArcLengthCurve, rounds: int, model: HumanTimingModel,
+               scaled: JointLimits) -> _Candidate:
+    duration0 = model.duration(curve.length)
+    profile = _HumanProfile(curve, model, duration0)
+    # dense limit check: every arc-length table point and a uniform time grid
+    dense_t = np.union1d(profile.times_of_u(curve.table_u()), np.linspace(0.0, duration0, 2001))
+    _, qd, qdd = profile(dense_t)
+    v_all = np.abs(qd) / scaled.velocity
+    a_all = np.abs(qdd) / scaled.acceleration
+    v, a = v_all.max(axis=0), a_all.max(axis=0)
+    where = dense_t[np.argmax(v_all.max(axis=1) if v.max() >= math.sqrt(a.max())
+                              else a_all.max(axis=1))] / duration0
+    return _Candidate(label, curve, rounds, profile, duration0, float(v.max()), float(a.max()),
+                      v, a, float(where))
+
+
+def _colliding_samples(check: Any, q: np.ndarray, stride: int = 8) -> np.ndarray:
+    """Return indices of colliding samples: of every ``stride``-th one if any collides, else all.
+
+    A curve is accepted only when every sample is valid; a colliding one is
+    refined near its colliding samples, which the coarse pass locates well
+    enough (their pull width is much longer than ``stride`` samples).
+    """
+    coarse = np.arange(0, len(q), stride)
+    bad = coarse[~check(q[coarse])]
+    if bad.size:
+        return bad
+    rest = np.setdiff1d(np.arange(len(q)), coarse)
+    return rest[~check(q[rest])] if rest.size else rest
+
+
+def _smoothed_candidates(bases: Sequence[tuple[str, np.ndarray]], check: Any, resolution: float,
+                         max_rounds: int, model: HumanTimingModel, scaled: JointLimits,
+                         bound: float) -> list[_Candidate]:
+    """Return the collision-free smoothing splines that can beat ``bound`` [s] (fastest last).
+
+    The first-round curves of every base path and span count are timed first
+    (no scene query) and tried fastest first. A curve whose timing is no
+    faster than the best collision-free one so far is not checked, and its
+    refinement stops there (a refinement pulls the curve towards the path,
+    which seldom makes it faster).
+    """
+    starts = []
+    for label, base in bases:
+        for spans in SMOOTHING_SPANS:
+            try:
+                curve = SmoothedPath(base, spans)
+            except TimingError:   # a reversal: not a curve to time
+                continue
+            starts.append(_candidate(label, curve, 0, model, scaled))
+    kept: list[_Candidate] = []
+    for cand in sorted(starts, key=lambda c: c.total):
+        curve = cand.curve
+        n_spans, weights = curve.n_spans, curve.weights
+        for round_ in range(max_rounds + 1):
+            if round_:
+                try:
+                    curve = SmoothedPath(curve.waypoints, n_spans, weights)
+                except TimingError:
+                    break
+                cand = _candidate(cand.label, curve, round_, model, scaled)
+            if not cand.total < bound:
+                break
+            u_dense, q = sample_path_densely(curve.spline, curve.knots, resolution)
+            colliding = _colliding_samples(check, q)
+            if not colliding.size:
+                kept.append(cand)
+                bound = cand.total
+                break
+            weights = curve.weights.copy()
+            weights[curve.samples_near(u_dense[colliding], SMOOTHING_PULL_WIDTH)] *= \
+                SMOOTHING_PULL
+            n_spans = curve.n_spans * 2 if round_ % 3 == 2 else curve.n_spans
+    return kept
+
+
 def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Validity,
                             model: HumanTimingModel, *, velocity_scaling: float = 1.0,
                             acceleration_scaling: float = 1.0,
                             sample_period: float | None = 0.01, resolution: float = 0.01,
                             max_rounds: int = 8, space: Any = None,
                             max_points: int | None = None, blend_fraction: float = 0.49,
-                            max_blend: float = 1.0) -> TimedTrajectory:
-    """Time a path like the demonstrations: blend its corners, then follow the human profile.
+                            max_blend: float = 1.0, geometry: str = 'smooth',
+                            shortcut_tries: int = SHORTCUT_TRIES) -> TimedTrajectory:
+    """Time a path like the demonstrations: smooth or blend it, then follow the human profile.
+
+    The geometry stage makes a C² curve from the piecewise-linear path, each
+    candidate densely re-checked (joint steps ≤ ``resolution``) and repaired
+    where it collides:
+
+    * ``blend``: the corner-blended curve (:class:`BlendedPath`), blends
+      halved where it collides;
+    * ``smooth`` (default): the candidates are the corner-blended curve, the
+      smoothing spline of the path (:class:`SmoothedPath`, refined where it
+      collides) and the smoothing spline of the path after
+      ``shortcut_tries`` random shortcuts (:func:`shortcut_path`, seed 0);
+      each smoothing spline starts from 1, 2 and 3 spans
+      (:data:`SMOOTHING_SPANS`); the candidate with the shortest trajectory
+      after the uniform slow-down is kept (a smaller curvature lets the
+      limits bind less).
 
     Parameters
     ----------
@@ -783,26 +1150,31 @@ def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Val
     velocity_scaling, acceleration_scaling, sample_period, max_points, resolution, space
         As in :func:`hdrrt_ros.core.timing.time_parameterize_checked`.
     max_rounds : int
-        Rounds of blend halving where the curve collides.
+        Repair rounds of each candidate where its curve collides.
     blend_fraction : float
         Initial d_i as a fraction of the shorter adjacent segment, in (0, 0.5).
     max_blend : float
         Largest initial d_i [rad].
+    geometry : str
+        One of :data:`GEOMETRIES`.
+    shortcut_tries : int
+        Shortcut attempts of the ``smooth`` stage (0: no shortcut candidate).
 
     Returns
     -------
     TimedTrajectory
         ``timing='human'``; ``time_stretch`` > 1 when a limit bound (the
-        uniform slow-down); ``repair_rounds`` the blend-halving rounds;
-        ``notes`` says both.
+        uniform slow-down); ``repair_rounds`` the kept curve's repair
+        rounds; ``waypoints`` the waypoints of the kept curve (the
+        shortcut path's, if kept); ``notes`` says all three.
 
     Raises
     ------
     InvalidProblemError
         If a waypoint of the input path is invalid.
     TrajectoryRepairError
-        If the curve still collides after ``max_rounds`` rounds (the caller
-        falls back to the time-optimal timing).
+        If every candidate still collides after ``max_rounds`` rounds (the
+        caller falls back to the time-optimal timing).
     TimingError
         If the path cannot be timed along its length.
     """
@@ -812,6 +1184,12 @@ def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Val
     if not 0.0 < blend_fraction < 0.5:
         raise InvalidParameterError(f'blend_fraction={blend_fraction!r}: expected a number '
                                     'in (0, 0.5)')
+    if geometry not in GEOMETRIES:
+        raise InvalidParameterError(f'geometry={geometry!r}: expected one of {list(GEOMETRIES)}')
+    if isinstance(shortcut_tries, bool) or not isinstance(shortcut_tries, int) \
+            or shortcut_tries < 0:
+        raise InvalidParameterError(f'shortcut_tries={shortcut_tries!r}: expected an integer '
+                                    '≥ 0')
     _check_rounds(max_rounds)
     check = _validity_function(validity, space)
     waypoints = _valid_waypoints(path, limits.n_joints, check)
@@ -821,42 +1199,45 @@ def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Val
         return TimedTrajectory(limits.joint_names, np.zeros(1), waypoints.copy(), zero,
                                zero.copy(), waypoints.copy(), np.zeros(1), scaled,
                                timing=TIMING_HUMAN)
-    blend = _initial_blend(waypoints, blend_fraction, max_blend)
-    halved = 0
-    for round_ in range(max_rounds + 1):
-        curve = BlendedPath(waypoints, blend)
-        u_dense, q = sample_path_densely(curve.spline, curve.knots, resolution)
-        colliding = np.flatnonzero(~check(q))
-        if not colliding.size:
-            break
-        corners = curve.corners_of(u_dense[colliding])
-        if round_ == max_rounds:
-            raise TrajectoryRepairError(
-                f'blended path still collides after {max_rounds} rounds of halving the '
-                f'blends: {colliding.size} of {len(q)} dense samples (resolution '
-                f'{resolution} rad) near corners {corners[:10].tolist()} of '
-                f'{len(waypoints) - 2}')
-        blend = blend.copy()
-        blend[corners] *= 0.5
-        halved += len(corners)
-    duration0 = model.duration(curve.length)
-    profile = _HumanProfile(curve, model, duration0)
-    # dense limit check: every arc-length table point and a uniform time grid
-    u_table = curve.table_u()
-    dense_t = np.union1d(profile.times_of_u(u_table), np.linspace(0.0, duration0, 2001))
-    _, qd, qdd = profile(dense_t)
-    v_ratio = float(np.max(np.abs(qd) / scaled.velocity))
-    a_ratio = float(np.max(np.abs(qdd) / scaled.acceleration))
-    stretch = max(1.0, v_ratio, math.sqrt(a_ratio))
+    candidates: list[_Candidate] = []
     notes = []
-    if halved:
-        notes.append(f'corner blends halved {halved} times in {round_} rounds where the '
-                     'curve collided')
+    blend_error: TrajectoryRepairError | None = None
+    try:
+        curve, rounds, halved = _blended_curve(waypoints, check, resolution, max_rounds,
+                                               blend_fraction, max_blend)
+        candidates.append(_candidate('corners blended', curve, rounds, model, scaled))
+        if halved:
+            notes.append(f'corner blends halved {halved} times in {rounds} rounds where the '
+                         'curve collided')
+    except TrajectoryRepairError as err:
+        if geometry == 'blend':
+            raise
+        blend_error = err
+    if geometry == 'smooth':
+        bases = [('smoothed', waypoints)]
+        if shortcut_tries and len(waypoints) > 2:
+            short = shortcut_path(waypoints, check, resolution, shortcut_tries,
+                                  np.random.default_rng(0))
+            if len(short) != len(waypoints) or not np.array_equal(short, waypoints):
+                bases.append(('shortcut and smoothed', short))
+        bound = min((c.total for c in candidates), default=math.inf)
+        candidates += _smoothed_candidates(bases, check, resolution, max_rounds, model, scaled,
+                                           bound)
+        if not candidates:
+            raise TrajectoryRepairError(f'no smoothing spline passes the dense check after '
+                                        f'{max_rounds} rounds, and {blend_error}')
+    best = min(candidates, key=lambda c: c.total)
+    curve, round_, profile, duration0 = best.curve, best.rounds, best.profile, best.duration0
+    v_ratio, a_ratio = best.v_ratio, best.a_ratio
+    if best.label != 'corners blended':
+        notes = [f'path {best.label} (least-squares cubic B-spline of {curve.n_spans} '
+                 f'span(s), {round_} refinement round(s); the fastest collision-free '
+                 f'candidate curve): {curve.length:.3f} rad']
+    stretch = best.stretch
     if stretch > 1.0:
         stretch *= 1.0 + LIMIT_TOLERANCE
     which = 'velocity' if v_ratio >= math.sqrt(a_ratio) else 'acceleration'
-    j = int(np.argmax(np.max(np.abs(qd) / scaled.velocity, axis=0))) if which == 'velocity' \
-        else int(np.argmax(np.max(np.abs(qdd) / scaled.acceleration, axis=0)))
+    j = int(np.argmax(best.velocity if which == 'velocity' else best.acceleration))
     for _ in range(4):
         total = duration0 * stretch
         if period is None:
@@ -882,15 +1263,15 @@ def time_parameterize_human(path: np.ndarray, limits: JointLimits, validity: Val
         raise TimingError('human timing exceeds the limits after the slow-down '
                           f'(stretch {stretch:.6f}, ratio {ratio:.6f}); report this path')
     if stretch > 1.0:
-        notes.append(f'{which} limit of {limits.joint_names[j]} binds: human timing slowed '
-                     f'down uniformly by {stretch:.3f} ({duration0:.2f} s -> '
-                     f'{duration0 * stretch:.2f} s)')
+        notes.append(f'{which} limit of {limits.joint_names[j]} binds (at t/T = '
+                     f'{best.binding_tau:.3f}): human timing slowed down uniformly by '
+                     f'{stretch:.3f} ({duration0:.2f} s -> {duration0 * stretch:.2f} s)')
     positions[0], positions[-1] = waypoints[0], waypoints[-1]
     velocities[0] = velocities[-1] = 0.0
     wp_u = np.concatenate([[0.0], curve.corner_u, [1.0]])
     wp_times = profile.times_of_u(wp_u) * stretch
     return TimedTrajectory(scaled.joint_names, times, positions, velocities, accelerations,
-                           waypoints.copy(), wp_times, scaled, stretch, round_,
+                           curve.waypoints.copy(), wp_times, scaled, stretch, round_,
                            0, timing=TIMING_HUMAN, notes=tuple(notes))
 
 

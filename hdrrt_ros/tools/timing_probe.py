@@ -14,7 +14,15 @@ For each seed the pipeline plans the assembly task once (HD-RRT* in C, budget
   with the exact scene (pinocchio + coal);
 * ``time_optimal``: compared sample by sample with a direct call of
   :func:`hdrrt_ros.core.timing.time_parameterize_checked` (today's TOPP-RA) on
-  the same path and limits: identical (bit for bit) or not.
+  the same path and limits: identical (bit for bit) or not;
+* what is feasible: T/L of ``time_optimal`` on the planner's path (no
+  timing within the limits is faster along that geometry);
+* the geometry the human timing kept (its first note) and Q_P of the
+  planner's path and of the human trajectory's positions (a shortcut
+  changes the path the synergies scored);
+* the baseline of the geometry stage, in the same process: the same path
+  timed ``human`` with the corners blended only (``geometry='blend'``, the
+  stage before the smoothing splines), its duration and slow-down.
 
 Prints one line per seed and the medians; ``--figure`` draws the speed
 profiles of a demonstration, ``human`` and ``time_optimal`` of the first
@@ -29,6 +37,7 @@ Usage::
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 import sys
 from typing import Sequence
@@ -36,7 +45,9 @@ from typing import Sequence
 import numpy as np
 
 from ..core.errors import HdrrtError
-from ..core.human_timing import demonstration_timing, timing_metrics, TIMING_HUMAN
+from ..core.human_timing import (demonstration_timing, timing_metrics, TIMING_HUMAN,
+                                 time_parameterize_human)
+from ..core.likeness import evaluate_likeness
 from ..core.polyline import resample_polyline
 from ..core.timing import LIMIT_TOLERANCE, TimedTrajectory, time_parameterize_checked
 from ..io.demonstrations import load_trials
@@ -122,7 +133,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     q_start, q_goal = pipeline.default_query()
     rows, drawn = [], False
     print('seed  T_h[s] L[rad] T/L   in_range corr  peak/mean DLJ      stretch limits recheck '
-          'T_opt[s] corr_opt identical')
+          'T_opt[s] corr_opt identical T/L_opt T_blend[s] k_blend '
+          'Q_P path->traj geometry')
     for seed in range(args.first_seed, args.first_seed + args.seeds):
         outcome = pipeline.plan(PlanRequest(q_goal=q_goal, q_start=q_start,
                                             time_limit_s=args.budget, seed=seed,
@@ -146,17 +158,34 @@ def main(argv: Sequence[str] | None = None) -> int:
         ratio = check_limits(human)
         collisions = dense_recheck(pipeline, human.positions, args.resolution)
         fell_back = human.timing != TIMING_HUMAN
+        opt_per_length = mo.duration_per_length
+        blend = time_parameterize_human(
+            outcome.path, pipeline.limits, pipeline.scene, model,
+            sample_period=cfg.trajectory_sample_period, resolution=cfg.timing_resolution,
+            max_rounds=cfg.timing_repair_rounds, space=pipeline.configuration_space,
+            max_points=cfg.max_trajectory_points, geometry='blend')
+        qp_path = qp_traj = float('nan')
+        if pipeline.cells is not None:
+            qp_path = evaluate_likeness(outcome.path, pipeline.cells).q_p
+            qp_traj = evaluate_likeness(human.positions, pipeline.cells).q_p
+        geometry = human.notes[0].split(' (')[0] if human.notes and \
+            human.notes[0].startswith('path ') else 'corners blended'
         rows.append((mh.profile_correlation, mh.duration_per_length, mh.within_demonstrated,
                      ratio <= 1 + 1e-6, collisions == 0, identical, human.time_stretch,
                      mh.peak_to_mean_speed, mh.dimensionless_jerk, mo.profile_correlation,
-                     fell_back, check_limits(optimal)))
+                     fell_back, check_limits(optimal), opt_per_length, math.nan,
+                     qp_path, qp_traj, human.duration / optimal.duration, blend.duration,
+                     blend.time_stretch, human.duration))
         print(f'{seed:4d}  {human.duration:6.2f} {mh.path_length:6.2f} '
               f'{mh.duration_per_length:.3f} '
               f'{"yes" if mh.within_demonstrated else "no ":3s}      {mh.profile_correlation:.3f} '
               f'{mh.peak_to_mean_speed:5.2f}     {mh.dimensionless_jerk:8.3g} '
               f'{human.time_stretch:6.3f}  {ratio:.4f}  {collisions:5d}   '
               f'{optimal.duration:6.2f}   {mo.profile_correlation:.3f}    '
-              f'{"yes" if identical else "NO"}{"  (fell back)" if fell_back else ""}')
+              f'{"yes" if identical else "NO "}       {opt_per_length:.3f}   '
+              f'{blend.duration:6.2f}     '
+              f'{blend.time_stretch:.3f}  {qp_path:.3f}->{qp_traj:.3f} {geometry}'
+              f'{"  (fell back)" if fell_back else ""}')
         if args.figure is not None and not drawn:
             demo_trial = (load_trials(args.figure_demonstrations,
                                       joint_names=pipeline.joint_names)[0]
@@ -184,6 +213,17 @@ def main(argv: Sequence[str] | None = None) -> int:
           f'passes: {int(r[:, 4].sum())} of {len(rows)}; fell back to time_optimal: '
           f'{int(r[:, 10].sum())}; time_optimal identical to TOPP-RA: '
           f'{int(r[:, 5].sum())} of {len(rows)} (limit tolerance {LIMIT_TOLERANCE:g})')
+    print(f'what is feasible: time_optimal T/L on the planner\'s path median '
+          f'{np.median(r[:, 12]):.3f} [{r[:, 12].min():.3f}, {r[:, 12].max():.3f}], within '
+          f'the demonstrations\' range in {int(np.sum(r[:, 12] <= hi))} of {len(rows)}')
+    print(f'geometry stage against corners blended only (same paths): duration median '
+          f'{np.median(r[:, 19]):.2f} s [{r[:, 19].min():.2f}, {r[:, 19].max():.2f}] against '
+          f'{np.median(r[:, 17]):.2f} s [{r[:, 17].min():.2f}, {r[:, 17].max():.2f}], ratio '
+          f'median {np.median(r[:, 19] / r[:, 17]):.3f}; slow-down median '
+          f'{np.median(r[:, 6]):.3f} against {np.median(r[:, 18]):.3f}')
+    print(f'human duration / time_optimal duration: median {np.median(r[:, 16]):.2f} '
+          f'[{r[:, 16].min():.2f}, {r[:, 16].max():.2f}]; Q_P planner path median '
+          f'{np.nanmedian(r[:, 14]):.3f}, human trajectory {np.nanmedian(r[:, 15]):.3f}')
     if args.figure is not None and drawn:
         print(f'figure: {args.figure}')
     return 0
