@@ -18,17 +18,31 @@ depth 1000, so a lost answer is the server's):
    malformed).
 
 Every ``--restart-period`` s the evaluator is killed (SIGKILL, a crash) and
-started again; the evaluation client pauses from before the kill until the
-new evaluator serves (its start-up log line; the killed one stays in
-discovery until its lease ends, so ``service_is_ready`` cannot tell), then
-waits 1 s more. A request without an
-answer within ``--answer-timeout`` s is *unanswered*. A node that dies
-otherwise is a *crash*. The resident memory (VmRSS in ``/proc``; the
-evaluator with its scoring process) is sampled every 5 s. Printed: answers
-per client and code, unanswered requests, crashes, restarts and scoring
-processes left behind, the budget overrun of HD-RRT* plans
-(``metrics.planning_time - allowed_planning_time``), the answer times of
-refusals, and the RSS per minute.
+started again. The evaluation client pauses from before the kill (nothing
+pending) until the new evaluator serves: the killed server stays in the ROS
+graph until its participant's lease ends (Fast DDS: 20 s), and while it is
+there ``service_is_ready()`` is true and a request sent before the client's
+writer has matched the new server reaches only the dead one. So the soak
+starts the new evaluator once the killed one has left the graph (at most
+``--lease-timeout`` s), waits for its start-up log line, and the client
+sends again 1 s after ``service_is_ready()`` (the response side's matching).
+A request without an answer within ``--answer-timeout`` s is *unanswered*:
+each is printed with its client, its send time and its place among the
+evaluator events (kills, the killed server leaving the graph, starts,
+start-up lines), which are printed too. A node that dies otherwise is a
+*crash*. The resident memory (VmRSS in ``/proc``; the evaluator with its
+scoring process) is sampled every 5 s. Printed: answers per client and
+code, unanswered requests, crashes, restarts and scoring processes left
+behind, the budget overrun of HD-RRT* plans (``metrics.planning_time -
+allowed_planning_time``), the answer times of refusals, and the RSS per
+minute.
+
+Memory diagnosis: ``--memory-report PERIOD`` makes the planner log its RSS,
+glibc's heap (in use, free in arenas) and, with ``--tracemalloc FRAMES``,
+Python's traced memory and the sites grown most
+(:mod:`hdrrt_ros.nodes.memory`); ``--planner-param
+memory.malloc_arena_max:=0`` and ``memory.trim_after_request:=false`` run
+the planner without its heap bounds, for comparison.
 
 Targets (exit 0 when all are met, 1 when not, 2 when a node could not
 start): 0 crashes, 0 unanswered, planner RSS growth ≤ 20 MB from minute
@@ -38,6 +52,8 @@ Usage::
 
     python -m hdrrt_ros.tools.soak --minutes 30          # the soak of record
     python -m hdrrt_ros.tools.soak --minutes 3 --restart-period 60
+    python -m hdrrt_ros.tools.soak --minutes 10 --memory-report 30 --tracemalloc 3 \
+        --planner-param memory.trim_after_request:=false   # where does RSS grow?
 
 Needs the built interfaces (``. install/setup.bash``).
 """
@@ -59,6 +75,7 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 REPO = Path(__file__).resolve().parents[2]
+EVALUATE_SERVICE = '/evaluator/evaluate'
 __all__ = ['main', 'rss_mb', 'start_node']
 
 
@@ -87,14 +104,22 @@ def tree_rss_mb(pid: int) -> float:
     return rss_mb(pid) + sum(rss_mb(c) for c in children(pid) if not math.isnan(rss_mb(c)))
 
 
-def start_node(module: str, params: str, log: Path) -> subprocess.Popen:
-    """Start ``python -m module`` with ``config/<params>`` of this tree; log to ``log``."""
-    env = dict(os.environ)
-    env['PYTHONPATH'] = os.pathsep.join([str(REPO), env.get('PYTHONPATH', '')])
+def start_node(module: str, params: str, log: Path, overrides: Sequence[str] = (),
+               env: dict[str, str] | None = None) -> subprocess.Popen:
+    """Start ``python -m module`` with ``config/<params>`` of this tree; log to ``log``.
+
+    ``overrides`` are ``name:=value`` parameters (``-p``) after the file; ``env``
+    adds environment variables.
+    """
+    environ = dict(os.environ, **(env or {}))
+    environ['PYTHONPATH'] = os.pathsep.join([str(REPO), environ.get('PYTHONPATH', '')])
+    command = [sys.executable, '-m', module, '--ros-args', '--params-file',
+               str(REPO / 'config' / params)]
+    for item in overrides:
+        command += ['-p', item]
     with log.open('w') as out:
-        return subprocess.Popen([sys.executable, '-m', module, '--ros-args', '--params-file',
-                                 str(REPO / 'config' / params)],
-                                cwd=REPO, env=env, stdout=out, stderr=subprocess.STDOUT)
+        return subprocess.Popen(command, cwd=REPO, env=environ, stdout=out,
+                                stderr=subprocess.STDOUT)
 
 
 def _percentiles(values: Sequence[float]) -> str:
@@ -116,10 +141,23 @@ def _parse(argv: Sequence[str] | None) -> argparse.Namespace:
     parser.add_argument('--burst-period', type=float, default=60.0, help='between bursts [s]')
     parser.add_argument('--restart-period', type=float, default=300.0,
                         help='between evaluator kills and restarts [s]; 0: none')
+    parser.add_argument('--lease-timeout', type=float, default=60.0,
+                        help='longest wait for a killed evaluator to leave the ROS graph '
+                             'before the new one starts [s]')
     parser.add_argument('--answer-timeout', type=float, default=120.0,
                         help='a request unanswered for this long is lost [s]')
     parser.add_argument('--rss-from', type=float, default=5.0,
                         help='minute from which RSS growth is measured')
+    parser.add_argument('--planner-param', action='append', default=[], metavar='NAME:=VALUE',
+                        help='override a planner parameter (repeatable), e.g. '
+                             'memory.malloc_arena_max:=0')
+    parser.add_argument('--memory-report', type=float, default=0.0, metavar='PERIOD',
+                        help='the planner logs its RSS, malloc heap and (with '
+                             '--tracemalloc) Python\'s traced memory every PERIOD s '
+                             '(HDRRT_MEMORY_REPORT, nodes/memory.py); 0: off')
+    parser.add_argument('--tracemalloc', type=int, default=0, metavar='FRAMES',
+                        help='with --memory-report: tracemalloc with FRAMES frames and the '
+                             'ten sites grown most (slows the planner down severalfold)')
     parser.add_argument('--seed', type=int, default=1, help='seed of the request mix')
     parser.add_argument('--log-dir', type=Path, default=Path('/tmp/hdrrt_soak'),
                         help='node logs go here')
@@ -138,14 +176,34 @@ class _Tally:
         self.refusal_s: list[float] = []
         self.evaluate_s: list[float] = []
         self.published = 0
+        self.t0 = time.monotonic()
+        #: (time since t0 [s], what): evaluator kills, starts, start-up lines, resumes
+        self.events: list[tuple[float, str]] = []
+        #: one line per unanswered request: client, send time, place among the events
+        self.lost_lines: list[str] = []
 
     def answer(self, client: str, code: str) -> None:
         with self.lock:
             self.codes.setdefault(client, Counter())[code] += 1
 
-    def lost(self, client: str) -> None:
+    def event(self, what: str) -> None:
+        """Note what happened to the evaluator now (killed, started, serving)."""
+        with self.lock:
+            self.events.append((time.monotonic() - self.t0, what))
+
+    def lost(self, client: str, sent: float, what: str = '') -> None:
+        """Count an unanswered request of ``client`` sent at ``sent`` (monotonic)."""
         with self.lock:
             self.unanswered[client] += 1
+            t = sent - self.t0
+            before = [(te, e) for te, e in self.events if te <= t]
+            after = [(te, e) for te, e in self.events if te > t]
+            place = (f'{t - before[-1][0]:.2f} s after {before[-1][1]}' if before
+                     else 'before any evaluator event')
+            if after:
+                place += f', {after[0][0] - t:.2f} s before {after[0][1]}'
+            self.lost_lines.append(f'{client}{" " + what if what else ""}: sent at '
+                                   f'{t:.2f} s, {place}')
 
 
 def _wait_for_line(log: Path, text: str, proc: subprocess.Popen, timeout_s: float) -> bool:
@@ -156,6 +214,16 @@ def _wait_for_line(log: Path, text: str, proc: subprocess.Popen, timeout_s: floa
             return True
         time.sleep(0.1)
     return False
+
+
+def _wait_until(done: Callable[[], bool], timeout_s: float) -> bool:
+    """Poll ``done()`` every 0.1 s until it is true or the timeout; tell which."""
+    deadline = time.monotonic() + timeout_s
+    while not done():
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(0.1)
+    return True
 
 
 def _code_name(response: Any) -> str:
@@ -190,8 +258,12 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
     samples = rng.uniform(cs.lower, cs.upper, (300, cs.dim))
     colliding = samples[~task.scene.query(samples).valid]
 
+    report_env = {}
+    if args.memory_report > 0:
+        report_env = {'HDRRT_MEMORY_REPORT': str(args.memory_report),
+                      'HDRRT_TRACEMALLOC': str(args.tracemalloc)}
     planner = start_node('hdrrt_ros.nodes.planner_node', 'planner.yaml',
-                         args.log_dir / 'planner.log')
+                         args.log_dir / 'planner.log', args.planner_param, report_env)
     evaluator_logs = [args.log_dir / 'evaluator_0.log']
     evaluator = start_node('hdrrt_ros.nodes.evaluator_node', 'evaluator.yaml',
                            evaluator_logs[0])
@@ -248,9 +320,10 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
         while not stop.is_set():
             msg, kind = mixed_request(i, r)
             i += 1
+            sent = time.monotonic()
             response, dt = clients[0].call(msg, args.answer_timeout)
             if response is None:
-                tally.lost('mixed')
+                tally.lost('mixed', sent, kind)
                 continue
             code = _code_name(response)
             tally.answer('mixed', code)
@@ -264,6 +337,7 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
     def bursts() -> None:
         k = 0
         while not stop.wait(args.burst_period):
+            sent = time.monotonic()
             result = burst(clients[1:2], args.burst_size,
                            lambda i: probe_request(names, task.q_start, task.q_goal,
                                                    budget_s=0.5, seed=1 + k * 1000 + i),
@@ -273,7 +347,7 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
                 for _ in range(n):
                     tally.answer('bursts', code)
             for _ in range(result.sent - result.answered):
-                tally.lost('bursts')
+                tally.lost('bursts', sent, f'burst {k - 1}')
             with tally.lock:
                 tally.unexpected += result.unexpected
 
@@ -284,10 +358,11 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
         expected = {0: 'INVALID_ROBOT_STATE', 1: 'INVALID_GROUP_NAME'}
         i = 0
         while not stop.wait(2.0):
+            sent = time.monotonic()
             response, _ = clients[2].call(names_request if i % 2 == 0 else string_request,
                                           args.answer_timeout)
             if response is None:
-                tally.lost('oversize')
+                tally.lost('oversize', sent, ['80 000 names', 'long planner id'][i % 2])
             else:
                 code = _code_name(response)
                 tally.answer('oversize', code)
@@ -304,7 +379,7 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
         executor.add_node(node)
         deep = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1000,
                           reliability=ReliabilityPolicy.RELIABLE)
-        evaluate = node.create_client(EvaluatePath, '/evaluator/evaluate', qos_profile=deep)
+        evaluate = node.create_client(EvaluatePath, EVALUATE_SERVICE, qos_profile=deep)
         pub = node.create_publisher(JointTrajectory, '/planner/planned_trajectory', QoSProfile(
             depth=10, reliability=ReliabilityPolicy.RELIABLE,
             durability=DurabilityPolicy.TRANSIENT_LOCAL))
@@ -327,7 +402,7 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
                         tally.evaluate_s.append(now - pending[0])
                     pending = None
                 elif pending is not None and now - pending[0] > args.answer_timeout:
-                    tally.lost('evaluate')
+                    tally.lost('evaluate', pending[0], pending[2])
                     pending = None
                 if pending is None and not eval_run.is_set():
                     ready_since = None          # settle again after the restart
@@ -340,6 +415,7 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
                     executor.spin_once(timeout_sec=0.1)
                     continue
                 if ready_since is None:
+                    tally.event('evaluation client sees the service')
                     # discovery: the server's request reader can be matched before its
                     # response writer has matched this client, and an answer sent then is
                     # dropped by the middleware; a request is sent 1 s after the service
@@ -350,7 +426,8 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
                     continue
                 traj = bad if n % 10 == 9 else trajectories[n % 10]
                 if pending is None:
-                    pending = (now, evaluate.call_async(EvaluatePath.Request(trajectory=traj)))
+                    pending = (now, evaluate.call_async(EvaluatePath.Request(trajectory=traj)),
+                               f'request {n} ({"no points" if traj is bad else "200 points"})')
                     n += 1
                 elif now >= next_pub:
                     pub.publish(traj)
@@ -377,7 +454,7 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
                     ('evaluations', evaluations))]
         for t in threads:
             t.start()
-        t0 = time.monotonic()
+        t0 = tally.t0 = time.monotonic()
         next_restart = t0 + args.restart_period if args.restart_period > 0 else math.inf
         while not stop.is_set():
             elapsed = time.monotonic() - t0
@@ -392,21 +469,34 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
             if elapsed >= 60.0 * args.minutes:
                 break
             if time.monotonic() >= next_restart:
+                k = restarts + 1
                 eval_run.clear()
                 eval_idle.wait(args.answer_timeout)
                 workers = children(evaluator.pid)
+                tally.event(f'kill {k}')
                 evaluator.kill()
                 evaluator.wait()
                 time.sleep(2.0)           # the scoring process ends within a second
                 orphans += sum(1 for w in workers if Path(f'/proc/{w}').exists()
                                and 'Z' not in Path(f'/proc/{w}/stat').read_text().split()[2])
+                # the killed server stays in the graph until its participant's lease ends
+                # (Fast DDS: 20 s): a client's service_is_ready() stays true and a request
+                # sent before the client's writer matched the new server goes to the dead
+                # one only. Start the new evaluator once the old one has left the graph, so
+                # that service_is_ready() in the evaluation client means the new one.
+                left = _wait_until(   # the graph is kept by the middleware's own threads
+                    lambda: clients[0].node.count_services(EVALUATE_SERVICE) == 0,
+                    args.lease_timeout)
+                tally.event(f'the killed server of kill {k} left the graph' if left else
+                            f'the killed server of kill {k} still in the graph after '
+                            f'{args.lease_timeout:g} s')
                 evaluator_logs.append(args.log_dir / f'evaluator_{len(evaluator_logs)}.log')
                 evaluator = start_node('hdrrt_ros.nodes.evaluator_node', 'evaluator.yaml',
                                        evaluator_logs[-1])
                 restarts += 1
-                # the killed server stays in discovery until its lease ends, so the client's
-                # service_is_ready() is no sign of the new one: resume once it serves
+                tally.event(f'start {k}')
                 _wait_for_line(evaluator_logs[-1], 'publishing on', evaluator, 120.0)
+                tally.event(f'start-up line {k}')
                 eval_run.set()
                 next_restart += args.restart_period
             time.sleep(5.0)
@@ -423,6 +513,10 @@ def main(argv: Sequence[str] | None = None) -> int:  # noqa: C901 - one linear s
         lost = sum(tally.unanswered.values())
         print(f'answered {total}, unanswered {lost} {dict(tally.unanswered) or ""}; '
               f'{tally.published} trajectories published on the topic')
+        for line in tally.lost_lines:
+            print(f'  unanswered: {line}')
+        print('evaluator events [s since the clients started]: ' + '; '.join(
+            f'{t:.1f} {what}' for t, what in tally.events))
         print(f'crashes {len(crashes)} {crashes or ""}; evaluator restarts {restarts} '
               f'(SIGKILL), scoring processes left behind {orphans}')
         if tally.unexpected:
