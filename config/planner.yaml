@@ -125,3 +125,10 @@ planner:
       # demonstration polylines simplified within 5 mrad (920 -> 298 segments, V changes
       # by at most ~1e-3)
       path_tolerance: 0.005
+    # The process's heap (nodes/memory.py, read at start): glibc malloc arenas (0 = glibc's
+    # default, 8 per core) and malloc_trim after each plan. Executor threads that each keep
+    # an arena of their own hold freed plan buffers as resident memory (docs/hardening.md,
+    # soak).
+    memory:
+      malloc_arena_max: 2
+      trim_after_request: true

@@ -67,6 +67,7 @@ running and waiting plans and shut the node down.
 
 from __future__ import annotations
 
+from dataclasses import fields
 import sys
 import threading
 import time
@@ -92,6 +93,7 @@ from ..pipeline.config import PlanningConfig, TASK_FIELD, TASK_HDRRT_STAR
 from ..pipeline.outcome import PlanOutcome, PlanProgress
 from ..pipeline.planning import PlanningPipeline
 from ..pipeline.requests import check_request_size, PlanRequest
+from .memory import apply_malloc_params, memory_report_from_env, MemoryParams, trim_malloc
 from .messages import positions_from_joint_state, trajectory_to_msg
 from .parameters import ParamsBinding
 from .runtime import ArrivalTimedExecutor, request_arrival_ns, run_node
@@ -237,6 +239,10 @@ class PlannerNode(Node):
                                              on_change=self._planner_params_changed)
         self._field_params = ParamsBinding(self, 'potential_field', TASK_FIELD,
                                            on_change=self._field_params_changed)
+        self._memory = ParamsBinding(self, 'memory', MemoryParams(),
+                                     read_only=[f.name for f in fields(MemoryParams)])
+        memory = apply_malloc_params(self._memory.value)
+        self._memory_report = memory_report_from_env(self.get_logger().info)
         self.add_on_set_parameters_callback(self._refuse_read_only)
         self.pipeline = PlanningPipeline(self._config.value,
                                          hdrrt_star=self._planner_params.value,
@@ -278,7 +284,7 @@ class PlannerNode(Node):
             f'scene {p.task.name!r} ({p.task.path}), {len(p.trials)} demonstrations, '
             f'B_{p.subspace.dim}; Q_P {"on" if p.cells is not None else "off"}; services '
             f'{self._plan_service.srv_name}, action ~/plan_path, ~/reload_demonstrations; '
-            f'queue: 1 running + {p.config.max_queued_requests} waiting')
+            f'queue: 1 running + {p.config.max_queued_requests} waiting; {memory}')
 
     # -- parameters --------------------------------------------------------------------
     def _refuse_read_only(self, parameters: list[Parameter]) -> SetParametersResult:
@@ -327,6 +333,8 @@ class PlannerNode(Node):
         finally:
             with self._lock:
                 self._running.discard(plan_request.cancel)
+            if self._memory.value.trim_after_request:
+                trim_malloc()    # the plan's freed numpy buffers go back to the system
         message = None
         if outcome.success and outcome.trajectory is not None:
             traj = outcome.trajectory

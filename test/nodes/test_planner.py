@@ -89,10 +89,12 @@ def check_trajectory(msg, task, q_start, q_goal):
 def test_yaml_defaults_equal_the_dataclasses():
     from dataclasses import fields
 
+    from hdrrt_ros.nodes.memory import MemoryParams
     from hdrrt_ros.pipeline.planning import TASK_FIELD, TASK_HDRRT_STAR
     values = yaml.safe_load(PARAMS.read_text())['planner']['ros__parameters']
+    assert set(values) == {'planning', 'hdrrt_star', 'potential_field', 'memory'}
     for namespace, defaults in (('planning', PlanningConfig()), ('hdrrt_star', TASK_HDRRT_STAR),
-                                ('potential_field', TASK_FIELD)):
+                                ('potential_field', TASK_FIELD), ('memory', MemoryParams())):
         cls = type(defaults)
         assert set(values[namespace]) == {f.name for f in fields(cls)}
         for f in fields(cls):
