@@ -126,9 +126,10 @@ planner:
       # by at most ~1e-3)
       path_tolerance: 0.005
     # The process's heap (nodes/memory.py, read at start): glibc malloc arenas (0 = glibc's
-    # default, 8 per core) and malloc_trim after each plan. Executor threads that each keep
-    # an arena of their own hold freed plan buffers as resident memory (docs/hardening.md,
-    # soak).
+    # default, 8 per core) and malloc_trim after each plan. Beside these, the planner loads
+    # the Fast DDS profile config/middleware/fastdds_dynamic_memory.xml (sample buffers
+    # allocated per sample) unless the environment names its own profile or sets
+    # HDRRT_DDS_DYNAMIC_MEMORY=0 (docs/hardening.md, soak: what each one does to the RSS).
     memory:
       malloc_arena_max: 2
       trim_after_request: true

@@ -8,8 +8,19 @@ resident memory that Python no longer uses. :class:`MemoryParams` (ROS
 namespace ``memory``) bounds that: ``malloc_arena_max`` arenas
 (``mallopt(M_ARENA_MAX)``, set when the node starts, before its executor
 threads exist) and ``trim_after_request`` (``malloc_trim(0)`` after each
-plan or evaluation, returning every arena's free pages). Both need glibc;
+plan, returning every arena's free pages). Both need glibc;
 elsewhere they do nothing and the node logs that once.
+
+The middleware's buffers: rmw_fastrtps keeps every pooled sample buffer of
+a reader or writer at the largest sample it has held, so a service that
+gets bursts of small requests and, now and then, a huge one (80 000 joint
+names: 2.9 MB) ends up with every buffer of its pool at the huge size, and
+a transient-local topic's history of trajectories grows towards its depth x
+the largest trajectory. :func:`dds_memory_env` makes the planner process
+load ``config/middleware/fastdds_dynamic_memory.xml`` (history memory
+policy DYNAMIC: a buffer per sample, at its size, freed with it) before
+rclpy starts, unless the environment names a Fast DDS profile of its own,
+uses another RMW, or sets ``HDRRT_DDS_DYNAMIC_MEMORY=0``.
 
 Debugging a growth (``docs/hardening.md``, soak): the environment variable
 ``HDRRT_MEMORY_REPORT=<period s>`` makes the node log one line per period
@@ -31,15 +42,51 @@ import threading
 import tracemalloc
 from typing import Callable, NamedTuple
 
-from ..core.errors import InvalidParameterError
+from ..core.errors import HdrrtError, InvalidParameterError
 from ..core.params import param, ParamsBase
 
-__all__ = ['MallocInfo', 'MemoryParams', 'MemoryReport', 'apply_malloc_params',
-           'limit_malloc_arenas', 'malloc_info', 'memory_report_from_env', 'rss_mb',
-           'trim_malloc']
+__all__ = ['DDS_PROFILE', 'MallocInfo', 'MemoryParams', 'MemoryReport',
+           'apply_malloc_params', 'dds_memory_env', 'limit_malloc_arenas', 'malloc_info',
+           'memory_report_from_env', 'rss_mb', 'trim_malloc']
 
 #: ``mallopt`` option of glibc's ``<malloc.h>``: the largest number of arenas.
 _M_ARENA_MAX = -8
+
+
+#: Fast DDS profile of the planner process, relative to the package share.
+DDS_PROFILE = 'config/middleware/fastdds_dynamic_memory.xml'
+_PROFILE_VARIABLES = ('FASTRTPS_DEFAULT_PROFILES_FILE', 'FASTDDS_DEFAULT_PROFILES_FILE',
+                      'RMW_FASTRTPS_USE_QOS_FROM_XML')
+
+
+def dds_memory_env(environ: dict[str, str] | None = None) -> str:
+    """Make this process's Fast DDS allocate sample buffers per sample (module docstring).
+
+    Sets ``FASTRTPS_DEFAULT_PROFILES_FILE`` to :data:`DDS_PROFILE` and
+    ``RMW_FASTRTPS_USE_QOS_FROM_XML=1`` (so rmw_fastrtps leaves the profile's
+    history memory policy in place) in ``environ`` (``os.environ`` by
+    default), which must happen before rclpy starts. Nothing is changed when
+    ``HDRRT_DDS_DYNAMIC_MEMORY`` is ``0``, ``RMW_IMPLEMENTATION`` names another
+    middleware, or the environment already sets one of those variables.
+    Returns a phrase for the node's start-up log line.
+    """
+    env = os.environ if environ is None else environ
+    if env.get('HDRRT_DDS_DYNAMIC_MEMORY', '1').strip() == '0':
+        return 'DDS sample buffers: middleware default (HDRRT_DDS_DYNAMIC_MEMORY=0)'
+    rmw = env.get('RMW_IMPLEMENTATION', '').strip()
+    if rmw not in ('', 'rmw_fastrtps_cpp'):
+        return f'DDS sample buffers: {rmw}\'s default'
+    given = [name for name in _PROFILE_VARIABLES if env.get(name)]
+    if given:
+        return f'DDS sample buffers: the environment\'s Fast DDS profile ({", ".join(given)})'
+    try:
+        from ..io.resources import find_share_file
+        profile = find_share_file(DDS_PROFILE)
+    except HdrrtError as err:
+        return f'DDS sample buffers: middleware default ({err})'
+    env['FASTRTPS_DEFAULT_PROFILES_FILE'] = str(profile)
+    env['RMW_FASTRTPS_USE_QOS_FROM_XML'] = '1'
+    return f'DDS sample buffers: allocated per sample ({profile.name})'
 
 
 @dataclass(frozen=True)
@@ -51,7 +98,7 @@ class MemoryParams(ParamsBase):
                                   'set at start; 0 keeps glibc\'s default of 8 per core')
     trim_after_request: bool = param(True, None, None,
                                      'return the heap\'s free pages to the system '
-                                     '(malloc_trim) after each plan or evaluation')
+                                     '(malloc_trim) after each plan')
 
 
 class MallocInfo(NamedTuple):
@@ -119,7 +166,7 @@ def malloc_info() -> MallocInfo | None:
 
 def apply_malloc_params(params: MemoryParams) -> str:
     """Apply ``malloc_arena_max`` now; return a phrase for the node's start-up log line."""
-    trim = 'trim after each request' if params.trim_after_request else 'no trim'
+    trim = 'trim after each plan' if params.trim_after_request else 'no trim'
     if params.malloc_arena_max == 0:
         return f'malloc arenas: glibc default, {trim}'
     if not limit_malloc_arenas(params.malloc_arena_max):

@@ -61,6 +61,12 @@ queue starts right after. The queue therefore stays bounded by the budgets
 of the requests in it; clients that may give up should send short budgets or
 use the action, whose cancel stops the planner.
 
+Memory: the process limits glibc's malloc arenas and trims the heap after
+each plan (``memory.*``), and loads a Fast DDS profile that allocates
+sample buffers per sample, so that bursts, 80 000-name requests and the
+trajectory history do not ratchet its resident memory up
+(:mod:`hdrrt_ros.nodes.memory`).
+
 The full table of codes is ``docs/error_codes.md``. SIGINT/SIGTERM cancel
 running and waiting plans and shut the node down.
 """
@@ -93,7 +99,8 @@ from ..pipeline.config import PlanningConfig, TASK_FIELD, TASK_HDRRT_STAR
 from ..pipeline.outcome import PlanOutcome, PlanProgress
 from ..pipeline.planning import PlanningPipeline
 from ..pipeline.requests import check_request_size, PlanRequest
-from .memory import apply_malloc_params, memory_report_from_env, MemoryParams, trim_malloc
+from .memory import (apply_malloc_params, dds_memory_env, memory_report_from_env, MemoryParams,
+                     trim_malloc)
 from .messages import positions_from_joint_state, trajectory_to_msg
 from .parameters import ParamsBinding
 from .runtime import ArrivalTimedExecutor, request_arrival_ns, run_node
@@ -447,7 +454,14 @@ def main(args: Sequence[str] | None = None) -> int:
     def cancel(node: PlannerNode, executor: Any) -> None:
         node.cancel_all()
 
-    return run_node('planner', PlannerNode,
+    dds_memory = dds_memory_env()     # before rclpy creates the participant
+
+    def make_node() -> PlannerNode:
+        node = PlannerNode()
+        node.get_logger().info(dds_memory)
+        return node
+
+    return run_node('planner', make_node,
                     lambda node: ArrivalTimedExecutor(
                         num_threads=executor_threads(node.pipeline.config)),
                     args=args, before_shutdown=cancel)

@@ -90,3 +90,21 @@ def test_report_from_environment(monkeypatch):
     report = memory.memory_report_from_env(print)
     assert report is not None and report.period_s == 3600.0
     report.stop()
+
+
+def test_dds_profile_is_loaded_unless_the_environment_decides():
+    import xml.etree.ElementTree as ET
+
+    env: dict[str, str] = {}
+    assert 'allocated per sample' in memory.dds_memory_env(env)
+    assert env['RMW_FASTRTPS_USE_QOS_FROM_XML'] == '1'
+    root = ET.parse(env['FASTRTPS_DEFAULT_PROFILES_FILE']).getroot()
+    policies = [e.text for e in root.iter() if e.tag.endswith('historyMemoryPolicy')]
+    assert policies == ['DYNAMIC', 'DYNAMIC']
+    for given in ({'HDRRT_DDS_DYNAMIC_MEMORY': '0'},
+                  {'RMW_IMPLEMENTATION': 'rmw_cyclonedds_cpp'},
+                  {'FASTRTPS_DEFAULT_PROFILES_FILE': '/etc/my_profile.xml'},
+                  {'RMW_FASTRTPS_USE_QOS_FROM_XML': '0'}):
+        env = dict(given)
+        memory.dds_memory_env(env)
+        assert env == given
