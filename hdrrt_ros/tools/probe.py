@@ -53,8 +53,8 @@ import numpy as np
 
 from .soak import REPO, rss_mb, start_node
 
-__all__ = ['BurstResult', 'ProbeClient', 'burst', 'main', 'oversize_request', 'plan_request',
-           'refusal_round_trips']
+__all__ = ['BurstResult', 'ProbeClient', 'burst', 'conversion_breakdown', 'main',
+           'oversize_request', 'plan_request', 'refusal_round_trips']
 
 #: Codes a valid request may get in a burst: planned, or refused busy.
 BURST_CODES = ('SUCCESS', 'TIMED_OUT', 'FAILURE')
@@ -349,6 +349,48 @@ def conversion_times(request: Any, n: int = 5) -> list[float]:
     return times
 
 
+def conversion_breakdown(names: Sequence[str], q_start: np.ndarray, n_names: int,
+                         n: int = 15) -> dict[str, list[float]]:
+    """Time rclpy's conversion of the oversize request's parts, ``n`` times each [s].
+
+    Keys: ``'names and positions'`` (the whole request), ``'names only'``,
+    ``'positions only'``, ``'the names' bytes as one uint8[]'`` (the same CDR
+    bytes without a string per name: the middleware's share) and ``'Python str
+    objects alone'`` (``bytes.decode`` of every name into a list: the Python
+    objects' share, without rclpy).
+    """
+    from rclpy.serialization import deserialize_message, serialize_message
+    from sensor_msgs.msg import JointState
+    from std_msgs.msg import UInt8MultiArray
+
+    full = oversize_request(names, q_start, n_names)
+    names_only = oversize_request(names, q_start, n_names)
+    names_only.goal = JointState(name=list(full.goal.name))
+    positions_only = oversize_request(names, q_start, n_names)
+    positions_only.goal = JointState(position=list(full.goal.position))
+    blob = UInt8MultiArray(data=b''.join(s.encode() for s in full.goal.name))
+
+    def timed(msg: Any) -> list[float]:
+        data = serialize_message(msg)
+        times = []
+        for _ in range(n):
+            t0 = time.perf_counter()
+            deserialize_message(data, type(msg))
+            times.append(time.perf_counter() - t0)
+        return times
+
+    encoded = [s.encode() for s in full.goal.name]
+    decode = []
+    for _ in range(n):
+        t0 = time.perf_counter()
+        [b.decode() for b in encoded]
+        decode.append(time.perf_counter() - t0)
+    return {'names and positions': timed(full), 'names only': timed(names_only),
+            'positions only': timed(positions_only),
+            "the names' bytes as one uint8[]": timed(blob),
+            'Python str objects alone': decode}
+
+
 def _log_size(log: Path | None) -> int:
     try:
         return log.stat().st_size if log is not None else 0
@@ -530,6 +572,9 @@ def _probe(args: argparse.Namespace, pid: int | None,  # noqa: C901 - one script
             big = oversize_request(names, q_start, args.oversize_names)
             print(f'  rclpy\'s conversion of that request alone, in this process now: '
                   f'{_ms(conversion_times(big))}', flush=True)
+            for label, times in conversion_breakdown(names, q_start,
+                                                     args.oversize_names).items():
+                print(f'    {label}: {_ms(times)}', flush=True)
             if code != -17:
                 failures.append('oversize')
 
