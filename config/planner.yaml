@@ -31,6 +31,10 @@ planner:
       demonstration_roles: ["demonstration", "task_*"]
       # First-order synergy cells for Q_P in the metrics; "" = no Q_P (NaN).
       cells_file: "config/cells/free_movements.npz"
+      # Q_L model of HD-RRT*'s likeness term (hdrrt_star.likeness_weight > 0), fitted on the
+      # planning split of the free movements (hdrrt_bench scores with the other split,
+      # docs/likeness_planning.md); "" = none. Read at start.
+      likeness_cost_file: "config/cells/free_movements_likeness_plan.npz"
       # B_k: k from the explained variance (0.95 in [1]) unless synergy_dimension > 0.
       synergy_variance: 0.95
       synergy_dimension: 0
@@ -112,6 +116,13 @@ planner:
       max_rejections: 100
       rewire_factor: 1.1
       progress_period_s: 0.5
+      # Planning for human-likeness (off at 0: the paper's HD-RRT*, bit for bit): lambda_L of
+      # the likeness term of the cost (omega_L = lambda_L / c_L(q_start, q_goal)), then the
+      # best path smoothed for Q_L in the last likeness_smoothing_s of the budget (at most
+      # likeness_smoothing_iterations steps). docs/likeness_planning.md.
+      likeness_weight: 0.0
+      likeness_smoothing_s: 3.0
+      likeness_smoothing_iterations: 300
     # lambda / sigma of the field terms, Eqs. (3)-(6) of [1].
     potential_field:
       goal_strength: 0.1

@@ -12,6 +12,11 @@ a call) and per piece c_P += length, c_I += ½(V_a + V_b)·length (trapezoid
 rule) and c_D += |V_b − V_a| (total variation). Weights follow the paper's
 rule ω_Γ = 1 / c_Γ(q_start, q_goal) of the straight start→goal motion.
 
+With a :class:`~hdrrt_ros.core.likeness_cost.LikenessTerm` (``likeness``) the
+cost gains the fourth term ω_L c_L of :mod:`hdrrt_ros.core.likeness_cost`
+(the operator's local likeness along the motion); without one (the default)
+it is Eq. (1) of [1] exactly, computed by the same operations.
+
 Validity: a motion is valid when every point is inside the joint limits and
 collision-free, and, when the scene gives clearances c and a displacement
 bound K (‖Δp‖ ≤ K‖Δq‖ for every point of the robot), every piece of length h
@@ -31,6 +36,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 import logging
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -39,6 +45,9 @@ from .field import FieldEvaluation, PotentialField
 from .metrics import unit_cost
 from .polyline import piece_counts, subdivide
 from .space import ConfigurationSpace
+
+if TYPE_CHECKING:
+    from .likeness_cost import LikenessTerm, SmoothLikeness
 
 __all__ = ['MotionCost', 'MotionBatch', 'CostWeights', 'PathCost']
 
@@ -69,7 +78,7 @@ class MotionBatch:
     components : ndarray of shape (m, 3)
         (c_P, c_I, c_D) of each motion.
     cost : ndarray of shape (m,)
-        Weighted cost c of Eq. (1).
+        Weighted cost c of Eq. (1) (with ω_L c_L when the cost has a likeness term).
     valid : ndarray of shape (m,), bool
         Every interpolated point within limits and collision-free and, once
         certified, every piece between them too.
@@ -82,6 +91,13 @@ class MotionBatch:
         least |V(q_to) − V(q_from)| (triangle inequality, also for its sum over
         pieces), which gives planners an admissible bound on a motion's cost
         before evaluating it.
+    likeness : ndarray of shape (m,) or None
+        c_L of each motion (unweighted), only with a likeness term; NaN (and
+        so NaN costs) for motions whose points are not valid, which are never
+        used.
+    cost_reverse : ndarray of shape (m,) or None
+        Cost of the reversed motions q_to → q_from, only with a likeness term
+        (c_L depends on the direction; without it c is symmetric and this is None).
     """
 
     components: np.ndarray
@@ -96,6 +112,8 @@ class MotionBatch:
     easy: np.ndarray | None = None            # every piece certified by its ends already
     piece_bound: np.ndarray | None = None     # (m, n_groups) bounds L_g of one piece
     end_values: np.ndarray | None = None      # (m, 2): V(q_from), V(q_to)
+    likeness: np.ndarray | None = None        # (m,): c_L (likeness term only)
+    cost_reverse: np.ndarray | None = None    # (m,): cost of q_to → q_from (likeness only)
 
 
 @dataclass(frozen=True)
@@ -131,11 +149,14 @@ class MotionCost:
     certify : bool
         Certify motions with clearances (when the scene offers them);
         ``False`` gives a plain discrete check at the resolution.
+    likeness : LikenessTerm, optional
+        The term ω_L c_L of :mod:`hdrrt_ros.core.likeness_cost`; None: Eq. (1)
+        of [1] as it is.
     """
 
     def __init__(self, field: PotentialField, configuration_space: ConfigurationSpace, *,
                  resolution: float = 0.05, weights: CostWeights | None = None,
-                 certify: bool = True) -> None:
+                 certify: bool = True, likeness: 'LikenessTerm | None' = None) -> None:
         if not (np.isfinite(resolution) and resolution > 0):
             raise InvalidParameterError(f'resolution={resolution!r}: expected > 0 rad')
         self.field = field
@@ -144,6 +165,7 @@ class MotionCost:
         self.weights = weights or CostWeights(1.0, 1.0, 1.0)
         self._w = self.weights.as_array()
         self._w_p, self._w_i, self._w_d = (float(w) for w in self._w)
+        self.likeness = likeness
         self._fractions: dict[int, np.ndarray] = {}   # p ↦ (j / p), j = 0 … p, as a column
         self.scene_points = 0   # number of configurations sent to the scene
         scene = field.scene if field is not None else None
@@ -158,12 +180,17 @@ class MotionCost:
     def with_straight_motion_weights(cls, field: PotentialField,
                                      configuration_space: ConfigurationSpace,
                                      q_start: np.ndarray, q_goal: np.ndarray, *,
-                                     resolution: float = 0.05) -> 'MotionCost':
+                                     resolution: float = 0.05,
+                                     likeness: 'SmoothLikeness | None' = None,
+                                     likeness_weight: float = 0.0) -> 'MotionCost':
         """Build the cost with ω_Γ = 1 / c_Γ(q_start, q_goal) (Sec. IV-B of [1]).
 
         A component that is zero on the straight motion (e.g. c_D when V is
         constant along it) cannot be normalised this way: its weight falls
-        back to 1 and a warning is logged.
+        back to 1 and a warning is logged. With ``likeness`` and
+        ``likeness_weight`` λ_L > 0 the cost gets the likeness term with
+        ω_L = λ_L / c_L(q_start, q_goal) (:mod:`hdrrt_ros.core.likeness_cost`);
+        λ_L = 0 builds exactly the cost of Eq. (1) of [1].
         """
         probe = cls(field, configuration_space, resolution=resolution)
         comp = probe.motions(np.asarray(q_start, float)[None],
@@ -176,8 +203,17 @@ class MotionCost:
                 _LOG.warning('MotionCost: %s(q_start, q_goal)=%g, weight falls back to 1',
                              name, c)
                 w.append(1.0)
+        term = None
+        if likeness is not None and likeness_weight > 0:
+            from .likeness_cost import LikenessTerm
+            c_l = LikenessTerm(likeness, 1.0).motions(np.asarray(q_start, float)[None],
+                                                      np.asarray(q_goal, float)[None])[0][0]
+            if not c_l > 1e-12:
+                _LOG.warning('MotionCost: c_L(q_start, q_goal)=%g, ω_L falls back to λ_L', c_l)
+                c_l = 1.0
+            term = LikenessTerm(likeness, likeness_weight / float(c_l))
         return cls(field, configuration_space, resolution=resolution,
-                   weights=CostWeights(*(float(x) for x in w)))
+                   weights=CostWeights(*(float(x) for x in w)), likeness=term)
 
     def motions(self, q_from: np.ndarray, q_to: np.ndarray, *,
                 certify: bool = True, known_from: FieldEvaluation | None = None,
@@ -254,11 +290,22 @@ class MotionCost:
             piece_ok[ends - 1] = True
             easy = np.logical_and.reduceat(piece_ok, offsets)
         end_values = np.column_stack([v[offsets], v[ends - 1]])
-        batch = MotionBatch(comp, comp @ self._w, valid, not certifiable, points,
-                            clearance, offsets, step, pieces, easy, piece_bound, end_values)
+        cost = comp @ self._w
+        c_l = cost_rev = None
+        if self.likeness is not None:
+            # c_L of the motions whose points are valid (the others are never used: NaN)
+            c_l, c_l_rev = np.full(m, np.nan), np.full(m, np.nan)
+            if valid.any():
+                c_l[valid], c_l_rev[valid] = self.likeness.motions(q_from[valid], q_to[valid])
+            cost_rev = cost + self.likeness.weight * c_l_rev
+            cost = cost + self.likeness.weight * c_l
+        batch = MotionBatch(comp, cost, valid, not certifiable, points,
+                            clearance, offsets, step, pieces, easy, piece_bound, end_values,
+                            c_l, cost_rev)
         if certifiable and certify:
             self.certify(batch, np.arange(m))
-            return MotionBatch(comp, batch.cost, valid, True, end_values=end_values)
+            return MotionBatch(comp, batch.cost, valid, True, end_values=end_values,
+                               likeness=c_l, cost_reverse=cost_rev)
         return batch
 
     def _evaluate_with_ends(self, points: np.ndarray, first: np.ndarray, last: np.ndarray,
@@ -321,6 +368,13 @@ class MotionCost:
         c_d = float(np.abs(v[1:] - v[:-1]).sum())
         comp = np.array([[length, c_i, c_d]])
         cost = np.array([self._w_p * length + self._w_i * c_i + self._w_d * c_d])
+        c_l = cost_rev = None
+        if self.likeness is not None:
+            # c_L only for a motion whose points are valid (NaN otherwise: never used)
+            c_l, c_l_rev = ((np.array([np.nan]), np.array([np.nan])) if not valid
+                            else self.likeness.motions(q_a[None], q_b[None]))
+            cost_rev = cost + self.likeness.weight * c_l_rev
+            cost = cost + self.likeness.weight * c_l
         clearance, piece_bound = self._clearance_and_bounds(evaluation, delta[None],
                                                             np.array([p]))
         certifiable = clearance is not None
@@ -332,10 +386,12 @@ class MotionCost:
                     points, clearance, np.arange(p), np.full(p, step),
                     None if piece_bound is None else piece_bound.repeat(p, axis=0)).any()
             return MotionBatch(comp, cost, np.array([valid]), True,
-                               end_values=np.array([[v[0], v[-1]]]))
+                               end_values=np.array([[v[0], v[-1]]]), likeness=c_l,
+                               cost_reverse=cost_rev)
         return MotionBatch(comp, cost, np.array([valid]), not certifiable, points,
                            clearance, np.zeros(1, dtype=np.intp), np.array([step]),
-                           np.array([p]), None, piece_bound, np.array([[v[0], v[-1]]]))
+                           np.array([p]), None, piece_bound, np.array([[v[0], v[-1]]]),
+                           c_l, cost_rev)
 
     def _clearance_and_bounds(self, evaluation, delta: np.ndarray, pieces: np.ndarray):
         """Clearances of the points and the bound L of one piece of each motion.
@@ -436,6 +492,38 @@ class MotionCost:
             qa, qb = pts[sub], pts[sub + 1]
             ca, cb, hh, bb = clear[sub], clear[sub + 1], sub_h[open_], sub_b[open_]
         return failed
+
+    def motions_valid(self, q_from: np.ndarray, q_to: np.ndarray) -> np.ndarray:
+        """Certified validity of the straight motions q_from[i] → q_to[i], without costs.
+
+        The same points, limits and certification as :meth:`motions` (so the
+        same verdicts), without evaluating V or the likeness term: one scene
+        query of the points, then the pieces that their ends' clearances do
+        not certify. Returns a bool array of shape (m,).
+        """
+        q_from = np.atleast_2d(np.asarray(q_from, dtype=float))
+        q_to = np.atleast_2d(np.asarray(q_to, dtype=float))
+        m = q_from.shape[0]
+        delta = q_to - q_from
+        length = np.sqrt(np.einsum('ij,ij->i', delta, delta))
+        pieces = piece_counts(length, self.resolution)
+        counts = pieces + 1
+        offsets = counts.cumsum() - counts
+        points, _, _ = subdivide(q_from, q_to, pieces)
+        sq = self.field.scene.query(points)
+        self.scene_points += points.shape[0]
+        evaluation = FieldEvaluation(np.zeros(points.shape[0]), sq.valid, sq.clearance,
+                                     sq.group_clearance)
+        lower, upper = self.space.lower, self.space.upper
+        inside = ((q_from >= lower) & (q_from <= upper) & (q_to >= lower)
+                  & (q_to <= upper)).all(axis=1)
+        valid = np.logical_and.reduceat(evaluation.valid, offsets) & inside
+        clearance, piece_bound = self._clearance_and_bounds(evaluation, delta, pieces)
+        if clearance is None:
+            return valid
+        batch = MotionBatch(np.zeros((m, 3)), np.zeros(m), valid, False, points, clearance,
+                            offsets, length / pieces, pieces, None, piece_bound)
+        return self.certify(batch, np.arange(m))
 
     def path(self, path: np.ndarray) -> PathCost:
         """Cost of a piecewise-linear path given as waypoints (p, n)."""

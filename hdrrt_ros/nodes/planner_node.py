@@ -101,8 +101,8 @@ __all__ = ['PlannerNode', 'SPARE_THREADS', 'executor_threads', 'request_from_msg
 
 #: Parameters read once at start (files): changing them needs a restart.
 _READ_ONLY = ('scene_file', 'urdf_file', 'robot_description_file', 'scene_backend',
-              'joint_limits_file', 'cells_file', 'timing_model_file', 'max_queued_requests',
-              'trajectory_history',
+              'joint_limits_file', 'cells_file', 'likeness_cost_file', 'timing_model_file',
+              'max_queued_requests', 'trajectory_history',
               'request_queue_depth', 'action_result_timeout_s')
 #: Executor threads beyond those a full plan queue blocks (parameters, reload, refusals).
 SPARE_THREADS = 4

@@ -92,6 +92,11 @@ class PlanningConfig(ParamsBase):
                                        'keep trials with these roles ("x*": prefix)')
     cells_file: str = param('config/cells/free_movements.npz', None, None,
                             'first-order synergy cells for Q_P; "" = no Q_P')
+    likeness_cost_file: str = param(
+        'config/cells/free_movements_likeness_plan.npz', None, None,
+        'Q_L model of the likeness term of HD-RRT* (hdrrt_star.likeness_weight > 0), fitted '
+        'on the planning split of the free movements (the other split scores); "" = none: '
+        'requests with likeness_weight > 0 are refused; read at start')
     synergy_variance: float = param(0.95, 0.01, 1.0,
                                     'explained variance that fixes k of B_k (0.95 in [1])')
     synergy_dimension: int = param(0, 0, 12, 'k of B_k; 0 = from synergy_variance')

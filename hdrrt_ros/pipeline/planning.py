@@ -52,7 +52,8 @@ from ..core.cost import MotionCost
 from ..core.errors import HdrrtError
 from ..core.field import PotentialField, PotentialFieldParams
 from ..core.likeness import evaluate_likeness
-from ..core.likeness_model import load_beside_cells, local_likeness
+from ..core.likeness_cost import SmoothLikeness
+from ..core.likeness_model import load_beside_cells, local_likeness, LocalLikenessModel
 from ..core.planners.base import (PlannerStatus, PlanningProblem, PlanResult, ProblemDefect,
                                   ProblemError, ProgressSample, Termination)
 from ..core.planners.hdrrt_star import HdrrtStar, HdrrtStarParams
@@ -120,6 +121,13 @@ class _ObservedTermination(Termination):
             self._next = self.elapsed() + self._period
             self._report(iterations, solved)
         return super().should_stop(iterations, solved)
+
+
+#: Neighbour query of the likeness term in HD-RRT*'s tree (cKDTree eps, K): measured
+#: 1.8× the plain planner's time per iteration against 2.3× exact with K = 32 (docs/
+#: likeness_planning.md).
+LIKENESS_TREE_EPS = 1.0
+LIKENESS_TREE_NEIGHBOURS = 8
 
 
 def _resolve(path: str, what: str, *, directory: bool = False) -> Path:
@@ -226,6 +234,12 @@ class PlanningPipeline:
                           if cfg.cells_file else None)
             self.likeness_model = (load_beside_cells(_resolve(cfg.cells_file, 'cells_file'))
                                    if cfg.cells_file else None)
+            # the likeness term's model: another split of the free movements than the
+            # model that scores (likeness_model), so the cost does not grade its own exam
+            self.likeness_cost_model: LocalLikenessModel | None = (
+                LocalLikenessModel.load(_resolve(cfg.likeness_cost_file, 'likeness_cost_file'))
+                if cfg.likeness_cost_file else None)
+            self._likeness_smooth: SmoothLikeness | None = None
             self.timing_model: HumanTimingModel | None = (
                 load_timing_model(_resolve(cfg.timing_model_file, 'timing_model_file'))
                 if cfg.timing_model_file else None)
@@ -311,7 +325,7 @@ class PlanningPipeline:
                                   joint_names=cs.joint_names)
 
     def problem(self, planning_space: str, q_start: np.ndarray,
-                q_goal: np.ndarray) -> PlanningProblem:
+                q_goal: np.ndarray, *, likeness_weight: float = 0.0) -> PlanningProblem:
         """Return the problem a request plans: space, Eq. (1) objective, start and goal.
 
         In ``SPACE_FULL`` the space is the :meth:`task_region` (the whole C
@@ -319,12 +333,15 @@ class PlanningPipeline:
         box widened to hold the projections of q_start and q_goal (every
         planner then samples the same box). The cost is Eq. (1) of [1] on the
         field toward ``q_goal``, ω_Γ from the straight start→goal motion and
-        the resolution ``cost_resolution``.
+        the resolution ``cost_resolution``; with ``likeness_weight`` λ_L > 0
+        plus the likeness term of :mod:`hdrrt_ros.core.likeness_cost` on the
+        model of ``likeness_cost_file`` (ω_L = λ_L / c_L(q_start, q_goal)).
 
         Raises
         ------
         PlanningSetupError
-            If ``planning_space`` is not one of :data:`SPACES`.
+            If ``planning_space`` is not one of :data:`SPACES`, or λ_L > 0
+            without a ``likeness_cost_file`` model.
         ProblemError
             If q_start or q_goal is invalid or in collision.
         """
@@ -337,8 +354,24 @@ class PlanningPipeline:
         cs = self.configuration_space
         if planning_space == SPACE_FULL and self.config.sampling_margin >= 0.0:
             cs = self.task_region(q_start, q_goal)
+        smooth = None
+        if likeness_weight > 0:
+            if self.likeness_cost_model is None:
+                raise PlanningSetupError(
+                    f'likeness_weight={likeness_weight:g} needs the planner\'s Q_L model: set '
+                    'planning.likeness_cost_file (hdrrt_regenerate --steps likeness writes '
+                    'config/cells/free_movements_likeness_plan.npz)')
+            with self._state_lock:
+                if self._likeness_smooth is None:
+                    # the tree's term: approximate neighbours, K = 8 (a search bias;
+                    # the smoothing stage and every score use the exact model)
+                    self._likeness_smooth = SmoothLikeness(
+                        self.likeness_cost_model, neighbour_eps=LIKENESS_TREE_EPS,
+                        neighbours=LIKENESS_TREE_NEIGHBOURS)
+                smooth = self._likeness_smooth
         cost = MotionCost.with_straight_motion_weights(
-            pf, cs, q_start, q_goal, resolution=self.config.cost_resolution)
+            pf, cs, q_start, q_goal, resolution=self.config.cost_resolution,
+            likeness=smooth, likeness_weight=likeness_weight)
         if planning_space == SPACE_SYNERGY:
             space = subspace.including(np.stack([subspace.project(q_start),
                                                  subspace.project(q_goal)]))
@@ -431,13 +464,19 @@ class PlanningPipeline:
         with self._state_lock:
             params = self.hdrrt_star
         try:
-            problem = self.problem(space_name, q_start, q_goal)
+            problem = self.problem(
+                space_name, q_start, q_goal,
+                likeness_weight=params.likeness_weight if planner_id == PLANNER_HDRRT_STAR
+                else 0.0)
         except ProblemError as err:   # validated above: only reached on a changed scene
             code = {ProblemDefect.START_INVALID: ErrorCode.START_STATE_INVALID,
                     ProblemDefect.START_IN_COLLISION: ErrorCode.START_STATE_IN_COLLISION,
                     ProblemDefect.GOAL_INVALID: ErrorCode.GOAL_STATE_INVALID,
                     ProblemDefect.GOAL_IN_COLLISION: ErrorCode.GOAL_IN_COLLISION}[err.defect]
             outcome.code, outcome.message = code, str(err)
+            return outcome
+        except PlanningSetupError as err:     # likeness_weight > 0 without its model
+            outcome.message = str(err)
             return outcome
         space = problem.space
         planner = self._planner(planner_id, params)

@@ -29,7 +29,11 @@ The one entry point for the data products of the repository, all made from
    on the bags just made);
 7. ``likeness``: ``config/cells/free_movements_likeness.npz``, the Q_L model of
    the default cells' free movements (``hdrrt_validate --fit-only
-   --save-model``);
+   --save-model``), and the two models of the split of the same trials
+   (:data:`LIKENESS_SPLITS`: alternate trials in name order):
+   ``free_movements_likeness_plan.npz``, the model of HD-RRT*'s likeness term,
+   and ``free_movements_likeness_score.npz``, the held-out one that scores it
+   (``hdrrt_bench --likeness-model``);
 8. ``timing``: ``config/timing/human_timing.yaml`` and ``docs/timing/timing_loo.md``
    (``timing_report``: the human timing model fitted to the demonstration bags
    just made, with its leave-one-out test);
@@ -108,6 +112,14 @@ OPERATOR_CELLS = {'62': (CELLS_FILE, Path('docs/synergies')),
                          Path('docs/synergies/operator_79'))}
 #: The Q_L model of the default cells (``<cells stem>_likeness.npz`` beside them).
 LIKENESS_FILE = Path('config/cells/free_movements_likeness.npz')
+#: The split of the task operator's free movements (sorted by name, alternate trials):
+#: the likeness term of HD-RRT* is fitted on 'plan', its paths are scored on 'score'.
+LIKENESS_SPLITS = {
+    'plan': (Path('config/cells/free_movements_likeness_plan.npz'),
+             ('62_03', '62_08', '62_10', '62_12', '62_21')),
+    'score': (Path('config/cells/free_movements_likeness_score.npz'),
+              ('62_07', '62_09', '62_11', '62_13', '62_22')),
+}
 #: The operator of the default cells.
 TASK_OPERATOR = '62'
 #: The assembly task and the primitive backend's model of it.
@@ -319,6 +331,12 @@ def regenerate(data: Path, out: Path, *, trials: Sequence[str] | None = None,
                 ['--free', 'bags/mapped', '--free-roles', *synergy_report.FREE_ROLES,
                  '--operator', TASK_OPERATOR, '--fit-only', '--save-model', str(LIKENESS_FILE)],
                 log)
+            for split_file, split_trials in LIKENESS_SPLITS.values():
+                failures += _run_tool(
+                    'likeness', validate.main,
+                    ['--free', 'bags/mapped', '--free-roles', *synergy_report.FREE_ROLES,
+                     '--operator', TASK_OPERATOR, '--trials', *split_trials, '--fit-only',
+                     '--save-model', str(split_file)], log)
         if 'timing' in steps:
             failures += _run_tool(
                 'timing', timing_report.main,
@@ -464,6 +482,9 @@ def compare_trees(expected: Path, actual: Path, *, steps: Sequence[str] = STEPS,
     if 'likeness' in steps:
         out += _compare_files(expected / LIKENESS_FILE, actual / LIKENESS_FILE, LIKENESS_FILE,
                               atol, _arrays)
+        for split_file, _ in LIKENESS_SPLITS.values():
+            out += _compare_files(expected / split_file, actual / split_file, split_file,
+                                  atol, _arrays)
     if 'task' in steps:
         out += _compare_files(expected / TASK_FILE, actual / TASK_FILE, TASK_FILE, atol, _text)
         out += _compare_files(expected / PRIMITIVES_FILE, actual / PRIMITIVES_FILE,

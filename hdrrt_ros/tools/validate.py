@@ -391,6 +391,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                     help='store the Q_L model of all free movements here (.npz)')
     ap.add_argument('--fit-only', action='store_true',
                     help='only fit and store the model (--save-model), no validation')
+    ap.add_argument('--trials', nargs='+', default=None,
+                    help='only these free-movement trials (names, e.g. 62_03 62_08): a split '
+                    'of the free movements (e.g. the likeness cost\'s and the scoring one)')
     ap.add_argument('--turning-scale', type=float, default=None,
                     help='ℓ of the Q_L model [rad] (default: LocalLikenessParams)')
     ap.add_argument('--turning-octaves', type=int, default=None,
@@ -412,6 +415,12 @@ def main(argv: Sequence[str] | None = None) -> int:
                                     roles=args.free_roles))
         if args.operator is not None:
             free = [t for t in free if operator_of(t) == args.operator]
+        if args.trials is not None:
+            missing = sorted(set(args.trials) - {t.name for t in free})
+            if missing:
+                raise HdrrtError(f'--trials: {missing} are not among the free movements '
+                                 f'({", ".join(t.name for t in free)})')
+            free = [t for t in free if t.name in set(args.trials)]
         if len(free) < 2:
             raise HdrrtError(f'{len(free)} free-movement trials in {args.free}; leaving one '
                              'out needs at least 2')

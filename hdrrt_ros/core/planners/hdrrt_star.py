@@ -27,6 +27,17 @@ directions.
 Planning happens in the coordinates of a :class:`PlanningSpace`: the whole C
 or the synergy subspace B_k. Cost and validity are always evaluated in C.
 
+Planning for human-likeness (the paper's future work, off by default):
+with ``likeness_weight`` λ_L > 0 the problem's cost carries the term ω_L c_L
+of :mod:`hdrrt_ros.core.likeness_cost` (Eq. (1) of [1] plus the operator's
+local likeness along each motion, ω_L = λ_L / c_L(q_start, q_goal)), the
+rewiring uses the cost of the reversed motion (c_L depends on the direction),
+and the best path goes through the smoothing stage of that module
+(:func:`~hdrrt_ros.core.likeness_cost.smooth_for_likeness`, in C): in the last
+``likeness_smoothing_s`` of a timed budget, or after the iterations of an
+iteration budget. The first solution is the tree's, as without the term.
+With λ_L = 0 nothing of this runs: the planner is the paper's, bit for bit.
+
 References
 ----------
 [1] N. García, R. Suárez, J. Rosell, IEEE T-SMC: Systems, 2019.
@@ -45,7 +56,9 @@ from typing import Callable
 
 import numpy as np
 
+from ..errors import InvalidProblemError
 from ..field import FieldEvaluation
+from ..likeness_cost import LikenessSmoothingParams, smooth_for_likeness, SmoothLikeness
 from ..params import ParamsBase, param
 from .base import (PlannerStatus, PlanningProblem, PlanResult, ProgressCallback, ProgressSample,
                    Termination)
@@ -83,6 +96,15 @@ class HdrrtStarParams(ParamsBase):
     rewire_factor: float = param(1.1, 1.0, 100.0, 'k_RRT = rewire_factor·e·(1 + 1/d)')
     progress_period_s: float = param(0.5, 0.01, 3600.0,
                                      'period of the progress callback [s]')
+    likeness_weight: float = param(
+        0.0, 0.0, 1000.0, 'λ_L: weight of the likeness term of the cost, ω_L = λ_L / '
+        'c_L(q_start, q_goal), and smoothing of the path for Q_L (0: the cost of Eq. 1 of '
+        '[1], no smoothing)')
+    likeness_smoothing_s: float = param(
+        3.0, 0.0, 3600.0, 'with λ_L > 0: the end of a timed budget kept for smoothing the '
+        'best path for Q_L [s]')
+    likeness_smoothing_iterations: int = param(
+        300, 0, 1_000_000, 'with λ_L > 0: gradient steps of the smoothing at most')
 
 
 class _Tree:
@@ -324,6 +346,11 @@ class _Run:
         self.progress: list[ProgressSample] = []
         self.first_solution_s = math.nan
         self._reported_offset = 0.0
+        self.likeness = self.cost.likeness if params.likeness_weight > 0 else None
+        if params.likeness_weight > 0 and self.likeness is None:
+            raise InvalidProblemError(
+                'HD-RRT*: likeness_weight > 0 but the problem\'s cost has no likeness term '
+                '(MotionCost(likeness=…): the planner\'s Q_L model is not loaded)')
 
     # -- sampling -------------------------------------------------------------
     def _sample(self) -> np.ndarray | None:
@@ -466,8 +493,10 @@ class _Run:
         i = tree.add(x_new, parent, new_cost, v_new, new_state)
         if is_goal:
             self.goal_node = i
-        if parent != near and new_cost + float(first.cost[0]) < tree.cost[near] - 1e-12:
-            tree.reparent(near, i, new_cost + float(first.cost[0]))
+        # x_new → x_near: the reversed motion (its own cost with a likeness term)
+        back = first.cost if first.cost_reverse is None else first.cost_reverse
+        if parent != near and new_cost + float(back[0]) < tree.cost[near] - 1e-12:
+            tree.reparent(near, i, new_cost + float(back[0]))
         if nbrs.size:
             self._rewire(i, nbrs, q_new, choice, new_state)
         return True
@@ -550,15 +579,42 @@ class _Run:
         if rest.size:
             done.append((rest, self._motions_to_new(rest, q_new, new_state)))
         for cand, batch in done:
-            rewire = (batch.valid & (new_cost + batch.cost < tree.cost[cand] - 1e-12)
+            # x_new → x_j is the reverse of the evaluated x_j → x_new
+            back = batch.cost if batch.cost_reverse is None else batch.cost_reverse
+            rewire = (batch.valid & (new_cost + back < tree.cost[cand] - 1e-12)
                       & (cand != parent)).nonzero()[0]
             if rewire.size:
                 rewire = rewire[self.cost.certify(batch, rewire)]
             for p_ in rewire:
                 j = int(cand[p_])
-                c = new_cost + float(batch.cost[p_])
+                c = new_cost + float(back[p_])
                 if c < tree.cost[j] - 1e-12:       # an earlier rewire may have lowered it
                     tree.reparent(j, i, c)
+
+    # -- planning for likeness ---------------------------------------------------
+    def _smoothing_due(self) -> bool:
+        """With a likeness term and a path: the budget's last ``likeness_smoothing_s`` began."""
+        if self.likeness is None or self.goal_node < 0 or self.term.time_limit_s is None:
+            return False
+        return self.term.elapsed() >= self.term.time_limit_s - self.p.likeness_smoothing_s
+
+    def _smooth(self, path: np.ndarray) -> tuple[np.ndarray, str]:
+        """Smooth the best path for Q_L (planner's model) within the budget left."""
+        term, cost = self.term, self.cost
+
+        def deadline() -> bool:
+            if term.cancel is not None and term.cancel.is_set():
+                return True
+            return term.time_limit_s is not None and term.elapsed() >= term.time_limit_s
+
+        out = smooth_for_likeness(
+            path, SmoothLikeness(self.likeness.smooth.model), cost.motions_valid,
+            cost.space.lower, cost.space.upper,
+            params=LikenessSmoothingParams(iterations=self.p.likeness_smoothing_iterations),
+            rng=self.rng, deadline=deadline)
+        return out.path, (f'; smoothed for Q_L in {out.seconds:.2f} s ({out.iterations} '
+                          f'steps, {out.accepted} kept): {out.q_l_before:.3f} -> '
+                          f'{out.q_l_after:.3f} with the planner\'s model')
 
     def execute(self) -> PlanResult:
         problem = self.problem
@@ -590,7 +646,8 @@ class _Run:
         iteration = 0
         self._update_best(iteration)
         next_report = self.term.elapsed() + self.p.progress_period_s
-        while not self.term.should_stop(iteration, self.goal_node >= 0):
+        while not self.term.should_stop(iteration, self.goal_node >= 0) \
+                and not self._smoothing_due():
             iteration += 1
             x_rand = self._sample()
             if x_rand is not None:
@@ -616,12 +673,16 @@ class _Run:
             return result
         branch = self.tree.branch(self.goal_node)
         path = problem.to_path(self.tree.x[branch])
+        result.message = f'solved in {iteration} iterations'
+        if self.likeness is not None:
+            path, note = self._smooth(path)
+            result.message += note
+            result.planning_time_s = self.term.elapsed()
         path_cost = self.cost.path(path)
         result.status = PlannerStatus.EXACT_SOLUTION
         result.path = path
         result.cost = path_cost.cost
         result.cost_components = path_cost.components
-        result.message = f'solved in {iteration} iterations'
         _LOG.debug('HD-RRT*: %s, cost %.4f, %d nodes, %.3f s', result.message,
                    result.cost, self.tree.size, result.planning_time_s)
         return result

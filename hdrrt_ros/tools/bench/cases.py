@@ -20,7 +20,8 @@ from ...io.resources import find_share_file
 from ...pipeline.config import PLANNER_HDRRT_STAR, PlanningConfig, SPACE_FULL, SPACE_SYNERGY
 
 __all__ = ['BenchError', 'CASES', 'CaseSpec', 'DENSE_STEP', 'ITERATION_TIME_CAP_S',
-           'POOLED_DIMENSION', 'make_jobs', 'pooled_config', 'resolve_file', 'sha256']
+           'LIKENESS_SCORING_MODEL', 'LIKENESS_WEIGHT', 'POOLED_DIMENSION', 'make_jobs',
+           'pooled_config', 'resolve_file', 'sha256']
 
 #: Step of the dense collision re-check [rad] (δ_Q of Eq. (13) is likeness.DEFAULT_STEP).
 DENSE_STEP = 0.01
@@ -30,6 +31,11 @@ POOLED_DEMONSTRATIONS = ('bags/mapped',)
 POOLED_ROLES = ('task_*', 'extra_*')
 #: Time cap of iteration-budgeted runs [s] (they must end by iterations).
 ITERATION_TIME_CAP_S = 3600.0
+#: λ_L of the "+ likeness" rows (hdrrt_star.likeness_weight; docs/likeness_planning.md).
+LIKENESS_WEIGHT = 1.0
+#: The Q_L model every row is scored with: the held-out split of the free movements (the
+#: likeness term of HD-RRT* is fitted on the other split, planning.likeness_cost_file).
+LIKENESS_SCORING_MODEL = 'config/cells/free_movements_likeness_score.npz'
 
 
 class BenchError(HdrrtError):
@@ -60,6 +66,8 @@ class CaseSpec:
     timing : str
         Timing of the trajectory: ``'time_optimal'`` (TOPP-RA, the rows of
         [1]) or ``'human'`` (:mod:`hdrrt_ros.core.human_timing`).
+    likeness_weight : float
+        λ_L of HD-RRT* (``hdrrt_star.likeness_weight``; 0: the paper's planner).
     """
 
     key: str
@@ -70,6 +78,7 @@ class CaseSpec:
     simplify: bool = False
     first_solution: bool = False
     timing: str = TIMING_TIME_OPTIMAL
+    likeness_weight: float = 0.0
 
 
 def _cases() -> dict[str, CaseSpec]:
@@ -77,7 +86,11 @@ def _cases() -> dict[str, CaseSpec]:
         CaseSpec('a', 'a) HD-RRT* in C', PLANNER_HDRRT_STAR, SPACE_FULL, 'c'),
         CaseSpec('a+human', 'HD-RRT* + human timing', PLANNER_HDRRT_STAR, SPACE_FULL, 'c',
                  timing=TIMING_HUMAN),
+        CaseSpec('a+likeness', 'HD-RRT* + likeness in C', PLANNER_HDRRT_STAR, SPACE_FULL, 'c',
+                 likeness_weight=LIKENESS_WEIGHT),
         CaseSpec('b', 'b) HD-RRT* in B_k', PLANNER_HDRRT_STAR, SPACE_SYNERGY, 'bk'),
+        CaseSpec('b+likeness', 'HD-RRT* + likeness in B_k', PLANNER_HDRRT_STAR, SPACE_SYNERGY,
+                 'bk', likeness_weight=LIKENESS_WEIGHT),
         CaseSpec('c', 'c) [34]: RRTConnect in ⁰S of all tasks (4-D)', 'RRTConnect', 'pooled',
                  'bk', first_solution=True),
         CaseSpec('d', 'd) RRT (OMPL) in C', 'RRT', SPACE_FULL, 'c'),
@@ -130,7 +143,9 @@ def make_jobs(cases: Sequence[str], runs: int, *, seed0: int = 1, budget_c: floa
               scene_file: str = 'config/assembly_task.yaml',
               cells_file: str = 'config/cells/free_movements.npz',
               scene_sha256: str | None = None,
-              cells_sha256: str | None = None) -> list[dict[str, Any]]:
+              cells_sha256: str | None = None,
+              likeness_model_file: str = LIKENESS_SCORING_MODEL,
+              likeness_model_sha256: str | None = None) -> list[dict[str, Any]]:
     """Build the job list: ``runs`` runs of each case (one of case f), seed ``seed0 + i``.
 
     With ``iterations`` every run is bounded by that many iterations (and a
@@ -157,5 +172,7 @@ def make_jobs(cases: Sequence[str], runs: int, *, seed0: int = 1, budget_c: floa
                              time_limit_s=ITERATION_TIME_CAP_S if iterations else budget,
                              max_iterations=iterations, scene_file=scene_file,
                              cells_file=cells_file, scene_sha256=scene_sha256,
-                             cells_sha256=cells_sha256))
+                             cells_sha256=cells_sha256,
+                             likeness_model_file=likeness_model_file,
+                             likeness_model_sha256=likeness_model_sha256))
     return jobs

@@ -13,7 +13,7 @@ from typing import Any, Iterator, Sequence
 
 from ...core.errors import HdrrtError
 from ..runs import append_jsonl, read_jsonl, run_jobs, RunRecord, write_jsonl
-from .cases import BenchError, CASES, make_jobs, resolve_file, sha256
+from .cases import BenchError, CASES, LIKENESS_SCORING_MODEL, make_jobs, resolve_file, sha256
 from .report import header, merge_runs, write_outputs
 from .runner import run_case
 
@@ -22,10 +22,12 @@ __all__ = ['main']
 _DESCRIPTION = 'Tables II and III of [1] on the assembly task: HD-RRT* against OMPL, with Q_P.'
 
 
-def _settings(args: argparse.Namespace, scene_sha: str, cells_sha: str) -> dict[str, Any]:
+def _settings(args: argparse.Namespace, scene_sha: str, cells_sha: str,
+              likeness_sha: str) -> dict[str, Any]:
     """Return what a resumed run must share with the interrupted one."""
     return dict(seed0=args.seed0, budget_c=args.budget_c, budget_bk=args.budget_bk,
-                iterations=args.iterations, scene_sha256=scene_sha, cells_sha256=cells_sha)
+                iterations=args.iterations, scene_sha256=scene_sha, cells_sha256=cells_sha,
+                likeness_model=args.likeness_model, likeness_model_sha256=likeness_sha)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -44,6 +46,9 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument('--scene', default='config/assembly_task.yaml', help='task scene YAML')
     ap.add_argument('--cells', default='config/cells/free_movements.npz',
                     help='first-order synergy cells of the free movements (Q_P, case f)')
+    ap.add_argument('--likeness-model', default=LIKENESS_SCORING_MODEL,
+                    help='Q_L model every path is scored with (default: the held-out split '
+                    'of the free movements; the likeness term of HD-RRT* uses the other)')
     ap.add_argument('--out', default='results/bench', help='output folder')
     ap.add_argument('--resume', action='store_true',
                     help='keep the runs in OUT/runs.jsonl and run only the missing ones')
@@ -84,13 +89,16 @@ def _main(args: argparse.Namespace) -> int:
         print(files['markdown'].read_text())
         print('written: ' + ', '.join(str(p) for p in files.values()))
         return 0
-    settings = _settings(args, sha256(scene), sha256(cells))
+    likeness = resolve_file(args.likeness_model, '--likeness-model')
+    settings = _settings(args, sha256(scene), sha256(cells), sha256(likeness))
     # paths as given: a Ray node resolves them in its own install and checks the hashes
     jobs = make_jobs(cases, args.runs, seed0=args.seed0, budget_c=args.budget_c,
                      budget_bk=args.budget_bk, iterations=args.iterations,
                      scene_file=args.scene, cells_file=args.cells,
                      scene_sha256=settings['scene_sha256'],
-                     cells_sha256=settings['cells_sha256'])
+                     cells_sha256=settings['cells_sha256'],
+                     likeness_model_file=args.likeness_model,
+                     likeness_model_sha256=settings['likeness_model_sha256'])
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     with _locked(out / '.lock'):

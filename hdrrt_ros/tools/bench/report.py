@@ -65,9 +65,12 @@ def header(settings: dict[str, Any], scene: Path, cells: Path, jobs: int) -> str
     it = settings['iterations']
     budget = (f'{it} iterations per run' if it else
               f'budgets {settings["budget_c"]:g} s in C, {settings["budget_bk"]:g} s in B_k')
+    likeness = (f'; Q_L model `{settings["likeness_model"]}` sha256 '
+                f'`{settings["likeness_model_sha256"]}`' if settings.get('likeness_model')
+                else '')
     return (f'# Tables II/III of [1]: assembly task\n\n'
             f'Scene `{scene}` sha256 `{settings["scene_sha256"]}`; cells `{cells}` sha256 '
-            f'`{settings["cells_sha256"]}`; {budget}; seeds {settings["seed0"]}, '
+            f'`{settings["cells_sha256"]}`{likeness}; {budget}; seeds {settings["seed0"]}, '
             f'{settings["seed0"] + 1}, …; {jobs} runs; machine '
             f'{platform.processor() or platform.machine()}, {os.cpu_count()} cores, Python '
             f'{platform.python_version()}; {time.strftime("%Y-%m-%d %H:%M:%S")}\n')

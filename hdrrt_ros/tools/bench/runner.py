@@ -22,7 +22,7 @@ import numpy as np
 from ...core.cost import MotionCost
 from ...core.likeness import DEFAULT_STEP, evaluate_likeness
 from ...core.human_timing import timing_metrics
-from ...core.likeness_model import local_likeness
+from ...core.likeness_model import LocalLikenessModel, local_likeness
 from ...core.metrics import joint_movement, path_length, unit_cost
 from ...pipeline.artificial import artificial_path
 from ...pipeline.config import PlanningConfig, SPACE_FULL, SPACE_SYNERGY
@@ -92,8 +92,12 @@ def _timing(record: RunRecord, traj, model) -> RunRecord:
                    duration_per_length=float(m.duration_per_length))
 
 
-def run_artificial(job: dict[str, Any], pipeline: PlanningPipeline) -> RunRecord:
-    """Run case f): search the artificial path and score it like a planned one."""
+def run_artificial(job: dict[str, Any], pipeline: PlanningPipeline,
+                   scoring=None) -> RunRecord:
+    """Run case f): search the artificial path and score it like a planned one.
+
+    ``scoring`` is the Q_L model (default: the pipeline's).
+    """
     q_start, q_goal = pipeline.default_query()
     cost = scoring_cost(pipeline, q_start, q_goal)
     found = artificial_path(pipeline, cost, q_start, q_goal)
@@ -116,12 +120,13 @@ def run_artificial(job: dict[str, Any], pipeline: PlanningPipeline) -> RunRecord
                  f'radius {found.scale:g} rad, outside B(0S_G), both motions certified '
                  f'collision-free; search {found.seconds:.1f} s)'),
         error_code='SUCCESS', **base)
-    return _score(record, path, cost, pipeline.cells, pipeline.likeness_model)
+    return _score(record, path, cost, pipeline.cells,
+                  pipeline.likeness_model if scoring is None else scoring)
 
 
 def _check_files(job: dict[str, Any]) -> None:
     """Refuse a worker whose scene or cells file differs from the driver's (a cluster node)."""
-    for key in ('scene', 'cells'):
+    for key in ('scene', 'cells', 'likeness_model'):
         expected = job.get(f'{key}_sha256')
         if expected is None:
             continue
@@ -153,8 +158,12 @@ def run_case(job: dict[str, Any]) -> RunRecord:
     spec = CASES[job['case']]
     _check_files(job)
     pipeline = PlanningPipeline(_base_config(job, spec.simplify))
+    scoring = _scoring_model(job, pipeline)
+    if spec.likeness_weight > 0:
+        pipeline.set_planner_params(replace(pipeline.hdrrt_star,
+                                            likeness_weight=spec.likeness_weight))
     if spec.key == 'f':
-        return run_artificial(job, pipeline)
+        return run_artificial(job, pipeline, scoring)
     q_start, q_goal = pipeline.default_query()
     cost = scoring_cost(pipeline, q_start, q_goal)
     planner_pipeline = pipeline
@@ -181,4 +190,12 @@ def run_case(job: dict[str, Any]) -> RunRecord:
                        for p in result.progress))
     record = _timing(record, outcome.trajectory, pipeline.timing_model)
     return _score(record, result.path if result.solved else None, cost, pipeline.cells,
-                  pipeline.likeness_model)
+                  scoring)
+
+
+def _scoring_model(job: dict[str, Any], pipeline: PlanningPipeline):
+    """The Q_L model the job is scored with: ``likeness_model_file``, or the pipeline's."""
+    name = job.get('likeness_model_file')
+    if not name:
+        return pipeline.likeness_model
+    return LocalLikenessModel.load(resolve_file(name, 'likeness_model_file'))
