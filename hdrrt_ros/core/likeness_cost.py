@@ -44,10 +44,14 @@ motion weighted by how atypical of the operator it is:
     c(q_i, q_f) = ω_P c_P + ω_I c_I + ω_D c_D + ω_L \underbrace{∫_{q_i}^{q_f}
         \big(1 − \tilde s(q, d, ·)\big)\,dσ}_{c_L}
 
-integrated by the midpoint rule on pieces of at most δ_L (``resolution``
-of :class:`LikenessTerm`, 0.5 rad), d = q_f − q_i. A straight motion has no turning angle of its own (θ = 0
-inside, a corner at its ends that depends on the neighbouring motions), so
-c_L leaves it out: p̃^θ = ½, as Q_L does where θ is undefined. Along a path
+integrated by the midpoint rule on pieces of at most δ_L (``resolution`` of
+:class:`LikenessTerm`, 0.5 rad), d = q_f − q_i. A straight motion has no
+turning angle of its own (θ = 0 inside, a corner at its ends that depends on
+the neighbouring motions), so c_L leaves it out: p̃^θ = ½, as Q_L does where
+θ is undefined. c_L is computed only for motions whose points are valid (the
+others are never used). The planner's tree may use a cheaper s̃ (approximate
+neighbour queries, fewer neighbours: :class:`SmoothLikeness`); it is a
+search bias, and every score of a result is the exact Q_L. Along a path
 c_L = L − Σ w_i s̃_i ≈ L (1 − Q_L) without the turning term. c_L ≥ 0, so the
 admissible bounds of HD-RRT* (ω_P‖·‖, ω_D|ΔV|) stay admissible; c_L depends
 on the direction (p^d), so a motion and its reverse differ and the rewiring
@@ -380,7 +384,7 @@ class LikenessTerm:
 
 
 def vertex_samples(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Samples of a polyline at its interior vertices: points, directions, θ, weights.
+    """Return the samples of a polyline at its interior vertices: points, directions, θ, weights.
 
     Vertex k (1 ≤ k ≤ p − 2) moves along x_{k+1} − x_{k−1}, turns by
     θ_k = ∠(x_k − x_{k−1}, x_{k+1} − x_k) and weighs the mean length of its
@@ -544,6 +548,7 @@ def smooth_for_likeness(path: np.ndarray, smooth: SmoothLikeness,
     lower, upper : ndarray of shape (n,)
         Joint limits [rad]; vertices are clipped to them.
     params : LikenessSmoothingParams, optional
+        Step sizes, iterations, basis (defaults otherwise).
     rng : numpy.random.Generator, optional
         Source of the start perturbation (seeded by the planner: reproducible).
     deadline : callable, optional

@@ -566,6 +566,9 @@ class PlanningPipeline:
                  f'length {m.path_length:.3f} rad; trajectory {traj.duration:.2f} s, '
                  f'{len(traj.times)} points, timed ({traj.timing}) in '
                  f'{time.perf_counter() - t0:.2f} s']
+        smoothing = result.message.find('smoothed for Q_L')
+        if smoothing >= 0:          # HD-RRT* with the likeness term: what the stage did
+            notes.append(result.message[smoothing:])
         notes.extend(traj.notes)
         if traj.repair_rounds and traj.timing != TIMING_HUMAN:
             notes.append(f'{traj.added_waypoints} waypoints added in {traj.repair_rounds} '

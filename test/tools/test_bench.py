@@ -210,6 +210,21 @@ def test_small_suite_solves_a_b_and_f_with_valid_paths(tmp_path):
         assert np.all(s.at_checkpoint[known] >= s.final[known] - 1e-12)
 
 
+def test_likeness_row_is_scored_with_the_held_out_split(tmp_path):
+    # HD-RRT* + likeness in C: iteration budgets (tree, then the smoothing's own steps), its
+    # path passes the dense re-check and Q_L comes from the held-out model of the header
+    out = tmp_path / 'likeness'
+    assert bench.main(['--cases', 'a+likeness', '--runs', '1', '--seed0', '3',
+                       '--iterations', '400', '--out', str(out), '--quiet']) == 0
+    (r,) = read_jsonl(out / 'runs.jsonl')
+    assert r.solved and r.dense_valid, r.message
+    assert 'smoothed for Q_L' in r.message and 0.0 <= r.local_likeness <= 1.0
+    settings = json.loads((out / 'settings.json').read_text())
+    assert settings['likeness_model'] == bench.LIKENESS_SCORING_MODEL
+    assert 'free_movements_likeness_score.npz' in (out / 'tables.md').read_text()
+    assert bench.anytime_summary([r]) == []
+
+
 def test_merge_writes_one_table_of_separate_folders(tiny, tmp_path, capsys):
     lines = (tiny / 'runs.jsonl').read_text().splitlines()
     parts = []

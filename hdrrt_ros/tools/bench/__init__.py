@@ -25,6 +25,9 @@ Cases (Sec. V of [1], Tables II and III; ``--cases`` takes the keys):
                        q_m → q_goal through a q_m outside B(⁰S_G) of the free
                        movements (:mod:`hdrrt_ros.pipeline.artificial`);
                        deterministic, so one run
+``a+likeness``,        HD-RRT* + likeness in C / in B_k: ``likeness_weight``
+``b+likeness``         :data:`LIKENESS_WEIGHT` (the likeness term of the cost
+                       and the smoothing stage, docs/likeness_planning.md)
 ``RRTConnect`` …       what a MoveIt user would pick: OMPL RRTConnect,
                        RRTstar, InformedRRTstar, BITstar in C (path-length
                        objective), budget ``--budget-c``; ``<id>+simplify``
@@ -43,7 +46,10 @@ solution, L = Σ‖Δq‖₂ and Σ|Δq|, c_P of Eq. (1) of [1] with the task's
 weights ω_Γ = 1 / c_Γ(q_start, q_goal) *re-evaluated for every path with one
 objective* (the field of the five task demonstrations, resolution δ), unit
 cost, tree-growing success (n/a for OMPL: no extend step), Q_P of Eq. (13)
-(``config/cells/free_movements.npz``, δ_Q = 0.01 rad), success, and an
+(``config/cells/free_movements.npz``, δ_Q = 0.01 rad), Q_L with the model of
+``--likeness-model`` (default the held-out split
+``config/cells/free_movements_likeness_score.npz``: the likeness term of HD-RRT*
+is fitted on the other split), success, and an
 independent dense re-check of the path (0.01 rad).
 
 Outputs in ``--out`` (default ``results/bench``): ``runs.jsonl`` (every
@@ -65,11 +71,13 @@ References
 """
 
 from ...pipeline.artificial import ArtificialPath, artificial_path
-from .cases import BenchError, CASES, CaseSpec, make_jobs, pooled_config
+from .cases import (BenchError, CASES, CaseSpec, LIKENESS_SCORING_MODEL, LIKENESS_WEIGHT,
+                    make_jobs, pooled_config)
 from .cli import main
 from .report import AnytimeSummary, anytime_summary, merge_runs, write_outputs
 from .runner import run_artificial, run_case, scoring_cost
 
 __all__ = ['AnytimeSummary', 'ArtificialPath', 'BenchError', 'CASES', 'CaseSpec',
-           'anytime_summary', 'artificial_path', 'main', 'make_jobs', 'merge_runs',
-           'pooled_config', 'run_artificial', 'run_case', 'scoring_cost', 'write_outputs']
+           'LIKENESS_SCORING_MODEL', 'LIKENESS_WEIGHT', 'anytime_summary', 'artificial_path',
+           'main', 'make_jobs', 'merge_runs', 'pooled_config', 'run_artificial', 'run_case',
+           'scoring_cost', 'write_outputs']

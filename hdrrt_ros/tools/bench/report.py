@@ -238,11 +238,13 @@ def anytime_summary(records: Sequence[RunRecord], checkpoint_s: float = 10.0
     t (the planner's objective, Eq. (1) of [1]); runs whose first solution
     came after ``checkpoint_s`` have no checkpoint cost. OMPL's anytime
     planners are left out: their progress is in their own objective (path
-    length), not Eq. (1).
+    length), not Eq. (1); so are the "+ likeness" rows (their progress is the
+    tree's cost with the likeness term; the path they return is the smoothed one).
     """
     out = []
     for case in dict.fromkeys(r.case for r in records):
-        if case not in CASES or CASES[case].planner_id != PLANNER_HDRRT_STAR:
+        if case not in CASES or CASES[case].planner_id != PLANNER_HDRRT_STAR \
+                or CASES[case].likeness_weight > 0:
             continue
         rows = [r for r in records if r.case == case and r.solved and r.progress]
         if not rows:

@@ -194,7 +194,7 @@ def run_case(job: dict[str, Any]) -> RunRecord:
 
 
 def _scoring_model(job: dict[str, Any], pipeline: PlanningPipeline):
-    """The Q_L model the job is scored with: ``likeness_model_file``, or the pipeline's."""
+    """Return the Q_L model the job is scored with: ``likeness_model_file``, or the pipeline's."""
     name = job.get('likeness_model_file')
     if not name:
         return pipeline.likeness_model
