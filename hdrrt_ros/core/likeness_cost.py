@@ -383,6 +383,56 @@ class LikenessTerm:
         return fwd, rev
 
 
+class _NeighbourCache:
+    """Exact K nearest references of points that move little between calls.
+
+    Keeps, per point, the K' = K + ``spare`` nearest references of where the
+    point was last queried (r_ref, their distance ρ to the K'-th). Any
+    reference outside that set is at least ρ − ‖x − r_ref‖ from x, so the K
+    nearest among the set are the true K nearest whenever the K-th of them
+    is nearer than that; points where this fails are queried again. The
+    result is that of the kd-tree query, at a fraction of its cost along an
+    optimisation whose steps are small.
+    """
+
+    def __init__(self, smooth: SmoothLikeness, spare: int = 32) -> None:
+        self.smooth = smooth
+        n_ref = smooth.model.points_.shape[0]
+        self.k = smooth._k
+        self.kk = min(n_ref, self.k + spare)
+        self.ref: np.ndarray | None = None
+
+    def _refresh(self, x: np.ndarray, rows: np.ndarray) -> None:
+        dist, idx = self.smooth.model._tree.query(x[rows], k=self.kk)
+        dist, idx = dist.reshape(-1, self.kk), idx.reshape(-1, self.kk)
+        self.ref[rows], self.cand[rows] = x[rows], idx
+        # a set holding every reference: nothing outside it
+        self.radius[rows] = np.inf if self.kk == self.smooth.model.points_.shape[0] \
+            else dist[:, -1]
+
+    def query(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Return the distances (M, K) and indices (M, K) of the K nearest, nearest first."""
+        if self.ref is None or self.ref.shape != x.shape:
+            self.ref = np.empty_like(x)
+            self.cand = np.empty((x.shape[0], self.kk), dtype=np.intp)
+            self.radius = np.empty(x.shape[0])
+            self._refresh(x, np.arange(x.shape[0]))
+        pts = self.smooth.model.points_
+        for _ in range(2):
+            d = np.linalg.norm(x[:, None, :] - pts[self.cand], axis=2)
+            part = np.argpartition(d, self.k - 1, axis=1)[:, :self.k]
+            dk = np.take_along_axis(d, part, axis=1)
+            order = np.argsort(dk, axis=1, kind='stable')
+            part = np.take_along_axis(part, order, axis=1)
+            dk = np.take_along_axis(dk, order, axis=1)
+            moved = np.linalg.norm(x - self.ref, axis=1)
+            stale = np.flatnonzero(~(dk[:, -1] < self.radius - moved))
+            if not stale.size:
+                break
+            self._refresh(x, stale)
+        return dk, np.take_along_axis(self.cand, part, axis=1)
+
+
 def vertex_samples(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Return the samples of a polyline at its interior vertices: points, directions, θ, weights.
 
@@ -400,7 +450,8 @@ def vertex_samples(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, n
 
 
 def _objective(smooth: SmoothLikeness, x: np.ndarray, gradient: bool,
-               length_penalty: float = 0.0, length_0: float = 1.0):
+               length_penalty: float = 0.0, length_0: float = 1.0,
+               cache: _NeighbourCache | None = None):
     """J = Q̃ − μ (L − L₀)/L₀ over the interior vertices, and ∂J/∂x (p, n).
 
     Q̃ = Σ w_k s̃_k / Σ w_k; μ = ``length_penalty``, L₀ = ``length_0``.
@@ -410,9 +461,14 @@ def _objective(smooth: SmoothLikeness, x: np.ndarray, gradient: bool,
     seg = np.diff(x, axis=0)
     seg_len = np.linalg.norm(seg, axis=1)
     pen = length_penalty * (float(seg_len.sum()) - length_0) / length_0
+    if cache is None:
+        out = smooth.score(pts, dirs, theta, gradient=gradient)
+    else:
+        dist, idx = cache.query(pts)
+        out = smooth._terms(pts, dirs, theta, dist, idx, gradient)
     if not gradient:
-        return float(np.sum(w * smooth.score(pts, dirs, theta)) / wsum) - pen
-    s, (gx, gd, gt) = smooth.score(pts, dirs, theta, gradient=True)
+        return float(np.sum(w * out) / wsum) - pen
+    s, (gx, gd, gt) = out
     q = float(np.sum(w * s) / wsum) - pen
     c = w / wsum                       # the weights are held fixed within a step
     g = np.zeros_like(x)
@@ -619,8 +675,10 @@ def smooth_for_likeness(path: np.ndarray, smooth: SmoothLikeness,
     length_0 = float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum())
     mu = p.length_penalty
 
+    cache = _NeighbourCache(smooth)
+
     def objective(y: np.ndarray, gradient: bool):
-        return _objective(smooth, y, gradient, mu, length_0)
+        return _objective(smooth, y, gradient, mu, length_0, cache)
 
     q, g = objective(x, True)
     basis = _bspline_basis(x, p.basis_spacing)

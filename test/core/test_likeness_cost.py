@@ -221,6 +221,19 @@ def test_smoothing_keeps_the_path_valid_and_never_lowers_q_l(rng):
     assert pts.shape == (p.shape[0] - 2, 2) and np.all(w > 0)
 
 
+def test_neighbour_cache_equals_the_kd_tree_query(model, smooth, rng):
+    """The smoothing's cached neighbours are the exact K nearest along small moves."""
+    from hdrrt_ros.core.likeness_cost import _NeighbourCache
+    cache = _NeighbourCache(smooth, spare=8)
+    x = model.points_[rng.integers(0, model.points_.shape[0], 50)] + 0.02
+    for _ in range(6):
+        dist, idx = cache.query(x)
+        want_d, want_i = model._tree.query(x, k=smooth._k)
+        np.testing.assert_allclose(dist, want_d, rtol=1e-12, atol=1e-12)
+        np.testing.assert_array_equal(np.sort(idx, axis=1), np.sort(want_i, axis=1))
+        x = x + 0.03 * rng.standard_normal(x.shape)
+
+
 def test_smooth_likeness_refuses_several_turning_scales():
     trajs = _operator(np.random.default_rng(1), n=2)
     from hdrrt_ros.core.likeness_model import LocalLikenessParams
