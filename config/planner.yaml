@@ -118,11 +118,13 @@ planner:
       progress_period_s: 0.5
       # Planning for human-likeness (off at 0: the paper's HD-RRT*, bit for bit): lambda_L of
       # the likeness term of the cost (omega_L = lambda_L / c_L(q_start, q_goal)), then the
-      # best path smoothed for Q_L in the last likeness_smoothing_s of the budget (at most
-      # likeness_smoothing_iterations steps). docs/likeness_planning.md.
+      # best path (and up to likeness_candidates - 1 earlier best paths) smoothed for Q_L in
+      # the last likeness_smoothing_s of the budget (at most likeness_smoothing_iterations
+      # steps each), the smoothed path of highest Q_L kept. docs/likeness_planning.md.
       likeness_weight: 0.0
       likeness_smoothing_s: 3.0
       likeness_smoothing_iterations: 300
+      likeness_candidates: 3
     # lambda / sigma of the field terms, Eqs. (3)-(6) of [1].
     potential_field:
       goal_strength: 0.1

@@ -105,6 +105,10 @@ class HdrrtStarParams(ParamsBase):
         'best path for Q_L [s]')
     likeness_smoothing_iterations: int = param(
         300, 0, 1_000_000, 'with λ_L > 0: gradient steps of the smoothing at most')
+    likeness_candidates: int = param(
+        3, 1, 1000, 'with λ_L > 0: the best path and up to this many − 1 earlier best paths '
+        'are smoothed in turn while the budget lasts; the one of highest Q_L (planner\'s '
+        'model) is returned')
 
 
 class _Tree:
@@ -347,6 +351,7 @@ class _Run:
         self.first_solution_s = math.nan
         self._reported_offset = 0.0
         self.likeness = self.cost.likeness if params.likeness_weight > 0 else None
+        self.best_paths: list[np.ndarray] = []
         if params.likeness_weight > 0 and self.likeness is None:
             raise InvalidProblemError(
                 'HD-RRT*: likeness_weight > 0 but the problem\'s cost has no likeness term '
@@ -407,6 +412,10 @@ class _Run:
                 self.first_solution_s = now
             self.best_cost = c
             self.best_branch = self.tree.branch(self.goal_node)
+            if self.likeness is not None:
+                # the best paths so far (their tree edges are certified motions)
+                self.best_paths.append(self.tree.x[self.best_branch].copy())
+                del self.best_paths[:-self.p.likeness_candidates]
             self.progress.append(ProgressSample(now, iteration, c + self._reported_offset))
 
     def _nearest(self, x: np.ndarray) -> int:
@@ -599,7 +608,12 @@ class _Run:
         return self.term.elapsed() >= self.term.time_limit_s - self.p.likeness_smoothing_s
 
     def _smooth(self, path: np.ndarray) -> tuple[np.ndarray, str]:
-        """Smooth the best path for Q_L (planner's model) within the budget left."""
+        """Smooth the best paths for Q_L (planner's model) within the budget left.
+
+        The best path first, then up to ``likeness_candidates`` − 1 earlier best
+        paths, most recent first, while the budget lasts; returns the smoothed
+        path of highest exact Q_L under the planner's model.
+        """
         term, cost = self.term, self.cost
 
         def deadline() -> bool:
@@ -607,14 +621,26 @@ class _Run:
                 return True
             return term.time_limit_s is not None and term.elapsed() >= term.time_limit_s
 
-        out = smooth_for_likeness(
-            path, SmoothLikeness(self.likeness.smooth.model), cost.motions_valid,
-            cost.space.lower, cost.space.upper,
-            params=LikenessSmoothingParams(iterations=self.p.likeness_smoothing_iterations),
-            rng=self.rng, deadline=deadline)
-        return out.path, (f'; smoothed for Q_L in {out.seconds:.2f} s ({out.iterations} '
-                          f'steps, {out.accepted} kept): {out.q_l_before:.3f} -> '
-                          f'{out.q_l_after:.3f} with the planner\'s model')
+        smooth = SmoothLikeness(self.likeness.smooth.model)
+        params = LikenessSmoothingParams(iterations=self.p.likeness_smoothing_iterations)
+        candidates = [path] + [self.problem.to_path(x) for x in self.best_paths[-2::-1]]
+        best, seconds, steps, tried = None, 0.0, 0, 0
+        for q in candidates:
+            if tried and deadline():
+                break
+            out = smooth_for_likeness(q, smooth, cost.motions_valid, cost.space.lower,
+                                      cost.space.upper, params=params, rng=self.rng,
+                                      deadline=deadline)
+            tried += 1
+            seconds += out.seconds
+            steps += out.iterations
+            if best is None or out.q_l_after > best[1].q_l_after:
+                best = (tried, out)
+        which, out = best
+        return out.path, (f'; smoothed for Q_L in {seconds:.2f} s ({tried} of '
+                          f'{len(candidates)} best paths, {steps} steps; kept path {which}): '
+                          f'{out.q_l_before:.3f} -> {out.q_l_after:.3f} with the planner\'s '
+                          'model')
 
     def execute(self) -> PlanResult:
         problem = self.problem
