@@ -98,6 +98,7 @@ def merge_runs(folders: Sequence[Path], scene: Path, cells: Path, *,
     records: list[RunRecord] = []
     owner: dict[str, Path] = {}
     lines = []
+    likeness: dict[str, Path] = {}
     for folder in folders:
         folder = Path(folder)
         jsonl, meta = folder / 'runs.jsonl', folder / 'settings.json'
@@ -110,6 +111,13 @@ def merge_runs(folders: Sequence[Path], scene: Path, cells: Path, *,
                 raise BenchError(f'{meta}: {key} {str(settings.get(key))[:16]}…, but the '
                                  f'current file has {sha[:16]}…: merge runs of one scene '
                                  'and one cells file')
+        if settings.get('likeness_model_sha256'):
+            likeness[settings['likeness_model_sha256']] = folder
+            if len(likeness) > 1:
+                raise BenchError(f'{meta}: Q_L scored with another model '
+                                 f'({settings.get("likeness_model")}) than '
+                                 f'{next(iter(likeness.values()))}: merge runs scored with one '
+                                 'Q_L model')
         rows = read_jsonl(jsonl)
         cases = list(dict.fromkeys(r.case for r in rows))
         for case in cases:
@@ -121,8 +129,11 @@ def merge_runs(folders: Sequence[Path], scene: Path, cells: Path, *,
         budget = (f'{it} iterations per run' if it else
                   f'{settings["budget_c"]:g} s in C, {settings["budget_bk"]:g} s in B_k')
         runs = {c: sum(r.case == c for r in rows) for c in cases}
+        model = (f'; Q_L model `{settings["likeness_model"]}` sha256 '
+                 f'`{settings["likeness_model_sha256"][:16]}…`'
+                 if settings.get('likeness_model') else '')
         lines.append(f'- `{folder}`: ' + ', '.join(f'{c} ×{n}' for c, n in runs.items())
-                     + f'; {budget}; seeds from {settings["seed0"]}')
+                     + f'; {budget}; seeds from {settings["seed0"]}{model}')
     scene_name, cells_name = names or (str(scene), str(cells))
     header = (f'# Tables II/III of [1]: assembly task\n\n'
               f'Scene `{scene_name}` sha256 `{want["scene_sha256"]}`; cells `{cells_name}` sha256 '
