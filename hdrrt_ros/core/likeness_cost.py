@@ -276,9 +276,26 @@ class SmoothLikeness:
         x = np.atleast_2d(np.asarray(points, dtype=float))
         d = np.atleast_2d(np.asarray(directions, dtype=float))
         dist, idx = self._query(x)
-        nan = np.full(x.shape[0], np.nan)
-        return (self._terms(x, d, nan, dist, idx, False),
-                self._terms(x, -d, nan, dist, idx, False))
+        m = self.model
+        norm = np.linalg.norm(d, axis=1)
+        moving = norm > 0
+        d_hat = np.divide(d, norm[:, None], out=np.zeros_like(d), where=moving[:, None])
+        # the terms of _terms shared by d and −d: k_j, d̂·t_j, p̃^x and p̃^θ(no angle)
+        w = np.exp(-0.5 * dist ** 2 / m.bandwidth_ ** 2)
+        cos = np.einsum('ikn,in->ik', m.tangents_[idx], d_hat)
+        wsum = w.sum(axis=1)
+        live = (wsum > 0) & moving
+        p_x, _ = _p_large(self._r, dist[:, 0])
+        p_t, _ = self._p_turning(np.full(1, np.nan))
+        base = np.log(p_x) + math.log(float(p_t[0]))
+        out = []
+        for sign in (1.0, -1.0):
+            big_d = np.zeros(x.shape[0])
+            big_d[live] = np.sum(w[live] * np.exp(m.kappa_ * (sign * cos[live] - 1.0)),
+                                 axis=1) / wsum[live]
+            p_d, _ = _p_small(self._d, big_d)
+            out.append(_p_large(self._t, -2.0 * (base + np.log(p_d)))[0])
+        return out[0], out[1]
 
     def _terms(self, x: np.ndarray, d: np.ndarray, theta: np.ndarray, dist: np.ndarray,
                idx: np.ndarray, gradient: bool):

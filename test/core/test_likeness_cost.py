@@ -56,6 +56,15 @@ def test_smooth_score_follows_the_exact_score(model, smooth, rng):
     assert np.median(np.abs(smooth.score(pts, dirs) - exact_nan)) < 0.03
 
 
+def test_score_pair_is_the_score_both_ways(model, smooth, rng):
+    pts = model.points_[rng.integers(0, model.points_.shape[0], 100)] + 0.05
+    dirs = rng.standard_normal(pts.shape)
+    dirs[0] = 0.0
+    fwd, rev = smooth.score_pair(pts, dirs)
+    np.testing.assert_allclose(fwd, smooth.score(pts, dirs), rtol=1e-12)
+    np.testing.assert_allclose(rev, smooth.score(pts, -dirs), rtol=1e-12)
+
+
 def test_gradient_matches_finite_differences(model, smooth, rng):
     """∂s̃/∂x, ∂s̃/∂d, ∂s̃/∂θ against central differences (away from kinks)."""
     pts = model.points_[rng.integers(0, model.points_.shape[0], 40)]
