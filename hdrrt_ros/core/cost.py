@@ -98,6 +98,11 @@ class MotionBatch:
     cost_reverse : ndarray of shape (m,) or None
         Cost of the reversed motions q_to → q_from, only with a likeness term
         (c_L depends on the direction; without it c is symmetric and this is None).
+    likeness_pending : ndarray of shape (m,), bool, or None
+        Only from :meth:`MotionCost.motions` with ``lazy_likeness``: the motions
+        whose ω_L c_L is not yet in ``cost`` and ``cost_reverse`` (there they
+        are Eq. (1) without it, a lower bound since c_L ≥ 0);
+        :meth:`MotionCost.add_likeness` adds it.
     """
 
     components: np.ndarray
@@ -114,6 +119,8 @@ class MotionBatch:
     end_values: np.ndarray | None = None      # (m, 2): V(q_from), V(q_to)
     likeness: np.ndarray | None = None        # (m,): c_L (likeness term only)
     cost_reverse: np.ndarray | None = None    # (m,): cost of q_to → q_from (likeness only)
+    likeness_pending: np.ndarray | None = None  # (m,): c_L still to add (lazy batches)
+    likeness_ends: tuple | None = None        # (q_from, q_to) of a lazy batch
 
 
 @dataclass(frozen=True)
@@ -217,7 +224,8 @@ class MotionCost:
 
     def motions(self, q_from: np.ndarray, q_to: np.ndarray, *,
                 certify: bool = True, known_from: FieldEvaluation | None = None,
-                known_to: FieldEvaluation | None = None) -> MotionBatch:
+                known_to: FieldEvaluation | None = None,
+                lazy_likeness: bool = False) -> MotionBatch:
         """Costs and validity of the straight motions q_from[i] → q_to[i].
 
         Parameters
@@ -234,6 +242,10 @@ class MotionCost:
             planner keeps it for its tree nodes): those end points are not
             sent to the scene again. Costs, validity and certification are
             those of evaluating them here.
+        lazy_likeness : bool
+            With a likeness term and several motions: leave ω_L c_L out of the
+            costs for now (``likeness_pending``); :meth:`add_likeness` adds it
+            to the motions that turn out to matter, with the same result.
         """
         if type(q_from) is not np.ndarray or q_from.ndim != 2 or q_from.dtype != np.float64:
             q_from = np.atleast_2d(np.asarray(q_from, dtype=float))
@@ -291,22 +303,49 @@ class MotionCost:
             easy = np.logical_and.reduceat(piece_ok, offsets)
         end_values = np.column_stack([v[offsets], v[ends - 1]])
         cost = comp @ self._w
-        c_l = cost_rev = None
+        c_l = cost_rev = pending = ends = None
         if self.likeness is not None:
             # c_L of the motions whose points are valid (the others are never used: NaN)
-            c_l, c_l_rev = np.full(m, np.nan), np.full(m, np.nan)
-            if valid.any():
-                c_l[valid], c_l_rev[valid] = self.likeness.motions(q_from[valid], q_to[valid])
-            cost_rev = cost + self.likeness.weight * c_l_rev
-            cost = cost + self.likeness.weight * c_l
+            c_l = np.full(m, np.nan)
+            if lazy_likeness:
+                cost_rev, pending, ends = cost.copy(), valid.copy(), (q_from, q_to)
+            else:
+                c_l_rev = np.full(m, np.nan)
+                if valid.any():
+                    c_l[valid], c_l_rev[valid] = self.likeness.motions(q_from[valid],
+                                                                       q_to[valid])
+                cost_rev = cost + self.likeness.weight * c_l_rev
+                cost = cost + self.likeness.weight * c_l
         batch = MotionBatch(comp, cost, valid, not certifiable, points,
                             clearance, offsets, step, pieces, easy, piece_bound, end_values,
-                            c_l, cost_rev)
+                            c_l, cost_rev, pending, ends)
         if certifiable and certify:
             self.certify(batch, np.arange(m))
             return MotionBatch(comp, batch.cost, valid, True, end_values=end_values,
-                               likeness=c_l, cost_reverse=cost_rev)
+                               likeness=c_l, cost_reverse=cost_rev, likeness_pending=pending,
+                               likeness_ends=ends)
         return batch
+
+    def add_likeness(self, batch: MotionBatch, which: np.ndarray) -> None:
+        """Add ω_L c_L to the pending motions ``which`` of a lazy batch, in place.
+
+        ``cost``, ``cost_reverse`` and ``likeness`` of those motions become
+        what :meth:`motions` computes without ``lazy_likeness`` (the same
+        operations). A batch without pending motions is left as it is.
+        """
+        if batch.likeness_pending is None:
+            return
+        which = np.asarray(which, dtype=np.intp)
+        todo = which[batch.likeness_pending[which]]
+        if not todo.size:
+            return
+        q_from, q_to = batch.likeness_ends
+        fwd, rev = self.likeness.motions(q_from[todo], q_to[todo])
+        w = self.likeness.weight
+        batch.likeness[todo] = fwd
+        batch.cost_reverse[todo] = batch.cost[todo] + w * rev
+        batch.cost[todo] = batch.cost[todo] + w * fwd
+        batch.likeness_pending[todo] = False
 
     def _evaluate_with_ends(self, points: np.ndarray, first: np.ndarray, last: np.ndarray,
                             known_from: FieldEvaluation | None,

@@ -197,6 +197,33 @@ def test_planner_with_the_term_smooths_a_valid_path(conceptual):
     assert a.cost == pytest.approx(cost.path(a.path).cost)
 
 
+def test_lazy_likeness_gives_the_eager_tree(conceptual, monkeypatch):
+    """c_L added only where a motion could be used: the same tree as adding it everywhere."""
+    sm = SmoothLikeness(_conceptual_likeness(conceptual), neighbour_eps=1.0, neighbours=8)
+    cost = MotionCost.with_straight_motion_weights(
+        conceptual.field(), conceptual.configuration_space, conceptual.q_start,
+        conceptual.q_goal, resolution=conceptual.cost().resolution, likeness=sm,
+        likeness_weight=2.0)
+    problem = PlanningProblem(conceptual.problem().space, cost, conceptual.q_start,
+                              conceptual.q_goal)
+    params = dataclasses.replace(conceptual.planner_params, likeness_weight=2.0,
+                                 likeness_smoothing_iterations=0)
+    lazy = HdrrtStar(params).solve(problem, Termination(max_iterations=1200), seed=11)
+    eager_motions = MotionCost.motions
+
+    def eager(self, *args, **kwargs):
+        kwargs['lazy_likeness'] = False
+        return eager_motions(self, *args, **kwargs)
+
+    monkeypatch.setattr(MotionCost, 'motions', eager)
+    full = HdrrtStar(params).solve(problem, Termination(max_iterations=1200), seed=11)
+    assert lazy.solved
+    np.testing.assert_array_equal(lazy.tree_nodes, full.tree_nodes)
+    np.testing.assert_array_equal(lazy.tree_parents, full.tree_parents)
+    np.testing.assert_array_equal(lazy.path, full.path)
+    assert lazy.cost == full.cost
+
+
 def test_smoothing_keeps_the_path_valid_and_never_lowers_q_l(rng):
     """A disc obstacle next to a corner path, joint limits: the smoothed path keeps both."""
     trajs = _operator(np.random.default_rng(3), n=2)

@@ -515,10 +515,12 @@ class _Run:
         """Uncertified motions from tree ``nodes`` to q_new (their known ends reused)."""
         q_from = self.space.lift(self.tree.x[nodes])
         q_to = q_new[None].repeat(nodes.size, axis=0)
+        # with a likeness term, ω_L c_L is added only to the motions that could be used
         if new_state is None:
-            return self.cost.motions(q_from, q_to, certify=False)
+            return self.cost.motions(q_from, q_to, certify=False, lazy_likeness=True)
         return self.cost.motions(q_from, q_to, certify=False,
-                                 known_from=self.tree.states(nodes), known_to=new_state)
+                                 known_from=self.tree.states(nodes), known_to=new_state,
+                                 lazy_likeness=True)
 
     def _choose_parent(self, nbrs: np.ndarray, d_nbrs: np.ndarray, q_new: np.ndarray,
                        v_new: float, near: int, cost_via_near: float,
@@ -561,6 +563,12 @@ class _Run:
             done.append((cand, batch))
             through = np.where(batch.valid, tree.cost[cand] + batch.cost, np.inf)
             better = (through < new_cost).nonzero()[0]
+            if better.size and batch.likeness_pending is not None:
+                # so far Eq. (1) without ω_L c_L ≥ 0 (a lower bound): add it where it
+                # could win
+                self.cost.add_likeness(batch, better)
+                through[better] = tree.cost[cand[better]] + batch.cost[better]
+                better = better[through[better] < new_cost]
             if better.size:
                 ok = self.cost.certify(batch, better)
                 through[better[~ok]] = np.inf
@@ -592,6 +600,10 @@ class _Run:
             back = batch.cost if batch.cost_reverse is None else batch.cost_reverse
             rewire = (batch.valid & (new_cost + back < tree.cost[cand] - 1e-12)
                       & (cand != parent)).nonzero()[0]
+            if rewire.size and batch.likeness_pending is not None:
+                # a lower bound so far (without ω_L c_L): add it, then test again
+                self.cost.add_likeness(batch, rewire)
+                rewire = rewire[new_cost + back[rewire] < tree.cost[cand[rewire]] - 1e-12]
             if rewire.size:
                 rewire = rewire[self.cost.certify(batch, rewire)]
             for p_ in rewire:
