@@ -65,17 +65,30 @@ The smoothing stage
 A planner's path is a polyline: between its corners θ = 0, below almost
 every angle of the operator (p^θ small), so a raw tree path scores low
 whatever the region it runs through. :func:`smooth_for_likeness` resamples
-the path at the turning scale ℓ and climbs the length-weighted mean
-Q̃ = Σ_k w_k s̃_k / Σ_k w_k over its vertices x_k (direction
-x_{k+1} − x_{k−1}, turning angle ∠(x_k − x_{k−1}, x_{k+1} − x_k), weight
-the mean length of the two segments) by normalised gradient steps with a
-step size that grows on success and halves on failure. The end points are
-fixed, every vertex is clipped to the joint limits (the box is convex: so
-is every segment), and a step is kept only where the motions it changes are
-certified collision-free by the caller's validity check (vertices whose
-segments fail are put back, which restores motions known to be valid). The
-path is re-spaced by arc length every ``respace_every`` accepted steps (re-
-checked likewise). The best path by the model's *exact* Q_L
+the path at the turning scale ℓ and climbs
+
+.. math::
+
+    J = \tilde Q − μ \frac{L − L_0}{L_0}, \qquad
+    \tilde Q = \frac{\sum_k w_k \tilde s_k}{\sum_k w_k}
+
+over its interior vertices x_k (direction x_{k+1} − x_{k−1}, turning angle
+∠(x_k − x_{k−1}, x_{k+1} − x_k), weight the mean length of the two
+segments; L₀ the input's length, μ = ``length_penalty``, which keeps the path
+from detours toward the operator's motion). A step moves the path by
+B Bᵀ ∇J, B the cubic B-splines over its arc length with knots
+``basis_spacing`` apart, tapered to 0 at both ends: a smooth deformation,
+so the path bends coherently as the operator does (with every vertex free
+the optimiser raises Q_L by zig-zagging at scale ℓ instead:
+docs/likeness_planning.md). The largest vertex move of a step grows by 1.5
+on success and halves on failure; a tiny seeded perturbation (``jitter``)
+starts it off the straight segments, where θ = 0 has no gradient. The end
+points are fixed, every vertex is clipped to the joint limits (the box is
+convex: so is every segment), and a step is kept only where the motions it
+changes are certified collision-free by the caller's validity check
+(vertices whose motions fail are put back, which restores motions known to
+be valid). The path is re-spaced by arc length every ``respace_every``
+accepted steps (re-checked likewise). The path of the best *exact* Q_L
 (:func:`~hdrrt_ros.core.likeness_model.local_likeness`) is returned, never
 one worse than the input.
 
