@@ -117,7 +117,7 @@ def test_reversing_the_operator_direction_costs_more(model, smooth):
 
 
 def _conceptual_likeness(conceptual):
-    """A Q_L model of the conceptual example's demonstrations (as operator motion)."""
+    """Fit a Q_L model to the conceptual example's demonstrations (as operator motion)."""
     trajs = [(np.linspace(0.0, 0.05 * len(d), len(d)), d) for d in conceptual.demonstrations]
     return LocalLikenessModel().fit(trajs)
 
