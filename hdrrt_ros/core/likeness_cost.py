@@ -115,6 +115,7 @@ import numpy as np
 from .errors import InvalidProblemError
 from .likeness_model import LocalLikenessModel, local_likeness
 from .params import ParamsBase, param
+from .polyline import resample_polyline
 
 __all__ = ['LikenessTerm', 'SmoothLikeness', 'LikenessSmoothingParams', 'SmoothingResult',
            'smooth_for_likeness', 'vertex_samples']
@@ -693,10 +694,11 @@ def smooth_for_likeness(path: np.ndarray, smooth: SmoothLikeness,
             todo = near[moved[near] | moved[near + 1]]
         return x_new
 
-    # the re-spaced path cuts the corners: checked like any change
+    # the re-spaced path cuts the corners: checked like any change; where that fails,
+    # the path cut at ℓ with every waypoint kept (pieces of its valid motions)
     x = make_valid(x, None)
     if x is None:
-        x = path.copy()
+        x = resample_polyline(path, smooth.turning_scale)
     if p.jitter > 0 and x.shape[0] > 2:
         xj = x.copy()
         xj[1:-1] += p.jitter * rng.standard_normal(xj[1:-1].shape)
