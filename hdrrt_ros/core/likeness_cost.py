@@ -695,10 +695,16 @@ def smooth_for_likeness(path: np.ndarray, smooth: SmoothLikeness,
         return x_new
 
     # the re-spaced path cuts the corners: checked like any change; where that fails,
-    # the path cut at ℓ with every waypoint kept (pieces of its valid motions)
+    # the path cut at ℓ with every waypoint kept, each motion's cut checked too (a piece
+    # of a certified motion need not certify on its own: clearances near 0)
     x = make_valid(x, None)
     if x is None:
-        x = resample_polyline(path, smooth.turning_scale)
+        parts = [path[:1]]
+        for a, b in zip(path[:-1], path[1:]):
+            cut = resample_polyline(np.stack([a, b]), smooth.turning_scale)
+            ok = len(cut) > 2 and bool(motions_valid(cut[:-1], cut[1:]).all())
+            parts.append(cut[1:] if ok else b[None])
+        x = np.vstack(parts)
     if p.jitter > 0 and x.shape[0] > 2:
         xj = x.copy()
         xj[1:-1] += p.jitter * rng.standard_normal(xj[1:-1].shape)
@@ -751,7 +757,8 @@ def smooth_for_likeness(path: np.ndarray, smooth: SmoothLikeness,
         x, q, g = cand, q_c, g_c
         step = min(p.max_step, 1.5 * step)
     exact = local_likeness(x, model)
-    if exact > best_q:
+    # every motion of x passed motions_valid on the way; checked once more as a whole
+    if exact > best_q and bool(motions_valid(x[:-1], x[1:]).all()):
         best_path, best_q = x, exact
     seconds = time.perf_counter() - t0
     _LOG.debug('likeness smoothing: Q_L %.3f -> %.3f (planner model) in %d steps (%d kept), '
