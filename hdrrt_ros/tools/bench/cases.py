@@ -20,7 +20,8 @@ from ...io.resources import find_share_file
 from ...pipeline.config import PLANNER_HDRRT_STAR, PlanningConfig, SPACE_FULL, SPACE_SYNERGY
 
 __all__ = ['BenchError', 'CASES', 'CaseSpec', 'DENSE_STEP', 'ITERATION_TIME_CAP_S',
-           'POOLED_DIMENSION', 'job_keys', 'make_jobs', 'pooled_config', 'resolve_file', 'sha256']
+           'LIKENESS_SCORING_MODEL', 'LIKENESS_WEIGHT', 'POOLED_DIMENSION', 'job_keys',
+           'make_jobs', 'pooled_config', 'resolve_file', 'sha256']
 
 #: Step of the dense collision re-check [rad] (δ_Q of Eq. (13) is likeness.DEFAULT_STEP).
 DENSE_STEP = 0.01
@@ -30,6 +31,11 @@ POOLED_DEMONSTRATIONS = ('bags/mapped',)
 POOLED_ROLES = ('task_*', 'extra_*')
 #: Time cap of iteration-budgeted runs [s] (they must end by iterations).
 ITERATION_TIME_CAP_S = 3600.0
+#: λ_L of the "+ likeness" rows (hdrrt_star.likeness_weight; docs/likeness_planning.md).
+LIKENESS_WEIGHT = 1.0
+#: The Q_L model every row is scored with: the held-out split of the free movements (the
+#: likeness term of HD-RRT* is fitted on the other split, planning.likeness_cost_file).
+LIKENESS_SCORING_MODEL = 'config/cells/free_movements_likeness_score.npz'
 
 
 class BenchError(HdrrtError):
@@ -64,6 +70,8 @@ class CaseSpec:
         For a ``+simplify`` row: the key of the row of the same planner
         without simplification. When both rows are asked for, one run
         measures both (:func:`make_jobs`).
+    likeness_weight : float
+        λ_L of HD-RRT* (``hdrrt_star.likeness_weight``; 0: the paper's planner).
     """
 
     key: str
@@ -75,6 +83,7 @@ class CaseSpec:
     first_solution: bool = False
     timing: str = TIMING_TIME_OPTIMAL
     unsimplified: str = ''
+    likeness_weight: float = 0.0
 
 
 def _cases() -> dict[str, CaseSpec]:
@@ -82,7 +91,11 @@ def _cases() -> dict[str, CaseSpec]:
         CaseSpec('a', 'a) HD-RRT* in C', PLANNER_HDRRT_STAR, SPACE_FULL, 'c'),
         CaseSpec('a+human', 'HD-RRT* + human timing', PLANNER_HDRRT_STAR, SPACE_FULL, 'c',
                  timing=TIMING_HUMAN),
+        CaseSpec('a+likeness', 'HD-RRT* + likeness in C', PLANNER_HDRRT_STAR, SPACE_FULL, 'c',
+                 likeness_weight=LIKENESS_WEIGHT),
         CaseSpec('b', 'b) HD-RRT* in B_k', PLANNER_HDRRT_STAR, SPACE_SYNERGY, 'bk'),
+        CaseSpec('b+likeness', 'HD-RRT* + likeness in B_k', PLANNER_HDRRT_STAR, SPACE_SYNERGY,
+                 'bk', likeness_weight=LIKENESS_WEIGHT),
         CaseSpec('c', 'c) [34]: RRTConnect in ⁰S of all tasks (4-D)', 'RRTConnect', 'pooled',
                  'bk', first_solution=True),
         CaseSpec('d', 'd) RRT (OMPL) in C', 'RRT', SPACE_FULL, 'c'),
@@ -136,7 +149,9 @@ def make_jobs(cases: Sequence[str], runs: int, *, seed0: int = 1, budget_c: floa
               cells_file: str = 'config/cells/free_movements.npz',
               scene_sha256: str | None = None,
               cells_sha256: str | None = None,
-              paired: bool = True) -> list[dict[str, Any]]:
+              paired: bool = True,
+              likeness_model_file: str = LIKENESS_SCORING_MODEL,
+              likeness_model_sha256: str | None = None) -> list[dict[str, Any]]:
     """Build the job list: ``runs`` runs of each case (one of case f), seed ``seed0 + i``.
 
     With ``iterations`` every run is bounded by that many iterations (and a
@@ -175,7 +190,9 @@ def make_jobs(cases: Sequence[str], runs: int, *, seed0: int = 1, budget_c: floa
                              time_limit_s=ITERATION_TIME_CAP_S if iterations else budget,
                              max_iterations=iterations, scene_file=scene_file,
                              cells_file=cells_file, scene_sha256=scene_sha256,
-                             cells_sha256=cells_sha256, also=also))
+                             cells_sha256=cells_sha256, also=also,
+                             likeness_model_file=likeness_model_file,
+                             likeness_model_sha256=likeness_model_sha256))
     return jobs
 
 

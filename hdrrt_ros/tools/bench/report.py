@@ -65,9 +65,12 @@ def header(settings: dict[str, Any], scene: Path, cells: Path, jobs: int) -> str
     it = settings['iterations']
     budget = (f'{it} iterations per run' if it else
               f'budgets {settings["budget_c"]:g} s in C, {settings["budget_bk"]:g} s in B_k')
+    likeness = (f'; Q_L model `{settings["likeness_model"]}` sha256 '
+                f'`{settings["likeness_model_sha256"]}`' if settings.get('likeness_model')
+                else '')
     return (f'# Tables II/III of [1]: assembly task\n\n'
             f'Scene `{scene}` sha256 `{settings["scene_sha256"]}`; cells `{cells}` sha256 '
-            f'`{settings["cells_sha256"]}`; {budget}; seeds {settings["seed0"]}, '
+            f'`{settings["cells_sha256"]}`{likeness}; {budget}; seeds {settings["seed0"]}, '
             f'{settings["seed0"] + 1}, …; {jobs} runs; machine '
             f'{platform.processor() or platform.machine()}, {os.cpu_count()} cores, Python '
             f'{platform.python_version()}; {time.strftime("%Y-%m-%d %H:%M:%S")}\n')
@@ -95,6 +98,7 @@ def merge_runs(folders: Sequence[Path], scene: Path, cells: Path, *,
     records: list[RunRecord] = []
     owner: dict[str, Path] = {}
     lines = []
+    likeness: dict[str, Path] = {}
     for folder in folders:
         folder = Path(folder)
         jsonl, meta = folder / 'runs.jsonl', folder / 'settings.json'
@@ -107,6 +111,13 @@ def merge_runs(folders: Sequence[Path], scene: Path, cells: Path, *,
                 raise BenchError(f'{meta}: {key} {str(settings.get(key))[:16]}…, but the '
                                  f'current file has {sha[:16]}…: merge runs of one scene '
                                  'and one cells file')
+        if settings.get('likeness_model_sha256'):
+            likeness[settings['likeness_model_sha256']] = folder
+            if len(likeness) > 1:
+                raise BenchError(f'{meta}: Q_L scored with another model '
+                                 f'({settings.get("likeness_model")}) than '
+                                 f'{next(iter(likeness.values()))}: merge runs scored with one '
+                                 'Q_L model')
         rows = read_jsonl(jsonl)
         cases = list(dict.fromkeys(r.case for r in rows))
         for case in cases:
@@ -118,8 +129,11 @@ def merge_runs(folders: Sequence[Path], scene: Path, cells: Path, *,
         budget = (f'{it} iterations per run' if it else
                   f'{settings["budget_c"]:g} s in C, {settings["budget_bk"]:g} s in B_k')
         runs = {c: sum(r.case == c for r in rows) for c in cases}
+        model = (f'; Q_L model `{settings["likeness_model"]}` sha256 '
+                 f'`{settings["likeness_model_sha256"][:16]}…`'
+                 if settings.get('likeness_model') else '')
         lines.append(f'- `{folder}`: ' + ', '.join(f'{c} ×{n}' for c, n in runs.items())
-                     + f'; {budget}; seeds from {settings["seed0"]}')
+                     + f'; {budget}; seeds from {settings["seed0"]}{model}')
     scene_name, cells_name = names or (str(scene), str(cells))
     header = (f'# Tables II/III of [1]: assembly task\n\n'
               f'Scene `{scene_name}` sha256 `{want["scene_sha256"]}`; cells `{cells_name}` sha256 '
@@ -235,11 +249,13 @@ def anytime_summary(records: Sequence[RunRecord], checkpoint_s: float = 10.0
     t (the planner's objective, Eq. (1) of [1]); runs whose first solution
     came after ``checkpoint_s`` have no checkpoint cost. OMPL's anytime
     planners are left out: their progress is in their own objective (path
-    length), not Eq. (1).
+    length), not Eq. (1); so are the "+ likeness" rows (their progress is the
+    tree's cost with the likeness term; the path they return is the smoothed one).
     """
     out = []
     for case in dict.fromkeys(r.case for r in records):
-        if case not in CASES or CASES[case].planner_id != PLANNER_HDRRT_STAR:
+        if case not in CASES or CASES[case].planner_id != PLANNER_HDRRT_STAR \
+                or CASES[case].likeness_weight > 0:
             continue
         rows = [r for r in records if r.case == case and r.solved and r.progress]
         if not rows:
