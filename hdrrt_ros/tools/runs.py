@@ -139,7 +139,7 @@ def _describe(record: Any, done: int, total: int) -> str:
 
 
 def _as_tuple(result: RunRecord | tuple[RunRecord, ...]) -> tuple[RunRecord, ...]:
-    """The records of one job: a worker returns one record or a tuple of them."""
+    """Return the records of one job (a worker returns one record or a tuple of them)."""
     return result if isinstance(result, tuple) else (result,)
 
 

@@ -255,8 +255,11 @@ def test_merge_writes_one_table_of_separate_folders(tiny, tmp_path, capsys):
 
 
 def test_paired_simplify_run_measures_both_rows_like_separate_runs(tiny, tmp_path, capsys):
-    """One run per seed gives the raw and the '+simplify' row; the raw row equals an
-    unpaired run of the same seed, the simplified one is no longer than it."""
+    """Measure the raw and the '+simplify' row with one run per seed.
+
+    The raw row equals an unpaired run of the same seed; the simplified one is
+    no longer than it.
+    """
     out = tmp_path / 'paired'
     args = ['--cases', 'RRTConnect,RRTConnect+simplify', '--runs', '2', '--iterations',
             str(ITERATIONS), '--out', str(out), '--quiet']

@@ -197,7 +197,7 @@ def make_jobs(cases: Sequence[str], runs: int, *, seed0: int = 1, budget_c: floa
 
 
 def job_keys(job: dict[str, Any]) -> tuple[tuple[str, int], ...]:
-    """The (case, run) keys of the records a job produces."""
+    """Return the (case, run) keys of the records a job produces."""
     keys = ((job['case'], job['run']),)
     if job.get('also'):
         keys += ((job['also'], job['run']),)

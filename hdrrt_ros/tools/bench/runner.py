@@ -200,7 +200,7 @@ def run_case(job: dict[str, Any]) -> RunRecord | tuple[RunRecord, RunRecord]:
 
 def _unsimplified(job: dict[str, Any], record: RunRecord, result, cost: MotionCost,
                   pipeline: PlanningPipeline, scoring) -> RunRecord:
-    """The record of the raw row of a paired run: the planner's path before simplifying.
+    """Return the record of a paired run's raw row: the planner's path before simplifying.
 
     Same seed, tree, iterations and first solution as the ``+simplify``
     record; its planning time ends before the simplification. It has no
