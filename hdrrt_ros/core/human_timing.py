@@ -214,21 +214,38 @@ def demonstration_timing(name: str, times: np.ndarray, q: np.ndarray,
     TimingModelError
         For fewer than 8 samples or times that are not strictly increasing.
     """
-    times = np.asarray(times, dtype=float)
-    q = np.asarray(q, dtype=float)
-    if len(times) < 8 or q.shape[0] != len(times):
-        raise TimingModelError(f'{name}: {len(times)} samples; a timing needs at least 8')
-    dt = np.diff(times)
-    if not np.all(dt > 0):
-        raise TimingModelError(f'{name}: times are not strictly increasing')
-    h = float(np.median(dt))
-    window = max(5, int(round(smoothing_s / h)) | 1)
-    if window > len(times):
-        window = len(times) if len(times) % 2 else len(times) - 1
+    times, q, h, window = _savgol_window(times, q, smoothing_s, f'{name}: ')
     q_s = signal.savgol_filter(q, window, 3, axis=0, mode='interp')
     qd = signal.savgol_filter(q, window, 3, deriv=1, delta=h, axis=0, mode='interp')
     sigma, length, duration = speed_profile(times, np.linalg.norm(qd, axis=1))
     return DemonstrationTiming(name, duration, length, sigma, q_s, times - times[0])
+
+
+def _savgol_window(times: np.ndarray, q: np.ndarray, smoothing_s: float, what: str
+                   ) -> tuple[np.ndarray, np.ndarray, float, int]:
+    """Check a sampled motion and return it with its sample period and filter window.
+
+    The window of the Savitzky-Golay filters: odd, at least 5 samples and
+    ``smoothing_s`` wide, at most the motion's length.
+
+    Raises
+    ------
+    TimingModelError
+        For fewer than 8 samples or times that are not strictly increasing
+        (the message starts with ``what``).
+    """
+    times = np.asarray(times, dtype=float)
+    q = np.asarray(q, dtype=float)
+    if len(times) < 8 or q.shape[0] != len(times):
+        raise TimingModelError(f'{what}{len(times)} samples; a timing needs at least 8')
+    dt = np.diff(times)
+    if not np.all(dt > 0):
+        raise TimingModelError(f'{what}times are not strictly increasing')
+    h = float(np.median(dt))
+    window = max(5, int(round(smoothing_s / h)) | 1)
+    if window > len(times):
+        window = len(times) if len(times) % 2 else len(times) - 1
+    return times, q, h, window
 
 
 def demonstration_peaks(times: np.ndarray, q: np.ndarray, smoothing_s: float = 0.1
@@ -248,15 +265,7 @@ def demonstration_peaks(times: np.ndarray, q: np.ndarray, smoothing_s: float = 0
     TimingModelError
         For fewer than 8 samples or times that are not strictly increasing.
     """
-    times = np.asarray(times, dtype=float)
-    q = np.asarray(q, dtype=float)
-    if len(times) < 8 or q.shape[0] != len(times) or not np.all(np.diff(times) > 0):
-        raise TimingModelError(f'{len(times)} samples: expected at least 8, strictly '
-                               'increasing times')
-    h = float(np.median(np.diff(times)))
-    window = max(5, int(round(smoothing_s / h)) | 1)
-    if window > len(times):
-        window = len(times) if len(times) % 2 else len(times) - 1
+    times, q, h, window = _savgol_window(times, q, smoothing_s, '')
     qd = signal.savgol_filter(q, window, 3, deriv=1, delta=h, axis=0, mode='interp')
     qdd = signal.savgol_filter(q, window, 3, deriv=2, delta=h, axis=0, mode='interp')
     return np.abs(qd).max(axis=0), np.abs(qdd).max(axis=0)
