@@ -359,7 +359,6 @@ def conversion_breakdown(names: Sequence[str], q_start: np.ndarray, n_names: int
     objects alone'`` (``bytes.decode`` of every name into a list: the Python
     objects' share, without rclpy).
     """
-    from rclpy.serialization import deserialize_message, serialize_message
     from sensor_msgs.msg import JointState
     from std_msgs.msg import UInt8MultiArray
 
@@ -371,13 +370,7 @@ def conversion_breakdown(names: Sequence[str], q_start: np.ndarray, n_names: int
     blob = UInt8MultiArray(data=b''.join(s.encode() for s in full.goal.name))
 
     def timed(msg: Any) -> list[float]:
-        data = serialize_message(msg)
-        times = []
-        for _ in range(n):
-            t0 = time.perf_counter()
-            deserialize_message(data, type(msg))
-            times.append(time.perf_counter() - t0)
-        return times
+        return conversion_times(msg, n)
 
     encoded = [s.encode() for s in full.goal.name]
     decode = []
