@@ -103,7 +103,7 @@ from .memory import (apply_malloc_params, dds_memory_env, memory_report_from_env
                      trim_malloc)
 from .messages import positions_from_joint_state, trajectory_to_msg
 from .parameters import ParamsBinding
-from .runtime import ArrivalTimedExecutor, request_arrival_ns, run_node
+from .runtime import ArrivalTimedExecutor, request_arrival_ns, request_sent_ns, run_node
 
 __all__ = ['PlannerNode', 'SPARE_THREADS', 'executor_threads', 'request_from_msg',
            'request_qos', 'fill_response', 'main']
@@ -142,11 +142,14 @@ _DEFAULT_CONFIG = PlanningConfig()
 
 
 def _ms_since(t0: float) -> str:
-    """``<t> ms`` since ``t0`` (perf_counter), and since the request's arrival when known."""
+    """``<t> ms`` since ``t0`` (perf_counter), and since the request's arrival and sending."""
     text = f'{1000 * (time.perf_counter() - t0):.1f} ms'
-    arrival = request_arrival_ns()
+    arrival, sent, now = request_arrival_ns(), request_sent_ns(), time.time_ns()
     if arrival is not None:
-        text += f' ({(time.time_ns() - arrival) / 1e6:.1f} ms since arrival)'
+        text += f' ({(now - arrival) / 1e6:.1f} ms since arrival'
+        if sent is not None:
+            text += f', {(now - sent) / 1e6:.1f} ms since sent'
+        text += ')'
     return text
 
 

@@ -20,8 +20,8 @@ Exit codes (every node: planner, evaluator, recorder):
 :class:`ArrivalTimedExecutor` tells a service callback when its request
 arrived in the node (:func:`request_arrival_ns`), so that the node can log
 the time from arrival, which includes rclpy's conversion of the request into
-Python objects (about 30 ms for 80 000 joint names on an idle core) before any
-node code runs.
+Python objects (about 20-30 ms for 80 000 joint names on an idle core) before
+any node code runs, and when the client wrote it (:func:`request_sent_ns`).
 """
 
 from __future__ import annotations
@@ -42,7 +42,7 @@ from rclpy.signals import SignalHandlerOptions
 from ..core.errors import HdrrtError
 
 __all__ = ['ArrivalTimedExecutor', 'EXIT_CONFIGURATION_ERROR', 'EXIT_OK', 'Throttle',
-           'request_arrival_ns', 'run_node']
+           'request_arrival_ns', 'request_sent_ns', 'run_node']
 
 EXIT_OK = 0
 """Exit code of a node stopped by SIGINT/SIGTERM."""
@@ -54,42 +54,58 @@ _ARRIVAL = threading.local()
 
 
 def request_arrival_ns() -> int | None:
-    """Return when the request this thread serves reached the middleware [ns, system clock].
+    """Return when the request this thread serves arrived in the node [ns, system clock].
 
-    Set by :class:`ArrivalTimedExecutor` for the duration of a service
-    callback (compare with :func:`time.time_ns`); None elsewhere, or when the
-    middleware gives no reception time.
+    That is when the executor, woken by the middleware, began to take the
+    complete request (before rclpy converts it into Python objects). Set by
+    :class:`ArrivalTimedExecutor` for the duration of a service callback
+    (compare with :func:`time.time_ns`); None elsewhere.
     """
     return getattr(_ARRIVAL, 'ns', None)
+
+
+def request_sent_ns() -> int | None:
+    """Return when the client wrote the request this thread serves [ns, system clock].
+
+    The middleware's timestamp of the request (``rmw_service_info_t``):
+    rmw_fastrtps fills ``received_timestamp`` with the writer's source
+    timestamp, so the time from it includes the client's serialisation and
+    the transport, not only the node's work. None outside a service callback
+    or when the middleware gives no timestamp.
+    """
+    return getattr(_ARRIVAL, 'sent_ns', None)
 
 
 class ArrivalTimedExecutor(MultiThreadedExecutor):
     """A MultiThreadedExecutor whose service callbacks know their request's arrival time.
 
     It takes service requests as rclpy's executor does (the same take, call
-    and response), and keeps the middleware's reception time of the request
-    (``rmw_service_info_t.received_timestamp``) for :func:`request_arrival_ns`
-    in the thread that runs the callback. Action services are served by
-    rclpy as usual (no arrival time).
+    and response). It keeps, in the thread that runs the callback, the time
+    it began to take the request, for :func:`request_arrival_ns`, and the
+    middleware's timestamp of it (``received_timestamp``, else
+    ``source_timestamp``), for :func:`request_sent_ns`. Action services are
+    served by rclpy as usual (no arrival time).
     """
 
     def _take_service(self, srv: Any) -> Any:
+        arrival = time.time_ns()
         try:
             with srv.handle:
                 request, header = srv.handle.service_take_request(srv.srv_type.Request)
         except InvalidHandle:      # the service was destroyed: nothing to do (as rclpy)
             return None
-        arrival = getattr(header, 'received_timestamp', 0) or None
+        sent = (getattr(header, 'received_timestamp', 0)
+                or getattr(header, 'source_timestamp', 0) or None)
 
         async def execute() -> None:
             if header is None:
                 return
-            _ARRIVAL.ns = arrival
+            _ARRIVAL.ns, _ARRIVAL.sent_ns = arrival, sent
             try:
                 response = await await_or_execute(srv.callback, request,
                                                   srv.srv_type.Response())
             finally:
-                _ARRIVAL.ns = None
+                _ARRIVAL.ns = _ARRIVAL.sent_ns = None
             srv.send_response(response, header)
         return execute
 

@@ -313,22 +313,27 @@ class _LongPlan:
 
 
 def node_times_ms(log: Path, code: str, contains: str,
-                  since_arrival: bool = False, offset: int = 0) -> list[float]:
+                  since_arrival: bool = False, offset: int = 0,
+                  since_sent: bool = False) -> list[float]:
     """Return the times the planner logged for its answers with ``code`` [s].
 
-    The node logs ``<CODE> in <t> ms (<a> ms since arrival): <message>`` per
-    ``~/plan`` request: ``t`` from the start of its callback (after rclpy built
-    the request object), ``a`` from the request's arrival in the node (before
-    that conversion). ``since_arrival`` returns the ``a`` values; ``offset``
-    skips the log's first bytes (the lines of earlier steps).
+    The node logs ``<CODE> in <t> ms (<a> ms since arrival, <w> ms since
+    sent): <message>`` per ``~/plan`` request: ``t`` from the start of its
+    callback (after rclpy built the request object), ``a`` from the request's
+    arrival in the node (when the executor began to take it, before that
+    conversion), ``w`` from the client's write (the middleware's timestamp:
+    the client's serialisation and the transport included).
+    ``since_arrival`` returns the ``a`` values, ``since_sent`` the ``w``
+    values; ``offset`` skips the log's first bytes (the lines of earlier
+    steps).
     """
-    pattern = re.compile(rf'{code} in ([0-9.]+) ms(?: \(([0-9.]+) ms since arrival\))?: '
-                         rf'.*{re.escape(contains)}')
+    pattern = re.compile(rf'{code} in ([0-9.]+) ms(?: \(([0-9.]+) ms since arrival'
+                         rf'(?:, ([0-9.]+) ms since sent)?\))?: .*{re.escape(contains)}')
     try:
         text = log.read_bytes()[offset:].decode(errors='replace')
     except OSError:
         return []
-    group = 2 if since_arrival else 1
+    group = 3 if since_sent else 2 if since_arrival else 1
     return [float(m[group]) / 1000 for m in pattern.finditer(text) if m[group] is not None]
 
 
@@ -552,16 +557,25 @@ def _probe(args: argparse.Namespace, pid: int | None,  # noqa: C901 - one script
 
         # 3. one oversize request, idle node
         if 'oversize' in steps:
+            time.sleep(1.0)        # the flood's last requests are answered by now
             mark = _log_size(log)
-            response, dt = clients[0].call(oversize_request(names, q_start, args.oversize_names),
-                                           30.0)
-            code = None if response is None else response.error_code.val
-            print(f'{args.oversize_names} joint names: code {code} in {1000 * dt:.1f} ms '
-                  f'(round trip): {"" if response is None else response.message[:100]}',
-                  flush=True)
+            codes, round_trips = [], []
+            for _ in range(3 if args.quick else 10):
+                response, dt = clients[0].call(
+                    oversize_request(names, q_start, args.oversize_names), 30.0)
+                codes.append(None if response is None else response.error_code.val)
+                round_trips.append(dt)
+                time.sleep(0.2)
+            code = next((c for c in codes if c != -17), -17)
+            print(f'{args.oversize_names} joint names, one request at a time: codes '
+                  f'{sorted(set(map(str, codes)))}, round trip {_ms(round_trips)}: '
+                  f'{"" if response is None else response.message[:100]}', flush=True)
             if log is not None:
                 print('  in the node, from arrival to answer: ' + _ms(node_times_ms(
                     log, 'INVALID_ROBOT_STATE', 'joint names; expected', True, mark)), flush=True)
+                print('  from the client\'s write (the middleware\'s timestamp) to answer: '
+                      + _ms(node_times_ms(log, 'INVALID_ROBOT_STATE', 'joint names; expected',
+                                          offset=mark, since_sent=True)), flush=True)
             big = oversize_request(names, q_start, args.oversize_names)
             print(f'  rclpy\'s conversion of that request alone, in this process now: '
                   f'{_ms(conversion_times(big))}', flush=True)

@@ -32,9 +32,12 @@ def test_bursts_and_oversize_requests_are_all_answered_with_their_codes():
         ('~/plan_path', '1', '40')}, out
     for _, n_clients, per_client, answered, sent in bursts:
         assert int(answered) == int(sent) == int(n_clients) * int(per_client), out
-    assert re.search(r'^80000 joint names: code -17 ', out, re.M), out
-    # the planner logs each answer's time since the request arrived (the middleware's
-    # reception time): the probe finds them for every phase
+    assert re.search(r"^80000 joint names, one request at a time: codes \['-17'\], ", out,
+                     re.M), out
+    # the planner logs each answer's time since the request arrived (when its executor
+    # began to take it) and since the client sent it: the probe finds them for every phase
     assert len(re.findall(r'^  in the node, from arrival to answer: refusals n=[1-9]', out,
                           re.M)) == 3, out
+    assert re.search(r'^  from the client.s write \(the middleware.s timestamp\) to answer: '
+                     r'n=3:', out, re.M), out
     assert re.search(r'^velocity scaling 1e-6: code (1|-2), ', out, re.M), out
