@@ -171,7 +171,7 @@ test: $(BUILD_STAMP) $(RAY_STAMP)
 
 clean:
 	rm -rf build install log hdrrt_ros.egg-info
-	rm -f hdrrt_ros/robot/_primitives*.so
+	rm -f hdrrt_ros/robot/_primitives*.so hdrrt_ros/nodes/_take*.so
 
 distclean: clean
 	rm -rf $(VENV)

@@ -1,6 +1,7 @@
 """Setup script of the hdrrt_ros ament_python package."""
 
 import os
+import sys
 from glob import glob
 
 from setuptools import Extension, find_packages, setup
@@ -22,6 +23,43 @@ def tree(folder):
     return sorted(entries.items())
 
 
+def ros_prefix():
+    """Return the ROS 2 prefix whose headers and libraries rcl's C API comes from.
+
+    The first of ``AMENT_PREFIX_PATH`` and the running Python's prefix (the
+    venv of the ROS 2 wheels) that holds ``include/rcl/rcl/service.h`` and
+    ``lib/librcl.so``; None when there is none.
+    """
+    candidates = os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep) + [sys.prefix]
+    for prefix in candidates:
+        if (prefix and os.path.isfile(os.path.join(prefix, 'include', 'rcl', 'rcl', 'service.h'))
+                and os.path.isfile(os.path.join(prefix, 'lib', 'librcl.so'))):
+            return prefix
+    return None
+
+
+def take_extension():
+    """Return the extension of hdrrt_ros.nodes.fast_take, built against rcl's C API.
+
+    Without a ROS 2 prefix (a build without ROS) there is none, and the
+    nodes fall back to rclpy's own take, saying so when they start.
+    """
+    prefix = ros_prefix()
+    if prefix is None:
+        print('hdrrt_ros: no ROS 2 prefix with rcl headers (AMENT_PREFIX_PATH, sys.prefix): '
+              'hdrrt_ros.nodes._take is not built', file=sys.stderr)
+        return []
+    include = os.path.join(prefix, 'include')
+    lib = os.path.join(prefix, 'lib')
+    return [Extension('hdrrt_ros.nodes._take', ['hdrrt_ros/nodes/_take.c'],
+                      include_dirs=sorted(os.path.join(include, d) for d in os.listdir(include)
+                                          if os.path.isdir(os.path.join(include, d))),
+                      library_dirs=[lib], runtime_library_dirs=[lib],
+                      libraries=['rcl', 'rcutils', 'rosidl_runtime_c',
+                                 'rosidl_typesupport_introspection_c'],
+                      extra_compile_args=['-O2', '-std=c11'])]
+
+
 setup(
     name=package_name,
     version='0.1.0',
@@ -30,8 +68,11 @@ setup(
     # the Python headers, no other dependency; `setup.py develop` (colcon's symlink
     # install) builds it in place next to its source. -fno-math-errno: sqrt inlines to one
     # instruction (the kernel never reads errno; results are unchanged).
+    # The nodes' service take (hdrrt_ros.nodes.fast_take): rcl's C API from the ROS 2
+    # prefix, so that oversize requests are counted before rclpy converts them.
     ext_modules=[Extension('hdrrt_ros.robot._primitives', ['hdrrt_ros/robot/_primitives.c'],
-                           extra_compile_args=['-O3', '-std=c11', '-fno-math-errno'])],
+                           extra_compile_args=['-O3', '-std=c11', '-fno-math-errno'])]
+    + take_extension(),
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),

@@ -35,7 +35,11 @@ service and the action's goal, cancel and result services keep up to
 the oldest of a larger burst silently), and the executor takes them as fast
 as its spare threads answer them. Requests beyond the size bounds
 (``planning.max_request_joints``, ``planning.max_string_length``) are
-refused before their states are read.
+refused before their states are read. The plan service's requests are
+counted before rclpy converts them (:mod:`~hdrrt_ros.nodes.fast_take`): one
+with more than ``planning.max_request_joints`` entries in a start or goal
+array is refused from its counts, never converted into Python objects, so
+that the requests behind it do not wait for that conversion.
 
 Concurrency: a MultiThreadedExecutor
 (:class:`~hdrrt_ros.nodes.runtime.ArrivalTimedExecutor`: the log line of a
@@ -103,6 +107,7 @@ from .memory import (apply_malloc_params, dds_memory_env, memory_report_from_env
                      trim_malloc)
 from .messages import positions_from_joint_state, trajectory_to_msg
 from .parameters import ParamsBinding
+from . import fast_take
 from .runtime import ArrivalTimedExecutor, request_arrival_ns, request_sent_ns, run_node
 
 __all__ = ['PlannerNode', 'SPARE_THREADS', 'executor_threads', 'request_from_msg',
@@ -322,6 +327,11 @@ class PlannerNode(Node):
         with self._lock:
             self._last_joint_state = msg
 
+    @property
+    def plan_service(self) -> Any:
+        """Return the ``~/plan`` service (its executor counts its requests: :func:`main`)."""
+        return self._plan_service
+
     def _core_request(self, request: Any) -> PlanRequest:
         with self._lock:
             last = self._last_joint_state
@@ -464,10 +474,19 @@ def main(args: Sequence[str] | None = None) -> int:
         node.get_logger().info(dds_memory)
         return node
 
-    return run_node('planner', make_node,
-                    lambda node: ArrivalTimedExecutor(
-                        num_threads=executor_threads(node.pipeline.config)),
-                    args=args, before_shutdown=cancel)
+    def make_executor(node: PlannerNode) -> ArrivalTimedExecutor:
+        executor = ArrivalTimedExecutor(num_threads=executor_threads(node.pipeline.config))
+        if executor.bound_requests(node.plan_service,
+                                   lambda: node.pipeline.config.max_request_joints):
+            node.get_logger().info('~/plan: requests counted before conversion; beyond '
+                                   'planning.max_request_joints they are refused unconverted')
+        else:
+            node.get_logger().warning(
+                '~/plan: requests are converted before their sizes are checked (rclpy\'s '
+                f'take): {fast_take.IMPORT_ERROR}; rebuild hdrrt_ros with a ROS 2 prefix')
+        return executor
+
+    return run_node('planner', make_node, make_executor, args=args, before_shutdown=cancel)
 
 
 if __name__ == '__main__':

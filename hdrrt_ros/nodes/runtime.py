@@ -40,6 +40,7 @@ from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
 from ..core.errors import HdrrtError
+from . import fast_take
 
 __all__ = ['ArrivalTimedExecutor', 'EXIT_CONFIGURATION_ERROR', 'EXIT_OK', 'Throttle',
            'request_arrival_ns', 'request_sent_ns', 'run_node']
@@ -85,9 +86,36 @@ class ArrivalTimedExecutor(MultiThreadedExecutor):
     middleware's timestamp of it (``received_timestamp``, else
     ``source_timestamp``), for :func:`request_sent_ns`. Action services are
     served by rclpy as usual (no arrival time).
+
+    A service given to :meth:`bound_requests` is taken with
+    :func:`~hdrrt_ros.nodes.fast_take.take_request` instead: its requests are
+    counted before they are converted, and a request with a sequence beyond
+    the bound reaches the callback as a
+    :class:`~hdrrt_ros.nodes.fast_take.SizedMessage`, which the callback must
+    refuse by its sizes.
     """
 
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self._bounds: dict[int, tuple[Any, Callable[[], int]]] = {}
+
+    def bound_requests(self, service: Any, limit: Callable[[], int]) -> bool:
+        """Convert only the requests of ``service`` whose sequences have ≤ ``limit()`` elements.
+
+        ``limit`` is read at every take (a parameter may change it). Returns
+        False, and changes nothing, when ``hdrrt_ros.nodes._take`` is not
+        built (:data:`~hdrrt_ros.nodes.fast_take.IMPORT_ERROR` says why):
+        the service keeps rclpy's take.
+        """
+        if not fast_take.available():
+            return False
+        self._bounds[id(service)] = (service, limit)
+        return True
+
     def _take_service(self, srv: Any) -> Any:
+        bound = self._bounds.get(id(srv))
+        if bound is not None and bound[0] is srv:
+            return self._take_bounded(srv, bound[1]())
         arrival = time.time_ns()
         try:
             with srv.handle:
@@ -107,6 +135,25 @@ class ArrivalTimedExecutor(MultiThreadedExecutor):
             finally:
                 _ARRIVAL.ns = _ARRIVAL.sent_ns = None
             srv.send_response(response, header)
+        return execute
+
+    def _take_bounded(self, srv: Any, limit: int) -> Any:
+        arrival = time.time_ns()
+        try:
+            taken = fast_take.take_request(srv, srv.srv_type.Request, limit)
+        except InvalidHandle:      # the service was destroyed: nothing to do (as rclpy)
+            return None
+
+        async def execute() -> None:
+            if taken is None:      # nothing was waiting after all (as rclpy)
+                return
+            _ARRIVAL.ns, _ARRIVAL.sent_ns = arrival, taken.sent_ns
+            try:
+                response = await await_or_execute(srv.callback, taken.request,
+                                                  srv.srv_type.Response())
+            finally:
+                _ARRIVAL.ns = _ARRIVAL.sent_ns = None
+            fast_take.send_response(srv, response, taken.request_id)
         return execute
 
 
