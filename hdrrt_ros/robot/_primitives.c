@@ -17,6 +17,17 @@
  *     low_min float64 (m,) out: min over the groups of the unclamped low, clamped at 0
  *     valid   bool (m,) out: low_min > 0 (free in the exact model)
  *   n_unsure counts the rows whose lower bound says contact and estimate says free.
+ *   gradients(mi, md, table, q, groups, est, grad, status, pair) -> 0 (or -1 - first bad row)
+ *     groups bool (n_groups,): the groups to compute (the others: est NaN, status G_SKIPPED)
+ *     est    float64 (m, n_groups) out: as distances' est (the same numbers)
+ *     grad   float64 (m, n_groups, nq) out: ∂est/∂q of the group's minimising pair, from
+ *            its witness points and the joints' world axes (0 unless status is G_OK)
+ *     status int32 (m, n_groups) out: G_OK (witness points in closed form), G_GJK (the
+ *            minimum is a GJK pair's: witness points by gjk_witness, to its 1e-12 m gap),
+ *            G_CONTACT (est 0), G_UNRESOLVED (no unique direction, GJK did not converge,
+ *            or the witness points disagree with est: by more than WITNESS_TOL, or
+ *            GJK_TOL + WITNESS_TOL for a GJK pair), G_SKIPPED (not in groups)
+ *     pair   int32 (m, n_groups) out: index of the minimising pair in the model (-1: none)
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -360,7 +371,8 @@ static inline void to_box_frame(const double *w, const double *x, double *out)
  * f(t) = Σ_i max(0, |p0_i + t d_i| − h_i)² is convex and quadratic between the
  * breakpoints p0_i + t d_i = ±h_i; the minimum over each piece is closed form, and the
  * pieces are visited from t = 0 until one has its minimum before its right end */
-static double segment_box_sq_local(const double *p0, const double *d, const double *h)
+static double segment_box_sq_local(const double *p0, const double *d, const double *h,
+                                   double *t_best)
 {
     double ts[8];
     int n = 0;
@@ -401,7 +413,7 @@ static double segment_box_sq_local(const double *p0, const double *d, const doub
             double x = e[i] + t * d[i];
             f += x * x;
         }
-        if (f < best) best = f;
+        if (f < best) { best = f; if (t_best != NULL) *t_best = t; }
         /* f is convex: a minimum short of the piece's right end is the global one */
         if (best == 0.0 || t < hi) break;
     }
@@ -482,7 +494,7 @@ static int pair_distance(int ta, const double *wa, int tb, const double *wb, dou
         } else {
             to_box_frame(wb, wa + 8, p1);
             double d[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
-            sq = segment_box_sq_local(p0, d, wb + 17);
+            sq = segment_box_sq_local(p0, d, wb + 17, NULL);
         }
         *est = *low = sqrt(sq) - ra - rb;
         return 0;
@@ -658,13 +670,14 @@ static void place_body(int type, const double *p, const tf_t *f, double *w)
 
 static const tf_t IDENTITY = {{1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, 0}};
 
-/* Place every moving body for configuration q (FK over the joint tree) */
-static void place_bodies(const int *mi, const double *md, const double *q, double *world)
+/* Place every moving body for configuration q (FK over the joint tree); frames
+ * (MAX_JOINTS) receives each joint's world placement after its rotation */
+static void place_bodies(const int *mi, const double *md, const double *q, double *world,
+                         tf_t *frames)
 {
     int nj = mi[0], nb = mi[1];
     const int *jt = mi + 5, *bt = jt + 3 * nj;
     const double *jd = md, *bd = md + JOINT_STRIDE * nj;
-    tf_t frames[MAX_JOINTS];
     for (int j = 0; j < nj; ++j) {
         const double *p = jd + JOINT_STRIDE * j;
         tf_t local;
@@ -754,12 +767,18 @@ static void pair_table(const int *mi, const double *md, pair_t *pairs, int *grou
  * lower bound of every pair's distance. */
 static void query_one(const int *mi, const double *md, const pair_t *pairs,
                       const int *group_start, const double *q, double *world,
-                      double *est, double *low)
+                      tf_t *frames, const char *mask, double *est, double *low, int *arg)
 {
     int ng = mi[3];
     double gap2[MAX_PAIRS];
-    place_bodies(mi, md, q, world);
+    place_bodies(mi, md, q, world, frames);
     for (int g = 0; g < ng; ++g) {
+        if (mask != NULL && !mask[g]) {
+            /* a group not asked for (gradients): not computed */
+            est[g] = low[g] = NAN;
+            arg[g] = -1;
+            continue;
+        }
         double best_e = INFINITY, best_l = INFINITY;
         int k = group_start[g], k1 = group_start[g + 1], first = -1;
         double first_key = INFINITY;
@@ -781,6 +800,7 @@ static void query_one(const int *mi, const double *md, const pair_t *pairs,
         }
         int deferred[MAX_DEFERRED], n_deferred = 0;
         double deferred_low[MAX_DEFERRED];
+        int best_j = -1;
         for (int pass = 0; pass < 2 && first >= 0; ++pass) {
             int lo = pass ? k : first, hi = pass ? k1 : first + 1;
             for (int j = lo; j < hi; ++j) {
@@ -799,7 +819,7 @@ static void query_one(const int *mi, const double *md, const pair_t *pairs,
                     deferred[n_deferred] = j;
                     deferred_low[n_deferred++] = l;
                 }
-                if (e < best_e) best_e = e;
+                if (e < best_e) { best_e = e; best_j = j; }
                 if (!later && l < best_l) best_l = l;
             }
         }
@@ -809,13 +829,359 @@ static void query_one(const int *mi, const double *md, const pair_t *pairs,
                 const pair_t *p = &pairs[deferred[j]];
                 double e;
                 pair_distance(p->ta, world + p->wa, p->tb, world + p->wb, best_e, 0, &e, &l);
-                if (e < best_e) best_e = e;
+                if (e < best_e) { best_e = e; best_j = deferred[j]; }
             }
             if (l < best_l) best_l = l;
         }
         est[g] = best_e;
+        if (arg != NULL)
+            arg[g] = best_j;
         /* a margin for the rounding of the placements (~1e-15 m) */
         low[g] = (best_l < best_e ? best_l : best_e) - LOW_MARGIN;
+    }
+}
+
+/* Gradients of the group distances (gradients): status of each group's gradient */
+enum { G_OK = 0, G_GJK = 1, G_CONTACT = 2, G_UNRESOLVED = 3, G_SKIPPED = 4 };
+/* largest difference [m] between a witness pair's distance and the group's estimate */
+#define WITNESS_TOL 1e-9
+
+/* out = c + R x: from the frame of a box or cylinder world body to the world */
+static inline void from_body_frame(const double *w, const double *x, double *out)
+{
+    const double *c = w + 5, *r = w + 8;
+    for (int i = 0; i < 3; ++i)
+        out[i] = c[i] + r[3 * i] * x[0] + r[3 * i + 1] * x[1] + r[3 * i + 2] * x[2];
+}
+
+/* the closest points of capsule_core_sq, with the same steps (so the same s and t) */
+static void capsule_core_points(const double *w1, const double *w2, double *c1, double *c2)
+{
+    const double *a1 = w1 + 5, *b1 = w1 + 8, *a2 = w2 + 5, *b2 = w2 + 8;
+    double d1[3], d2[3], r[3];
+    for (int i = 0; i < 3; ++i) {
+        d1[i] = b1[i] - a1[i]; d2[i] = b2[i] - a2[i]; r[i] = a1[i] - a2[i];
+    }
+    double a = dot3(d1, d1), e = dot3(d2, d2), b = dot3(d1, d2);
+    double c = dot3(d1, r), f = dot3(d2, r), ia = w1[11], ie = w2[11];
+    double denom = a * e - b * b;
+    double s = denom > 1e-12 * a * e ? (b * f - c * e) / denom : 0.0;
+    s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
+    double t = (b * s + f) * ie;
+    t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+    s = (b * t - c) * ia;
+    s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
+    for (int i = 0; i < 3; ++i) {
+        c1[i] = a1[i] + d1[i] * s;
+        c2[i] = a2[i] + d2[i] * t;
+    }
+}
+
+/* Closest points of a pair's cores in closed form, type(a) <= type(b), by the branches of
+ * pair_distance: pa on a's core, pb on b's, and the radii that the distance subtracts,
+ * d = |pa - pb| - radii. Returns G_GJK where pair_distance needs GJK (a cylinder's cap or
+ * rim against a capsule or cylinder; a cylinder against a box beyond the face test). */
+static int pair_witness(int ta, const double *wa, int tb, const double *wb, double *pa,
+                        double *pb, double *radii)
+{
+    *radii = wa[4] + wb[4];
+    if (tb == T_HALFSPACE) {
+        /* the body's deepest point along -n and its projection on the plane */
+        double m[3] = {-wb[5], -wb[6], -wb[7]};
+        support(ta, wa, m, pa);
+        double sep = dot3(wb + 5, pa) - wb[8];
+        for (int i = 0; i < 3; ++i) pb[i] = pa[i] - sep * wb[5 + i];
+        return G_OK;
+    }
+    if (tb <= T_CAPSULE) {
+        capsule_core_points(wa, wb, pa, pb);
+        return G_OK;
+    }
+    if (tb == T_BOX && ta <= T_CAPSULE) {
+        /* the segment's point at the minimising t and the box point nearest to it */
+        double p0[3], p1[3], d[3] = {0.0, 0.0, 0.0}, x[3], t = 0.0;
+        to_box_frame(wb, wa + 5, p0);
+        if (ta == T_CAPSULE) {
+            to_box_frame(wb, wa + 8, p1);
+            for (int i = 0; i < 3; ++i) d[i] = p1[i] - p0[i];
+            segment_box_sq_local(p0, d, wb + 17, &t);
+        }
+        for (int i = 0; i < 3; ++i) {
+            double h = wb[17 + i], xi = p0[i] + t * d[i];
+            x[i] = xi > h ? h : (xi < -h ? -h : xi);
+            pa[i] = wa[5 + i] + t * (wa[8 + i] - wa[5 + i]);
+        }
+        from_body_frame(wb, x, pb);
+        return G_OK;
+    }
+    const double *cc = wb + 5, *cr = wb + 8, *axa = wb + 19, *axb = wb + 22;
+    double rad = wb[17], hl = wb[18];
+    if (ta == T_SPHERE) {
+        /* the cylinder point nearest to the centre: radial and axial clamps */
+        double p[3] = {wa[5] - cc[0], wa[6] - cc[1], wa[7] - cc[2]};
+        double x[3] = {cr[0] * p[0] + cr[3] * p[1] + cr[6] * p[2],
+                       cr[1] * p[0] + cr[4] * p[1] + cr[7] * p[2],
+                       cr[2] * p[0] + cr[5] * p[1] + cr[8] * p[2]};
+        double rho = sqrt(x[0] * x[0] + x[1] * x[1]);
+        if (rho > rad) { x[0] *= rad / rho; x[1] *= rad / rho; }
+        x[2] = x[2] > hl ? hl : (x[2] < -hl ? -hl : x[2]);
+        memcpy(pa, wa + 5, 3 * sizeof(double));
+        from_body_frame(wb, x, pb);
+        return G_OK;
+    }
+    if (ta == T_BOX) {
+        /* pair_distance's face test: the cylinder's support point beyond the best face
+         * and its projection on that face, when it lies inside the face */
+        const double *bc = wa + 5, *br = wa + 8, *bh = wa + 17;
+        double best = -INFINITY, sp[3], s_best[3] = {0.0, 0.0, 0.0}, n_best[3] = {1.0, 0.0, 0.0};
+        int face = 0;
+        for (int i = 0; i < 3; ++i) {
+            double n[3] = {br[i], br[3 + i], br[6 + i]};
+            double side = (cc[0] - bc[0]) * n[0] + (cc[1] - bc[1]) * n[1] + (cc[2] - bc[2]) * n[2];
+            if (side < 0.0) { n[0] = -n[0]; n[1] = -n[1]; n[2] = -n[2]; }
+            double m[3] = {-n[0], -n[1], -n[2]};
+            support(T_CYLINDER, wb, m, sp);
+            double sep = (sp[0] - bc[0]) * n[0] + (sp[1] - bc[1]) * n[1]
+                + (sp[2] - bc[2]) * n[2] - bh[i];
+            if (sep > best) {
+                best = sep; face = i;
+                memcpy(s_best, sp, sizeof sp); memcpy(n_best, n, sizeof n);
+            }
+        }
+        if (!(best > 0.0))
+            return G_GJK;
+        double p[3];
+        to_box_frame(wa, s_best, p);
+        for (int j = 0; j < 3; ++j)
+            if (j != face && fabs(p[j]) > bh[j])
+                return G_GJK;
+        for (int i = 0; i < 3; ++i) {
+            pb[i] = s_best[i];
+            pa[i] = s_best[i] - best * n_best[i];
+        }
+        return G_OK;
+    }
+    /* a capsule or cylinder (a) against the cylinder (b): the closest points of the axis
+     * segments, exact when both lie strictly inside them (the lateral surfaces) */
+    double t, s = 0.5;
+    if (ta == T_CAPSULE) {
+        segment_segment_closest(wa + 5, wa + 8, axa, axb, pa, pb, &t);
+    } else {
+        segment_segment_closest(wa + 19, wa + 22, axa, axb, pa, pb, &t);
+        segment_segment_closest(axa, axb, wa + 19, wa + 22, pb, pa, &s);
+        rad += wa[17];
+    }
+    const double eps = 1e-9;
+    if (!(t > eps && t < 1.0 - eps && s > eps && s < 1.0 - eps))
+        return G_GJK;
+    *radii += rad;
+    return G_OK;
+}
+
+/* barycentric coordinates lam (k) of the point of the affine hull of w[idx[0..k-1]] nearest
+ * to the origin; 0 when the points are affinely dependent */
+static int affine_nearest(double (*w)[3], const int *idx, int k, double *lam)
+{
+    if (k == 1) {
+        lam[0] = 1.0;
+        return 1;
+    }
+    /* x = w0 + Σ_j μ_j e_j, e_j = w_j - w0: the normal equations G μ = -E w0 */
+    double e[3][3], g[3][4];
+    const double *w0 = w[idx[0]];
+    int n = k - 1;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < 3; ++i) e[j][i] = w[idx[j + 1]][i] - w0[i];
+    double scale = 0.0;
+    for (int j = 0; j < n; ++j) {
+        for (int l = 0; l < n; ++l) g[j][l] = dot3(e[j], e[l]);
+        g[j][n] = -dot3(e[j], w0);
+        scale = g[j][j] > scale ? g[j][j] : scale;
+    }
+    /* Gaussian elimination with partial pivoting */
+    for (int c = 0; c < n; ++c) {
+        int piv = c;
+        for (int r = c + 1; r < n; ++r)
+            if (fabs(g[r][c]) > fabs(g[piv][c])) piv = r;
+        if (!(fabs(g[piv][c]) > 1e-14 * scale))
+            return 0;
+        if (piv != c)
+            for (int l = 0; l <= n; ++l) { double t = g[c][l]; g[c][l] = g[piv][l]; g[piv][l] = t; }
+        for (int r = c + 1; r < n; ++r) {
+            double f = g[r][c] / g[c][c];
+            for (int l = c; l <= n; ++l) g[r][l] -= f * g[c][l];
+        }
+    }
+    double mu[3], sum = 0.0;
+    for (int c = n - 1; c >= 0; --c) {
+        double x = g[c][n];
+        for (int l = c + 1; l < n; ++l) x -= g[c][l] * mu[l];
+        mu[c] = x / g[c][c];
+        sum += mu[c];
+    }
+    lam[0] = 1.0 - sum;
+    for (int j = 0; j < n; ++j) lam[j + 1] = mu[j];
+    return 1;
+}
+
+/* the point of the hull of the n <= 4 points w nearest to the origin, by trying every
+ * subset (the nearest point is the one of a subset whose affine projection has positive
+ * barycentric coordinates, and no such point is nearer); keeps that subset in w, a, b,
+ * its coordinates in lam. Returns 1 when the origin is inside a tetrahedron. */
+static int hull_nearest(double (*w)[3], double (*a)[3], double (*b)[3], int *n, double *lam,
+                        double *v)
+{
+    double best = INFINITY, best_lam[4] = {1.0, 0.0, 0.0, 0.0};
+    int best_idx[4] = {0, 0, 0, 0}, best_k = 1;
+    for (int mask = 1; mask < (1 << *n); ++mask) {
+        int idx[4], k = 0;
+        double l[4], x[3] = {0.0, 0.0, 0.0};
+        for (int i = 0; i < *n; ++i)
+            if (mask >> i & 1) idx[k++] = i;
+        if (!affine_nearest(w, idx, k, l))
+            continue;
+        int inside = 1;
+        for (int i = 0; i < k; ++i) inside &= l[i] >= 0.0;
+        if (!inside)
+            continue;
+        for (int i = 0; i < k; ++i)
+            for (int c = 0; c < 3; ++c) x[c] += l[i] * w[idx[i]][c];
+        double xx = dot3(x, x);
+        if (xx < best) {
+            best = xx; best_k = k;
+            memcpy(best_idx, idx, sizeof idx); memcpy(best_lam, l, sizeof l);
+        }
+    }
+    if (best_k == 4)
+        return 1;
+    double w2[4][3], a2[4][3], b2[4][3];
+    v[0] = v[1] = v[2] = 0.0;
+    for (int i = 0; i < best_k; ++i) {
+        memcpy(w2[i], w[best_idx[i]], 24); memcpy(a2[i], a[best_idx[i]], 24);
+        memcpy(b2[i], b[best_idx[i]], 24);
+        lam[i] = best_lam[i];
+        for (int c = 0; c < 3; ++c) v[c] += lam[i] * w2[i][c];
+    }
+    memcpy(w, w2, sizeof(double) * 3 * best_k); memcpy(a, a2, sizeof(double) * 3 * best_k);
+    memcpy(b, b2, sizeof(double) * 3 * best_k);
+    *n = best_k;
+    return 0;
+}
+
+/* Witness points of two cores by GJK, to a duality gap of GJKW_TOL: the support points
+ * (a_i, b_i) of each simplex point w_i = a_i - b_i are kept, and pa = Σ λ_i a_i,
+ * pb = Σ λ_i b_i for the nearest point v = Σ λ_i w_i. Separate from gjk (which the
+ * distances are computed with): a tighter tolerance, for the witnesses only. Returns G_OK,
+ * or G_UNRESOLVED when the cores touch or the gap stays above 1e-9 m. */
+#define GJKW_TOL 1e-12
+#define GJKW_MAX_IT 200
+static int gjk_witness(int ta, const double *wa, int tb, const double *wb, double *pa,
+                       double *pb)
+{
+    double w[4][3], a[4][3], b[4][3], lam[4] = {1.0, 0.0, 0.0, 0.0}, v[3];
+    double gap = INFINITY;
+    int n = 0;
+    for (int i = 0; i < 3; ++i) v[i] = wa[i] - wb[i];
+    if (dot3(v, v) < 1e-24) { v[0] = 1.0; v[1] = v[2] = 0.0; }
+    for (int it = 0; it < GJKW_MAX_IT; ++it) {
+        double nv[3] = {-v[0], -v[1], -v[2]}, sa[3], sb[3], sw[3];
+        support(ta, wa, nv, sa);
+        support(tb, wb, v, sb);
+        for (int i = 0; i < 3; ++i) sw[i] = sa[i] - sb[i];
+        double vn = sqrt(dot3(v, v));
+        if (n > 0) {
+            gap = vn - dot3(v, sw) / vn;
+            if (gap <= GJKW_TOL)
+                break;
+        }
+        int dup = 0;
+        for (int k = 0; k < n; ++k)
+            dup |= w[k][0] == sw[0] && w[k][1] == sw[1] && w[k][2] == sw[2];
+        if (dup)
+            break;
+        memcpy(w[n], sw, 24); memcpy(a[n], sa, 24); memcpy(b[n], sb, 24);
+        ++n;
+        if (hull_nearest(w, a, b, &n, lam, v) || dot3(v, v) < 1e-24)
+            return G_UNRESOLVED;
+    }
+    if (!(gap <= 1e-9))
+        return G_UNRESOLVED;
+    for (int c = 0; c < 3; ++c) {
+        pa[c] = pb[c] = 0.0;
+        for (int i = 0; i < n; ++i) { pa[c] += lam[i] * a[i][c]; pb[c] += lam[i] * b[i][c]; }
+    }
+    return G_OK;
+}
+
+/* g[q index of j] += sign * u·(ω_j × (p - o_j)) for every joint j from `joint` to the root:
+ * the derivative of u·p for a point p fixed to the body on `joint`, with ω_j the joint's
+ * world axis and o_j its origin (revolute joints) */
+static void chain_gradient(const int *mi, const tf_t *frames, int joint, const double *p,
+                           const double *u, double sign, double *g)
+{
+    const int *jt = mi + 5;
+    for (int j = joint; j >= 0; j = jt[3 * j]) {
+        const tf_t *f = &frames[j];
+        int ax = jt[3 * j + 2];
+        double w[3] = {f->r[ax], f->r[3 + ax], f->r[6 + ax]};
+        double r[3] = {p[0] - f->t[0], p[1] - f->t[1], p[2] - f->t[2]};
+        double c[3] = {r[1] * u[2] - r[2] * u[1], r[2] * u[0] - r[0] * u[2],
+                       r[0] * u[1] - r[1] * u[0]};
+        g[jt[3 * j + 1]] += sign * dot3(w, c);
+    }
+}
+
+/* One configuration: query_one's est (unclamped) and, for each group's minimising pair,
+ * the gradient of its distance, ∂d/∂q_j = u·(∂pa/∂q_j - ∂pb/∂q_j) with u = (pa - pb)/|pa - pb|
+ * (the witness points held fixed on their bodies: their sliding on the surfaces does not
+ * change d to first order), into grad (ng, nq); status and the pair per group */
+static void gradient_one(const int *mi, const double *md, const pair_t *pairs,
+                         const int *group_start, const double *q, const char *mask,
+                         double *world, double *est, double *grad, int *status, int *arg)
+{
+    int nj = mi[0], ng = mi[3], nq = mi[4];
+    const int *bt = mi + 5 + 3 * nj;
+    double low[MAX_GROUPS];
+    tf_t frames[MAX_JOINTS];
+    query_one(mi, md, pairs, group_start, q, world, frames, mask, est, low, arg);
+    memset(grad, 0, sizeof(double) * ng * nq);
+    for (int g = 0; g < ng; ++g) {
+        int j = arg[g];
+        if (!mask[g]) {
+            status[g] = G_SKIPPED;
+            continue;
+        }
+        if (j < 0) {            /* a group without pairs: d = +inf, no gradient */
+            status[g] = G_OK;
+            continue;
+        }
+        if (!(est[g] > 0.0)) {
+            status[g] = G_CONTACT;
+            continue;
+        }
+        const pair_t *p = &pairs[j];
+        double pa[3], pb[3], radii, u[3];
+        int st = pair_witness(p->ta, world + p->wa, p->tb, world + p->wb, pa, pb, &radii);
+        double tol = WITNESS_TOL;
+        if (st == G_GJK) {
+            /* est is GJK's, within GJK_TOL above the distance */
+            if (gjk_witness(p->ta, world + p->wa, p->tb, world + p->wb, pa, pb) != G_OK)
+                st = G_UNRESOLVED;
+            tol = GJK_TOL + WITNESS_TOL;
+        }
+        if (st != G_UNRESOLVED) {
+            for (int i = 0; i < 3; ++i) u[i] = pa[i] - pb[i];
+            double sep = sqrt(dot3(u, u));
+            if (!(sep > 1e-12) || fabs(sep - radii - est[g]) > tol) {
+                st = G_UNRESOLVED;
+            } else {
+                for (int i = 0; i < 3; ++i) u[i] /= sep;
+                double *gg = grad + g * nq;
+                chain_gradient(mi, frames, bt[2 * (p->wa / WORLD_STRIDE) + 1], pa, u, 1.0, gg);
+                chain_gradient(mi, frames, bt[2 * (p->wb / WORLD_STRIDE) + 1], pb, u, -1.0, gg);
+            }
+        }
+        status[g] = st;
     }
 }
 
@@ -924,11 +1290,12 @@ static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t 
     }
     if (result == 0) {
         double world[MAX_BODIES * WORLD_STRIDE];
+        tf_t frames[MAX_JOINTS];
         PyThreadState *ts = m >= 32 ? PyEval_SaveThread() : NULL;
         fixed_bodies(mi, md, world);
         for (Py_ssize_t i = 0; i < m; ++i) {
             double *e = est + i * ng, *l = low + i * ng, e_min = INFINITY, l_min = INFINITY;
-            query_one(mi, md, pairs, group_start, q + i * nq, world, e, l);
+            query_one(mi, md, pairs, group_start, q + i * nq, world, frames, NULL, e, l, NULL);
             for (int g = 0; g < ng; ++g) {
                 e_min = e[g] < e_min ? e[g] : e_min;
                 l_min = l[g] < l_min ? l[g] : l_min;
@@ -944,6 +1311,80 @@ static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t 
             PyEval_RestoreThread(ts);
     }
     for (int k = 0; k < N_ARGS; ++k) PyBuffer_Release(&b[k]);
+    return PyLong_FromSsize_t(result);
+fail:
+    for (int k = 0; k < got; ++k) PyBuffer_Release(&b[k]);
+    return NULL;
+}
+
+#define N_GRAD_ARGS 9
+
+/* gradients(mi, md, table, q, groups, est, grad, status, pair) -> 0, or -1 - row of the
+ * first configuration with a non-finite value (nothing computed then) */
+static PyObject *py_gradients(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    (void)self;
+    static const char *names[N_GRAD_ARGS] = {"mi", "md", "table", "q", "groups", "est", "grad",
+                                             "status", "pair"};
+    static const char fmts[N_GRAD_ARGS] = {'i', 'd', 'B', 'd', '?', 'd', 'd', 'i', 'i'};
+    static const int writable[N_GRAD_ARGS] = {0, 0, 0, 0, 0, 1, 1, 1, 1};
+    Py_buffer b[N_GRAD_ARGS];
+    int got = 0;
+    if (nargs != N_GRAD_ARGS) {
+        PyErr_SetString(PyExc_TypeError, "gradients(mi, md, table, q, groups, est, grad, "
+                        "status, pair) takes 9 arguments");
+        return NULL;
+    }
+    for (; got < N_GRAD_ARGS; ++got)
+        if (get_buffer(args[got], &b[got], writable[got], fmts[got], names[got]) < 0)
+            goto fail;
+    const int *mi = b[0].buf;
+    if (check_model(mi, b[0].len, b[1].len) < 0)
+        goto fail;
+    int nb = mi[1], np = mi[2], ng = mi[3], nq = mi[4];
+    const pair_t *pairs = b[2].buf;
+    const int *group_start = (const int *)(pairs + np);
+    if (b[2].len != table_size(np, ng) || !table_fits(pairs, group_start, np, nb, ng)) {
+        PyErr_SetString(PyExc_ValueError, "table: not the pair_table of this model");
+        goto fail;
+    }
+    Py_ssize_t m = b[3].len / (Py_ssize_t)(sizeof(double) * nq);
+    if (b[3].len != m * nq * (Py_ssize_t)sizeof(double) || b[4].len != ng
+        || b[5].len != m * ng * (Py_ssize_t)sizeof(double)
+        || b[6].len != m * ng * nq * (Py_ssize_t)sizeof(double)
+        || b[7].len != m * ng * (Py_ssize_t)sizeof(int) || b[8].len != b[7].len) {
+        PyErr_SetString(PyExc_ValueError, "q, groups, est, grad, status, pair: shapes (m, nq), "
+                        "(n_groups,), (m, n_groups), (m, n_groups, nq), (m, n_groups), "
+                        "(m, n_groups) expected");
+        goto fail;
+    }
+    const double *md = b[1].buf, *q = b[3].buf;
+    const char *mask = b[4].buf;
+    double *est = b[5].buf, *grad = b[6].buf;
+    int *status = b[7].buf, *arg = b[8].buf;
+    Py_ssize_t result = 0;
+    for (Py_ssize_t i = 0; i < m * nq; ++i) {
+        if (!isfinite(q[i])) {
+            result = -1 - i / nq;
+            break;
+        }
+    }
+    if (result == 0) {
+        double world[MAX_BODIES * WORLD_STRIDE];
+        PyThreadState *ts = m >= 32 ? PyEval_SaveThread() : NULL;
+        fixed_bodies(mi, md, world);
+        for (Py_ssize_t i = 0; i < m; ++i) {
+            double *e = est + i * ng;
+            gradient_one(mi, md, pairs, group_start, q + i * nq, mask, world, e,
+                         grad + i * ng * nq, status + i * ng, arg + i * ng);
+            for (int g = 0; g < ng; ++g)
+                if (mask[g])
+                    e[g] = e[g] > 0.0 ? e[g] : 0.0;
+        }
+        if (ts != NULL)
+            PyEval_RestoreThread(ts);
+    }
+    for (int k = 0; k < N_GRAD_ARGS; ++k) PyBuffer_Release(&b[k]);
     return PyLong_FromSsize_t(result);
 fail:
     for (int k = 0; k < got; ++k) PyBuffer_Release(&b[k]);
@@ -984,6 +1425,9 @@ static PyMethodDef methods[] = {
      "pair_table(mi, md): the model's pairs as distances reads them (bytes)"},
     {"distances", (PyCFunction)(void (*)(void))py_distances, METH_FASTCALL,
      "distances(mi, md, table, q, est, low, low_min, valid): every group's minimum distance"},
+    {"gradients", (PyCFunction)(void (*)(void))py_gradients, METH_FASTCALL,
+     "gradients(mi, md, table, q, groups, est, grad, status, pair): the minimum distance of "
+     "each group asked for and its gradient"},
     {NULL, NULL, 0, NULL}
 };
 

@@ -42,6 +42,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 import hashlib
+from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -55,13 +56,15 @@ except ImportError as err:            # pragma: no cover - depends on the build
     _primitives = None
     _IMPORT_ERROR = err
 
-__all__ = ['PrimitiveModel', 'PrimitiveScene', 'primitive_model', 'model_document',
-           'kernel_available']
+__all__ = ['GroupGradients', 'PrimitiveModel', 'PrimitiveScene', 'primitive_model',
+           'model_document', 'kernel_available']
 
 #: Primitive kinds in the kernel's numbering.
 KINDS = ('sphere', 'capsule', 'box', 'cylinder', 'halfspace')
 _SPHERE, _CAPSULE, _BOX, _CYLINDER, _HALFSPACE = range(5)
 _BODY_STRIDE = 16
+#: status of a group gradient the kernel leaves to the exact scene (see group_gradients)
+_UNRESOLVED = 3
 _AXES = {'RX': 0, 'RY': 1, 'RZ': 2}
 
 
@@ -247,6 +250,29 @@ def model_document(model: PrimitiveModel, sources: dict[str, str]) -> dict:
     }
 
 
+class GroupGradients(NamedTuple):
+    """Every group's distance and gradient for a batch (:meth:`PrimitiveScene.group_gradients`).
+
+    Attributes
+    ----------
+    distance : ndarray of shape (m, n_groups)
+        Best estimates [m], clamped at 0 (as ``group_bounds``).
+    gradient : ndarray of shape (m, n_groups, n)
+        ∂distance/∂q [m/rad], 0 where ``status`` is 2 or 3.
+    status : ndarray of int32, shape (m, n_groups)
+        0 closed-form witness points, 1 GJK witness points, 2 contact,
+        3 unresolved, 4 skipped (not asked for).
+    pair : ndarray of int32, shape (m, n_groups)
+        The minimising pair, an index into ``PrimitiveModel.pairs`` (−1:
+        skipped).
+    """
+
+    distance: np.ndarray
+    gradient: np.ndarray
+    status: np.ndarray
+    pair: np.ndarray
+
+
 class PrimitiveScene:
     """A :class:`~hdrrt_ros.core.scene.Scene` computed by the primitive kernel.
 
@@ -254,14 +280,17 @@ class PrimitiveScene:
     ----------
     exact : DualArmScene
         The exact scene (pinocchio + coal). Its model is flattened once; it
-        also answers :meth:`gradient`, gives :meth:`motion_bounds` and decides
-        the configurations the lower bounds cannot (:attr:`fallbacks`).
+        gives :meth:`motion_bounds`, decides the configurations the lower
+        bounds cannot (:attr:`fallbacks`) and the gradients the kernel leaves
+        unresolved (:attr:`gradient_fallbacks`).
 
     Attributes
     ----------
     model : PrimitiveModel
     fallbacks : int
-        Configurations sent to the exact scene so far.
+        Configurations sent to the exact scene by :meth:`query` so far.
+    gradient_fallbacks : int
+        Configurations sent to the exact scene by :meth:`gradients` so far.
 
     Raises
     ------
@@ -306,6 +335,14 @@ class PrimitiveScene:
         self._n_groups = self.model.n_groups
         self._identity_order = exact._identity_order
         self.fallbacks = 0
+        self.gradient_fallbacks = 0
+        # the groups the field's gradient uses: d(L_q, R_q) and every d(A_q, O_j)
+        self._col_obstacles_flat = self._col_obstacles.reshape(-1)
+        self._all_groups = np.ones(self._n_groups, dtype=bool)
+        self._field_groups = np.zeros(self._n_groups, dtype=bool)
+        self._field_groups[self._col_obstacles_flat] = True
+        if self._col_arms is not None:
+            self._field_groups[self._col_arms] = True
 
     def _kernel(self, q: np.ndarray):
         """One kernel call: (q in model order, est, low, low_min, valid, n_unsure)."""
@@ -373,9 +410,118 @@ class PrimitiveScene:
         """Per-group bounds L_g(Δq) of the exact scene (see ``DualArmScene.motion_bounds``)."""
         return self.exact.motion_bounds(delta)
 
+    def group_gradients(self, q: np.ndarray, groups: np.ndarray | None = None
+                        ) -> GroupGradients:
+        r"""Each group's distance and its gradient ∂d_g/∂q for q (m, n), one kernel call.
+
+        For the closest pair of group g, with witness points p_a, p_b on the
+        two bodies' cores (segment, box or cylinder; a sphere's or capsule's
+        radius is subtracted along u) and u = (p_a − p_b)/‖p_a − p_b‖, the
+        distance d_g = ‖p_a − p_b‖ − r_a − r_b changes as
+
+        .. math::
+
+            \frac{∂d_g}{∂q_j} = u^T \left(\frac{∂p_a}{∂q_j} − \frac{∂p_b}{∂q_j}\right),
+            \qquad \frac{∂p}{∂q_j} = ω_j × (p − o_j)
+
+        for the revolute joints j on each body's chain (world axis ω_j,
+        origin o_j, from the kernel's own forward kinematics); the witness
+        points' sliding on the surfaces does not change d_g to first order.
+        This is the derivative of the distances of Eqs. (5)–(6) of [1] that
+        ∇V needs. The witness points are closed form for every pair the
+        distances are (``status`` 0); for a pair whose distance comes from
+        GJK they are the support points of a second GJK run to a duality gap
+        of 1e-12 m (``status`` 1). As in the exact scene, the gradient is
+        one of the one-sided ones where the closest pair or feature switches.
+
+        Parameters
+        ----------
+        q : ndarray of shape (m, n) or (n,)
+            Configurations [rad], in the order of the robot's joint names.
+        groups : ndarray of bool, shape (n_groups,), optional
+            The groups to compute (all by default); the others are skipped.
+
+        Returns
+        -------
+        GroupGradients
+            ``distance`` (m, n_groups): the kernel's best estimates, clamped
+            at 0, the same numbers as :meth:`group_bounds`' estimates (NaN
+            for a skipped group); ``gradient`` (m, n_groups, n) [m/rad];
+            ``status`` (m, n_groups): 0 closed form, 1 from GJK, 2 contact
+            (distance 0: gradient 0), 3 unresolved (no unique direction, or
+            the witness points disagree with the estimate: gradient 0, see
+            :meth:`gradients`), 4 skipped; ``pair`` (m, n_groups): the index
+            of the minimising pair in ``model.pairs`` (−1 if skipped). No
+            exact fallback here.
+        """
+        if type(q) is not np.ndarray or q.dtype != np.float64 or not q.flags.c_contiguous:
+            q = np.ascontiguousarray(q, dtype=np.float64)
+        if q.ndim == 1:
+            q = q[None]
+        if q.ndim != 2 or q.shape[1] != self.n_joints:
+            raise InvalidProblemError(
+                f'{self.name}: q has shape {q.shape}; expected (m, {self.n_joints}) joint '
+                f'values ({self.robot.joint_names[0]} … {self.robot.joint_names[-1]})')
+        qk = q if self._identity_order else np.ascontiguousarray(self.robot.to_pinocchio(q))
+        m, ng = q.shape[0], self._n_groups
+        est = np.empty((m, ng))
+        grad = np.empty((m, ng, self.n_joints))
+        status = np.empty((m, ng), dtype=np.int32)
+        pair = np.empty((m, ng), dtype=np.int32)
+        mask = self._all_groups if groups is None else np.ascontiguousarray(groups, dtype=bool)
+        if mask.shape != (ng,):
+            raise InvalidProblemError(f'{self.name}: groups has shape {mask.shape}; expected '
+                                      f'({ng},), one flag per group of group_names')
+        if _primitives.gradients(self._mi, self._md, self._table, qk, mask, est, grad, status,
+                                 pair) < 0:
+            rows = np.flatnonzero(~np.isfinite(q).all(axis=1))
+            raise InvalidProblemError(f'{self.name}: non-finite q in rows {rows[:5].tolist()}')
+        if not self._identity_order:
+            grad = self.robot.from_pinocchio(grad)
+        return GroupGradients(est, grad, status, pair)
+
+    def gradients(self, q: np.ndarray) -> SceneGradient:
+        """Gradients of d(L_q, R_q) and d(A_q, O_j) (Eqs. 5–6 of [1]) for a batch q (m, n).
+
+        From :meth:`group_gradients` of those groups only. A configuration
+        where one of them is unresolved by the kernel (status 3: no unique
+        direction, or witness points that disagree with the estimate) is
+        sent whole to the exact scene (:attr:`gradient_fallbacks`); one in
+        contact (distance 0) keeps the gradient 0, which the field multiplies
+        by d = 0 anyway (∂/∂d λ e^{−σd²} = −2λσd e^{−σd²}).
+
+        Returns
+        -------
+        SceneGradient
+            With a leading batch axis: ``arms`` (m, n), ``obstacles``
+            (m, n_arms, n_obstacles, n) [m/rad].
+        """
+        gg = self.group_gradients(q, self._field_groups)
+        grad, m = gg.gradient, gg.gradient.shape[0]
+        arms = grad[:, self._col_arms] if self._col_arms is not None else None
+        obstacles = grad[:, self._col_obstacles_flat].reshape(
+            m, 2, self.n_obstacles, self.n_joints)
+        unresolved = gg.status == _UNRESOLVED
+        rows = np.flatnonzero(unresolved.any(axis=1)) if unresolved.any() else ()
+        if len(rows):
+            q2 = np.asarray(q, dtype=float).reshape(m, self.n_joints)
+            for i in rows:
+                exact = self.exact.gradient(q2[i])
+                if arms is not None:
+                    arms[i] = exact.arms
+                obstacles[i] = exact.obstacles
+            self.gradient_fallbacks += len(rows)
+        return SceneGradient(arms, obstacles)
+
     def gradient(self, q: np.ndarray) -> SceneGradient:
-        """Distance gradients at one configuration, from the exact scene (coal witness points)."""
-        return self.exact.gradient(q)
+        """Gradients of d(L_q, R_q) and d(A_q, O_j) at one configuration q (n,), by the kernel.
+
+        :meth:`gradients` for one configuration: ``arms`` (n,), ``obstacles``
+        (n_arms, n_obstacles, n). The exact scene answers only where the
+        kernel leaves a used distance unresolved (:attr:`gradient_fallbacks`).
+        """
+        g = self.gradients(np.asarray(q, dtype=float).reshape(1, -1))
+        return SceneGradient(None if g.arms is None else g.arms[0], g.obstacles[0])
 
     def check_collision_free(self, q: np.ndarray, what: str = 'q') -> np.ndarray:
         """Verify one configuration with the exact scene (limits, collisions)."""

@@ -437,6 +437,28 @@ class DualArmScene:
         features do not switch; at a switch this is one of the one-sided
         gradients.
         """
+        group_gradient = self._group_gradient_at(q)
+        arms = group_gradient(self._active[self._col_arms]) if self._col_arms is not None \
+            else None
+        obstacles = np.zeros((2, self.n_obstacles, 12))
+        for s in range(2):
+            for o in range(self.n_obstacles):
+                obstacles[s, o] = group_gradient(self._active[self._col_obstacles[s, o]])
+        return SceneGradient(arms, obstacles)
+
+    def group_gradients(self, q: np.ndarray) -> np.ndarray:
+        """Gradients ∂d_g/∂q of every group distance at one configuration q (12,), (n_groups, 12).
+
+        Rows in the order of :attr:`group_names` (the columns of
+        :meth:`group_distances`), each computed as in :meth:`gradient` from its
+        closest pair's witness points (for a pair in contact: coal's
+        penetration normal and points).
+        """
+        group_gradient = self._group_gradient_at(q)
+        return np.array([group_gradient(g) for g in self._active])
+
+    def _group_gradient_at(self, q: np.ndarray):
+        """Return grp → ∂d/∂q (12,) of a group's closest pair at q (joint Jacobians computed once)."""
         qp = self._configurations(np.asarray(q, dtype=float).reshape(1, -1))[0]
         model, data, gm = self.model, self._data, self.geometry_model
         pin.computeJointJacobians(model, data, qp)
@@ -459,13 +481,7 @@ class DualArmScene:
             g = point_row(j2, res.getNearestPoint2(), n) - point_row(j1, res.getNearestPoint1(), n)
             return g if self._identity_order else self.robot.from_pinocchio(g)
 
-        arms = group_gradient(self._active[self._col_arms]) if self._col_arms is not None \
-            else None
-        obstacles = np.zeros((2, self.n_obstacles, 12))
-        for s in range(2):
-            for o in range(self.n_obstacles):
-                obstacles[s, o] = group_gradient(self._active[self._col_obstacles[s, o]])
-        return SceneGradient(arms, obstacles)
+        return group_gradient
 
     # -- diagnostics ---------------------------------------------------------------------
     def pair_distances(self, q: np.ndarray) -> np.ndarray:

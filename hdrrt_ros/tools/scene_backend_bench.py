@@ -24,6 +24,11 @@ task region) it prints:
    distances (median and largest relative difference over motions valid in
    both), validity agreement, and every motion the primitive backend
    certifies free checked by the exact scene at ``--dense`` rad.
+4. **Gradients.** On the free ones of ``--gradients`` random configurations,
+   the kernel's group distance gradients against coal's and against central
+   differences of the kernel's own estimates, ∇V of both backends, and the
+   time per configuration of both backends' gradients (see
+   :func:`gradient_check`, :func:`time_gradients`).
 
 Times are medians over ``--repeats`` alternating rounds of CPU time of this
 thread; quote the ratios, which hold on a loaded machine better than the
@@ -37,6 +42,7 @@ References
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 import time
@@ -50,10 +56,14 @@ from ..core.field import PotentialField
 from ..pipeline.planning import PlanningConfig, PlanningPipeline
 from ..robot.primitives import PrimitiveScene
 
-__all__ = ['lower_bound_check', 'time_queries', 'motion_check', 'main']
+__all__ = ['lower_bound_check', 'time_queries', 'motion_check', 'gradient_check',
+           'time_gradients', 'main']
 
 #: coal's GJK/EPA tolerance in DualArmScene [m]: the exact distances' own error.
 EXACT_TOLERANCE = 1e-9
+#: Gradient norm [m/rad] below which gradient errors are measured absolutely: a group
+#: whose distance hardly changes with q (two bodies moved by the same joints only).
+GRADIENT_FLOOR = 1e-3
 
 
 def _region_samples(pipeline: PlanningPipeline, n: int, rng: np.random.Generator
@@ -157,6 +167,97 @@ def motion_check(pipeline: PlanningPipeline, prim: PrimitiveScene, n: int, step:
             'certified_then_colliding': collisions, 'dense_step_rad': dense}
 
 
+def _relative(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """‖a − b‖ / max(‖b‖, GRADIENT_FLOOR) over the last axis."""
+    return np.linalg.norm(a - b, axis=-1) / np.maximum(np.linalg.norm(b, axis=-1),
+                                                       GRADIENT_FLOOR)
+
+
+def _median_max(x: np.ndarray) -> tuple[float, float]:
+    return (float(np.median(x)), float(x.max())) if x.size else (float('nan'), float('nan'))
+
+
+def gradient_check(pipeline: PlanningPipeline, prim: PrimitiveScene, q: np.ndarray,
+                   step: float = 1e-6) -> dict:
+    """Kernel group gradients against coal's and central differences; ∇V of both backends.
+
+    On the free configurations of q (m, 12) (free in the exact scene):
+    per group, the relative error (:data:`GRADIENT_FLOOR`) of
+    ``PrimitiveScene.group_gradients`` against ``DualArmScene.group_gradients``
+    (coal's witness points), and against central differences of the kernel's
+    own estimates with ``step`` [rad] where the minimising pair is the same
+    at q ± step e_k for every k, split by how the witness points were found
+    (closed form; GJK, whose estimates carry GJK's 1e-7 m tolerance, so their
+    differences are noisy at this step); then ∇V (Eqs. 2–6 of [1], the
+    pipeline's demonstrations and field parameters) of each backend, whole
+    and its repulsive part (Eqs. 5–6).
+    """
+    exact = prim.exact
+    q = q[exact.query(q).valid]
+    m, n = q.shape
+    gg = prim.group_gradients(q)
+    ng = gg.distance.shape[1]
+    coal = np.array([exact.group_gradients(x) for x in q])
+    eye = step * np.eye(n)
+    plus = prim.group_gradients((q[:, None] + eye).reshape(-1, n))
+    minus = prim.group_gradients((q[:, None] - eye).reshape(-1, n))
+    fd = (plus.distance - minus.distance).reshape(m, n, ng).transpose(0, 2, 1) / (2 * step)
+    same = ((plus.pair.reshape(m, n, ng) == gg.pair[:, None])
+            & (minus.pair.reshape(m, n, ng) == gg.pair[:, None])).all(axis=1)
+    err_fd = _relative(gg.gradient, fd)
+    err_coal = _relative(gg.gradient, coal)
+    groups = []
+    for g, name in enumerate(prim.group_names):
+        st = gg.status[:, g]
+        closed, gjk = (st == 0) & same[:, g], (st == 1) & same[:, g]
+        groups.append({
+            'group': name, 'closed_form': int((st == 0).sum()), 'gjk': int((st == 1).sum()),
+            'unresolved': int((st == 3).sum()), 'pair_switches': int((~same[:, g]).sum()),
+            'fd_closed_form': _median_max(err_fd[closed, g]),
+            'fd_gjk': _median_max(err_fd[gjk, g]),
+            'coal': _median_max(err_coal[:, g]),
+            'coal_gjk': _median_max(err_coal[st == 1, g])})
+    fields = {}
+    zero = dataclasses.replace(pipeline.field_params, goal_strength=0.0, path_strength=0.0)
+    for part, params in (('whole', pipeline.field_params), ('repulsive', zero)):
+        grads = []
+        for scene in (exact, prim):
+            pf = PotentialField(pipeline.demonstrations, pipeline.task.q_goal, scene, params)
+            grads.append(np.array([pf.gradient(x) for x in q]))
+        fields[part] = _median_max(_relative(grads[1], grads[0]))
+    return {'configurations': int(m), 'step_rad': step, 'floor_m_per_rad': GRADIENT_FLOOR,
+            'groups': groups, 'field_gradient': fields,
+            'gradient_fallbacks': int(prim.gradient_fallbacks)}
+
+
+def time_gradients(prim: PrimitiveScene, pool: np.ndarray, batches: Sequence[int],
+                   repeats: int = 5, budget_s: float = 0.05) -> dict:
+    """µs per configuration of the distance gradients: coal (one at a time) and the kernel.
+
+    ``exact`` and ``one`` are ``gradient(q)`` per configuration of each
+    backend; ``batch_<m>`` is ``PrimitiveScene.gradients`` of m at once.
+    Medians of ``repeats`` alternating rounds, CPU time of this thread.
+    """
+    exact = prim.exact
+    k = 20
+
+    def per_config(scene):
+        return lambda q: [scene.gradient(x) for x in q]
+
+    fns = {'exact': (per_config(exact), pool[:k], max(1, int(budget_s / (2e-4 * k)))),
+           'one': (per_config(prim), pool[:k], max(1, int(budget_s / (2e-5 * k))))}
+    for m in batches:
+        fns[f'batch_{m}'] = (prim.gradients, np.ascontiguousarray(pool[:m]),
+                             max(1, int(budget_s / (5e-6 * m))))
+    times: dict[str, list[float]] = {name: [] for name in fns}
+    for _ in range(repeats):
+        for name, (fn, q, calls) in fns.items():
+            times[name].append(_cpu_per_call(fn, q, calls) / len(q) * 1e6)
+    out = {name: float(np.median(t)) for name, t in times.items()}
+    out['ratio_one'] = out['exact'] / out['one']
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the checks and print the tables; 0 when every check passes."""
     ap = argparse.ArgumentParser(prog='hdrrt_scene_bench', description=__doc__.split('\n')[0])
@@ -168,6 +269,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--step', type=float, default=1.0, help='motion length [rad] (ε)')
     ap.add_argument('--dense', type=float, default=0.005,
                     help='dense re-check step of certified motions [rad]')
+    ap.add_argument('--gradients', type=int, default=1000,
+                    help='random configurations of the gradient check (0: none)')
     ap.add_argument('--seed', type=int, default=0)
     ap.add_argument('--json', help='also write the figures to this file')
     args = ap.parse_args(argv)
@@ -208,6 +311,29 @@ def main(argv: Sequence[str] | None = None) -> int:
               f'{mc["cost_rel_diff_median"]:.2e}, max {mc["cost_rel_diff_max"]:.2e}; '
               f'certified by primitives yet colliding at {args.dense} rad: '
               f'{mc["certified_then_colliding"]}')
+    if args.gradients:
+        gc = gradient_check(pipeline, prim, _region_samples(pipeline, args.gradients, rng))
+        out['gradients'] = gc
+        print(f'\ngroup gradients, {gc["configurations"]} free configurations: relative '
+              f'error ‖a − b‖ / max(‖b‖, {GRADIENT_FLOOR} m/rad), median / max; central '
+              f'differences of the kernel\'s estimates (step {gc["step_rad"]} rad) where the '
+              'minimising pair does not switch')
+        print(f'{"group":20} {"closed":>6} {"gjk":>5} {"switch":>6} {"FD closed form":>19} '
+              f'{"FD gjk":>19} {"coal":>19} {"coal, gjk":>19}')
+        for r in gc['groups']:
+            print(f'{r["group"]:20} {r["closed_form"]:6d} {r["gjk"]:5d} '
+                  f'{r["pair_switches"]:6d} ' + ' '.join(
+                      f'{a:9.1e} {b:9.1e}' for a, b in (r['fd_closed_form'], r['fd_gjk'],
+                                                        r['coal'], r['coal_gjk'])))
+        for part, (a, b) in gc['field_gradient'].items():
+            print(f'∇V ({part}), primitives against exact: relative difference median '
+                  f'{a:.2e}, max {b:.2e}')
+        print(f'configurations whose gradient went to the exact scene: '
+              f'{gc["gradient_fallbacks"]}')
+        tg = time_gradients(prim, pool, args.batches, args.repeats)
+        out['gradient_timing'] = tg
+        print('gradients, CPU µs per configuration, same process: ' + ', '.join(
+            f'{k} {v:.2f}' for k, v in tg.items()))
     if args.json:
         with open(args.json, 'w', encoding='utf-8') as fh:
             json.dump(out, fh, indent=2)
