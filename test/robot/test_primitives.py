@@ -22,6 +22,9 @@ ROOT = Path(__file__).resolve().parents[2]
 TASK = ROOT / 'config' / 'assembly_task.yaml'
 #: coal's GJK tolerance in DualArmScene [m]: the exact distances' own error.
 EXACT_TOLERANCE = 1e-9
+#: Gradient norm [m/rad] below which gradient errors count absolutely: a group whose
+#: distance hardly changes with q (bodies moved by the same joints only).
+GRADIENT_FLOOR = 1e-3
 
 
 @pytest.fixture(scope='module')
@@ -32,6 +35,21 @@ def task():
 @pytest.fixture(scope='module')
 def prim(task):
     return PrimitiveScene(task.scene)
+
+
+@pytest.fixture(scope='module')
+def free_q(task):
+    """1000 configurations free in the exact scene."""
+    q = _samples(task, 3600, 13)
+    q = q[task.scene.query(q).valid]
+    assert len(q) >= 1000
+    return q[:1000]
+
+
+def _relative(a, b):
+    """‖a − b‖ / max(‖b‖, GRADIENT_FLOOR) over the last axis."""
+    return np.linalg.norm(a - b, axis=-1) / np.maximum(np.linalg.norm(b, axis=-1),
+                                                       GRADIENT_FLOOR)
 
 
 def _samples(task, n, seed):
@@ -123,6 +141,104 @@ def test_certified_motions_are_free_in_the_exact_scene(prim, task):
         assert task.scene.query(pts).valid.all()
 
 
+def test_group_gradients_are_the_derivatives_of_the_estimates(prim, free_q):
+    # central differences of the kernel's own estimates, where the minimising pair of
+    # the group is the same at q ± h e_k for every k
+    q, h = free_q, 1e-6
+    m, n = q.shape
+    gg = prim.group_gradients(q)
+    ng = gg.distance.shape[1]
+    np.testing.assert_array_equal(gg.distance, prim.group_bounds(q)[0])
+    eye = h * np.eye(n)
+    plus = prim.group_gradients((q[:, None] + eye).reshape(-1, n))
+    minus = prim.group_gradients((q[:, None] - eye).reshape(-1, n))
+    fd = (plus.distance - minus.distance).reshape(m, n, ng).transpose(0, 2, 1) / (2 * h)
+    same = ((plus.pair.reshape(m, n, ng) == gg.pair[:, None])
+            & (minus.pair.reshape(m, n, ng) == gg.pair[:, None])).all(axis=1)
+    # free: every group resolved, by closed-form witness points (0) or GJK's (1)
+    assert np.isin(gg.status, (0, 1)).all()
+    closed = (gg.status == 0) & same
+    assert closed.mean() > 0.7
+    assert _relative(gg.gradient, fd)[closed].max() < 1e-5
+    # GJK's estimates carry its 1e-7 m tolerance: differences at a larger step
+    h = 1e-3
+    gjk = np.flatnonzero(((gg.status == 1) & same).any(axis=1))[:100]
+    assert gjk.size == 100
+    eye = h * np.eye(n)
+    qg = q[gjk]
+    plus = prim.group_bounds((qg[:, None] + eye).reshape(-1, n))[0]
+    minus = prim.group_bounds((qg[:, None] - eye).reshape(-1, n))[0]
+    fd = (plus - minus).reshape(len(gjk), n, ng).transpose(0, 2, 1) / (2 * h)
+    sel = (gg.status[gjk] == 1) & same[gjk]
+    assert np.median(_relative(gg.gradient[gjk], fd)[sel]) < 1e-3
+
+
+def test_group_gradients_agree_with_the_exact_scene(prim, task, free_q):
+    gg = prim.group_gradients(free_q)
+    coal = np.array([task.scene.group_gradients(x) for x in free_q])
+    err = _relative(gg.gradient, coal)
+    assert (gg.status == 1).sum() > 500            # GJK witness points are exercised
+    assert np.median(err, axis=0).max() < 1e-4
+    assert err.max() < 2e-3                        # coal's own witness points: GJK to 1e-9 m
+
+
+def test_field_gradient_agrees_with_the_exact_backend(prim, task, free_q):
+    before = prim.gradient_fallbacks
+    fields = [PotentialField([], task.q_goal, scene) for scene in (task.scene, prim)]
+    exact, fast = (np.array([f.gradient(x) for x in free_q]) for f in fields)
+    err = _relative(fast, exact)
+    assert np.median(err) < 1e-5 and err.max() < 1e-3
+    assert prim.gradient_fallbacks == before       # no configuration went to coal
+
+
+def test_gradients_of_a_batch_and_in_contact(prim, task):
+    q = _samples(task, 60, 14)
+    batch = prim.gradients(q)
+    assert batch.arms.shape == (60, 12) and batch.obstacles.shape == (60, 2, 1, 12)
+    for i in range(len(q)):
+        one = prim.gradient(q[i])
+        np.testing.assert_array_equal(one.arms, batch.arms[i])
+        np.testing.assert_array_equal(one.obstacles, batch.obstacles[i])
+    gg = prim.group_gradients(q)
+    contact = gg.distance == 0.0
+    assert contact.any()
+    assert (gg.status[contact] == 2).all() and (gg.gradient[contact] == 0.0).all()
+    # the field takes d = 0 there, so ∇V agrees with the exact backend's
+    fields = [PotentialField([], task.q_goal, scene) for scene in (task.scene, prim)]
+    rows = np.flatnonzero(contact.any(axis=1))
+    exact, fast = (np.array([f.gradient(q[i]) for i in rows]) for f in fields)
+    assert _relative(fast, exact).max() < 1e-3
+    only = np.zeros(len(prim.group_names), dtype=bool)
+    only[0] = True
+    part = prim.group_gradients(q, only)
+    np.testing.assert_array_equal(part.gradient[:, 0], gg.gradient[:, 0])
+    assert np.isnan(part.distance[:, 1:]).all() and (part.status[:, 1:] == 4).all()
+
+
+def test_unresolved_gradients_go_to_the_exact_scene(prim, task, free_q, monkeypatch):
+    q = free_q[:10]
+    kernel = prim.group_gradients
+    col = prim.group_names.index('arms')
+
+    def unresolved(x, groups=None):
+        # the kernel leaves the arms group of two configurations unresolved
+        gg = kernel(x, groups)
+        gg.status[[2, 5], col] = 3
+        gg.gradient[[2, 5], col] = 0.0
+        return gg
+
+    monkeypatch.setattr(prim, 'group_gradients', unresolved)
+    before = prim.gradient_fallbacks
+    got = prim.gradients(q)
+    assert prim.gradient_fallbacks == before + 2
+    for i in (2, 5):
+        # coal's GJK results depend on its previous queries by ~1e-5: not bit for bit
+        exact = task.scene.gradient(q[i])
+        assert np.abs(got.arms[i]).max() > 0.0
+        np.testing.assert_allclose(got.arms[i], exact.arms, atol=1e-4)
+        np.testing.assert_allclose(got.obstacles[i], exact.obstacles, atol=1e-4)
+
+
 def test_bad_input_is_refused(prim):
     with pytest.raises(InvalidProblemError, match=r'shape \(2, 5\); expected \(m, 12\)'):
         prim.query(np.zeros((2, 5)))
@@ -130,6 +246,12 @@ def test_bad_input_is_refused(prim):
     q[2, 4] = np.nan
     with pytest.raises(InvalidProblemError, match=r'non-finite q in rows \[2\]'):
         prim.query(q)
+    with pytest.raises(InvalidProblemError, match=r'non-finite q in rows \[2\]'):
+        prim.gradients(q)
+    with pytest.raises(InvalidProblemError, match=r'shape \(2, 5\); expected \(m, 12\)'):
+        prim.group_gradients(np.zeros((2, 5)))
+    with pytest.raises(InvalidProblemError, match=r'groups has shape \(3,\)'):
+        prim.group_gradients(np.zeros(12), np.ones(3, dtype=bool))
 
 
 def test_kernel_refuses_a_pair_table_of_another_model(prim, task):
@@ -198,3 +320,9 @@ def test_other_obstacle_shapes(tmp_path, task):
     assert (low[free] <= exact[free] + EXACT_TOLERANCE).all()
     assert np.abs(est - exact)[free].max() < 1e-6
     assert (prim.query(q).valid == other.scene.query(q).valid).all()
+    # gradients: the half-space, sphere and capsule obstacles' witness points
+    q = q[other.scene.query(q).valid][:300]
+    gg = prim.group_gradients(q)
+    assert np.isin(gg.status, (0, 1)).all()
+    coal = np.array([other.scene.group_gradients(x) for x in q])
+    assert _relative(gg.gradient, coal).max() < 2e-3
