@@ -17,7 +17,8 @@
  *     low_min float64 (m,) out: min over the groups of the unclamped low, clamped at 0
  *     valid   bool (m,) out: low_min > 0 (free in the exact model)
  *   n_unsure counts the rows whose lower bound says contact and estimate says free.
- *   gradients(mi, md, table, q, groups, est, grad, status, pair) -> 0 (or -1 - first bad row)
+ *   gradients(mi, md, table, q, groups, est, grad, status, pair) -> the number of rows with
+ *                         a G_UNRESOLVED group (or -1 - first bad row)
  *     groups bool (n_groups,): the groups to compute (the others: est NaN, status G_SKIPPED)
  *     est    float64 (m, n_groups) out: as distances' est (the same numbers)
  *     grad   float64 (m, n_groups, nq) out: ∂est/∂q of the group's minimising pair, from
@@ -1319,8 +1320,9 @@ fail:
 
 #define N_GRAD_ARGS 9
 
-/* gradients(mi, md, table, q, groups, est, grad, status, pair) -> 0, or -1 - row of the
- * first configuration with a non-finite value (nothing computed then) */
+/* gradients(mi, md, table, q, groups, est, grad, status, pair) -> the number of rows with an
+ * unresolved group, or -1 - row of the first configuration with a non-finite value (nothing
+ * computed then) */
 static PyObject *py_gradients(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
     (void)self;
@@ -1375,11 +1377,15 @@ static PyObject *py_gradients(PyObject *self, PyObject *const *args, Py_ssize_t 
         fixed_bodies(mi, md, world);
         for (Py_ssize_t i = 0; i < m; ++i) {
             double *e = est + i * ng;
+            int *st = status + i * ng, unresolved = 0;
             gradient_one(mi, md, pairs, group_start, q + i * nq, mask, world, e,
-                         grad + i * ng * nq, status + i * ng, arg + i * ng);
-            for (int g = 0; g < ng; ++g)
+                         grad + i * ng * nq, st, arg + i * ng);
+            for (int g = 0; g < ng; ++g) {
                 if (mask[g])
                     e[g] = e[g] > 0.0 ? e[g] : 0.0;
+                unresolved |= st[g] == G_UNRESOLVED;
+            }
+            result += unresolved;
         }
         if (ts != NULL)
             PyEval_RestoreThread(ts);

@@ -265,12 +265,15 @@ class GroupGradients(NamedTuple):
     pair : ndarray of int32, shape (m, n_groups)
         The minimising pair, an index into ``PrimitiveModel.pairs`` (−1:
         skipped).
+    n_unresolved : int
+        The number of configurations with a group of status 3.
     """
 
     distance: np.ndarray
     gradient: np.ndarray
     status: np.ndarray
     pair: np.ndarray
+    n_unresolved: int
 
 
 class PrimitiveScene:
@@ -468,17 +471,23 @@ class PrimitiveScene:
         grad = np.empty((m, ng, self.n_joints))
         status = np.empty((m, ng), dtype=np.int32)
         pair = np.empty((m, ng), dtype=np.int32)
-        mask = self._all_groups if groups is None else np.ascontiguousarray(groups, dtype=bool)
-        if mask.shape != (ng,):
-            raise InvalidProblemError(f'{self.name}: groups has shape {mask.shape}; expected '
-                                      f'({ng},), one flag per group of group_names')
-        if _primitives.gradients(self._mi, self._md, self._table, qk, mask, est, grad, status,
-                                 pair) < 0:
+        if groups is None:
+            mask = self._all_groups
+        elif type(groups) is np.ndarray and groups.dtype == np.bool_ and groups.shape == (ng,):
+            mask = groups
+        else:
+            mask = np.ascontiguousarray(groups, dtype=bool)
+            if mask.shape != (ng,):
+                raise InvalidProblemError(f'{self.name}: groups has shape {mask.shape}; '
+                                          f'expected ({ng},), one flag per group of group_names')
+        n_unresolved = _primitives.gradients(self._mi, self._md, self._table, qk, mask, est,
+                                             grad, status, pair)
+        if n_unresolved < 0:
             rows = np.flatnonzero(~np.isfinite(q).all(axis=1))
             raise InvalidProblemError(f'{self.name}: non-finite q in rows {rows[:5].tolist()}')
         if not self._identity_order:
             grad = self.robot.from_pinocchio(grad)
-        return GroupGradients(est, grad, status, pair)
+        return GroupGradients(est, grad, status, pair, n_unresolved)
 
     def gradients(self, q: np.ndarray) -> SceneGradient:
         """Gradients of d(L_q, R_q) and d(A_q, O_j) (Eqs. 5–6 of [1]) for a batch q (m, n).
@@ -499,18 +508,21 @@ class PrimitiveScene:
         gg = self.group_gradients(q, self._field_groups)
         grad, m = gg.gradient, gg.gradient.shape[0]
         arms = grad[:, self._col_arms] if self._col_arms is not None else None
-        obstacles = grad[:, self._col_obstacles_flat].reshape(
-            m, 2, self.n_obstacles, self.n_joints)
-        unresolved = gg.status == _UNRESOLVED
-        rows = np.flatnonzero(unresolved.any(axis=1)) if unresolved.any() else ()
-        if len(rows):
+        if self._obstacle_slice is not None:
+            obstacles = grad[:, self._obstacle_slice].reshape(m, 2, self.n_obstacles,
+                                                              self.n_joints)
+        else:
+            obstacles = grad[:, self._col_obstacles_flat].reshape(m, 2, self.n_obstacles,
+                                                                  self.n_joints)
+        if gg.n_unresolved:
+            rows = np.flatnonzero((gg.status == _UNRESOLVED).any(axis=1))
             q2 = np.asarray(q, dtype=float).reshape(m, self.n_joints)
             for i in rows:
                 exact = self.exact.gradient(q2[i])
                 if arms is not None:
                     arms[i] = exact.arms
                 obstacles[i] = exact.obstacles
-            self.gradient_fallbacks += len(rows)
+            self.gradient_fallbacks += rows.size
         return SceneGradient(arms, obstacles)
 
     def gradient(self, q: np.ndarray) -> SceneGradient:
@@ -520,7 +532,9 @@ class PrimitiveScene:
         (n_arms, n_obstacles, n). The exact scene answers only where the
         kernel leaves a used distance unresolved (:attr:`gradient_fallbacks`).
         """
-        g = self.gradients(np.asarray(q, dtype=float).reshape(1, -1))
+        if type(q) is not np.ndarray or q.ndim != 1:
+            q = np.asarray(q, dtype=float).reshape(-1)
+        g = self.gradients(q)
         return SceneGradient(None if g.arms is None else g.arms[0], g.obstacles[0])
 
     def check_collision_free(self, q: np.ndarray, what: str = 'q') -> np.ndarray:

@@ -156,7 +156,7 @@ def test_group_gradients_are_the_derivatives_of_the_estimates(prim, free_q):
     same = ((plus.pair.reshape(m, n, ng) == gg.pair[:, None])
             & (minus.pair.reshape(m, n, ng) == gg.pair[:, None])).all(axis=1)
     # free: every group resolved, by closed-form witness points (0) or GJK's (1)
-    assert np.isin(gg.status, (0, 1)).all()
+    assert np.isin(gg.status, (0, 1)).all() and gg.n_unresolved == 0
     closed = (gg.status == 0) & same
     assert closed.mean() > 0.7
     assert _relative(gg.gradient, fd)[closed].max() < 1e-5
@@ -225,7 +225,7 @@ def test_unresolved_gradients_go_to_the_exact_scene(prim, task, free_q, monkeypa
         gg = kernel(x, groups)
         gg.status[[2, 5], col] = 3
         gg.gradient[[2, 5], col] = 0.0
-        return gg
+        return gg._replace(n_unresolved=2)
 
     monkeypatch.setattr(prim, 'group_gradients', unresolved)
     before = prim.gradient_fallbacks
