@@ -32,6 +32,13 @@ says free (within 1e-7 m of contact) is decided by pinocchio + coal.
 Pruning is exact: a pair is evaluated only when its bounding spheres allow a
 distance below the group's best estimate so far.
 
+The gradients of the estimates, which ∇V of Eqs. (5)–(6) needs, come from the
+same kernel (:meth:`PrimitiveScene.group_gradients`): the witness points of
+each group's minimising pair (closed form, or a second GJK to a 1e-12 m gap
+for the pairs whose distance is GJK's) and the joint axes of the kernel's own
+forward kinematics; the exact scene answers only a configuration whose
+witness points the kernel cannot resolve (:meth:`PrimitiveScene.gradients`).
+
 References
 ----------
 [1] N. García, R. Suárez, J. Rosell, "Motion planning by demonstration with

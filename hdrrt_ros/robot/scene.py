@@ -458,7 +458,7 @@ class DualArmScene:
         return np.array([group_gradient(g) for g in self._active])
 
     def _group_gradient_at(self, q: np.ndarray):
-        """Return grp → ∂d/∂q (12,) of a group's closest pair at q (joint Jacobians computed once)."""
+        """Return grp → ∂d/∂q (12,) of a group's closest pair at q (Jacobians made once)."""
         qp = self._configurations(np.asarray(q, dtype=float).reshape(1, -1))[0]
         model, data, gm = self.model, self._data, self.geometry_model
         pin.computeJointJacobians(model, data, qp)

@@ -168,7 +168,7 @@ def motion_check(pipeline: PlanningPipeline, prim: PrimitiveScene, n: int, step:
 
 
 def _relative(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """‖a − b‖ / max(‖b‖, GRADIENT_FLOOR) over the last axis."""
+    """Return ‖a − b‖ / max(‖b‖, GRADIENT_FLOOR) over the last axis."""
     return np.linalg.norm(a - b, axis=-1) / np.maximum(np.linalg.norm(b, axis=-1),
                                                        GRADIENT_FLOOR)
 

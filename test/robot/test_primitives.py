@@ -47,7 +47,7 @@ def free_q(task):
 
 
 def _relative(a, b):
-    """‖a − b‖ / max(‖b‖, GRADIENT_FLOOR) over the last axis."""
+    """Return ‖a − b‖ / max(‖b‖, GRADIENT_FLOOR) over the last axis."""
     return np.linalg.norm(a - b, axis=-1) / np.maximum(np.linalg.norm(b, axis=-1),
                                                        GRADIENT_FLOOR)
 
