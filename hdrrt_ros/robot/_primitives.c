@@ -22,7 +22,7 @@
  *     groups bool (n_groups,): the groups to compute (the others: est NaN, status G_SKIPPED)
  *     est    float64 (m, n_groups) out: as distances' est (the same numbers)
  *     grad   float64 (m, n_groups, nq) out: ∂est/∂q of the group's minimising pair, from
- *            its witness points and the joints' world axes (0 unless status is G_OK)
+ *            its witness points and the joints' world axes (0 unless status is G_OK or G_GJK)
  *     status int32 (m, n_groups) out: G_OK (witness points in closed form), G_GJK (the
  *            minimum is a GJK pair's: witness points by gjk_witness, to its 1e-12 m gap),
  *            G_CONTACT (est 0), G_UNRESOLVED (no unique direction, GJK did not converge,
