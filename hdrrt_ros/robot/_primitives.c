@@ -1007,7 +1007,11 @@ static int affine_nearest(double (*w)[3], const int *idx, int k, double *lam)
         if (!(fabs(g[piv][c]) > 1e-14 * scale))
             return 0;
         if (piv != c)
-            for (int l = 0; l <= n; ++l) { double t = g[c][l]; g[c][l] = g[piv][l]; g[piv][l] = t; }
+            for (int l = 0; l <= n; ++l) {
+                double t = g[c][l];
+                g[c][l] = g[piv][l];
+                g[piv][l] = t;
+            }
         for (int r = c + 1; r < n; ++r) {
             double f = g[r][c] / g[c][c];
             for (int l = c; l <= n; ++l) g[r][l] -= f * g[c][l];
@@ -1133,7 +1137,7 @@ static void chain_gradient(const int *mi, const tf_t *frames, int joint, const d
 }
 
 /* One configuration: query_one's est (unclamped) and, for each group's minimising pair,
- * the gradient of its distance, ∂d/∂q_j = u·(∂pa/∂q_j - ∂pb/∂q_j) with u = (pa - pb)/|pa - pb|
+ * the gradient of its distance, ∂d/∂q_j = u·(∂pa/∂q_j - ∂pb/∂q_j), u = (pa - pb)/|pa - pb|
  * (the witness points held fixed on their bodies: their sliding on the surfaces does not
  * change d to first order), into grad (ng, nq); status and the pair per group */
 static void gradient_one(const int *mi, const double *md, const pair_t *pairs,
