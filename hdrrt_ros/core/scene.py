@@ -87,6 +87,9 @@ class Scene(Protocol):
     # Optional: ``motion_bounds(delta)`` → (m, n_groups) bounds L_g(Δq) with
     # |d_g(q + sΔq) − d_g(q)| ≤ s L_g(Δq) for s ∈ [0, 1], one per column of
     # ``SceneQuery.group_clearance`` (see DualArmScene.motion_bounds).
+    # Optional: ``gradients(q)`` → the SceneGradient of a batch q (m, n), with a
+    # leading batch axis on ``arms`` (m, n) and ``obstacles`` (m, n_arms, n_obstacles, n)
+    # (see PrimitiveScene.gradients).
 
     def query(self, q: np.ndarray) -> SceneQuery:
         """Check validity and compute distances for configurations of shape (m, n)."""
