@@ -22,7 +22,7 @@ import numpy as np
 
 from .errors import InvalidProblemError
 from .params import ParamsBase, param
-from .scene import Scene, SceneQuery
+from .scene import Scene, SceneGradient, SceneQuery
 
 __all__ = ['PotentialFieldParams', 'PotentialField', 'FieldEvaluation',
            'Polylines', 'simplify_polyline']
@@ -303,34 +303,89 @@ class PotentialField:
         return float(v[0]) if q.ndim == 1 else v
 
     def gradient(self, q: np.ndarray) -> np.ndarray:
-        """∇V(q) at one configuration, shape (n,).
+        """∇V(q) at one configuration, shape (n,): :meth:`gradients` of one row."""
+        return self.gradients(np.asarray(q, dtype=float).reshape(1, -1))[0]
+
+    def gradients(self, q: np.ndarray) -> np.ndarray:
+        r"""∇V(q) of Eq. (2) of [1] at a batch of configurations (m, n), shape (m, n).
 
         Analytic for every term: the goal and path terms differentiate Eqs.
         (3)–(4) with the closest point on each polyline held fixed (the
         distance is differentiable wherever the closest segment is unique);
-        the repulsive terms use the scene's distance gradients,
-        ∂/∂q λ e^{−σ d²} = −2 λ σ d e^{−σ d²} ∂d/∂q.
+        the repulsive terms (Eqs. 5–6) use the scene's distance gradients,
+
+        .. math::
+
+            ∂/∂q\, λ e^{−σ d²} = −2 λ σ d e^{−σ d²}\, ∂d/∂q.
+
+        One scene query gives the distances d of the whole batch and one call
+        of the scene's optional batched ``gradients(q)`` their gradients; a
+        scene without it is asked one configuration at a time (``gradient``).
+        Row i equals ∇V at ``q[i]`` alone up to floating-point rounding.
         """
+        if type(q) is not np.ndarray or q.ndim != 2 or q.dtype != np.float64:
+            q = np.atleast_2d(np.asarray(q, dtype=float))
+        if not q.shape[0]:
+            return np.zeros(q.shape)
+        return self._gradients(q, self.scene.query(q))
+
+    def evaluate_with_gradients(self, q: np.ndarray) -> tuple[FieldEvaluation, np.ndarray]:
+        """V, validity (:meth:`evaluate`) and ∇V (:meth:`gradients`) of q (m, n), one scene query.
+
+        ∇V is meaningful at the valid configurations only (the field is
+        defined at free ones).
+        """
+        if type(q) is not np.ndarray or q.ndim != 2 or q.dtype != np.float64:
+            q = np.atleast_2d(np.asarray(q, dtype=float))
+        sq = self.scene.query(q)
+        return self.evaluate_query(q, sq), self._gradients(q, sq)
+
+    def _scene_gradients(self, q: np.ndarray) -> SceneGradient:
+        """Return the scene's distance gradients of q (m, n), with a leading batch axis.
+
+        From the scene's batched ``gradients`` when it has one (one call),
+        otherwise from ``gradient`` one configuration at a time.
+        """
+        batched = getattr(self.scene, 'gradients', None)
+        if callable(batched):
+            return batched(q)
+        rows = [self.scene.gradient(x) for x in q]
+        arms = (None if not rows or rows[0].arms is None
+                else np.stack([r.arms for r in rows]))
+        obstacles = (np.stack([r.obstacles for r in rows]) if rows
+                     else np.zeros((0, self.scene.n_arms, self.scene.n_obstacles,
+                                    q.shape[1])))
+        return SceneGradient(arms, obstacles)
+
+    def _gradients(self, q: np.ndarray, sq: SceneQuery) -> np.ndarray:
+        """∇V of configurations q (m, n) whose scene query ``sq`` is done, (m, n)."""
         p = self.params
-        q = np.asarray(q, dtype=float).reshape(-1)
         diff = q - self.q_goal
-        g = 2.0 * p.goal_strength * p.goal_diffusion * np.exp(
-            -p.goal_diffusion * diff @ diff) * diff
+        # ∇V_goal = 2 λ_goal σ_goal e^{−σ_goal ‖q − q_goal‖²} (q − q_goal), Eq. (3)
+        # (row-wise products in the order of a single configuration's dot product,
+        # so that a row equals ∇V at that configuration alone, bit for bit)
+        g = 2.0 * p.goal_strength * p.goal_diffusion * np.exp(np.matmul(
+            (-p.goal_diffusion * diff)[:, None, :], diff[:, :, None])[:, 0, :]) * diff
         if self.n_paths:
-            d, closest = self._polylines.distances(q[None], return_closest=True)
-            w = np.exp(-p.path_diffusion * d[0] ** 2)              # (n_paths,)
+            d, closest = self._polylines.distances(q, return_closest=True)
+            # ∇V_paths = Σ_i 2 λ_i σ_i/|P| e^{−σ_i d_i²} (q − c_i(q)), Eq. (4)
+            w = np.exp(-p.path_diffusion * d ** 2)                 # (m, n_paths)
             g += (2.0 * p.path_strength * p.path_diffusion / self.n_paths) * (
-                w[:, None] * (q - closest[0])).sum(axis=0)
-        sq = self.scene.query(q[None])
-        sg = self.scene.gradient(q)
-        if sq.arms is not None and sg.arms is not None:
-            d = sq.arms[0]
-            g += -2.0 * p.arms_strength * p.arms_diffusion * d * np.exp(
-                -p.arms_diffusion * d * d) * sg.arms
+                w[:, :, None] * (q[:, None, :] - closest)).sum(axis=1)
         n_obs = sq.obstacles.shape[2]
+        with_arms = sq.arms is not None
+        if not (with_arms or n_obs):
+            return g
+        sg = self._scene_gradients(q)
+        if with_arms and sg.arms is not None:
+            d = sq.arms
+            # −2 λ_arms σ_arms d e^{−σ_arms d²} ∂d(L_q, R_q)/∂q, Eq. (5)
+            g += (-2.0 * p.arms_strength * p.arms_diffusion * d * np.exp(
+                -p.arms_diffusion * d * d))[:, None] * sg.arms
         if n_obs:
-            d = sq.obstacles[0]                                      # (n_arms, n_obs)
+            d = sq.obstacles                                         # (m, n_arms, n_obs)
+            # Σ_j Σ_arms −2 λ_j/|O| σ_j d e^{−σ_j d²} ∂d(A_q, O_j)/∂q, Eq. (6)
             coef = -2.0 * (p.obstacle_strength / n_obs) * p.obstacle_diffusion * d * np.exp(
                 -p.obstacle_diffusion * d * d)
-            g += np.einsum('ao,aon->n', coef, sg.obstacles)
+            g += np.einsum('mao,maon->mn', coef, sg.obstacles)
         return g

@@ -108,3 +108,29 @@ def test_blocked_distances_equal_one_block(rng):
     assert poly.block < 100
     q = rng.normal(size=(5 * poly.block + 3, 12)) * 0.5
     np.testing.assert_allclose(poly.distances_by_path(q), poly.distances(q).T, atol=1e-12)
+
+
+def _relative_rows(a, b):
+    """Return ‖a_i − b_i‖ / ‖b_i‖ per row (absolute where b_i = 0)."""
+    norm = np.linalg.norm(b, axis=-1)
+    return np.linalg.norm(a - b, axis=-1) / np.where(norm > 0, norm, 1.0)
+
+
+def test_batched_values_and_gradients_equal_one_at_a_time(conceptual, rng):
+    """V(Q) and ∇V(Q) of a batch (m, n) against one configuration at a time.
+
+    The planar scene has no batched ``gradients``: ∇V(Q) asks it one
+    configuration at a time and still makes one scene query for the batch.
+    """
+    field = conceptual.field()
+    q = free_samples(conceptual.scene, rng, 200)
+    one_v = np.array([field.value(x) for x in q])
+    one_g = np.array([field.gradient(x) for x in q])
+    np.testing.assert_allclose(field.value(q), one_v, rtol=1e-12, atol=0)
+    grads = field.gradients(q)
+    assert grads.shape == q.shape
+    assert _relative_rows(grads, one_g).max() <= 1e-12
+    evaluation, with_v = field.evaluate_with_gradients(q)
+    np.testing.assert_array_equal(with_v, grads)
+    np.testing.assert_array_equal(evaluation.value, field.evaluate(q).value)
+    assert field.gradients(np.zeros((0, 2))).shape == (0, 2)

@@ -215,6 +215,89 @@ def test_gradients_of_a_batch_and_in_contact(prim, task):
     assert np.isnan(part.distance[:, 1:]).all() and (part.status[:, 1:] == 4).all()
 
 
+class _OneAtATime:
+    """The Scene protocol of a scene without its optional batched ``gradients``."""
+
+    def __init__(self, scene):
+        self._scene = scene
+        self.n_joints, self.n_arms = scene.n_joints, scene.n_arms
+        self.n_obstacles, self.has_arm_pair = scene.n_obstacles, scene.has_arm_pair
+        self.displacement_bound = scene.displacement_bound
+        self.queries = self.gradient_calls = 0
+
+    def query(self, q):
+        self.queries += 1
+        return self._scene.query(q)
+
+    def gradient(self, q):
+        self.gradient_calls += 1
+        return self._scene.gradient(q)
+
+
+def _demonstrations(task):
+    """Two demonstrations near the start→goal segment (a field with every term)."""
+    line = np.linspace(task.q_start, task.q_goal, 20)
+    return [line + 0.2 * np.sin(np.linspace(0, np.pi, 20))[:, None], line]
+
+
+def test_batched_field_gradients_equal_one_at_a_time(prim, task, free_q, monkeypatch):
+    """∇V(Q): one scene query and one batched kernel call for the whole batch.
+
+    Against ∇V one configuration at a time and against a field whose scene
+    has no batched ``gradients`` (asked once per configuration): ≤ 1e-12.
+    """
+    q = free_q[:300]
+    demos = _demonstrations(task)
+    field = PotentialField(demos, task.q_goal, prim)
+    calls = {'query': 0, 'gradients': 0}
+    for name in calls:
+        fn = getattr(prim, name)
+
+        def counted(x, fn=fn, name=name):
+            calls[name] += 1
+            return fn(x)
+        monkeypatch.setattr(prim, name, counted)
+    grads = field.gradients(q)
+    assert calls == {'query': 1, 'gradients': 1}
+    monkeypatch.undo()
+    one = np.array([field.gradient(x) for x in q])
+    assert _relative(grads, one).max() <= 1e-12
+    view = _OneAtATime(prim)
+    looped = PotentialField(demos, task.q_goal, view).gradients(q)
+    assert view.queries == 1 and view.gradient_calls == len(q)
+    assert _relative(looped, one).max() <= 1e-12
+    assert np.abs(one).max() > 0.0
+    evaluation, with_v = field.evaluate_with_gradients(q)
+    np.testing.assert_array_equal(with_v, grads)
+    np.testing.assert_allclose(evaluation.value, np.array([field.value(x) for x in q]),
+                               rtol=1e-12, atol=0)
+
+
+def test_motion_costs_agree_with_the_exact_backend(prim, task):
+    """The cost of Eq. (1) of 1000 random motions of 1 rad from both backends' distances.
+
+    Each backend has its own field and ω_Γ (as a planner builds them); over the
+    motions valid in both: relative difference ≤ 1 % (median) and ≤ 5 % (max).
+    """
+    rng = np.random.default_rng(21)
+    space = task.scene.robot.configuration_space()
+    n = 1000
+    q_a = np.clip(task.q_start + rng.uniform(0, 1, (n, 1)) * (task.q_goal - task.q_start)
+                  + rng.normal(0.0, 0.3, (n, 12)), space.lower, space.upper)
+    u = rng.normal(size=(n, 12))
+    q_b = np.clip(q_a + u / np.linalg.norm(u, axis=1, keepdims=True), space.lower, space.upper)
+    demos = _demonstrations(task)
+    costs = [MotionCost.with_straight_motion_weights(
+        PotentialField(demos, task.q_goal, scene), space, task.q_start, task.q_goal,
+        resolution=0.1) for scene in (task.scene, prim)]
+    exact, fast = (c.motions(q_a, q_b) for c in costs)
+    np.testing.assert_array_equal(fast.valid, exact.valid)
+    both = exact.valid
+    assert 200 < both.sum() < n
+    rel = np.abs(fast.cost - exact.cost)[both] / exact.cost[both]
+    assert np.median(rel) <= 0.01 and rel.max() <= 0.05
+
+
 def test_unresolved_gradients_go_to_the_exact_scene(prim, task, free_q, monkeypatch):
     q = free_q[:10]
     kernel = prim.group_gradients

@@ -227,3 +227,86 @@ def test_dual_arm_tree_edges_are_free_and_lazy_modes_agree(assembly, monkeypatch
         a, b = x[parents[child]], x[child]
         s = np.linspace(0.0, 1.0, int(np.ceil(np.linalg.norm(b - a) / 0.01)) + 1)[:, None]
         assert task.scene.query(a + s * (b - a)).valid.all()
+
+
+def _one_configuration_gradient(field, q):
+    """∇V of Eqs. (2)–(6) of [1] at one configuration, written out term by term.
+
+    The reference the batched ``PotentialField.gradients`` replaced: one scene
+    query and one ``scene.gradient`` for the configuration.
+    """
+    from hdrrt_ros.core.field import Polylines, simplify_polyline
+
+    p = field.params
+    diff = q - field.q_goal
+    g = 2.0 * p.goal_strength * p.goal_diffusion * np.exp(-p.goal_diffusion * diff @ diff) * diff
+    if field.n_paths:
+        poly = Polylines([simplify_polyline(x, p.path_tolerance) for x in field.demonstrations])
+        d, closest = poly.distances(q[None], return_closest=True)
+        w = np.exp(-p.path_diffusion * d[0] ** 2)
+        g += (2.0 * p.path_strength * p.path_diffusion / field.n_paths) * (
+            w[:, None] * (q - closest[0])).sum(axis=0)
+    sq, sg = field.scene.query(q[None]), field.scene.gradient(q)
+    if sq.arms is not None and sg.arms is not None:
+        d = sq.arms[0]
+        g += -2.0 * p.arms_strength * p.arms_diffusion * d * np.exp(
+            -p.arms_diffusion * d * d) * sg.arms
+    n_obs = sq.obstacles.shape[2]
+    if n_obs:
+        d = sq.obstacles[0]
+        coef = -2.0 * (p.obstacle_strength / n_obs) * p.obstacle_diffusion * d * np.exp(
+            -p.obstacle_diffusion * d * d)
+        g += np.einsum('ao,aon->n', coef, sg.obstacles)
+    return g
+
+
+def _same_run(a, b):
+    assert a.tree_size == b.tree_size and a.iterations == b.iterations
+    np.testing.assert_array_equal(a.tree_parents, b.tree_parents)
+    np.testing.assert_allclose(a.tree_nodes, b.tree_nodes, rtol=0, atol=1e-12)
+    assert (a.path is None) == (b.path is None)
+    if a.path is not None:
+        np.testing.assert_allclose(a.path, b.path, rtol=0, atol=1e-12)
+        assert abs(a.cost - b.cost) <= 1e-9 * abs(b.cost)
+
+
+def test_batched_field_plans_as_one_configuration_at_a_time(conceptual, assembly):
+    """The planner over the batched ∇V grows the tree of the one-configuration ∇V.
+
+    Same seed and iteration budget: the same tree, path and cost (≤ 1e-9
+    relative), on the planar example and on the dual-arm task with the
+    primitive scene (deterministic, batched kernel gradients).
+    """
+    from hdrrt_ros.core.cost import MotionCost
+    from hdrrt_ros.core.field import PotentialField
+    from hdrrt_ros.robot.primitives import PrimitiveScene
+
+    class OneAtATime(PotentialField):
+        def gradient(self, q):
+            return _one_configuration_gradient(self, np.asarray(q, dtype=float))
+
+    task, exact_cost, _ = assembly
+    prim = PrimitiveScene(task.scene)
+    dual = exact_cost.field
+    cases = [(conceptual.field(), conceptual.problem().space, conceptual.configuration_space,
+              conceptual.cost_resolution, conceptual.q_start, conceptual.q_goal,
+              conceptual.planner_params, 300, (0, 1, 2)),
+             (PotentialField(dual.demonstrations, dual.q_goal, prim), task.scene.robot
+              .configuration_space().full_space(), task.scene.robot.configuration_space(),
+              0.1, task.q_start, task.q_goal, HdrrtStarParams(step_size=1.0), 120, (0, 1))]
+    n_gradient_steps = 0
+    for field, space, cs, resolution, q_start, q_goal, params, iterations, seeds in cases:
+        ref = OneAtATime(field.demonstrations, field.q_goal, field.scene, field.params)
+        batched = MotionCost.with_straight_motion_weights(field, cs, q_start, q_goal,
+                                                          resolution=resolution)
+        one = MotionCost(ref, cs, resolution=resolution, weights=batched.weights)
+        calls = []
+        gradient = ref.gradient
+        ref.gradient = lambda q: calls.append(1) or gradient(q)
+        for seed in seeds:
+            runs = [HdrrtStar(params).solve(PlanningProblem(space, c, q_start, q_goal),
+                                            Termination(max_iterations=iterations), seed=seed)
+                    for c in (batched, one)]
+            _same_run(*runs)
+        n_gradient_steps += len(calls)
+    assert n_gradient_steps > 20            # CSTEER's gradient steps were taken
