@@ -17,6 +17,11 @@ It prints, per planning space:
 * scene configurations per iteration and µs per configuration;
 * optionally the iterations/s of OMPL RRT* with the same validity checker
   (``--ompl-seconds``), and the ratio;
+* optionally (``--batch-ab-iterations``) the field and motion-cost work of
+  that many recorded iterations, replayed batched (one ``motions`` call and
+  one ∇V call per iteration), as the planner calls it and one motion or
+  configuration at a time: CPU µs per iteration and the ratios, in this
+  process (:func:`record_iteration_work`, :func:`iteration_work_ab`);
 * the time to first solution over ``--seeds`` seeded runs (budget
   ``--time-limit``, stop at the first solution): success rate, median,
   quartiles, iterations and tree-growing success (Table II of [1]).
@@ -55,8 +60,9 @@ from ..pipeline.config import (PlanningConfig, PlanningSetupError, SCENE_BACKEND
                                TASK_HDRRT_STAR)
 from ..pipeline.planning import PlanningPipeline
 
-__all__ = ['ProfileError', 'TaskSetup', 'PartTimes', 'load_setup', 'profile_run',
-           'first_solutions', 'main']
+__all__ = ['ProfileError', 'TaskSetup', 'PartTimes', 'IterationWork', 'load_setup',
+           'profile_run', 'record_iteration_work', 'iteration_work_ab', 'first_solutions',
+           'main']
 
 
 class ProfileError(HdrrtError):
@@ -99,6 +105,8 @@ class _TimedScene:
         self._scene = scene
         self.query = timers.wrap('scene', scene.query)
         self.gradient = timers.wrap('scene', scene.gradient)
+        if callable(getattr(scene, 'gradients', None)):
+            self.gradients = timers.wrap('scene', scene.gradients)
         self.points = 0
         query = self.query
 
@@ -238,6 +246,7 @@ def profile_run(space_name: str, *, iterations: int, step_size: float, resolutio
     pf, cost, problem = setup.field, setup.cost, setup.problem
     pf.evaluate = timers.wrap('field', pf.evaluate)
     pf.gradient = timers.wrap('field', pf.gradient)
+    pf.gradients = timers.wrap('field', pf.gradients)
     for name in ('motions', 'certify', 'states_valid'):
         setattr(cost, name, timers.wrap('cost', getattr(cost, name)))
     originals = [(getattr(hdrrt_star, c), m, getattr(getattr(hdrrt_star, c), m))
@@ -261,6 +270,148 @@ def profile_run(space_name: str, *, iterations: int, step_size: float, resolutio
     return PartTimes(space_name, result.iterations, wall, seconds, proxy[0].points,
                      result.tree_size,
                      result.extensions_valid / attempted if attempted else math.nan)
+
+
+@dataclass
+class IterationWork:
+    """The field and motion-cost work of the iterations of one HD-RRT* run.
+
+    ``calls[i]`` lists iteration i's ``MotionCost.motions`` calls as
+    (q_from, q_to) pairs of arrays (m, n), in the order the planner made
+    them; ``gradient_points[i]`` its ∇V configurations (m, n) (CSTEER).
+    """
+
+    space: str
+    calls: list
+    gradient_points: list
+    tree_size: int
+    growing_success: float
+
+
+class _CountingTermination(Termination):
+    """An iteration budget that records the iteration about to run."""
+
+    def __init__(self, max_iterations: int) -> None:
+        super().__init__(max_iterations=max_iterations)
+        self.iteration = 0
+
+    def should_stop(self, iterations: int, solved: bool) -> bool:
+        self.iteration = iterations + 1
+        return super().should_stop(iterations, solved)
+
+
+def record_iteration_work(space_name: str, *, iterations: int, step_size: float,
+                          resolution: float, path_tolerance: float, seed: int = 0,
+                          scene_backend: str = SCENE_PRIMITIVES
+                          ) -> tuple[IterationWork, TaskSetup]:
+    """Run HD-RRT* for ``iterations`` and record each iteration's field and cost calls."""
+    setup = load_setup(space_name, resolution=resolution, path_tolerance=path_tolerance,
+                       scene_backend=scene_backend)
+    pf, cost = setup.field, setup.cost
+    term = _CountingTermination(iterations)
+    # index 0: before the first iteration (weights, connectors), iterations + 1: after
+    # the last (the returned path's cost)
+    calls: list[list] = [[] for _ in range(iterations + 2)]
+    grads: list[list] = [[] for _ in range(iterations + 2)]
+    motions, gradient = cost.motions, pf.gradient
+
+    def recorded_motions(q_from, q_to, **kwargs):
+        calls[term.iteration].append((np.atleast_2d(np.array(q_from, dtype=float)),
+                                      np.atleast_2d(np.array(q_to, dtype=float))))
+        return motions(q_from, q_to, **kwargs)
+
+    def recorded_gradient(q):
+        grads[term.iteration].append(np.array(q, dtype=float).reshape(-1))
+        return gradient(q)
+
+    cost.motions, pf.gradient = recorded_motions, recorded_gradient
+    try:
+        planner = HdrrtStar(replace(TASK_HDRRT_STAR, step_size=step_size))
+        result = planner.solve(setup.problem, term, seed=seed)
+    finally:
+        del cost.motions, pf.gradient
+    n = pf.scene.n_joints
+    points = [np.array(g).reshape(-1, n) for g in grads[1:result.iterations + 1]]
+    attempted = result.extensions_attempted
+    work = IterationWork(space_name, calls[1:result.iterations + 1], points, result.tree_size,
+                         result.extensions_valid / attempted if attempted else math.nan)
+    return work, setup
+
+
+def iteration_work_ab(work: IterationWork, setup: TaskSetup, repeats: int = 5) -> dict:
+    """CPU time of each iteration's field and cost work in three ways, in this process.
+
+    * ``batched``: every motion of the iteration in one ``MotionCost.motions``
+      call (one field evaluation, one scene query of all their points) and
+      its ∇V configurations in one ``PotentialField.gradients`` call;
+    * ``planner``: the ``motions`` calls as HD-RRT* made them (the extension
+      motion, then its neighbours' motions in one call) and ∇V per point;
+    * ``one_at_a_time``: one ``motions`` call per motion, ``gradient`` per
+      configuration.
+
+    Every call is made with ``certify=False`` (the certification of the
+    motions that win is the same work either way). Returns µs per iteration
+    (medians of ``repeats`` alternating rounds, CPU time of the process: BLAS threads
+    included),
+    the ratios to ``batched`` and the largest relative difference of the
+    costs and gradients of ``batched`` against ``one_at_a_time``.
+    """
+    cost, pf = setup.cost, setup.field
+    n = pf.scene.n_joints
+    merged = []
+    for calls, g in zip(work.calls, work.gradient_points):
+        q_from = np.vstack([a for a, _ in calls]) if calls else np.zeros((0, n))
+        q_to = np.vstack([b for _, b in calls]) if calls else np.zeros((0, n))
+        merged.append((q_from, q_to, g))
+
+    def batched():
+        out = []
+        for q_from, q_to, g in merged:
+            c = cost.motions(q_from, q_to, certify=False).cost if len(q_from) else None
+            out.append((c, pf.gradients(g) if len(g) else None))
+        return out
+
+    def planner():
+        for calls, g in zip(work.calls, work.gradient_points):
+            for q_from, q_to in calls:
+                cost.motions(q_from, q_to, certify=False)
+            for q in g:
+                pf.gradient(q)
+
+    def one_at_a_time():
+        out = []
+        for q_from, q_to, g in merged:
+            c = np.array([cost.motions(q_from[i:i + 1], q_to[i:i + 1], certify=False).cost[0]
+                          for i in range(len(q_from))]) if len(q_from) else None
+            out.append((c, np.array([pf.gradient(q) for q in g]) if len(g) else None))
+        return out
+
+    rel_cost = rel_grad = 0.0
+    for (cb, gb), (co, go) in zip(batched(), one_at_a_time()):
+        if cb is not None:
+            rel_cost = max(rel_cost, float(np.max(np.abs(cb - co) / np.abs(co))))
+        if gb is not None:
+            rel_grad = max(rel_grad, float(np.max(
+                np.linalg.norm(gb - go, axis=1) / np.maximum(np.linalg.norm(go, axis=1),
+                                                             1e-300))))
+    modes = {'batched': batched, 'planner': planner, 'one_at_a_time': one_at_a_time}
+    times: dict[str, list[float]] = {k: [] for k in modes}
+    for _ in range(repeats):
+        for name, fn in modes.items():
+            t0 = time.process_time()
+            fn()
+            times[name].append(time.process_time() - t0)
+    iters = max(1, len(merged))
+    us = {k: 1e6 * float(np.median(v)) / iters for k, v in times.items()}
+    motions = sum(len(q) for q, _, _ in merged)
+    return {'iterations': len(merged), 'tree_size': work.tree_size,
+            'growing_success': work.growing_success, 'motions_per_iteration': motions / iters,
+            'gradient_points_per_iteration': sum(len(g) for *_, g in merged) / iters,
+            'motions_calls_per_iteration': sum(len(c) for c in work.calls) / iters,
+            'us_per_iteration': us,
+            'ratio_one_at_a_time': us['one_at_a_time'] / us['batched'],
+            'ratio_planner': us['planner'] / us['batched'],
+            'max_rel_cost_difference': rel_cost, 'max_rel_gradient_difference': rel_grad}
 
 
 def ompl_iterations_per_s(space_name: str, *, seconds: float, step_size: float,
@@ -375,6 +526,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--first-planner', default='HDRRTstar',
                     help='planner of the first-solution runs: HDRRTstar or an OMPL id '
                          '(RRTConnect, ...), same problem and backend')
+    ap.add_argument('--batch-ab-iterations', type=int, default=0,
+                    help='record this many iterations and time their field and cost work '
+                         'batched, as the planner calls it and one at a time (0: no)')
     ap.add_argument('--json', default=None, help='write every figure to this JSON file')
     args = ap.parse_args(argv)
     spaces = ('C', 'B_k') if args.space == 'both' else (args.space,)
@@ -407,6 +561,23 @@ def main(argv: Sequence[str] | None = None) -> int:
                     entry['ompl_rrtstar_iterations_per_s'] = ompl
                     print(f'  OMPL RRT* (same validity checker): {ompl:.0f} it/s; '
                           f'HD-RRT*/OMPL = {parts.iterations_per_s / ompl:.2f}', flush=True)
+            if args.batch_ab_iterations > 0:
+                work, setup = record_iteration_work(space, iterations=args.batch_ab_iterations,
+                                                    **common)
+                ab = iteration_work_ab(work, setup)
+                entry['batch_ab'] = ab
+                us = ab['us_per_iteration']
+                print(f'{space}: field and cost work of {ab["iterations"]} iterations (tree '
+                      f'{ab["tree_size"]} nodes, tree-growing success '
+                      f'{100 * ab["growing_success"]:.0f} %; '
+                      f'{ab["motions_per_iteration"]:.1f} motions in '
+                      f'{ab["motions_calls_per_iteration"]:.2f} calls and '
+                      f'{ab["gradient_points_per_iteration"]:.2f} ∇V points per iteration), '
+                      f'CPU µs/iteration: batched {us["batched"]:.0f}, as the planner calls '
+                      f'{us["planner"]:.0f} ({ab["ratio_planner"]:.2f}×), one at a time '
+                      f'{us["one_at_a_time"]:.0f} ({ab["ratio_one_at_a_time"]:.2f}×); '
+                      f'batched against one at a time: cost {ab["max_rel_cost_difference"]:.1e}, '
+                      f'∇V {ab["max_rel_gradient_difference"]:.1e} (max relative)', flush=True)
             if args.seeds > 0:
                 print(f'{space}: first solutions of {args.first_planner}, {args.seeds} seeds, '
                       f'ε = {eps}, budget {budget} s, scene {args.scene_backend}', flush=True)

@@ -33,3 +33,19 @@ def test_main_writes_the_report(tmp_path, capsys):
     entry = report['spaces']['B_k']
     assert entry['profile']['iterations'] == 10
     assert entry['summary']['runs'] == 1 and len(entry['runs']) == 1
+
+
+def test_iteration_work_is_recorded_and_replayed_three_ways():
+    work, setup = profile_planner.record_iteration_work(
+        'C', iterations=20, step_size=1.0, resolution=0.1, path_tolerance=0.005, seed=0)
+    assert len(work.calls) == len(work.gradient_points) == 20
+    # before the first solution (seed 0: after 79 iterations) every iteration steers and
+    # evaluates its extension motion
+    assert all(len(calls) >= 1 for calls in work.calls)
+    ab = profile_planner.iteration_work_ab(work, setup, repeats=1)
+    assert ab['iterations'] == 20 and ab['motions_per_iteration'] >= 1.0
+    assert ab['motions_calls_per_iteration'] <= ab['motions_per_iteration']
+    assert all(us > 0.0 for us in ab['us_per_iteration'].values())
+    # the same costs and gradients whichever way they are computed
+    assert ab['max_rel_cost_difference'] <= 1e-12
+    assert ab['max_rel_gradient_difference'] <= 1e-12
