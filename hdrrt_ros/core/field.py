@@ -143,10 +143,14 @@ class Polylines:
         # per-segment terms as columns: the distance matrix is laid out
         # (n_segments, m), so the minimum over each path's segments is a
         # reduction over contiguous rows
-        self._a_d_col = self.a_d[:, None]
-        self._inv_dd_col = self.inv_dd[:, None]
         self._dd_col = self.dd[:, None]
         self._aa_col = self.aa[:, None]
+        # 2D, 2 a·D, 2a and 1/(2|D|²): scaling by 2 is exact in floating point, so
+        # 2D·q − 2 a·D = 2 (q − a)·D and (2D·q)·(1/(2|D|²)) = (q − a)·D/|D|² bit for bit
+        self._d_vec2 = 2.0 * self.d_vec
+        self._a_d2_col = 2.0 * self.a_d[:, None]
+        self._seg_a2 = 2.0 * self.seg_a
+        self._inv_2dd_col = 0.5 * self.inv_dd[:, None]
         # points per block of the distance matrix: OpenBLAS runs a product of
         # n_segments·m·n multiply-adds above ~10⁶ on every core, where its threads'
         # synchronisation can cost more than the product (docs/design.md); blocks
@@ -156,10 +160,21 @@ class Polylines:
     def _squared(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Squared distances (n_segments, m) from q (m, n) to every segment, and t."""
         qt = q.T
-        qa = self.d_vec @ qt - self._a_d_col                        # (q − a)·D
-        t = np.minimum(np.maximum(qa * self._inv_dd_col, 0.0), 1.0)   # np.clip is slower
-        sq = (q * q).sum(axis=1) - 2.0 * (self.seg_a @ qt) + self._aa_col \
-            - t * (2.0 * qa - t * self._dd_col)
+        # |q|² − 2 q·a + |a|² − t (2 (q − a)·D − t |D|²), operation by operation as
+        # written, in place: four arrays of (n_segments, m) rather than thirteen (the
+        # allocations cost more than the arithmetic); the numbers are those of the
+        # expression bit for bit
+        qa2 = self._d_vec2 @ qt
+        qa2 -= self._a_d2_col                                        # 2 (q − a)·D
+        t = qa2 * self._inv_2dd_col
+        np.maximum(t, 0.0, out=t)                                    # np.clip is slower
+        np.minimum(t, 1.0, out=t)
+        sq = self._seg_a2 @ qt                                       # 2 q·a
+        np.subtract((q * q).sum(axis=1), sq, out=sq)
+        sq += self._aa_col
+        qa2 -= t * self._dd_col                                      # 2 (q − a)·D − t |D|²
+        qa2 *= t
+        sq -= qa2
         return sq, t
 
     def distances(self, q: np.ndarray, return_closest: bool = False):
