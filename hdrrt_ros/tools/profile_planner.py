@@ -55,6 +55,7 @@ from ..core.errors import HdrrtError
 from ..core.field import PotentialField
 from ..core.planners.base import PlanningProblem, Termination
 from ..core.planners.hdrrt_star import HdrrtStar
+from ..core.polyline import piece_counts, subdivide
 from ..pipeline.config import (PlanningConfig, PlanningSetupError, SCENE_BACKENDS,
                                SCENE_PRIMITIVES, SPACE_FULL, SPACE_SYNERGY, TASK_FIELD,
                                TASK_HDRRT_STAR)
@@ -350,7 +351,9 @@ def iteration_work_ab(work: IterationWork, setup: TaskSetup, repeats: int = 5) -
       configuration.
 
     Every call is made with ``certify=False`` (the certification of the
-    motions that win is the same work either way). Returns µs per iteration
+    motions that win is the same work either way). ``batched_scene_query``
+    (the scene query of the iteration's motion points) and ``batched_v`` (V
+    at them: scene and field) are the parts of ``batched``. Returns µs per iteration
     (medians of ``repeats`` alternating rounds, CPU time of the process: BLAS threads
     included),
     the ratios to ``batched`` and the largest relative difference of the
@@ -370,6 +373,22 @@ def iteration_work_ab(work: IterationWork, setup: TaskSetup, repeats: int = 5) -
             c = cost.motions(q_from, q_to, certify=False).cost if len(q_from) else None
             out.append((c, pf.gradients(g) if len(g) else None))
         return out
+
+    # the batched mode's parts: the points' scene query alone, and V of the points
+    # (scene + field); the rest of ``batched`` is the cost's interpolation and sums
+    points = []
+    for q_from, q_to, _ in merged:
+        if len(q_from):
+            length = np.linalg.norm(q_to - q_from, axis=1)
+            points.append(subdivide(q_from, q_to, piece_counts(length, cost.resolution))[0])
+
+    def scene_only():
+        for x in points:
+            pf.scene.query(x)
+
+    def field_only():
+        for x in points:
+            pf.evaluate(x)
 
     def planner():
         for calls, g in zip(work.calls, work.gradient_points):
@@ -394,7 +413,8 @@ def iteration_work_ab(work: IterationWork, setup: TaskSetup, repeats: int = 5) -
             rel_grad = max(rel_grad, float(np.max(
                 np.linalg.norm(gb - go, axis=1) / np.maximum(np.linalg.norm(go, axis=1),
                                                              1e-300))))
-    modes = {'batched': batched, 'planner': planner, 'one_at_a_time': one_at_a_time}
+    modes = {'batched': batched, 'planner': planner, 'one_at_a_time': one_at_a_time,
+             'batched_scene_query': scene_only, 'batched_v': field_only}
     times: dict[str, list[float]] = {k: [] for k in modes}
     for _ in range(repeats):
         for name, fn in modes.items():
@@ -405,6 +425,7 @@ def iteration_work_ab(work: IterationWork, setup: TaskSetup, repeats: int = 5) -
     us = {k: 1e6 * float(np.median(v)) / iters for k, v in times.items()}
     motions = sum(len(q) for q, _, _ in merged)
     return {'iterations': len(merged), 'tree_size': work.tree_size,
+            'points_per_iteration': sum(len(x) for x in points) / iters,
             'growing_success': work.growing_success, 'motions_per_iteration': motions / iters,
             'gradient_points_per_iteration': sum(len(g) for *_, g in merged) / iters,
             'motions_calls_per_iteration': sum(len(c) for c in work.calls) / iters,
@@ -572,7 +593,10 @@ def main(argv: Sequence[str] | None = None) -> int:
                       f'{100 * ab["growing_success"]:.0f} %; '
                       f'{ab["motions_per_iteration"]:.1f} motions in '
                       f'{ab["motions_calls_per_iteration"]:.2f} calls and '
-                      f'{ab["gradient_points_per_iteration"]:.2f} ∇V points per iteration), '
+                      f'{ab["gradient_points_per_iteration"]:.2f} ∇V points per iteration, '
+                      f'{ab["points_per_iteration"]:.0f} motion points), of which the scene '
+                      f'query {us["batched_scene_query"]:.0f} and V (scene and numpy) '
+                      f'{us["batched_v"]:.0f}; '
                       f'CPU µs/iteration: batched {us["batched"]:.0f}, as the planner calls '
                       f'{us["planner"]:.0f} ({ab["ratio_planner"]:.2f}×), one at a time '
                       f'{us["one_at_a_time"]:.0f} ({ab["ratio_one_at_a_time"]:.2f}×); '
