@@ -56,6 +56,11 @@ class SceneQuery:
 class SceneGradient:
     """Gradients of the distances of a :class:`SceneQuery` at one configuration.
 
+    A scene's optional batched ``gradients(q)`` returns the same arrays for a
+    batch (m, n) with a leading batch axis; ``PotentialField.gradients`` uses
+    it when the scene has it and stacks ``gradient`` one configuration at a
+    time otherwise.
+
     Attributes
     ----------
     arms : ndarray of shape (n,) or None
