@@ -70,8 +70,14 @@ setup(
     # instruction (the kernel never reads errno; results are unchanged).
     # The nodes' service take (hdrrt_ros.nodes.fast_take): rcl's C API from the ROS 2
     # prefix, so that oversize requests are counted before rclpy converts them.
+    # The field's point–polyline distances (hdrrt_ros.core.field.Polylines): plain C
+    # against the Python headers, like the primitives kernel; -ffp-contract=off keeps
+    # every multiply and add rounded on its own, as numpy's elementwise operations are.
     ext_modules=[Extension('hdrrt_ros.robot._primitives', ['hdrrt_ros/robot/_primitives.c'],
-                           extra_compile_args=['-O3', '-std=c11', '-fno-math-errno'])]
+                           extra_compile_args=['-O3', '-std=c11', '-fno-math-errno']),
+                 Extension('hdrrt_ros.core._polyline', ['hdrrt_ros/core/_polyline.c'],
+                           extra_compile_args=['-O3', '-std=c11', '-fno-math-errno',
+                                               '-ffp-contract=off'])]
     + take_extension(),
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),

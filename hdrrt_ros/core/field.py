@@ -16,6 +16,7 @@ References
 from __future__ import annotations
 
 from dataclasses import dataclass
+import logging
 from typing import Sequence
 
 import numpy as np
@@ -24,8 +25,23 @@ from .errors import InvalidProblemError
 from .params import ParamsBase, param
 from .scene import Scene, SceneGradient, SceneQuery
 
+try:
+    from . import _polyline
+except ImportError as err:            # pragma: no cover - depends on the build
+    _polyline = None
+    _KERNEL_IMPORT_ERROR = err
+
 __all__ = ['PotentialFieldParams', 'PotentialField', 'FieldEvaluation',
-           'Polylines', 'simplify_polyline']
+           'Polylines', 'simplify_polyline', 'kernel_available']
+
+_LOG = logging.getLogger(__name__)
+#: Segments per chunk of the kernel's layout (``LANES`` in ``_polyline.c``).
+_LANES = 8
+
+
+def kernel_available() -> bool:
+    """Whether the compiled point–polyline kernel ``hdrrt_ros.core._polyline`` imports."""
+    return _polyline is not None
 
 
 @dataclass(frozen=True)
@@ -117,13 +133,41 @@ def simplify_polyline(p: np.ndarray, tolerance: float) -> np.ndarray:
 class Polylines:
     """Demonstration polylines with the per-segment terms precomputed.
 
+    d(q, P_i) of Eq. (4) of [1], the distance from a configuration to the
+    nearest segment of each path, and the closest point, for batches of
+    configurations: in the compiled kernel ``hdrrt_ros.core._polyline`` when
+    it is built (``make build``), else in numpy. Both evaluate the same
+    expression operation by operation (:meth:`distances`); they differ only
+    in the summation order of the dot products 2D·q and 2a·q, which numpy
+    leaves to the BLAS (its kernels differ between CPUs) and the kernel
+    makes in index order, so the squared distances agree to the rounding of
+    those sums and the minimising segment is the same except between
+    segments within that rounding of each other (both take the first of
+    equal values). The kernel's pruning is exact: a chunk of eight segments
+    is skipped only when its bounding box proves that none of them can give
+    the minimum or tie with it, so pruned and unpruned kernel results are
+    the same bit for bit.
+
     Parameters
     ----------
     paths : sequence of ndarray of shape (n_samples, n)
         The polylines P_i; a single-sample path is a point.
+    kernel : bool, optional
+        True: the compiled kernel (InvalidProblemError if it is not built);
+        False: numpy; None (default): the kernel when it is built, else numpy
+        (logged at DEBUG with the import error). :attr:`backend` says which.
+    prune : bool
+        Let the kernel skip chunks by their bounding boxes (the same result;
+        False is for checks).
+
+    Attributes
+    ----------
+    backend : {'kernel', 'numpy'}
+        Which implementation answers.
     """
 
-    def __init__(self, paths: Sequence[np.ndarray]) -> None:
+    def __init__(self, paths: Sequence[np.ndarray], kernel: bool | None = None,
+                 prune: bool = True) -> None:
         seg_a, seg_b, owner = [], [], []
         for i, p in enumerate(paths):
             seg_a.append(p[:-1] if len(p) > 1 else p)
@@ -156,6 +200,78 @@ class Polylines:
         # synchronisation can cost more than the product (docs/design.md); blocks
         # of at most 2¹⁹ multiply-adds stay single-threaded and in cache
         self.block = max(8, (1 << 19) // max(1, self.seg_a.shape[0] * self.seg_a.shape[1]))
+        self.prune = bool(prune)
+        self._layout = None
+        self.backend = 'numpy'
+        if kernel or kernel is None:
+            reason = self._kernel_refusal()
+            if reason is None:
+                self._layout = self._kernel_layout()
+                self.backend = 'kernel'
+            elif kernel:
+                raise InvalidProblemError(f'polyline kernel: {reason}')
+            else:
+                _LOG.debug('Polylines: %s; the distances of V_paths are computed in numpy',
+                           reason)
+
+    def _kernel_refusal(self) -> str | None:
+        """Return why the kernel cannot answer for these polylines, or None."""
+        if _polyline is None:
+            return (f'hdrrt_ros.core._polyline does not import ({_KERNEL_IMPORT_ERROR}); '
+                    'build the package (make build, with a C compiler and the Python headers)')
+        n = self.seg_a.shape[1]
+        if not 1 <= n <= 1000:
+            return f'{n} dimensions: the kernel takes 1 to 1000'
+        if not (np.all(np.abs(self.seg_a) <= 1e100) and np.all(np.abs(self.seg_b) <= 1e100)):
+            return 'a polyline has a coordinate above 1e100 in magnitude (or not finite)'
+        return None
+
+    def _kernel_layout(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Build the kernel's index, pack and seg arrays (layout in ``_polyline.c``)."""
+        n = self.seg_a.shape[1]
+        ends = np.r_[self.starts[1:], self.seg_a.shape[0]]
+        path_rows, chunk_rows = [], []
+        for s0, s1 in zip(self.starts, ends):
+            first = np.arange(s0, s1, _LANES)
+            path_rows.append((len(chunk_rows), len(first)))
+            chunk_rows.extend((int(j), int(min(_LANES, s1 - j))) for j in first)
+        chunk_rows = np.asarray(chunk_rows, dtype=np.int32)
+        # the segments of each chunk as LANES columns, padded with its last segment
+        idx = chunk_rows[:, :1] + np.minimum(np.arange(_LANES), chunk_rows[:, 1:] - 1)
+        ends_a, ends_b = self.seg_a[idx], self.seg_b[idx]            # (n_chunks, LANES, n)
+        # the bounding box of the chunk's segments, widened far beyond the rounding of
+        # D = b − a (a + D may differ from b by an ulp)
+        lo = np.minimum(ends_a, ends_b).min(axis=1)
+        hi = np.maximum(ends_a, ends_b).max(axis=1)
+        lo = lo - 1e-12 * (1.0 + np.abs(lo))
+        hi = hi + 1e-12 * (1.0 + np.abs(hi))
+        columns = [lo, hi,
+                   self._d_vec2[idx].transpose(0, 2, 1).reshape(len(idx), -1),
+                   self._seg_a2[idx].transpose(0, 2, 1).reshape(len(idx), -1),
+                   self._a_d2_col[idx, 0], self._aa_col[idx, 0], self._dd_col[idx, 0],
+                   self._inv_2dd_col[idx, 0]]
+        reach = float(np.max(np.linalg.norm(self.seg_a, axis=1)
+                             + np.linalg.norm(self.d_vec, axis=1)))
+        pack = np.concatenate([[reach * (1.0 + 1e-9)], np.hstack(columns).ravel()])
+        index = np.concatenate([[n, self.n_paths, len(chunk_rows), self.seg_a.shape[0],
+                                 _LANES], np.ravel(path_rows), chunk_rows.ravel()])
+        seg = np.ascontiguousarray(np.hstack([self.seg_a, self.d_vec]))
+        return index.astype(np.int32), np.ascontiguousarray(pack), seg
+
+    def _kernel(self, q: np.ndarray, closest: bool):
+        """Return d (n_paths, m) and the closest points (m, n_paths, n) or None, from the kernel.
+
+        None when the kernel declines the batch (a value that is not finite or
+        above 1e100 in magnitude): the caller uses numpy.
+        """
+        q = np.ascontiguousarray(q, dtype=float)
+        m, n = q.shape
+        d = np.empty((self.n_paths, m))
+        c = np.empty((m, self.n_paths, n)) if closest else None
+        index, pack, seg = self._layout
+        if _polyline.distances(index, pack, seg, q, d, c, self.prune) != 0:
+            return None
+        return d, c
 
     def _squared(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Squared distances (n_segments, m) from q (m, n) to every segment, and t."""
@@ -196,7 +312,14 @@ class Polylines:
         -------
         d : ndarray of shape (m, n_paths)
             Distances [rad].
+        closest : ndarray of shape (m, n_paths, n)
+            With ``return_closest``: a + tD of the minimising segment of each
+            path (the first of equal squared distances).
         """
+        if self._layout is not None:
+            out = self._kernel(q, return_closest)
+            if out is not None:
+                return (out[0].T, out[1]) if return_closest else out[0].T
         sq, t = self._squared(q)
         d = self._path_minimum(sq).T
         if not return_closest:
@@ -212,8 +335,13 @@ class Polylines:
     def distances_by_path(self, q: np.ndarray) -> np.ndarray:
         """Return d(q, P_i) as an array of shape (n_paths, m) (the field's layout).
 
-        Computed in blocks of :attr:`block` configurations (see ``__init__``).
+        In numpy, computed in blocks of :attr:`block` configurations (see
+        ``__init__``); the kernel takes any batch in one call.
         """
+        if self._layout is not None:
+            out = self._kernel(q, False)
+            if out is not None:
+                return out[0]
         m, block = q.shape[0], self.block
         if m <= block:
             return self._path_minimum(self._squared(q)[0])
@@ -245,10 +373,14 @@ class PotentialField:
         Provides the workspace distances of Eqs. (5)–(6).
     params : PotentialFieldParams, optional
         λ/σ of each term.
+    polyline_kernel : bool, optional
+        The ``kernel`` of :class:`Polylines` for d(q, P_i) of Eq. (4): None
+        (default) the compiled kernel when it is built, else numpy.
     """
 
     def __init__(self, demonstrations: Sequence[np.ndarray], q_goal: np.ndarray,
-                 scene: Scene, params: PotentialFieldParams | None = None) -> None:
+                 scene: Scene, params: PotentialFieldParams | None = None,
+                 polyline_kernel: bool | None = None) -> None:
         self.params = params or PotentialFieldParams()
         self.scene = scene
         n = scene.n_joints
@@ -260,8 +392,13 @@ class PotentialField:
         self.demonstrations = tuple(paths)
         self.n_paths = len(paths)
         self._polylines = Polylines(
-            [simplify_polyline(p, self.params.path_tolerance) for p in paths]
-        ) if paths else None
+            [simplify_polyline(p, self.params.path_tolerance) for p in paths],
+            kernel=polyline_kernel) if paths else None
+
+    @property
+    def polyline_backend(self) -> str | None:
+        """Return which implementation computes d(q, P_i): 'kernel', 'numpy' or None (no paths)."""
+        return None if self._polylines is None else self._polylines.backend
 
     @property
     def n_segments(self) -> int:

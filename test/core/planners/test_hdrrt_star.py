@@ -310,3 +310,42 @@ def test_batched_field_plans_as_one_configuration_at_a_time(conceptual, assembly
             _same_run(*runs)
         n_gradient_steps += len(calls)
     assert n_gradient_steps > 20            # CSTEER's gradient steps were taken
+
+
+def test_polyline_kernel_plans_as_numpy(conceptual, assembly):
+    """HD-RRT* over the field with the compiled point–polyline kernel and with numpy.
+
+    Same seed and iteration budget: the same tree, path and cost, on the
+    planar example and on the dual-arm task (primitive scene). The two
+    differ only in the rounding of two dot products per segment (equal bit
+    for bit wherever the BLAS sums as the kernel does).
+    """
+    from hdrrt_ros.core.cost import MotionCost
+    from hdrrt_ros.core.field import PotentialField
+    from hdrrt_ros.robot.primitives import PrimitiveScene
+
+    task, exact_cost, _ = assembly
+    dual = exact_cost.field
+    cases = [(conceptual.demonstrations, conceptual.q_goal, conceptual.scene,
+              conceptual.field_params, conceptual.problem().space,
+              conceptual.configuration_space, conceptual.cost_resolution, conceptual.q_start,
+              conceptual.planner_params, 300, (0, 1, 2)),
+             (dual.demonstrations, dual.q_goal, PrimitiveScene(task.scene), dual.params,
+              task.scene.robot.configuration_space().full_space(),
+              task.scene.robot.configuration_space(), 0.1, task.q_start,
+              HdrrtStarParams(step_size=1.0), 120, (0, 1))]
+    for demos, q_goal, scene, fp, space, cs, resolution, q_start, params, iterations, seeds \
+            in cases:
+        costs = []
+        for kernel in (True, False):
+            pf = PotentialField(demos, q_goal, scene, fp, polyline_kernel=kernel)
+            assert pf.polyline_backend == ('kernel' if kernel else 'numpy')
+            costs.append(MotionCost.with_straight_motion_weights(pf, cs, q_start, q_goal,
+                                                                 resolution=resolution))
+        np.testing.assert_allclose(costs[0].weights.as_array(), costs[1].weights.as_array(),
+                                   rtol=1e-12)
+        for seed in seeds:
+            runs = [HdrrtStar(params).solve(PlanningProblem(space, c, q_start, q_goal),
+                                            Termination(max_iterations=iterations), seed=seed)
+                    for c in costs]
+            _same_run(*runs)
