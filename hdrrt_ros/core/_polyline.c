@@ -1,6 +1,8 @@
 /* Point-to-polyline distances of V_paths (Eq. 4 of [1]), compiled.
  *
  * See hdrrt_ros/core/field.py (Polylines) for the contract and the layout, built there:
+ *   SIMD: "avx2+fma" when the CPU runs the AVX2 and FMA variants, else "none"
+ *   use_simd(flag) -> bool: switch them off and on again (the same numbers either way)
  *   distances(index, pack, seg, q, d, closest, prune) -> 0, or -1 - row of the first
  *                         configuration with a non-finite value or one above HUGE_Q in
  *                         magnitude (nothing computed then)
@@ -71,8 +73,10 @@ static double pairwise_square_sum(const double *x, Py_ssize_t n)
     return pairwise_square_sum(x, n2) + pairwise_square_sum(x + n2, n - n2);
 }
 
-/* Squared distances of q to the LANES segments of one chunk, the numpy expression */
-static void chunk_squared(const double *chunk, int n, const double *q, double qq,
+/* Squared distances of q to the LANES segments of one chunk, the numpy expression; returns
+ * their minimum (the padding lanes repeat the chunk's last segment, so it is the minimum
+ * over the chunk's segments) */
+static double chunk_squared(const double *chunk, int n, const double *q, double qq,
                           double *sq, double *t_out)
 {
     const double *d2 = chunk + 2 * n, *a2 = d2 + n * LANES, *ad2 = a2 + n * LANES;
@@ -100,6 +104,10 @@ static void chunk_squared(const double *chunk, int n, const double *q, double qq
         sq[l] = s - pl;
         t_out[l] = t;
     }
+    double low = sq[0];
+    for (int l = 1; l < LANES; ++l)
+        low = sq[l] < low ? sq[l] : low;
+    return low;
 }
 
 /* A lower bound of the squared distance that the numpy expression can give for q and any
@@ -133,33 +141,46 @@ static double chunk_bound(const double *chunk, int n, const double *q)
  * min(1, x) as MAXPD/MINPD with the constant first are np.maximum(x, 0) and np.minimum(x, 1)
  * exactly, NaN and signed zeros included), so the same numbers */
 __attribute__((target("avx2,fma")))
-static void chunk_squared_avx2(const double *chunk, int n, const double *q, double qq,
-                               double *sq, double *t_out)
+static double chunk_squared_avx2(const double *chunk, int n, const double *q, double qq,
+                                 double *sq, double *t_out)
 {
+    enum { V = LANES / 4 };
     const double *d2 = chunk + 2 * n, *a2 = d2 + n * LANES, *ad2 = a2 + n * LANES;
     const double *aa = ad2 + LANES, *dd = aa + LANES, *inv2dd = dd + LANES;
-    __m256d p0 = _mm256_setzero_pd(), p1 = p0, qa0 = p0, qa1 = p0;
+    __m256d p[V], qa[V];
+    for (int v = 0; v < V; ++v) {
+        p[v] = _mm256_setzero_pd();
+        qa[v] = _mm256_setzero_pd();
+    }
     for (int k = 0; k < n; ++k) {
         const __m256d qk = _mm256_broadcast_sd(q + k);
-        p0 = _mm256_fmadd_pd(_mm256_loadu_pd(d2 + k * LANES), qk, p0);
-        p1 = _mm256_fmadd_pd(_mm256_loadu_pd(d2 + k * LANES + 4), qk, p1);
-        qa0 = _mm256_fmadd_pd(_mm256_loadu_pd(a2 + k * LANES), qk, qa0);
-        qa1 = _mm256_fmadd_pd(_mm256_loadu_pd(a2 + k * LANES + 4), qk, qa1);
+        for (int v = 0; v < V; ++v) {
+            p[v] = _mm256_fmadd_pd(_mm256_loadu_pd(d2 + k * LANES + 4 * v), qk, p[v]);
+            qa[v] = _mm256_fmadd_pd(_mm256_loadu_pd(a2 + k * LANES + 4 * v), qk, qa[v]);
+        }
     }
     const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
     const __m256d vqq = _mm256_set1_pd(qq);
-    for (int h = 0; h < 2; ++h) {
-        const int o = 4 * h;
-        __m256d pl = _mm256_sub_pd(h ? p1 : p0, _mm256_loadu_pd(ad2 + o));
+    __m256d low = _mm256_set1_pd(INFINITY);
+    for (int v = 0; v < V; ++v) {
+        const int o = 4 * v;
+        __m256d pl = _mm256_sub_pd(p[v], _mm256_loadu_pd(ad2 + o));
         __m256d t = _mm256_mul_pd(pl, _mm256_loadu_pd(inv2dd + o));
         t = _mm256_min_pd(one, _mm256_max_pd(zero, t));
-        __m256d s = _mm256_sub_pd(vqq, h ? qa1 : qa0);
+        __m256d s = _mm256_sub_pd(vqq, qa[v]);
         s = _mm256_add_pd(s, _mm256_loadu_pd(aa + o));
         pl = _mm256_sub_pd(pl, _mm256_mul_pd(t, _mm256_loadu_pd(dd + o)));
         pl = _mm256_mul_pd(pl, t);
-        _mm256_storeu_pd(sq + o, _mm256_sub_pd(s, pl));
+        const __m256d r = _mm256_sub_pd(s, pl);
+        low = _mm256_min_pd(low, r);
+        _mm256_storeu_pd(sq + o, r);
         _mm256_storeu_pd(t_out + o, t);
     }
+    double part[4];
+    _mm256_storeu_pd(part, low);
+    const double a = part[0] < part[1] ? part[0] : part[1];
+    const double b = part[2] < part[3] ? part[2] : part[3];
+    return a < b ? a : b;
 }
 
 /* chunk_bound with AVX2 (the same bound up to the order of its sum, which the factor
@@ -195,16 +216,14 @@ static double chunk_bound_avx2(const double *chunk, int n, const double *q)
 /* whether the CPU runs the AVX2 and FMA variants (set once, when the module loads) */
 static int use_avx2 = 0;
 
-static inline void chunk_squared_any(const double *chunk, int n, const double *q, double qq,
-                                     double *sq, double *t_out)
+static inline double chunk_squared_any(const double *chunk, int n, const double *q,
+                                       double qq, double *sq, double *t_out)
 {
 #ifdef HAVE_AVX2_VARIANT
-    if (use_avx2) {
-        chunk_squared_avx2(chunk, n, q, qq, sq, t_out);
-        return;
-    }
+    if (use_avx2)
+        return chunk_squared_avx2(chunk, n, q, qq, sq, t_out);
 #endif
-    chunk_squared(chunk, n, q, qq, sq, t_out);
+    return chunk_squared(chunk, n, q, qq, sq, t_out);
 }
 
 static inline double chunk_bound_any(const double *chunk, int n, const double *q)
@@ -216,23 +235,30 @@ static inline double chunk_bound_any(const double *chunk, int n, const double *q
     return chunk_bound(chunk, n, q);
 }
 
-/* Every configuration's distance to each path (and closest point), into d and closest. */
+/* Every configuration's distance to each path (and closest point), into d and closest;
+ * work holds n_chunks + 2 m doubles. Path by path, so that a path's chunks stay in the
+ * first-level cache over the whole batch. */
 static void compute_batch(const int *ix, const double *pack, const double *seg,
                           const double *q, Py_ssize_t m, double *d, double *closest,
-                          int prune, double *bound)
+                          int prune, double *work)
 {
     const int n = ix[0], n_paths = ix[1];
     const int *paths = ix + 5, *chunks = paths + 2 * n_paths;
     const double M = pack[0], u = ldexp(1.0, -53);
     const double *chunk0 = pack + 1;
     const Py_ssize_t stride = CHUNK_STRIDE(n);
+    double *bound = work, *qq_all = work + ix[2], *slack_all = qq_all + m;
     for (Py_ssize_t i = 0; i < m; ++i) {
-        const double *qi = q + i * n;
-        const double qq = pairwise_square_sum(qi, n);
+        const double qq = pairwise_square_sum(q + i * n, n);
         const double qn = sqrt(qq) * (1.0 + (n + 2) * u);
-        const double slack = 4.0 * (n + 10) * u * (qn + M) * (qn + M);
-        for (int p = 0; p < n_paths; ++p) {
-            const int c0 = paths[2 * p], c1 = c0 + paths[2 * p + 1];
+        qq_all[i] = qq;
+        slack_all[i] = 4.0 * (n + 10) * u * (qn + M) * (qn + M);
+    }
+    for (int p = 0; p < n_paths; ++p) {
+        const int c0 = paths[2 * p], c1 = c0 + paths[2 * p + 1];
+        for (Py_ssize_t i = 0; i < m; ++i) {
+            const double *qi = q + i * n;
+            const double qq = qq_all[i], slack = slack_all[i];
             int first = c0;
             if (prune) {
                 /* the chunk nearest by its box first: a small best early */
@@ -250,7 +276,9 @@ static void compute_batch(const int *ix, const double *pack, const double *seg,
                 if (k > 0 && (c == first || (prune && bound[c] - slack > best)))
                     continue;
                 double sq[LANES], t[LANES];
-                chunk_squared_any(chunk0 + c * stride, n, qi, qq, sq, t);
+                /* no segment of the chunk below or equal to the best: nothing to scan */
+                if (!(chunk_squared_any(chunk0 + c * stride, n, qi, qq, sq, t) <= best))
+                    continue;
                 const int s0 = chunks[2 * c], count = chunks[2 * c + 1];
                 for (int l = 0; l < count; ++l) {
                     /* np.argmin: the first of equal values */
@@ -368,17 +396,18 @@ static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t 
             break;
         }
     }
-    double *bound = result == 0 ? PyMem_Malloc(sizeof(double) * (size_t)n_chunks) : NULL;
-    if (result == 0 && bound == NULL) {
+    double *work = result == 0 ? PyMem_Malloc(sizeof(double) * ((size_t)n_chunks + 2 * (size_t)m))
+                               : NULL;
+    if (result == 0 && work == NULL) {
         PyErr_NoMemory();
         goto fail;
     }
     if (result == 0) {
         PyThreadState *ts = m >= 32 ? PyEval_SaveThread() : NULL;
-        compute_batch(ix, pack, seg, q, m, d, closest, prune, bound);
+        compute_batch(ix, pack, seg, q, m, d, closest, prune, work);
         if (ts != NULL)
             PyEval_RestoreThread(ts);
-        PyMem_Free(bound);
+        PyMem_Free(work);
     }
     for (int k = 0; k < got; ++k) PyBuffer_Release(&b[k]);
     return PyLong_FromSsize_t(result);
@@ -387,7 +416,25 @@ fail:
     return NULL;
 }
 
+/* use_simd(flag) -> bool: use the AVX2 and FMA variants if flag and the CPU has them (the
+ * default when the module loads); returns whether they are used now. Both give the same
+ * numbers: the switch is there to check that. */
+static int cpu_has_avx2 = 0;
+
+static PyObject *py_use_simd(PyObject *self, PyObject *flag)
+{
+    (void)self;
+    int on = PyObject_IsTrue(flag);
+    if (on < 0)
+        return NULL;
+    use_avx2 = on && cpu_has_avx2;
+    return PyBool_FromLong(use_avx2);
+}
+
 static PyMethodDef methods[] = {
+    {"use_simd", py_use_simd, METH_O,
+     "use_simd(flag): use the AVX2 and FMA variants when flag and the CPU has them; returns "
+     "whether they are used"},
     {"distances", (PyCFunction)(void (*)(void))py_distances, METH_FASTCALL,
      "distances(index, pack, seg, q, d, closest, prune): every configuration's distance to "
      "each polyline, and optionally the closest points"},
@@ -405,7 +452,7 @@ PyMODINIT_FUNC PyInit__polyline(void)
 #ifdef HAVE_AVX2_VARIANT
     __builtin_cpu_init();
     if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
-        use_avx2 = 1;
+        use_avx2 = cpu_has_avx2 = 1;
         simd = "avx2+fma";
     }
 #endif

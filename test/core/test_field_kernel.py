@@ -114,6 +114,41 @@ def test_kernel_matches_numpy_on_random_polylines(n):
             np.testing.assert_array_equal(kernel.distances(q), unpruned.distances(q))
 
 
+def test_a_row_is_the_same_alone_and_in_any_batch(shipped):
+    # numpy's BLAS sums one configuration (gemv) otherwise than a batch (gemm); the
+    # kernel sums every row alike
+    paths, q_start, q_goal, _ = shipped
+    kernel = Polylines(paths)
+    rng = np.random.default_rng(5)
+    q = q_start + rng.normal(0.0, 0.5, (200, q_start.size))
+    d, c = kernel.distances(q, return_closest=True)
+    for i in range(0, 200, 7):
+        d_i, c_i = kernel.distances(q[i:i + 1], return_closest=True)
+        np.testing.assert_array_equal(d_i[0], d[i])
+        np.testing.assert_array_equal(c_i[0], c[i])
+    np.testing.assert_array_equal(kernel.distances(q[50:120]), d[50:120])
+
+
+def test_portable_and_simd_variants_agree_bit_for_bit(shipped):
+    from hdrrt_ros.core import _polyline
+
+    paths, q_start, _, _ = shipped
+    kernel = Polylines(paths)
+    rng = np.random.default_rng(6)
+    q = np.vstack([q_start + rng.normal(0.0, 0.5, (300, q_start.size)),
+                   _on_segments(rng, paths, 100)])
+    simd = _polyline.use_simd(True)
+    assert simd == (_polyline.SIMD != 'none')
+    try:
+        fast = kernel.distances(q, return_closest=True)
+        assert not _polyline.use_simd(False)
+        portable = kernel.distances(q, return_closest=True)
+    finally:
+        _polyline.use_simd(True)
+    np.testing.assert_array_equal(fast[0], portable[0])
+    np.testing.assert_array_equal(fast[1], portable[1])
+
+
 def test_degenerate_polylines_and_batches():
     # a path of one repeated sample (every segment of zero length), a point, no rows
     rng = np.random.default_rng(7)
