@@ -396,6 +396,11 @@ class PotentialField:
             kernel=polyline_kernel) if paths else None
 
     @property
+    def polylines(self) -> Polylines | None:
+        """Return the (simplified) demonstration polylines of Eq. (4), None without paths."""
+        return self._polylines
+
+    @property
     def polyline_backend(self) -> str | None:
         """Return which implementation computes d(q, P_i): 'kernel', 'numpy' or None (no paths)."""
         return None if self._polylines is None else self._polylines.backend

@@ -22,6 +22,10 @@ It prints, per planning space:
   one ∇V call per iteration), as the planner calls it and one motion or
   configuration at a time: CPU µs per iteration and the ratios, in this
   process (:func:`record_iteration_work`, :func:`iteration_work_ab`);
+* optionally (``--polyline-ab-iterations``) the field's point–polyline
+  distances (V_paths of Eq. 4) of that many recorded iterations with the
+  compiled kernel and with numpy, at the planner's batch sizes: CPU µs per
+  call, the ratio and the agreement (:func:`polyline_ab`);
 * the time to first solution over ``--seeds`` seeded runs (budget
   ``--time-limit``, stop at the first solution): success rate, median,
   quartiles, iterations and tree-growing success (Table II of [1]).
@@ -41,6 +45,7 @@ References
 from __future__ import annotations
 
 import argparse
+import copy
 from dataclasses import dataclass, field, replace
 import json
 import math
@@ -435,6 +440,97 @@ def iteration_work_ab(work: IterationWork, setup: TaskSetup, repeats: int = 5) -
             'max_rel_cost_difference': rel_cost, 'max_rel_gradient_difference': rel_grad}
 
 
+def polyline_ab(work: IterationWork, setup: TaskSetup, repeats: int = 5) -> dict:
+    """CPU time of the field's polyline distances, compiled kernel against numpy, in this process.
+
+    The field of ``setup`` (its :class:`~hdrrt_ros.core.field.Polylines`
+    with the kernel) and a copy of it with numpy answer the recorded
+    iterations' calls as the planner made them:
+
+    * ``v_paths``: d(q, P_i) of every ``motions`` call's interpolated points
+      (``Polylines.distances_by_path``, the distances of V_paths, Eq. 4);
+    * ``closest``: d and the closest points of each ∇V configuration, one at
+      a time (CSTEER's ``gradient``);
+    * ``v``: V of Eq. (2) at every call's points (``evaluate``: scene query,
+      goal, path and repulsive terms);
+    * ``iteration``: each iteration's ``motions`` calls (``certify=False``)
+      and ∇V configurations, the field and cost work of the planner.
+
+    Returns µs per call (``iteration``: per iteration; medians of ``repeats``
+    alternating rounds, CPU time of the process), the ratios numpy/kernel, the
+    batch sizes, and the
+    agreement: the largest relative difference of d, V, ∇V and the costs
+    and the share of d equal bit for bit.
+    """
+    pf, cost = setup.field, setup.cost
+    if pf.polyline_backend != 'kernel':
+        raise ProfileError('the field has no compiled polyline kernel (make build)')
+    pf_np = PotentialField(pf.demonstrations, pf.q_goal, pf.scene, pf.params,
+                           polyline_kernel=False)
+    cost_np = copy.copy(cost)
+    cost_np.field = pf_np
+    backends = {'kernel': (pf, cost), 'numpy': (pf_np, cost_np)}
+    batches = []
+    for calls in work.calls:
+        for q_from, q_to in calls:
+            length = np.linalg.norm(q_to - q_from, axis=1)
+            batches.append(subdivide(q_from, q_to, piece_counts(length, cost.resolution))[0])
+    singles = [q for g in work.gradient_points for q in g]
+
+    def v_paths(f, _):
+        return [f.polylines.distances_by_path(x) for x in batches]
+
+    def closest(f, _):
+        return [f.polylines.distances(q[None], return_closest=True) for q in singles]
+
+    def v(f, _):
+        return [f.evaluate(x).value for x in batches]
+
+    def iteration(f, c):
+        out = []
+        for calls, g in zip(work.calls, work.gradient_points):
+            out.extend(c.motions(q_from, q_to, certify=False).cost for q_from, q_to in calls)
+            out.extend(f.gradient(q) for q in g)
+        return out
+
+    modes = {'v_paths': (v_paths, len(batches)), 'closest': (closest, len(singles)),
+             'v': (v, len(batches)), 'iteration': (iteration, len(work.calls))}
+    times = {(mode, b): [] for mode in modes for b in backends}
+    for _ in range(repeats):
+        for mode, (fn, _) in modes.items():
+            for b, (f, c) in backends.items():
+                t0 = time.process_time()
+                fn(f, c)
+                times[mode, b].append(time.process_time() - t0)
+    us = {mode: {b: 1e6 * float(np.median(times[mode, b])) / max(1, count)
+                 for b in backends} for mode, (_, count) in modes.items()}
+
+    def rel(a, b):
+        return float(np.max(np.abs(a - b) / np.maximum(np.abs(b), 1e-300), initial=0.0))
+
+    agreement = {}
+    for mode, (fn, _) in modes.items():
+        got = [fn(*backends[b]) for b in backends]
+        pairs = list(zip(*got))
+        if mode == 'closest':
+            agreement['closest'] = max((float(np.max(np.abs(a[1] - b[1]), initial=0.0))
+                                        for a, b in pairs), default=0.0)
+            continue
+        agreement[mode] = max((rel(np.asarray(a), np.asarray(b)) for a, b in pairs),
+                              default=0.0)
+        if mode == 'v_paths':
+            equal = sum(int(np.sum(a == b)) for a, b in pairs)
+            agreement['v_paths_bit_equal'] = equal / max(1, sum(a.size for a, _ in pairs))
+    sizes = [len(x) for x in batches]
+    return {'iterations': len(work.calls), 'calls': len(batches),
+            'gradient_points': len(singles), 'segments': setup.n_segments,
+            'points_per_call_mean': float(np.mean(sizes)) if sizes else 0.0,
+            'points_per_call_median': float(np.median(sizes)) if sizes else 0.0,
+            'us_per_call': us,
+            'ratio': {mode: us[mode]['numpy'] / us[mode]['kernel'] for mode in us},
+            'agreement': agreement}
+
+
 def ompl_iterations_per_s(space_name: str, *, seconds: float, step_size: float,
                           resolution: float, path_tolerance: float,
                           scene_backend: str = SCENE_PRIMITIVES) -> float:
@@ -550,6 +646,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--batch-ab-iterations', type=int, default=0,
                     help='record this many iterations and time their field and cost work '
                          'batched, as the planner calls it and one at a time (0: no)')
+    ap.add_argument('--polyline-ab-iterations', type=int, default=0,
+                    help='record this many iterations and time the field\'s polyline '
+                         'distances with the compiled kernel and with numpy (0: no)')
     ap.add_argument('--json', default=None, help='write every figure to this JSON file')
     args = ap.parse_args(argv)
     spaces = ('C', 'B_k') if args.space == 'both' else (args.space,)
@@ -602,6 +701,24 @@ def main(argv: Sequence[str] | None = None) -> int:
                       f'{us["one_at_a_time"]:.0f} ({ab["ratio_one_at_a_time"]:.2f}×); '
                       f'batched against one at a time: cost {ab["max_rel_cost_difference"]:.1e}, '
                       f'∇V {ab["max_rel_gradient_difference"]:.1e} (max relative)', flush=True)
+            if args.polyline_ab_iterations > 0:
+                work, setup = record_iteration_work(
+                    space, iterations=args.polyline_ab_iterations, **common)
+                ab = polyline_ab(work, setup)
+                entry['polyline_ab'] = ab
+                us, agree = ab['us_per_call'], ab['agreement']
+                print(f'{space}: polyline distances of {ab["iterations"]} iterations '
+                      f'({ab["calls"]} motions calls of {ab["points_per_call_mean"]:.1f} '
+                      f'points on average, median {ab["points_per_call_median"]:.0f}; '
+                      f'{ab["gradient_points"]} ∇V points; {ab["segments"]} segments), '
+                      'CPU µs per call (iteration: per iteration), kernel / numpy (ratio):',
+                      flush=True)
+                for mode in us:
+                    what = ('max absolute difference of the closest points' if mode == 'closest'
+                            else 'max relative difference')
+                    print(f'  {mode}: {us[mode]["kernel"]:.1f} / {us[mode]["numpy"]:.1f} '
+                          f'({ab["ratio"][mode]:.2f}×), {what} {agree[mode]:.1e}', flush=True)
+                print(f'  d bit for bit: {100 * agree["v_paths_bit_equal"]:.2f} %', flush=True)
             if args.seeds > 0:
                 print(f'{space}: first solutions of {args.first_planner}, {args.seeds} seeds, '
                       f'ε = {eps}, budget {budget} s, scene {args.scene_backend}', flush=True)

@@ -316,9 +316,12 @@ def test_polyline_kernel_plans_as_numpy(conceptual, assembly):
     """HD-RRT* over the field with the compiled point–polyline kernel and with numpy.
 
     Same seed and iteration budget: the same tree, path and cost, on the
-    planar example and on the dual-arm task (primitive scene). The two
-    differ only in the rounding of two dot products per segment (equal bit
-    for bit wherever the BLAS sums as the kernel does).
+    planar example and on the dual-arm task (primitive scene). The distances
+    differ only in the summation order of two dot products per segment: bit
+    for bit for batches where numpy's BLAS (gemm) sums as the kernel does;
+    at one configuration (CSTEER's ∇V) numpy's gemv rounds otherwise, by
+    ~1e-13, which no decision of these runs depends on (on the pipeline's
+    B_k problem it can flip a rewiring: docs/bench/scene_backend.md, 8).
     """
     from hdrrt_ros.core.cost import MotionCost
     from hdrrt_ros.core.field import PotentialField
