@@ -49,3 +49,21 @@ def test_iteration_work_is_recorded_and_replayed_three_ways():
     # the same costs and gradients whichever way they are computed
     assert ab['max_rel_cost_difference'] <= 1e-12
     assert ab['max_rel_gradient_difference'] <= 1e-12
+
+
+def test_polyline_ab_replays_the_calls_with_the_kernel_and_numpy(capsys):
+    work, setup = profile_planner.record_iteration_work(
+        'C', iterations=15, step_size=1.0, resolution=0.1, path_tolerance=0.005, seed=0)
+    assert setup.field.polyline_backend == 'kernel'
+    ab = profile_planner.polyline_ab(work, setup, repeats=1)
+    assert ab['iterations'] == 15 and ab['calls'] >= 15 and ab['segments'] > 300
+    assert set(ab['us_per_call']) == {'v_paths', 'closest', 'v', 'iteration'}
+    assert all(ab['us_per_call'][mode][b] > 0.0 for mode in ('v_paths', 'v', 'iteration')
+               for b in ('kernel', 'numpy'))
+    # the same numbers from both (batches: bit for bit on gemm-summing BLAS; rounding else)
+    agree = ab['agreement']
+    assert agree['v_paths'] <= 1e-12 and agree['v'] <= 1e-12 and agree['iteration'] <= 1e-9
+    assert agree['closest'] <= 1e-12 and agree['v_paths_bit_equal'] > 0.5
+    assert profile_planner.main(['--space', 'C', '--profile-iterations', '0', '--seeds', '0',
+                                 '--polyline-ab-iterations', '5']) == 0
+    assert 'v_paths' in capsys.readouterr().out
