@@ -140,13 +140,16 @@ class Polylines:
     expression operation by operation (:meth:`distances`); they differ only
     in the summation order of the dot products 2D·q and 2a·q, which numpy
     leaves to the BLAS (its kernels differ between CPUs) and the kernel
-    makes in index order, so the squared distances agree to the rounding of
-    those sums and the minimising segment is the same except between
-    segments within that rounding of each other (both take the first of
-    equal values). The kernel's pruning is exact: a chunk of eight segments
-    is skipped only when its bounding box proves that none of them can give
-    the minimum or tie with it, so pruned and unpruned kernel results are
-    the same bit for bit.
+    makes in index order with one fused multiply-add per term (as OpenBLAS's
+    gemm does on x86-64 with FMA; not its gemv, numpy's path for a single
+    configuration). So the squared distances agree to the rounding of those
+    sums and the minimising segment is the same except between segments
+    within that rounding of each other (both take the first of equal
+    values); a row's kernel result does not depend on the batch it is in.
+    The kernel's pruning is exact: a chunk of eight segments is skipped
+    only when its bounding box proves that none of them can give the
+    minimum or tie with it, so pruned and unpruned kernel results are the
+    same bit for bit. A batch with a non-finite value goes to numpy.
 
     Parameters
     ----------
