@@ -354,8 +354,8 @@ class PrimitiveScene:
         if self._col_arms is not None:
             self._field_groups[self._col_arms] = True
 
-    def _kernel(self, q: np.ndarray):
-        """One kernel call: (q in model order, est, low, low_min, valid, n_unsure)."""
+    def _kernel_input(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Return q as a C-contiguous (m, n) float64 array, and in the kernel's joint order."""
         if type(q) is not np.ndarray or q.dtype != np.float64 or not q.flags.c_contiguous:
             q = np.ascontiguousarray(q, dtype=np.float64)
         if q.ndim == 1:
@@ -365,6 +365,11 @@ class PrimitiveScene:
                 f'{self.name}: q has shape {q.shape}; expected (m, {self.n_joints}) joint '
                 f'values ({self.robot.joint_names[0]} … {self.robot.joint_names[-1]})')
         qk = q if self._identity_order else np.ascontiguousarray(self.robot.to_pinocchio(q))
+        return q, qk
+
+    def _kernel(self, q: np.ndarray):
+        """One kernel call: (q in model order, est, low, low_min, valid, n_unsure)."""
+        q, qk = self._kernel_input(q)
         m = q.shape[0]
         est = np.empty((m, self._n_groups))
         low = np.empty((m, self._n_groups))
@@ -464,15 +469,7 @@ class PrimitiveScene:
             of the minimising pair in ``model.pairs`` (−1 if skipped). No
             exact fallback here.
         """
-        if type(q) is not np.ndarray or q.dtype != np.float64 or not q.flags.c_contiguous:
-            q = np.ascontiguousarray(q, dtype=np.float64)
-        if q.ndim == 1:
-            q = q[None]
-        if q.ndim != 2 or q.shape[1] != self.n_joints:
-            raise InvalidProblemError(
-                f'{self.name}: q has shape {q.shape}; expected (m, {self.n_joints}) joint '
-                f'values ({self.robot.joint_names[0]} … {self.robot.joint_names[-1]})')
-        qk = q if self._identity_order else np.ascontiguousarray(self.robot.to_pinocchio(q))
+        q, qk = self._kernel_input(q)
         m, ng = q.shape[0], self._n_groups
         est = np.empty((m, ng))
         grad = np.empty((m, ng, self.n_joints))
