@@ -45,6 +45,10 @@ planner:
       # margin and clipped to the joint limits [rad] (the task region); < 0: the whole
       # +-2 pi joint-limit box (a single-tree planner rarely finds the goal there).
       sampling_margin: 0.5
+      # Plans in B_k sample the synergy box with its half-widths times this factor (1: the
+      # box of [1]; 1.5 opens the passage the assembly task's first solutions need, see
+      # docs/bench/scene_backend.md, first-solution tail). Q_P and Q_L keep the cells' box.
+      synergy_box_scale: 1.0
       # Request defaults: planner id (HDRRTstar, RRT, RRTConnect, RRTstar, InformedRRTstar,
       # BITstar) and space (full, synergy) of requests that leave them empty; the budget of
       # requests without one (core API only: the service takes allowed_planning_time as
@@ -103,6 +107,8 @@ planner:
     # assembly task), alpha, beta, gamma (the paper's), ...
     hdrrt_star:
       step_size: 1.0
+      # epsilon of plans in B_k; 0: step_size in both spaces, as in [1]
+      synergy_step_size: 0.0
       goal_bias: 0.05
       # Before the first solution (additions to [1], off at these values): a q_goal sample
       # whose step from the nearest node fails is tried from the next nearest nodes, this many
@@ -110,6 +116,9 @@ planner:
       # around q_goal. See docs/bench/scene_backend.md (first-solution tail).
       goal_neighbours: 1
       goal_sample_radius: 0.0
+      # Also grow a tree from q_goal until the first solution and join the two (RRT*-Connect;
+      # off: one tree and goal bias, as in [1]). Needs likeness_weight 0.
+      bidirectional: false
       solution_bias: 0.1
       csteer_probability: 0.1
       solution_sample_radius: 2.0

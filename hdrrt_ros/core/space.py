@@ -14,6 +14,7 @@ References
 
 from __future__ import annotations
 
+import math
 from typing import Sequence
 
 import numpy as np
@@ -173,6 +174,15 @@ class PlanningSpace:
         """Uniform samples in the coordinate box, shape (k,) or (n, k)."""
         size = self.dim if n is None else (n, self.dim)
         return rng.uniform(self.lower, self.upper, size=size)
+
+    def scaled(self, factor: float) -> 'PlanningSpace':
+        """Return a copy whose box has its half-widths times ``factor`` (> 0), same centre."""
+        if not (math.isfinite(factor) and factor > 0.0):
+            raise InvalidParameterError(f'box scale {factor!r}: expected a finite factor > 0')
+        centre, half = (self.lower + self.upper) / 2.0, (self.upper - self.lower) / 2.0
+        return PlanningSpace(self.configuration_space, origin=self.origin, basis=self.basis,
+                             lower=centre - factor * half, upper=centre + factor * half,
+                             name=self.name)
 
     def including(self, points: np.ndarray) -> 'PlanningSpace':
         """Return a copy whose box is enlarged to contain ``points`` (m, k)."""

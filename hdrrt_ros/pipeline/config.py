@@ -100,6 +100,10 @@ class PlanningConfig(ParamsBase):
     synergy_variance: float = param(0.95, 0.01, 1.0,
                                     'explained variance that fixes k of B_k (0.95 in [1])')
     synergy_dimension: int = param(0, 0, 12, 'k of B_k; 0 = from synergy_variance')
+    synergy_box_scale: float = param(
+        1.0, 0.1, 100.0, 'B_k is sampled in the synergy box B(⁰S_G) with its half-widths times '
+        'this factor, then widened to hold the projections of start and goal (1: the box of '
+        '[1]); the likeness indices keep the cells\' box')
     cost_resolution: float = param(0.1, 1e-4, 1.0,
                                    'δ: integration step of Eq. (1) [rad] (motions are '
                                    'certified collision-free whatever δ)')

@@ -330,8 +330,9 @@ class PlanningPipeline:
 
         In ``SPACE_FULL`` the space is the :meth:`task_region` (the whole C
         when ``sampling_margin`` < 0); in ``SPACE_SYNERGY`` it is B_k with its
-        box widened to hold the projections of q_start and q_goal (every
-        planner then samples the same box). The cost is Eq. (1) of [1] on the
+        box scaled by ``synergy_box_scale`` (1 in [1]) and widened to hold the
+        projections of q_start and q_goal (every planner then samples the same
+        box). The cost is Eq. (1) of [1] on the
         field toward ``q_goal``, ω_Γ from the straight start→goal motion and
         the resolution ``cost_resolution``; with ``likeness_weight`` λ_L > 0
         plus the likeness term of :mod:`hdrrt_ros.core.likeness_cost` on the
@@ -373,6 +374,8 @@ class PlanningPipeline:
             pf, cs, q_start, q_goal, resolution=self.config.cost_resolution,
             likeness=smooth, likeness_weight=likeness_weight)
         if planning_space == SPACE_SYNERGY:
+            if self.config.synergy_box_scale != 1.0:
+                subspace = subspace.scaled(self.config.synergy_box_scale)
             space = subspace.including(np.stack([subspace.project(q_start),
                                                  subspace.project(q_goal)]))
         else:

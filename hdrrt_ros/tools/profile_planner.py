@@ -46,7 +46,7 @@ from __future__ import annotations
 
 import argparse
 import copy
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 import json
 import math
 import sys
@@ -59,8 +59,9 @@ from ..core.cost import MotionCost
 from ..core.errors import HdrrtError
 from ..core.field import PotentialField
 from ..core.planners.base import PlanningProblem, Termination
-from ..core.planners.hdrrt_star import HdrrtStar
+from ..core.planners.hdrrt_star import HdrrtStar, HdrrtStarParams
 from ..core.polyline import piece_counts, subdivide
+from .runs import dense_path_valid
 from ..pipeline.config import (PlanningConfig, PlanningSetupError, SCENE_BACKENDS,
                                SCENE_PRIMITIVES, SPACE_FULL, SPACE_SYNERGY, TASK_FIELD,
                                TASK_HDRRT_STAR)
@@ -139,9 +140,17 @@ class TaskSetup:
 _SPACES = {'C': SPACE_FULL, 'B_k': SPACE_SYNERGY}
 
 
+def task_params(step_size: float, overrides: dict | None = None) -> HdrrtStarParams:
+    """Return the task's HD-RRT* parameters with ε = ``step_size`` and ``overrides``."""
+    task = {f.name: getattr(TASK_HDRRT_STAR, f.name) for f in fields(TASK_HDRRT_STAR)}
+    return HdrrtStarParams.from_mapping({**task, 'step_size': step_size, **(overrides or {})},
+                                        where='hdrrt_profile --param')
+
+
 def load_setup(space_name: str, *, resolution: float = 0.1, path_tolerance: float = 0.005,
                scene_wrapper: Callable | None = None,
-               scene_backend: str = SCENE_PRIMITIVES) -> TaskSetup:
+               scene_backend: str = SCENE_PRIMITIVES,
+               synergy_box_scale: float = 1.0) -> TaskSetup:
     """Build the problem the planner node plans for the assembly task in ``space_name``.
 
     The problem comes from :meth:`PlanningPipeline.problem` (the node's, the
@@ -161,6 +170,8 @@ def load_setup(space_name: str, *, resolution: float = 0.1, path_tolerance: floa
         Applied to the field's scene (timing proxy); queries go through it.
     scene_backend : {'primitives', 'exact'}
         ``planning.scene_backend``: the planners' scene queries.
+    synergy_box_scale : float
+        ``planning.synergy_box_scale``: B_k's box half-widths times this.
 
     Raises
     ------
@@ -171,7 +182,8 @@ def load_setup(space_name: str, *, resolution: float = 0.1, path_tolerance: floa
         raise ProfileError(f'space {space_name!r}: expected one of {list(_SPACES)}')
     try:
         pipeline = PlanningPipeline(PlanningConfig(cost_resolution=resolution,
-                                                   scene_backend=scene_backend),
+                                                   scene_backend=scene_backend,
+                                                   synergy_box_scale=synergy_box_scale),
                                     field_params=replace(TASK_FIELD,
                                                          path_tolerance=path_tolerance))
     except PlanningSetupError as err:
@@ -225,7 +237,9 @@ _PLANNER_STEPS = (('_Run', '_sample', 'sampling'), ('_Run', '_nearest', 'nearest
 
 def profile_run(space_name: str, *, iterations: int, step_size: float, resolution: float,
                 path_tolerance: float, seed: int = 0,
-                scene_backend: str = SCENE_PRIMITIVES) -> PartTimes:
+                scene_backend: str = SCENE_PRIMITIVES,
+                synergy_box_scale: float = 1.0,
+                planner_params: dict | None = None) -> PartTimes:
     """Run HD-RRT* for a fixed number of iterations with every part timed.
 
     Exclusive times: ``scene`` = the scene's query/gradient (pinocchio/coal),
@@ -248,7 +262,8 @@ def profile_run(space_name: str, *, iterations: int, step_size: float, resolutio
         return proxy[0]
 
     setup = load_setup(space_name, resolution=resolution, path_tolerance=path_tolerance,
-                       scene_wrapper=wrap, scene_backend=scene_backend)
+                       scene_wrapper=wrap, scene_backend=scene_backend,
+                       synergy_box_scale=synergy_box_scale)
     pf, cost, problem = setup.field, setup.cost, setup.problem
     pf.evaluate = timers.wrap('field', pf.evaluate)
     pf.gradient = timers.wrap('field', pf.gradient)
@@ -263,7 +278,7 @@ def profile_run(space_name: str, *, iterations: int, step_size: float, resolutio
         proxy[0].points = 0
         for part in timers.total:
             timers.total[part] = 0.0
-        planner = HdrrtStar(replace(TASK_HDRRT_STAR, step_size=step_size))
+        planner = HdrrtStar(task_params(step_size, planner_params))
         t0 = time.perf_counter()
         result = planner.solve(problem, Termination(max_iterations=iterations), seed=seed)
         wall = time.perf_counter() - t0
@@ -308,11 +323,13 @@ class _CountingTermination(Termination):
 
 def record_iteration_work(space_name: str, *, iterations: int, step_size: float,
                           resolution: float, path_tolerance: float, seed: int = 0,
-                          scene_backend: str = SCENE_PRIMITIVES
+                          scene_backend: str = SCENE_PRIMITIVES,
+                          synergy_box_scale: float = 1.0,
+                          planner_params: dict | None = None
                           ) -> tuple[IterationWork, TaskSetup]:
     """Run HD-RRT* for ``iterations`` and record each iteration's field and cost calls."""
     setup = load_setup(space_name, resolution=resolution, path_tolerance=path_tolerance,
-                       scene_backend=scene_backend)
+                       scene_backend=scene_backend, synergy_box_scale=synergy_box_scale)
     pf, cost = setup.field, setup.cost
     term = _CountingTermination(iterations)
     # index 0: before the first iteration (weights, connectors), iterations + 1: after
@@ -332,7 +349,7 @@ def record_iteration_work(space_name: str, *, iterations: int, step_size: float,
 
     cost.motions, pf.gradient = recorded_motions, recorded_gradient
     try:
-        planner = HdrrtStar(replace(TASK_HDRRT_STAR, step_size=step_size))
+        planner = HdrrtStar(task_params(step_size, planner_params))
         result = planner.solve(setup.problem, term, seed=seed)
     finally:
         del cost.motions, pf.gradient
@@ -533,12 +550,14 @@ def polyline_ab(work: IterationWork, setup: TaskSetup, repeats: int = 5) -> dict
 
 def ompl_iterations_per_s(space_name: str, *, seconds: float, step_size: float,
                           resolution: float, path_tolerance: float,
-                          scene_backend: str = SCENE_PRIMITIVES) -> float:
+                          scene_backend: str = SCENE_PRIMITIVES,
+                          synergy_box_scale: float = 1.0) -> float:
     """Iterations/s of OMPL RRT* (same validity checker, range ε) over a timed run."""
     from ..core.planners.ompl_baselines import OmplPlanner
 
     problem = load_setup(space_name, resolution=resolution, path_tolerance=path_tolerance,
-                         scene_backend=scene_backend).problem
+                         scene_backend=scene_backend,
+                         synergy_box_scale=synergy_box_scale).problem
     result = OmplPlanner('RRTstar', range_=step_size).solve(
         problem, Termination(time_limit_s=seconds), seed=1)
     return result.iterations / result.planning_time_s if result.planning_time_s else math.nan
@@ -548,17 +567,21 @@ def first_solutions(space_name: str, *, seeds: Sequence[int], time_limit_s: floa
                     step_size: float, resolution: float, path_tolerance: float,
                     progress: Callable[[str], None] | None = None,
                     scene_backend: str = SCENE_PRIMITIVES,
+                    synergy_box_scale: float = 1.0,
+                    planner_params: dict | None = None,
                     planner_id: str = 'HDRRTstar') -> list[dict]:
     """Seeded first-solution runs; one record per seed (status, times, iterations).
 
     ``planner_id`` is HD-RRT* (``HDRRTstar``) or an OMPL baseline
     (``RRTConnect``, …, range ε; seed + 1, as OMPL's seeds start at 1), on the
-    same problem and scene backend.
+    same problem and scene backend. Every path is re-checked densely
+    (``DENSE_STEP``) in the exact scene (pinocchio + coal): ``dense_valid``.
     """
-    problem = load_setup(space_name, resolution=resolution, path_tolerance=path_tolerance,
-                         scene_backend=scene_backend).problem
+    setup = load_setup(space_name, resolution=resolution, path_tolerance=path_tolerance,
+                       scene_backend=scene_backend, synergy_box_scale=synergy_box_scale)
+    problem, exact = setup.problem, setup.pipeline.scene
     if planner_id == 'HDRRTstar':
-        planner = HdrrtStar(replace(TASK_HDRRT_STAR, step_size=step_size))
+        planner = HdrrtStar(task_params(step_size, planner_params))
     else:
         from ..core.planners.ompl_baselines import OmplPlanner
         planner = OmplPlanner(planner_id, range_=step_size)
@@ -574,7 +597,9 @@ def first_solutions(space_name: str, *, seeds: Sequence[int], time_limit_s: floa
                'iterations': int(r.iterations), 'tree_size': int(r.tree_size),
                'growing_success': (r.extensions_valid / r.extensions_attempted
                                    if r.extensions_attempted else math.nan),
-               'cost': float(r.cost) if r.status.solved else math.nan}
+               'cost': float(r.cost) if r.status.solved else math.nan,
+               'dense_valid': bool(r.status.solved and dense_path_valid(
+                   r.path, lambda q: exact.query(q).valid, DENSE_STEP))}
         out.append(rec)
         if progress is not None:
             progress(f'  {space_name} seed {seed}: {r.status.name}, '
@@ -583,6 +608,8 @@ def first_solutions(space_name: str, *, seeds: Sequence[int], time_limit_s: floa
 
 
 def _summary(records: list[dict]) -> dict:
+    every = np.array([r['time_to_first_solution_s'] if r['solved'] else math.inf
+                      for r in records])
     t = np.array([r['time_to_first_solution_s'] for r in records if r['solved']])
     it = np.array([r['iterations'] for r in records if r['solved']])
     grow = np.array([r['growing_success'] for r in records])
@@ -592,7 +619,12 @@ def _summary(records: list[dict]) -> dict:
             'q75_s': float(np.percentile(t, 75)) if t.size else math.nan,
             'max_s': float(t.max()) if t.size else math.nan,
             'median_iterations': float(np.median(it)) if it.size else math.nan,
-            'growing_success': float(np.nanmean(grow)) if grow.size else math.nan}
+            'growing_success': (float(np.nanmean(grow)) if np.isfinite(grow).any()
+                                else math.nan),
+            # over every run (unsolved ones as ∞): the bars' figures
+            'median_all_s': float(np.median(every)) if every.size else math.nan,
+            'within_1s': float(np.mean(every <= 1.0)) if every.size else math.nan,
+            'dense_valid': int(sum(r.get('dense_valid', False) for r in records if r['solved']))}
 
 
 _LABELS = (('scene', 'scene queries (pinocchio/coal)'),
@@ -623,6 +655,34 @@ def format_parts(p: PartTimes) -> str:
     return '\n'.join(lines)
 
 
+#: Mean first-solution times of HD-RRT* that [1] reports (Table II) [s].
+PAPER_FIRST_SOLUTION_S = {'C': 1.35, 'B_k': 0.33}
+#: Step of the dense re-check of returned paths [rad].
+DENSE_STEP = 0.01
+
+
+def _parse_params(items: Sequence[str]) -> dict[str, Any]:
+    """Return ``--param KEY=VALUE`` items as a mapping (YAML-like scalars)."""
+    out: dict[str, Any] = {}
+    for item in items:
+        key, sep, text = item.partition('=')
+        if not sep or not key:
+            raise ValueError(f'--param {item!r}: expected KEY=VALUE')
+        low = text.strip().lower()
+        if low in ('true', 'false'):
+            value: Any = low == 'true'
+        else:
+            try:
+                value = int(text)
+            except ValueError:
+                try:
+                    value = float(text)
+                except ValueError:
+                    value = text
+        out[key.strip()] = value
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Command-line entry point; returns the exit status."""
     ap = argparse.ArgumentParser(prog='hdrrt_profile', description=__doc__.split('\n')[0])
@@ -649,25 +709,45 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--polyline-ab-iterations', type=int, default=0,
                     help='record this many iterations and time the field\'s polyline '
                          'distances with the compiled kernel and with numpy (0: no)')
+    ap.add_argument('--compare-planner', default='',
+                    help='also run this OMPL planner (e.g. RRTConnect) on the same seeds, '
+                         'problem and backend, and print the ratio of the medians')
+    ap.add_argument('--param', action='append', default=[], metavar='KEY=VALUE',
+                    help='an HD-RRT* parameter for every run (hdrrt_star.* of '
+                         'config/planner.yaml, e.g. bidirectional=true); repeatable')
+    ap.add_argument('--synergy-box-scale', type=float, default=1.0,
+                    help='planning.synergy_box_scale: B_k\'s box half-widths times this')
     ap.add_argument('--json', default=None, help='write every figure to this JSON file')
     args = ap.parse_args(argv)
+    try:
+        overrides = _parse_params(args.param)
+        task_params(TASK_HDRRT_STAR.step_size, overrides)
+    except (HdrrtError, ValueError) as err:
+        print(f'hdrrt_profile: {err}', file=sys.stderr)
+        return 2
     spaces = ('C', 'B_k') if args.space == 'both' else (args.space,)
     report: dict[str, Any] = {'resolution': args.resolution,
                               'path_tolerance': args.path_tolerance,
                               'scene_backend': args.scene_backend,
-                              'first_planner': args.first_planner, 'spaces': {}}
+                              'first_planner': args.first_planner,
+                              'planner_params': overrides,
+                              'synergy_box_scale': args.synergy_box_scale, 'spaces': {}}
     try:
         for space in spaces:
             eps = (args.step_size if args.step_size is not None
                    else TASK_HDRRT_STAR.step_size)
+            if space == 'B_k' and float(overrides.get('synergy_step_size', 0.0)) > 0.0:
+                eps = float(overrides['synergy_step_size'])   # also the OMPL range
             budget = args.time_limit if args.time_limit is not None else (
                 10.0 if space == 'C' else 3.0)
             common = dict(step_size=eps, resolution=args.resolution,
                           path_tolerance=args.path_tolerance,
-                          scene_backend=args.scene_backend)
+                          scene_backend=args.scene_backend,
+                          synergy_box_scale=args.synergy_box_scale)
             entry: dict[str, Any] = {'step_size': eps, 'time_limit_s': budget}
             if args.profile_iterations > 0:
-                parts = profile_run(space, iterations=args.profile_iterations, **common)
+                parts = profile_run(space, iterations=args.profile_iterations,
+                                    planner_params=overrides, **common)
                 print(format_parts(parts), flush=True)
                 entry['profile'] = {'iterations': parts.iterations, 'wall_s': parts.wall_s,
                                     'us_per_iteration': {k: parts.us_per_iteration(k)
@@ -683,7 +763,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                           f'HD-RRT*/OMPL = {parts.iterations_per_s / ompl:.2f}', flush=True)
             if args.batch_ab_iterations > 0:
                 work, setup = record_iteration_work(space, iterations=args.batch_ab_iterations,
-                                                    **common)
+                                                    planner_params=overrides, **common)
                 ab = iteration_work_ab(work, setup)
                 entry['batch_ab'] = ab
                 us = ab['us_per_iteration']
@@ -703,7 +783,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                       f'∇V {ab["max_rel_gradient_difference"]:.1e} (max relative)', flush=True)
             if args.polyline_ab_iterations > 0:
                 work, setup = record_iteration_work(
-                    space, iterations=args.polyline_ab_iterations, **common)
+                    space, iterations=args.polyline_ab_iterations, planner_params=overrides,
+                    **common)
                 ab = polyline_ab(work, setup)
                 entry['polyline_ab'] = ab
                 us, agree = ab['us_per_call'], ab['agreement']
@@ -722,15 +803,32 @@ def main(argv: Sequence[str] | None = None) -> int:
             if args.seeds > 0:
                 print(f'{space}: first solutions of {args.first_planner}, {args.seeds} seeds, '
                       f'ε = {eps}, budget {budget} s, scene {args.scene_backend}', flush=True)
-                recs = first_solutions(space, seeds=range(args.seeds), time_limit_s=budget,
-                                       progress=print, planner_id=args.first_planner,
-                                       **common)
-                s = _summary(recs)
-                entry['runs'], entry['summary'] = recs, s
-                print(f'  success {100 * s["success"]:.0f} %, median {s["median_s"]:.2f} s '
-                      f'(quartiles {s["q25_s"]:.2f}–{s["q75_s"]:.2f}, max {s["max_s"]:.2f}), '
-                      f'median {s["median_iterations"]:.0f} iterations, tree-growing success '
-                      f'{100 * s["growing_success"]:.0f} %', flush=True)
+                planners = [args.first_planner] + ([args.compare_planner]
+                                                   if args.compare_planner else [])
+                medians = []
+                for pid in planners:
+                    if pid != planners[0]:
+                        print(f'{space}: first solutions of {pid}, same seeds', flush=True)
+                    recs = first_solutions(space, seeds=range(args.seeds),
+                                           time_limit_s=budget, progress=print,
+                                           planner_id=pid, planner_params=overrides,
+                                           **common)
+                    s = _summary(recs)
+                    medians.append(s['median_all_s'])
+                    key = '' if pid == planners[0] else f'_{pid}'
+                    entry['runs' + key], entry['summary' + key] = recs, s
+                    print(f'  {pid}: success {100 * s["success"]:.0f} %, median '
+                          f'{s["median_all_s"]:.3f} s over all runs (solved: quartiles '
+                          f'{s["q25_s"]:.3f}–{s["q75_s"]:.3f}, max {s["max_s"]:.2f}), '
+                          f'{100 * s["within_1s"]:.0f} % within 1 s, median '
+                          f'{s["median_iterations"]:.0f} iterations, tree-growing success '
+                          f'{100 * s["growing_success"]:.0f} %, dense re-check (exact scene, '
+                          f'{DENSE_STEP} rad) {s["dense_valid"]}/{round(s["success"] * s["runs"])}'
+                          f'; the paper: {PAPER_FIRST_SOLUTION_S[space]} s', flush=True)
+                if len(medians) == 2:
+                    entry['median_ratio'] = medians[0] / medians[1]
+                    print(f'  median {planners[0]} / {planners[1]} = '
+                          f'{medians[0] / medians[1]:.2f}', flush=True)
             report['spaces'][space] = entry
     except HdrrtError as err:
         print(f'hdrrt_profile: {err}', file=sys.stderr)

@@ -179,6 +179,27 @@ def test_rrtconnect_in_the_synergy_subspace(pipeline):
         assert out.code in (ErrorCode.TIMED_OUT, ErrorCode.PLANNING_FAILED), out.message
 
 
+def test_synergy_box_scale_widens_the_planned_box_only(pipeline, monkeypatch):
+    q_start, q_goal = pipeline.default_query()
+    base = pipeline.problem('synergy', q_start, q_goal).space
+    sub = pipeline.subspace
+    monkeypatch.setattr(pipeline, 'config',
+                        dataclasses.replace(pipeline.config, synergy_box_scale=1.5))
+    wide = pipeline.problem('synergy', q_start, q_goal).space
+    centre, half = (sub.lower + sub.upper) / 2, (sub.upper - sub.lower) / 2
+    ends = np.stack([sub.project(q_start), sub.project(q_goal)])
+    np.testing.assert_allclose(wide.lower, np.minimum(centre - 1.5 * half, ends.min(axis=0)))
+    np.testing.assert_allclose(wide.upper, np.maximum(centre + 1.5 * half, ends.max(axis=0)))
+    assert np.all(wide.lower <= base.lower) and np.all(wide.upper >= base.upper)
+    np.testing.assert_array_equal(wide.basis, base.basis)
+    # C is not scaled; the subspace object of the pipeline (the cells' box) is unchanged
+    np.testing.assert_array_equal(pipeline.problem('full', q_start, q_goal).space.lower,
+                                  pipeline.task_region(q_start, q_goal).lower)
+    np.testing.assert_array_equal(pipeline.subspace.lower, sub.lower)
+    with pytest.raises(InvalidParameterError, match='synergy_box_scale'):
+        PlanningConfig(synergy_box_scale=0.0)
+
+
 def test_hdrrt_star_easy_query(pipeline, easy_goal):
     q_start, _ = pipeline.default_query()
     progress = []

@@ -35,6 +35,27 @@ def test_main_writes_the_report(tmp_path, capsys):
     assert entry['summary']['runs'] == 1 and len(entry['runs']) == 1
 
 
+def test_main_passes_planner_parameters_and_compares_a_planner(tmp_path, capsys):
+    out = tmp_path / 'profile.json'
+    assert profile_planner.main(['--space', 'C', '--profile-iterations', '0', '--seeds', '2',
+                                 '--time-limit', '2', '--param', 'bidirectional=true',
+                                 '--param', 'goal_bias=0.1', '--compare-planner',
+                                 'RRTConnect', '--json', str(out)]) == 0
+    text = capsys.readouterr().out
+    assert 'HDRRTstar / RRTConnect' in text and 'the paper: 1.35 s' in text
+    report = json.loads(out.read_text())
+    assert report['planner_params'] == {'bidirectional': True, 'goal_bias': 0.1}
+    entry = report['spaces']['C']
+    for key in ('summary', 'summary_RRTConnect'):
+        s = entry[key]
+        assert s['runs'] == 2 and 0.0 <= s['within_1s'] <= 1.0
+        assert s['dense_valid'] == round(s['success'] * s['runs'])
+    assert math.isfinite(entry['median_ratio']) or entry['summary']['success'] < 1
+    assert profile_planner.main(['--param', 'no_such=1']) == 2
+    assert 'unknown parameter' in capsys.readouterr().err
+    assert profile_planner.main(['--param', 'goal_bias']) == 2
+
+
 def test_iteration_work_is_recorded_and_replayed_three_ways():
     work, setup = profile_planner.record_iteration_work(
         'C', iterations=20, step_size=1.0, resolution=0.1, path_tolerance=0.005, seed=0)

@@ -24,6 +24,18 @@ the next nearest nodes when it fails; ``goal_sample_radius`` > 0 draws half the
 goal-biased samples in a ball around q_goal, so that nodes approach it from many
 directions.
 
+A third option, ``bidirectional`` (off by default), replaces goal bias before the
+first solution by a second tree grown from q_goal, the scheme of RRT*-Connect (Klemm
+et al. [4]): each iteration extends one tree toward the sample (the start tree with
+CSTEER, the goal tree with the standard step: the field's descent leads to q_goal,
+where that tree begins), then steps the other tree greedily toward the new node,
+ε at a time, each step with parent choice and rewiring. Where the two meet, the goal
+tree is re-rooted at the meeting node and joins the start tree with its costs
+(c is symmetric), and the run goes on as [1]'s single tree. A goal inside a pocket of
+free space is then left by the goal tree's own extensions instead of being entered by
+the start tree's from one direction (reasons and figures: docs/bench/scene_backend.md).
+``goal_neighbours`` does not apply then. ``synergy_step_size`` gives a subspace its own ε.
+
 Planning happens in the coordinates of a :class:`PlanningSpace`: the whole C
 or the synergy subspace B_k. Cost and validity are always evaluated in C.
 
@@ -77,6 +89,8 @@ class HdrrtStarParams(ParamsBase):
     """Tunable parameters of HD-RRT* (Sec. IV-B of [1]); defaults are the paper's."""
 
     step_size: float = param(0.2, 1e-4, 100.0, 'ε: maximum extension [rad], task dependent')
+    synergy_step_size: float = param(
+        0.0, 0.0, 100.0, 'ε in a subspace (B_k) [rad]; 0: step_size in every space, as in [1]')
     goal_bias: float = param(0.05, 0.0, 1.0, 'α: probability of sampling q_goal')
     goal_neighbours: int = param(
         1, 1, 10_000, 'before the first solution, a q_goal sample whose step from the nearest '
@@ -86,6 +100,10 @@ class HdrrtStarParams(ParamsBase):
         0.0, 0.0, 100.0, 'before the first solution, half the goal-biased samples are drawn '
         'uniformly in a ball of this radius (units of ε) around q_goal (0: q_goal itself, '
         'as in [1])')
+    bidirectional: bool = param(
+        False, None, None, 'before the first solution, also grow a tree from q_goal and step '
+        'each tree toward the other\'s new nodes (RRT*-Connect); the trees join at the first '
+        'solution (false: one tree and goal bias, as in [1]); needs likeness_weight 0')
     solution_bias: float = param(0.1, 0.0, 1.0,
                                  'β: probability of sampling around the best path')
     csteer_probability: float = param(0.1, 0.0, 1.0, 'γ: probability of a CSTEER step, Alg. 1')
@@ -176,6 +194,42 @@ class _Tree:
         """Return the kept evaluation of V and the clearances at ``nodes`` (all valid)."""
         return FieldEvaluation(self.v[nodes], np.ones(len(nodes), dtype=bool),
                                self.clear[nodes], self.gclear[nodes])
+
+    def graft(self, other: '_Tree', root: int, at: int) -> np.ndarray:
+        """Add every node of ``other``, re-rooted at its node ``root``, below node ``at``.
+
+        ``other.x[root]`` is ``self.x[at]``: ``root`` itself is not added, its
+        children hang from ``at``. Edge costs are kept (motion costs are
+        symmetric), costs-to-come are those through ``at``. Returns the index
+        in this tree of each node of ``other`` (``at`` for ``root``).
+        """
+        n = other.size
+        parent = other.parent[:n]
+        edge = np.zeros(n)
+        has = parent >= 0
+        edge[has] = other.cost[:n][has] - other.cost[parent[has]]
+        # reverse the parent pointers on the path root → other's root
+        new_parent, new_edge = parent.copy(), edge.copy()
+        u, prev, prev_edge = root, -1, 0.0
+        while u >= 0:
+            p, e = int(parent[u]), float(edge[u])
+            new_parent[u], new_edge[u] = prev, prev_edge
+            prev, prev_edge, u = u, e, p
+        children: list[list[int]] = [[] for _ in range(n)]
+        for v in range(n):
+            if new_parent[v] >= 0:
+                children[new_parent[v]].append(v)
+        index = np.full(n, -1, dtype=np.intp)
+        index[root] = at
+        queue = [root]
+        for u in queue:                      # breadth first: parents before children
+            for v in children[u]:
+                state = other.states(np.array([v])) if other.clear is not None else None
+                pi = int(index[u])
+                index[v] = self.add(other.x[v], pi, float(self.cost[pi] + new_edge[v]),
+                                    float(other.v[v]), state)
+                queue.append(v)
+        return index
 
     def branch(self, i: int) -> list[int]:
         nodes = []
@@ -325,11 +379,16 @@ class _Run:
         self.x_start, self.x_goal = problem.endpoints()
         self.space = problem.space.including(np.stack([self.x_start, self.x_goal]))
         self.dim = self.space.dim
-        self.eps = params.step_size
+        # ε per space: a subspace's own ε where one is given
+        self.eps = (params.synergy_step_size if params.synergy_step_size > 0.0
+                    and not problem.space.is_identity else params.step_size)
         w = self.cost.weights
         self.w_p, self.w_i, self.w_d = w.path, w.integral, w.variation
         self.k_rrt = params.rewire_factor * math.e * (1.0 + 1.0 / self.dim)
         self.tree = _Tree(self.dim)
+        # the goal tree before the first solution (bidirectional), and whose turn it is
+        self.gtree: _Tree | None = _Tree(self.dim) if params.bidirectional else None
+        self._grow_goal_tree = False
         # neighbour motions per batch in choose-parent: one at a time where a
         # scene query is expensive (each one can end the search; the same tree
         # either way, docs/design.md), all at once where the per-call overhead
@@ -352,6 +411,10 @@ class _Run:
         self._reported_offset = 0.0
         self.likeness = self.cost.likeness if params.likeness_weight > 0 else None
         self.best_paths: list[np.ndarray] = []
+        if params.likeness_weight > 0 and params.bidirectional:
+            raise InvalidProblemError(
+                'HD-RRT*: bidirectional needs likeness_weight 0: the goal tree\'s motions run '
+                'against the path\'s direction, and the likeness term depends on it')
         if params.likeness_weight > 0 and self.likeness is None:
             raise InvalidProblemError(
                 'HD-RRT*: likeness_weight > 0 but the problem\'s cost has no likeness term '
@@ -422,9 +485,9 @@ class _Run:
         """Return the index of the tree node nearest to x (Euclidean, planning coordinates)."""
         return int(self.tree.sq_distances(x).argmin())
 
-    def _neighbours(self, x_new: np.ndarray, near: int) -> tuple[np.ndarray, np.ndarray]:
+    def _neighbours(self, x_new: np.ndarray, near: int,
+                    tree: _Tree) -> tuple[np.ndarray, np.ndarray]:
         """Return the k = ⌈k_RRT ln(n + 1)⌉ nearest nodes of x_new but x_near, with distances."""
-        tree = self.tree
         n = tree.size
         d_new = np.sqrt(tree.sq_distances(x_new))
         k = min(n, max(1, math.ceil(self.k_rrt * math.log(n + 1))))
@@ -452,24 +515,38 @@ class _Run:
         blocked goal bias alone makes no progress.
         """
         near = self._nearest(x_rand)
-        if self._extend_from(near, x_rand) or self.p.goal_neighbours <= 1 \
+        if self._extend_from(near, x_rand) >= 0 or self.p.goal_neighbours <= 1 \
                 or self.goal_node >= 0 or float(np.sum((x_rand - self.x_goal) ** 2)) > 1e-24:
             return
         d2 = self.tree.sq_distances(x_rand)
         k = min(self.p.goal_neighbours, d2.size)
         order = np.argsort(d2, kind='stable')[:k]
         for other in order[order != near]:
-            if self._extend_from(int(other), x_rand):
+            if self._extend_from(int(other), x_rand) >= 0:
                 return
 
-    def _extend_from(self, near: int, x_rand: np.ndarray) -> bool:
-        """Extend the tree from node ``near`` toward x_rand; False if x_near → x_new is invalid."""
-        tree = self.tree
+    def _extend_from(self, near: int, x_rand: np.ndarray, tree: _Tree | None = None,
+                     steer: bool = True) -> int:
+        """Extend ``tree`` (the start tree) from node ``near`` toward x_rand.
+
+        The start tree steps with CSTEER; the goal tree, and either tree with
+        ``steer`` false, with the standard step of at most ε toward x_rand.
+        Returns the index of the tree's node at x_new (added, or the one already
+        there), or -1 if the motion x_near → x_new is invalid.
+        """
+        start_tree = tree is None or tree is self.tree
+        tree = self.tree if tree is None else tree
         x_near = tree.x[near]
-        x_new = self._csteer(x_near, x_rand)
+        if start_tree and steer:
+            x_new = self._csteer(x_near, x_rand)
+        else:
+            d = x_rand - x_near
+            x_new = np.minimum(np.maximum(
+                x_near + min(self.eps, math.sqrt(float(d @ d))) * _unit(d),
+                self.space.lower), self.space.upper)
         step = x_new - x_near
         if float(step @ step) < 1e-24:
-            return True              # nothing to add, nothing failed
+            return near              # nothing to add, nothing failed
         self.attempted += 1
         lift = self.space.lift
         q_new = lift(x_new)
@@ -477,28 +554,28 @@ class _Run:
         if self._reuse:
             new_state, ok = self.cost.evaluate_states(q_new[None])
             if not ok[0]:
-                return False         # the motion cannot be valid: skip its other points
+                return -1            # the motion cannot be valid: skip its other points
             first = self.cost.motions(lift(x_near)[None], q_new[None],
                                       known_from=tree.states([near]), known_to=new_state)
         else:
             if self._endpoint_first and not self.cost.states_valid(q_new[None])[0]:
-                return False
+                return -1
             first = self.cost.motions(lift(x_near)[None], q_new[None])
         if not first.valid[0]:
-            return False
+            return -1
         self.valid_ext += 1
         v_new = float(first.end_values[0, 1])
-        nbrs, d_nbrs = self._neighbours(x_new, near)
+        nbrs, d_nbrs = self._neighbours(x_new, near, tree)
         choice = self._choose_parent(nbrs, d_nbrs, q_new, v_new, near,
-                                     float(tree.cost[near] + first.cost[0]), new_state)
+                                     float(tree.cost[near] + first.cost[0]), tree, new_state)
         parent, new_cost = choice.parent, choice.cost
         to_goal = x_new - self.x_goal
-        is_goal = float(to_goal @ to_goal) < 1e-24
+        is_goal = start_tree and float(to_goal @ to_goal) < 1e-24
         if is_goal and self.goal_node >= 0:
             # the goal is in the tree already: improve its parent if possible
             if new_cost < tree.cost[self.goal_node] - 1e-12 and parent != self.goal_node:
                 tree.reparent(self.goal_node, parent, new_cost)
-            return True
+            return self.goal_node
         i = tree.add(x_new, parent, new_cost, v_new, new_state)
         if is_goal:
             self.goal_node = i
@@ -507,26 +584,66 @@ class _Run:
         if parent != near and new_cost + float(back[0]) < tree.cost[near] - 1e-12:
             tree.reparent(near, i, new_cost + float(back[0]))
         if nbrs.size:
-            self._rewire(i, nbrs, q_new, choice, new_state)
-        return True
+            self._rewire(i, nbrs, q_new, choice, tree, new_state)
+        return i
 
-    def _motions_to_new(self, nodes: np.ndarray, q_new: np.ndarray,
+    def _extend_bidirectional(self, x_rand: np.ndarray) -> None:
+        """One iteration before the first solution with ``bidirectional`` (RRT*-Connect [4]).
+
+        The trees take turns: the one whose turn it is extends toward x_rand
+        (a q_goal sample stands for q_start when it is the goal tree's turn),
+        then the other steps toward the new node, ε at a time, until it reaches
+        it or a step is invalid. Each step is a full extension (parent choice,
+        rewiring), so either tree stays an RRT* tree. Where they meet, the goal
+        tree is grafted onto the start tree (:meth:`_Tree.graft`): q_goal is then
+        the start tree's node, and the single-tree run of [1] goes on.
+        """
+        grow_goal = self._grow_goal_tree
+        self._grow_goal_tree = not grow_goal
+        gtree = self.gtree
+        a, b = (gtree, self.tree) if grow_goal else (self.tree, gtree)
+        if grow_goal and float(np.sum((x_rand - self.x_goal) ** 2)) < 1e-24:
+            x_rand = self.x_start
+        i = self._extend_from(int(a.sq_distances(x_rand).argmin()), x_rand, a)
+        if i < 0 or self.goal_node >= 0:
+            # an invalid step, or the start tree reached q_goal by itself
+            if self.goal_node >= 0:
+                self.gtree = None
+            return
+        target = a.x[i].copy()
+        while True:
+            # each valid step brings b's nearest node ε closer: the loop ends
+            d2 = b.sq_distances(target)
+            j = int(d2.argmin())
+            if d2[j] < 1e-24:
+                break
+            j = self._extend_from(j, target, b, steer=False)
+            if self.goal_node >= 0:
+                self.gtree = None
+                return
+            if j < 0:
+                return
+        s_c, g_c = (i, j) if a is self.tree else (j, i)
+        index = self.tree.graft(gtree, g_c, s_c)
+        self.goal_node = int(index[0])
+        self.gtree = None
+
+    def _motions_to_new(self, nodes: np.ndarray, q_new: np.ndarray, tree: _Tree,
                         new_state: FieldEvaluation | None):
-        """Uncertified motions from tree ``nodes`` to q_new (their known ends reused)."""
-        q_from = self.space.lift(self.tree.x[nodes])
+        """Uncertified motions from ``tree``'s ``nodes`` to q_new (their known ends reused)."""
+        q_from = self.space.lift(tree.x[nodes])
         q_to = q_new[None].repeat(nodes.size, axis=0)
         # with a likeness term, ω_L c_L is added only to the motions that could be used
         if new_state is None:
             return self.cost.motions(q_from, q_to, certify=False, lazy_likeness=True)
         return self.cost.motions(q_from, q_to, certify=False,
-                                 known_from=self.tree.states(nodes), known_to=new_state,
+                                 known_from=tree.states(nodes), known_to=new_state,
                                  lazy_likeness=True)
 
     def _choose_parent(self, nbrs: np.ndarray, d_nbrs: np.ndarray, q_new: np.ndarray,
-                       v_new: float, near: int, cost_via_near: float,
+                       v_new: float, near: int, cost_via_near: float, tree: _Tree,
                        new_state: FieldEvaluation | None = None) -> _ParentChoice:
         """Return the cheapest valid parent of x_new among x_near and ``nbrs`` (lazy, exact)."""
-        tree = self.tree
         choice = _ParentChoice(near, cost_via_near, [], np.empty(0),
                                np.zeros(nbrs.size, dtype=bool))
         if not nbrs.size:
@@ -559,7 +676,7 @@ class _Run:
             cand = nbrs[take]
             # lazy collision checking: costs and point checks first, the
             # certification of pieces only for motions that would win
-            batch = self._motions_to_new(cand, q_new, new_state)
+            batch = self._motions_to_new(cand, q_new, tree, new_state)
             done.append((cand, batch))
             through = np.where(batch.valid, tree.cost[cand] + batch.cost, np.inf)
             better = (through < new_cost).nonzero()[0]
@@ -579,7 +696,7 @@ class _Run:
         return choice
 
     def _rewire(self, i: int, nbrs: np.ndarray, q_new: np.ndarray, choice: _ParentChoice,
-                new_state: FieldEvaluation | None = None) -> None:
+                tree: _Tree, new_state: FieldEvaluation | None = None) -> None:
         """Reparent the neighbours x_j with c(x_new) + c(x_new → x_j) < c(x_j) to x_new = node i.
 
         Only where the bound allows it. Edge costs are > 0, so an ancestor of
@@ -587,14 +704,13 @@ class _Run:
         trapezoid c_I and the total variation c_D are invariant under
         reversal): the x_j → x_new motions of the parent choice serve.
         """
-        tree = self.tree
         new_cost, parent, done = choice.cost, choice.parent, choice.motions
         may = (new_cost + choice.lb_edge < tree.cost[nbrs] - 1e-12) & (nbrs != parent)
         if not may.any():
             return
         rest = nbrs[may & ~choice.evaluated]
         if rest.size:
-            done.append((rest, self._motions_to_new(rest, q_new, new_state)))
+            done.append((rest, self._motions_to_new(rest, q_new, tree, new_state)))
         for cand, batch in done:
             # x_new → x_j is the reverse of the evaluated x_j → x_new
             back = batch.cost if batch.cost_reverse is None else batch.cost_reverse
@@ -681,6 +797,12 @@ class _Run:
         self.tree.add(self.x_start, -1, 0.0, float(state.value[0]), state)
         if float(np.sum((self.x_start - self.x_goal) ** 2)) < 1e-24:
             self.goal_node = 0
+            self.gtree = None
+        if self.gtree is not None:
+            goal_state = self.cost.field.evaluate(self.space.lift(self.x_goal)[None])
+            if self._reuse:
+                self.gtree.keep_states(goal_state.group_clearance.shape[1])
+            self.gtree.add(self.x_goal, -1, 0.0, float(goal_state.value[0]), goal_state)
         iteration = 0
         self._update_best(iteration)
         next_report = self.term.elapsed() + self.p.progress_period_s
@@ -689,7 +811,10 @@ class _Run:
             iteration += 1
             x_rand = self._sample()
             if x_rand is not None:
-                self._extend(x_rand)
+                if self.gtree is not None:
+                    self._extend_bidirectional(x_rand)
+                else:
+                    self._extend(x_rand)
                 self._update_best(iteration)
             if self.callback is not None and self.term.elapsed() >= next_report:
                 next_report += self.p.progress_period_s

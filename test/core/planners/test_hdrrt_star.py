@@ -163,6 +163,87 @@ def test_goal_options_reach_the_goal_reproducibly(conceptual, seed):
     assert densely_valid(runs[0].path, problem.cost)
 
 
+@pytest.mark.parametrize('seed', [0, 1, 2])
+def test_bidirectional_joins_the_trees_into_one_consistent_tree(conceptual, seed):
+    problem = conceptual.problem()
+    params = dataclasses.replace(conceptual.planner_params, bidirectional=True)
+    first = [HdrrtStar(params).solve(problem, Termination(stop_at_first_solution=True,
+                                                          max_iterations=2500), seed=seed)
+             for _ in range(2)]
+    assert all(r.status is PlannerStatus.EXACT_SOLUTION for r in first)
+    np.testing.assert_array_equal(first[0].path, first[1].path)
+    np.testing.assert_array_equal(first[0].path[0], conceptual.q_start)
+    np.testing.assert_array_equal(first[0].path[-1], conceptual.q_goal)
+    assert densely_valid(first[0].path, problem.cost)
+    # the run goes on as one RRT* tree: every edge of the grafted tree is a valid
+    # motion, and the best cost the tree keeps is the returned path's cost
+    run = HdrrtStar(params).solve(problem, Termination(max_iterations=400), seed=seed)
+    assert run.status is PlannerStatus.EXACT_SOLUTION
+    child = np.flatnonzero(run.tree_parents >= 0)
+    edges = problem.cost.motions(run.tree_nodes[run.tree_parents[child]],
+                                 run.tree_nodes[child])
+    assert edges.valid.all()
+    assert run.tree_size == len(run.tree_nodes) and child.size == run.tree_size - 1
+    assert run.progress[-1].best_cost == pytest.approx(run.cost, rel=1e-9)
+    assert densely_valid(run.path, problem.cost)
+    # every node's cost-to-come is the sum of its branch's motion costs
+    cost = dict.fromkeys(range(run.tree_size), None)
+    cost[0] = 0.0
+    by_child = dict(zip(child.tolist(), edges.cost.tolist()))
+
+    def come(i):
+        if cost[i] is None:
+            cost[i] = come(int(run.tree_parents[i])) + by_child[i]
+        return cost[i]
+    goal = int(np.flatnonzero(np.all(run.tree_nodes == conceptual.q_goal, axis=1))[0])
+    assert come(goal) == pytest.approx(run.cost, rel=1e-9)
+
+
+def test_bidirectional_on_the_dual_arm_keeps_states_and_free_edges(assembly):
+    """The expensive-scene path: nodes keep their clearances, grafted ones too."""
+    task, cost, _ = assembly
+    problem = PlanningProblem(cost.space.full_space(), cost, task.q_start, task.q_goal)
+    params = HdrrtStarParams(step_size=0.6, bidirectional=True)
+    result = HdrrtStar(params).solve(problem, Termination(max_iterations=80), seed=2)
+    assert result.status is PlannerStatus.EXACT_SOLUTION
+    x, parents = result.tree_nodes, result.tree_parents
+    for child in range(1, x.shape[0]):
+        a, b = x[parents[child]], x[child]
+        s = np.linspace(0.0, 1.0, int(np.ceil(np.linalg.norm(b - a) / 0.01)) + 1)[:, None]
+        assert task.scene.query(a + s * (b - a)).valid.all()
+    assert result.progress[-1].best_cost == pytest.approx(result.cost, rel=1e-9)
+
+
+def test_synergy_step_size_applies_in_a_subspace_only(conceptual):
+    q_s, q_g = np.array([-2.0, 2.4]), np.array([0.6, 2.6])
+    demo = np.linspace(q_s + [0.0, -0.2], q_g + [0.0, -0.2], 60)
+    demo += np.random.default_rng(0).normal(scale=0.01, size=demo.shape)
+    space = ZeroOrderSynergies().fit(demo).subspace(conceptual.configuration_space)
+    field = type(conceptual.field())([demo], q_g, conceptual.scene)
+    cost = type(conceptual.cost())(field, conceptual.configuration_space, resolution=0.05)
+    problem = PlanningProblem(space, cost, q_s, q_g)
+    term = Termination(max_iterations=300)
+    short = HdrrtStar(HdrrtStarParams(step_size=0.4, synergy_step_size=0.1)).solve(
+        problem, term, seed=0)
+    # each node was added within ε of the nodes before it (its x_near)
+    x = space.project(short.tree_nodes)
+    reach = [np.linalg.norm(x[:i] - x[i], axis=1).min() for i in range(1, len(x))]
+    assert len(reach) > 20 and max(reach) <= 0.1 + 1e-9
+    assert max(reach) > 0.1 - 1e-9
+    # in C the subspace's ε changes nothing
+    full = conceptual.problem()
+    runs = [HdrrtStar(dataclasses.replace(conceptual.planner_params, synergy_step_size=s))
+            .solve(full, Termination(max_iterations=200), seed=1) for s in (0.0, 0.05)]
+    np.testing.assert_array_equal(runs[0].tree_nodes, runs[1].tree_nodes)
+
+
+def test_bidirectional_is_refused_with_a_likeness_term(conceptual):
+    params = dataclasses.replace(conceptual.planner_params, bidirectional=True,
+                                 likeness_weight=1.0)
+    with pytest.raises(InvalidProblemError, match='bidirectional needs likeness_weight 0'):
+        HdrrtStar(params).solve(conceptual.problem(), Termination(max_iterations=10), seed=0)
+
+
 def test_parameters_are_validated():
     with pytest.raises(InvalidParameterError, match='goal_bias'):
         HdrrtStarParams(goal_bias=1.5)
