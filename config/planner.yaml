@@ -119,6 +119,10 @@ planner:
       # Also grow a tree from q_goal until the first solution and join the two (RRT*-Connect;
       # off: one tree and goal bias, as in [1]). Needs likeness_weight 0.
       bidirectional: false
+      # Parent choice and rewiring before the first solution (true, as in [1]); false: nodes
+      # join their nearest node until then (same nodes, same iteration of the first solution,
+      # less work per iteration; its path is an RRT path that the wiring then improves).
+      rewire_before_solution: true
       solution_bias: 0.1
       csteer_probability: 0.1
       solution_sample_radius: 2.0

@@ -26,15 +26,20 @@ directions.
 
 A third option, ``bidirectional`` (off by default), replaces goal bias before the
 first solution by a second tree grown from q_goal, the scheme of RRT*-Connect (Klemm
-et al. [4]): each iteration extends one tree toward the sample (the start tree with
-CSTEER, the goal tree with the standard step: the field's descent leads to q_goal,
-where that tree begins), then steps the other tree greedily toward the new node,
-ε at a time, each step with parent choice and rewiring. Where the two meet, the goal
+et al. [4]): each iteration extends one tree toward the sample with CSTEER (the goal
+tree's ω_P step goes toward q_start; c_I and c_D do not depend on the direction, so
+the descent steps serve both trees), then steps the other tree greedily toward the new
+node, ε at a time, each step with parent choice and rewiring. Where the two meet, the goal
 tree is re-rooted at the meeting node and joins the start tree with its costs
 (c is symmetric), and the run goes on as [1]'s single tree. A goal inside a pocket of
 free space is then left by the goal tree's own extensions instead of being entered by
 the start tree's from one direction (reasons and figures: docs/bench/scene_backend.md).
 ``goal_neighbours`` does not apply then. ``synergy_step_size`` gives a subspace its own ε.
+Where a node lies depends on the samples, the nearest nodes and CSTEER, never on the
+tree's wiring; ``rewire_before_solution`` false uses that: before the first solution
+nodes join their x_near without parent choice or rewiring, the first solution comes at
+the same iteration at a fraction of the work, as an RRT path, and RRT*'s wiring improves
+it from then on.
 
 Planning happens in the coordinates of a :class:`PlanningSpace`: the whole C
 or the synergy subspace B_k. Cost and validity are always evaluated in C.
@@ -82,6 +87,8 @@ _LOG = logging.getLogger(__name__)
 #: Scenes whose ``query_cost_s`` hint exceeds this [s per configuration] get
 #: their neighbour motions evaluated one at a time, in order of the bound.
 _SEQUENTIAL_QUERY_COST_S = 1e-5
+_NO_NODES = np.empty(0, dtype=np.intp)
+_NO_DISTANCES = np.empty(0)
 
 
 @dataclass(frozen=True)
@@ -104,6 +111,11 @@ class HdrrtStarParams(ParamsBase):
         False, None, None, 'before the first solution, also grow a tree from q_goal and step '
         'each tree toward the other\'s new nodes (RRT*-Connect); the trees join at the first '
         'solution (false: one tree and goal bias, as in [1]); needs likeness_weight 0')
+    rewire_before_solution: bool = param(
+        True, None, None, 'parent choice and rewiring from the first iteration on (true, as in '
+        '[1]); false: before the first solution a new node joins its x_near, which leaves '
+        'every node where it is (the first solution comes at the same iteration, as an RRT '
+        'path through them) and saves the neighbour motions; the wiring starts after it')
     solution_bias: float = param(0.1, 0.0, 1.0,
                                  'β: probability of sampling around the best path')
     csteer_probability: float = param(0.1, 0.0, 1.0, 'γ: probability of a CSTEER step, Alg. 1')
@@ -456,9 +468,11 @@ class _Run:
         """Return a uniform sample of the planning box (``space.sample_uniform``)."""
         return self._lower + self._span * self.rng.random(self.dim)
 
-    def _csteer(self, x_near: np.ndarray, x_rand: np.ndarray) -> np.ndarray:
+    def _csteer(self, x_near: np.ndarray, x_rand: np.ndarray,
+                target: np.ndarray) -> np.ndarray:
+        """CSTEER (Alg. 1 of [1]) in the planning box; its ω_P step goes toward ``target``."""
         space = self.space
-        x = csteer(x_near, x_rand, self.x_goal,
+        x = csteer(x_near, x_rand, target,
                    lambda x: space.project_gradient(self.cost.field.gradient(space.lift(x))),
                    (self.w_p, self.w_i, self.w_d), self.eps, self.p.csteer_probability,
                    self.rng)
@@ -529,16 +543,17 @@ class _Run:
                      steer: bool = True) -> int:
         """Extend ``tree`` (the start tree) from node ``near`` toward x_rand.
 
-        The start tree steps with CSTEER; the goal tree, and either tree with
-        ``steer`` false, with the standard step of at most ε toward x_rand.
+        Both trees step with CSTEER (the goal tree's ω_P step goes toward
+        q_start); with ``steer`` false (the connect steps) the step is the
+        standard one of at most ε toward x_rand.
         Returns the index of the tree's node at x_new (added, or the one already
         there), or -1 if the motion x_near → x_new is invalid.
         """
         start_tree = tree is None or tree is self.tree
         tree = self.tree if tree is None else tree
         x_near = tree.x[near]
-        if start_tree and steer:
-            x_new = self._csteer(x_near, x_rand)
+        if steer:
+            x_new = self._csteer(x_near, x_rand, self.x_goal if start_tree else self.x_start)
         else:
             d = x_rand - x_near
             x_new = np.minimum(np.maximum(
@@ -565,7 +580,11 @@ class _Run:
             return -1
         self.valid_ext += 1
         v_new = float(first.end_values[0, 1])
-        nbrs, d_nbrs = self._neighbours(x_new, near, tree)
+        if self.goal_node < 0 and not self.p.rewire_before_solution:
+            # the node joins x_near; where nodes lie does not depend on the wiring
+            nbrs, d_nbrs = _NO_NODES, _NO_DISTANCES
+        else:
+            nbrs, d_nbrs = self._neighbours(x_new, near, tree)
         choice = self._choose_parent(nbrs, d_nbrs, q_new, v_new, near,
                                      float(tree.cost[near] + first.cost[0]), tree, new_state)
         parent, new_cost = choice.parent, choice.cost

@@ -237,6 +237,33 @@ def test_synergy_step_size_applies_in_a_subspace_only(conceptual):
     np.testing.assert_array_equal(runs[0].tree_nodes, runs[1].tree_nodes)
 
 
+@pytest.mark.parametrize('bidirectional', [False, True])
+def test_no_wiring_before_the_solution_finds_it_at_the_same_iteration(conceptual, bidirectional):
+    """Node positions never depend on the wiring: the same nodes, the same first solution."""
+    problem = conceptual.problem()
+    for seed in (0, 1, 2):
+        runs = [HdrrtStar(dataclasses.replace(conceptual.planner_params,
+                                              bidirectional=bidirectional,
+                                              rewire_before_solution=wire))
+                .solve(problem, Termination(stop_at_first_solution=True, max_iterations=2500),
+                       seed=seed) for wire in (True, False)]
+        assert all(r.status is PlannerStatus.EXACT_SOLUTION for r in runs)
+        assert runs[0].iterations == runs[1].iterations
+        nodes = [np.unique(r.tree_nodes, axis=0) for r in runs]
+        np.testing.assert_array_equal(nodes[0], nodes[1])
+        plain = runs[1]
+        # without wiring every node hangs from the node it was grown from: the path is
+        # a branch of nearest-node edges, valid and reaching the goal
+        assert densely_valid(plain.path, problem.cost)
+        np.testing.assert_array_equal(plain.path[-1], conceptual.q_goal)
+    # after the first solution the wiring runs: the anytime cost goes down
+    run = HdrrtStar(dataclasses.replace(conceptual.planner_params,
+                                        rewire_before_solution=False)).solve(
+        problem, Termination(max_iterations=1500), seed=0)
+    assert run.progress[-1].best_cost < run.progress[0].best_cost
+    assert run.progress[-1].best_cost == pytest.approx(run.cost, rel=1e-9)
+
+
 def test_bidirectional_is_refused_with_a_likeness_term(conceptual):
     params = dataclasses.replace(conceptual.planner_params, bidirectional=True,
                                  likeness_weight=1.0)
