@@ -461,6 +461,18 @@ static double segment_segment_closest(const double *p1, const double *q1, const 
     return sq;
 }
 
+/* distance of two sphere/capsule world bodies, or cutoff when they are at least cutoff
+ * apart (squared distance ≥ (cutoff + radii)²: it cannot lower a group's minimum, no
+ * square root) */
+static inline double capsule_pair(const double *wa, const double *wb, double cutoff)
+{
+    double ra = wa[4], rb = wb[4];
+    double sq = capsule_core_sq(wa, wb), reach = cutoff + ra + rb;
+    if (reach > 0.0 && sq >= reach * reach)
+        return cutoff;
+    return sqrt(sq) - ra - rb;
+}
+
 /* Distance of a pair, type(a) <= type(b): closed form for spheres, capsules and
  * capsule/sphere–box; GJK for cylinders, started from the closest points of the
  * cylinder's enclosing capsule (axis segment, its radius), whose distance is a lower
@@ -478,13 +490,7 @@ static int pair_distance(int ta, const double *wa, int tb, const double *wb, dou
         return 0;
     }
     if (tb <= T_CAPSULE) {
-        double sq = capsule_core_sq(wa, wb), reach = cutoff + ra + rb;
-        if (reach > 0.0 && sq >= reach * reach) {
-            /* at least cutoff away: cannot lower a group's minimum, no square root */
-            *est = *low = cutoff;
-            return 0;
-        }
-        *est = *low = sqrt(sq) - ra - rb;
+        *est = *low = capsule_pair(wa, wb, cutoff);
         return 0;
     }
     if (tb == T_BOX && ta <= T_CAPSULE) {
@@ -758,6 +764,33 @@ static void pair_table(const int *mi, const double *md, pair_t *pairs, int *grou
     group_start[ng] = k;
 }
 
+/* One pair of query_one's sequence: skipped when its bounding spheres put it at least the
+ * running minimum best_e away; else its distance lowers best_e (best_j its pair) and best_l,
+ * or it waits in deferred (a cylinder pair that needs GJK: its lower bound in deferred_low,
+ * its upper bound already in best_e) */
+static inline void group_pair(const pair_t *pairs, const double *world, const double *gap2,
+                              int j, double *best_e, double *best_l, int *best_j,
+                              int *deferred, double *deferred_low, int *n_deferred)
+{
+    const pair_t *p = &pairs[j];
+    double r = *best_e + p->reach;      /* skip: centres ≥ best + radii apart */
+    if (r > 0.0 && gap2[j] >= r * r)
+        return;
+    double e, l;
+    int later = 0;
+    if (p->tb <= T_CAPSULE)             /* most pairs: inline */
+        e = l = capsule_pair(world + p->wa, world + p->wb, *best_e);
+    else
+        later = pair_distance(p->ta, world + p->wa, p->tb, world + p->wb, *best_e,
+                              *n_deferred < MAX_DEFERRED, &e, &l);
+    if (later) {
+        deferred[*n_deferred] = j;
+        deferred_low[(*n_deferred)++] = l;
+    }
+    if (e < *best_e) { *best_e = e; *best_j = j; }
+    if (!later && l < *best_l) *best_l = l;
+}
+
 /* One configuration: every group's minimum distance, est and low.
  *
  * Pairs are pruned exactly: a pair is evaluated only when its bounding spheres (or bounding sphere
@@ -772,6 +805,7 @@ static void query_one(const int *mi, const double *md, const pair_t *pairs,
 {
     int ng = mi[3];
     double gap2[MAX_PAIRS];
+    int cand[MAX_PAIRS];
     place_bodies(mi, md, q, world, frames);
     for (int g = 0; g < ng; ++g) {
         if (mask != NULL && !mask[g]) {
@@ -802,27 +836,24 @@ static void query_one(const int *mi, const double *md, const pair_t *pairs,
         int deferred[MAX_DEFERRED], n_deferred = 0;
         double deferred_low[MAX_DEFERRED];
         int best_j = -1;
-        for (int pass = 0; pass < 2 && first >= 0; ++pass) {
-            int lo = pass ? k : first, hi = pass ? k1 : first + 1;
-            for (int j = lo; j < hi; ++j) {
-                if (best_e <= 0.0)
-                    break;
-                if (pass && j == first)
-                    continue;
-                const pair_t *p = &pairs[j];
-                double r = best_e + p->reach;   /* skip: centres ≥ best + radii apart */
-                if (r > 0.0 && gap2[j] >= r * r)
-                    continue;
-                double e, l;
-                int later = pair_distance(p->ta, world + p->wa, p->tb, world + p->wb, best_e,
-                                          n_deferred < MAX_DEFERRED, &e, &l);
-                if (later) {
-                    deferred[n_deferred] = j;
-                    deferred_low[n_deferred++] = l;
+        if (first >= 0) {
+            group_pair(pairs, world, gap2, first, &best_e, &best_l, &best_j, deferred,
+                       deferred_low, &n_deferred);
+            /* the others in table order. Those the estimate after the first pair already
+             * prunes are dropped here without a branch: the estimate only decreases (and
+             * the sequence stops at 0), so they would be pruned when reached too */
+            int n = 0;
+            if (best_e > 0.0) {
+                double b0 = best_e;
+                for (int j = k; j < k1; ++j) {
+                    double r = b0 + pairs[j].reach;
+                    cand[n] = j;
+                    n += (gap2[j] < r * r) & (j != first);
                 }
-                if (e < best_e) { best_e = e; best_j = j; }
-                if (!later && l < best_l) best_l = l;
             }
+            for (int i = 0; i < n && best_e > 0.0; ++i)
+                group_pair(pairs, world, gap2, cand[i], &best_e, &best_l, &best_j, deferred,
+                           deferred_low, &n_deferred);
         }
         for (int j = 0; j < n_deferred; ++j) {
             double l = deferred_low[j];
