@@ -67,14 +67,16 @@ setup(
     # The primitive scene backend's kernel (hdrrt_ros.robot.primitives): plain C against
     # the Python headers, no other dependency; `setup.py develop` (colcon's symlink
     # install) builds it in place next to its source. -fno-math-errno: sqrt inlines to one
-    # instruction (the kernel never reads errno; results are unchanged).
+    # instruction (the kernel never reads errno; results are unchanged). -ffp-contract=off:
+    # its AVX2 variant (chosen at run time) computes the same numbers as the portable one.
     # The nodes' service take (hdrrt_ros.nodes.fast_take): rcl's C API from the ROS 2
     # prefix, so that oversize requests are counted before rclpy converts them.
     # The field's point–polyline distances (hdrrt_ros.core.field.Polylines): plain C
     # against the Python headers, like the primitives kernel; -ffp-contract=off keeps
     # every multiply and add rounded on its own, as numpy's elementwise operations are.
     ext_modules=[Extension('hdrrt_ros.robot._primitives', ['hdrrt_ros/robot/_primitives.c'],
-                           extra_compile_args=['-O3', '-std=c11', '-fno-math-errno']),
+                           extra_compile_args=['-O3', '-std=c11', '-fno-math-errno',
+                                               '-ffp-contract=off']),
                  Extension('hdrrt_ros.core._polyline', ['hdrrt_ros/core/_polyline.c'],
                            extra_compile_args=['-O3', '-std=c11', '-fno-math-errno',
                                                '-ffp-contract=off'])]

@@ -33,6 +33,7 @@
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 enum { T_SPHERE = 0, T_CAPSULE = 1, T_BOX = 2, T_CYLINDER = 3, T_HALFSPACE = 4 };
@@ -767,14 +768,14 @@ static void pair_table(const int *mi, const double *md, pair_t *pairs, int *grou
 /* One pair of query_one's sequence: skipped when its bounding spheres put it at least the
  * running minimum best_e away; else its distance lowers best_e (best_j its pair) and best_l,
  * or it waits in deferred (a cylinder pair that needs GJK: its lower bound in deferred_low,
- * its upper bound already in best_e) */
-static inline void group_pair(const pair_t *pairs, const double *world, const double *gap2,
-                              int j, double *best_e, double *best_l, int *best_j,
-                              int *deferred, double *deferred_low, int *n_deferred)
+ * its upper bound already in best_e). gap2: the pair's broad-phase squared distance */
+static inline void group_pair(const pair_t *pairs, const double *world, double gap2, int j,
+                              double *best_e, double *best_l, int *best_j, int *deferred,
+                              double *deferred_low, int *n_deferred)
 {
     const pair_t *p = &pairs[j];
     double r = *best_e + p->reach;      /* skip: centres ≥ best + radii apart */
-    if (r > 0.0 && gap2[j] >= r * r)
+    if (r > 0.0 && gap2 >= r * r)
         return;
     double e, l;
     int later = 0;
@@ -837,7 +838,7 @@ static void query_one(const int *mi, const double *md, const pair_t *pairs,
         double deferred_low[MAX_DEFERRED];
         int best_j = -1;
         if (first >= 0) {
-            group_pair(pairs, world, gap2, first, &best_e, &best_l, &best_j, deferred,
+            group_pair(pairs, world, gap2[first], first, &best_e, &best_l, &best_j, deferred,
                        deferred_low, &n_deferred);
             /* the others in table order. Those the estimate after the first pair already
              * prunes are dropped here without a branch: the estimate only decreases (and
@@ -852,8 +853,8 @@ static void query_one(const int *mi, const double *md, const pair_t *pairs,
                 }
             }
             for (int i = 0; i < n && best_e > 0.0; ++i)
-                group_pair(pairs, world, gap2, cand[i], &best_e, &best_l, &best_j, deferred,
-                           deferred_low, &n_deferred);
+                group_pair(pairs, world, gap2[cand[i]], cand[i], &best_e, &best_l, &best_j,
+                           deferred, deferred_low, &n_deferred);
         }
         for (int j = 0; j < n_deferred; ++j) {
             double l = deferred_low[j];
@@ -871,6 +872,249 @@ static void query_one(const int *mi, const double *md, const pair_t *pairs,
         /* a margin for the rounding of the placements (~1e-15 m) */
         low[g] = (best_l < best_e ? best_l : best_e) - LOW_MARGIN;
     }
+}
+
+/* Four configurations at once (distances, batches of four or more).
+ *
+ * The same sequence as query_one for each of the four (lanes), with the sphere/capsule
+ * pairs, most of the model, taken for the four together in vectors: each lane's step is
+ * query_one's, the same decisions (stopped at contact, the lane's first pair, the bounding
+ * spheres' pruning, capsule_pair's cutoff test) and the same operations in the same order
+ * (no fused multiply-add: the build sets -ffp-contract=off), so every lane's numbers are
+ * query_one's to the bit. A vector step computes the pair for the four lanes whether each
+ * needs it or not (its result is kept only where query_one's would be), branch free; the
+ * other pairs (boxes, cylinders) are query_one's scalar code, lane by lane.
+ *
+ * GCC's vector extensions: four doubles, one AVX register in the AVX2 variant (used when
+ * the CPU has AVX2, see use_simd), two SSE2 registers in the portable one; the same
+ * numbers either way. */
+#define LANES 4
+typedef double v4d __attribute__((vector_size(32)));
+typedef long long v4l __attribute__((vector_size(32)));
+
+/* the world bodies' first S_FIELDS numbers (layout above support), lane by lane: the
+ * bounding-sphere centres of every body, the capsules' and the boxes' fields */
+#define S_FIELDS 20
+enum { S_R = 4, S_AX = 5, S_AY, S_AZ, S_BX, S_BY, S_BZ, S_INV };
+
+/* m ? a : b, lane by lane (macros, as the helpers below are inlined: no vector crosses a
+ * call, so no ABI question) */
+#define SEL(m, a, b) ((v4d)(((v4l)(a) & (m)) | ((v4l)(b) & ~(m))))
+/* s < 0 ? 0 : (s > 1 ? 1 : s), as capsule_core_sq */
+#define CLAMP01(s) SEL((s) < zero, zero, SEL((s) > one, one, (s)))
+
+/* capsule_core_sq for four lanes: the same operations in the same order */
+static inline __attribute__((always_inline)) void capsule_core_sq4(const v4d *w1,
+                                                                   const v4d *w2, v4d *out)
+{
+    const v4d one = {1.0, 1.0, 1.0, 1.0};
+    v4d d1x = w1[S_BX] - w1[S_AX], d1y = w1[S_BY] - w1[S_AY], d1z = w1[S_BZ] - w1[S_AZ];
+    v4d d2x = w2[S_BX] - w2[S_AX], d2y = w2[S_BY] - w2[S_AY], d2z = w2[S_BZ] - w2[S_AZ];
+    v4d rx = w1[S_AX] - w2[S_AX], ry = w1[S_AY] - w2[S_AY], rz = w1[S_AZ] - w2[S_AZ];
+    v4d a = d1x * d1x + d1y * d1y + d1z * d1z, e = d2x * d2x + d2y * d2y + d2z * d2z;
+    v4d b = d1x * d2x + d1y * d2y + d1z * d2z;
+    v4d c = d1x * rx + d1y * ry + d1z * rz, f = d2x * rx + d2y * ry + d2z * rz;
+    v4d denom = a * e - b * b;
+    const v4d tiny = {1e-12, 1e-12, 1e-12, 1e-12}, zero = {0.0, 0.0, 0.0, 0.0};
+    v4d s = SEL(denom > tiny * a * e, (b * f - c * e) / denom, zero);
+    s = CLAMP01(s);
+    v4d t = (b * s + f) * w2[S_INV];
+    t = CLAMP01(t);
+    s = (b * t - c) * w1[S_INV];
+    s = CLAMP01(s);
+    v4d x = rx + d1x * s - d2x * t, y = ry + d1y * s - d2y * t, z = rz + d1z * s - d2z * t;
+    *out = x * x + y * y + z * z;
+}
+
+/* Per-lane state of a group's sequence */
+typedef struct {
+    v4d best_e;                  /* the running minimum (est) */
+    v4l best_j;                  /* its pair */
+    double best_l[LANES];
+    int first[LANES];
+    int deferred[LANES][MAX_DEFERRED], n_deferred[LANES];
+    double deferred_low[LANES][MAX_DEFERRED];
+} lanes_t;
+
+/* One sphere/capsule pair j for the four lanes (query_one's group_pair and capsule_pair):
+ * a lane takes it when it has not stopped at contact, j is not its first pair, its bounding
+ * spheres do not prune it, and its squared distance is under (best + radii)²; then its
+ * distance lowers the lane's estimate. (Its lower bound is the same number, never below
+ * the estimate: query_one's best_l does not need it.) */
+static inline __attribute__((always_inline)) void capsule_step4(lanes_t *st, const v4d *soa, const v4d *gap2, const pair_t *p,
+                                 int j, int ia, int ib)
+{
+    const v4d zero = {0.0, 0.0, 0.0, 0.0};
+    const v4l jj = {j, j, j, j};
+    const v4l none = {-1, -1, -1, -1};
+    const v4l first = {st->first[0], st->first[1], st->first[2], st->first[3]};
+    v4d best = st->best_e, reach = best + p->reach;
+    v4l take = (best > zero) & (first != jj) & (first != none)
+        & ~((reach > zero) & (gap2[j] >= reach * reach));
+    if (!(take[0] | take[1] | take[2] | take[3]))
+        return;
+    const v4d *w1 = soa + S_FIELDS * ia, *w2 = soa + S_FIELDS * ib;
+    v4d sq;
+    capsule_core_sq4(w1, w2, &sq);
+    v4d ra = w1[S_R], rb = w2[S_R], cut = best + ra + rb;
+    take &= ~((cut > zero) & (sq >= cut * cut));
+    v4d root;
+    for (int l = 0; l < LANES; ++l)
+        root[l] = sqrt(sq[l]);
+    v4d e = root - ra - rb;
+    take &= e < best;
+    st->best_e = SEL(take, e, best);
+    st->best_j = (take & jj) | (~take & st->best_j);
+}
+
+/* query_one for the four configurations q[0 .. 3 nq]: worlds (four world arrays of nb
+ * bodies, fixed bodies placed), soa and gap2 scratch (S_FIELDS nb and np vectors) */
+static inline __attribute__((always_inline))
+void query_four_body(const int *mi, const double *md, const pair_t *pairs,
+                     const int *group_start, const double *q, double *worlds, v4d *soa,
+                     v4d *gap2, double *est, double *low)
+{
+    int nj = mi[0], nb = mi[1], ng = mi[3], nq = mi[4];
+    const int *bt = mi + 5 + 3 * nj;
+    tf_t frames[MAX_JOINTS];
+    double *world[LANES];
+    for (int l = 0; l < LANES; ++l) {
+        world[l] = worlds + (size_t)l * nb * WORLD_STRIDE;
+        place_bodies(mi, md, q + l * nq, world[l], frames);
+    }
+    for (int b = 0; b < nb; ++b) {
+        /* the fields read below: centre; a capsule's; a box's (halfspaces, cylinders:
+         * the centre only) */
+        int type = bt[2 * b], n = type <= T_CAPSULE ? 12 : (type == T_BOX ? 20 : 3);
+        v4d *s = soa + S_FIELDS * b;
+        for (int l = 0; l < LANES; ++l) {
+            const double *w = world[l] + WORLD_STRIDE * b;
+            for (int i = 0; i < n; ++i) s[i][l] = w[i];
+        }
+    }
+    for (int g = 0; g < ng; ++g) {
+        int k = group_start[g], k1 = group_start[g + 1];
+        lanes_t st;
+        /* the broad phase (query_one's, the four lanes in vectors) */
+        const v4d inf = {INFINITY, INFINITY, INFINITY, INFINITY}, zero = {0.0, 0.0, 0.0, 0.0};
+        v4d first_key = inf;
+        v4l first4 = {-1, -1, -1, -1};
+        for (int j = k; j < k1; ++j) {
+            const pair_t *p = &pairs[j];
+            const v4d *wa = soa + S_FIELDS * (p->wa / WORLD_STRIDE);
+            const v4d *wb = soa + S_FIELDS * (p->wb / WORLD_STRIDE);
+            v4d d2;
+            if (p->box) {
+                /* to_box_frame and point_box_sq_local ("if (e > 0) s += e²": adding 0 to
+                 * the sum, which starts at +0, leaves it as it is) */
+                const v4d *c = wb + 5, *r = wb + 8, *h = wb + 17;
+                v4d d0 = wa[0] - c[0], d1 = wa[1] - c[1], d2_ = wa[2] - c[2];
+                v4d x[3] = {r[0] * d0 + r[3] * d1 + r[6] * d2_, r[1] * d0 + r[4] * d1 + r[7] * d2_,
+                            r[2] * d0 + r[5] * d1 + r[8] * d2_};
+                const v4l abs_mask = {~(1LL << 63), ~(1LL << 63), ~(1LL << 63), ~(1LL << 63)};
+                d2 = zero;
+                for (int i = 0; i < 3; ++i) {
+                    v4d e = (v4d)((v4l)x[i] & abs_mask) - h[i];
+                    d2 = d2 + SEL(e > zero, e * e, zero);
+                }
+            } else {
+                v4d dx = wa[0] - wb[0], dy = wa[1] - wb[1], dz = wa[2] - wb[2];
+                d2 = dx * dx + dy * dy + dz * dz;
+            }
+            gap2[j] = d2;
+            v4d key = d2 - p->reach2;
+            v4l less = key < first_key;
+            const v4l jj = {j, j, j, j};
+            first_key = SEL(less, key, first_key);
+            first4 = (less & jj) | (~less & first4);
+        }
+        for (int l = 0; l < LANES; ++l) {
+            int first = (int)first4[l];
+            st.first[l] = first;
+            st.best_e[l] = INFINITY;
+            st.best_j[l] = -1;
+            st.best_l[l] = INFINITY;
+            st.n_deferred[l] = 0;
+            /* the lane's first pair */
+            if (first >= 0) {
+                double be = INFINITY, bl = INFINITY;
+                int bj = -1;
+                group_pair(pairs, world[l], gap2[first][l], first, &be, &bl, &bj,
+                           st.deferred[l], st.deferred_low[l], &st.n_deferred[l]);
+                st.best_e[l] = be; st.best_l[l] = bl; st.best_j[l] = bj;
+            }
+        }
+        /* the others in table order */
+        for (int j = k; j < k1; ++j) {
+            const pair_t *p = &pairs[j];
+            if (p->tb <= T_CAPSULE) {
+                capsule_step4(&st, soa, gap2, p, j, p->wa / WORLD_STRIDE, p->wb / WORLD_STRIDE);
+                continue;
+            }
+            for (int l = 0; l < LANES; ++l) {
+                double be = st.best_e[l];
+                if (!(be > 0.0) || j == st.first[l] || st.first[l] < 0)
+                    continue;
+                int bj = (int)st.best_j[l];
+                group_pair(pairs, world[l], gap2[j][l], j, &be, &st.best_l[l], &bj,
+                           st.deferred[l], st.deferred_low[l], &st.n_deferred[l]);
+                st.best_e[l] = be;
+                st.best_j[l] = bj;
+            }
+        }
+        /* the deferred pairs and the results, lane by lane (query_one's) */
+        for (int l = 0; l < LANES; ++l) {
+            double best_e = st.best_e[l], best_l = st.best_l[l];
+            for (int i = 0; i < st.n_deferred[l]; ++i) {
+                double lo = st.deferred_low[l][i];
+                if (lo < best_e && best_e > 0.0) {
+                    const pair_t *p = &pairs[st.deferred[l][i]];
+                    double e;
+                    pair_distance(p->ta, world[l] + p->wa, p->tb, world[l] + p->wb, best_e, 0,
+                                  &e, &lo);
+                    if (e < best_e) best_e = e;
+                }
+                if (lo < best_l) best_l = lo;
+            }
+            est[l * ng + g] = best_e;
+            low[l * ng + g] = (best_l < best_e ? best_l : best_e) - LOW_MARGIN;
+        }
+    }
+}
+
+/* the portable variant and, on x86-64, the AVX2 one (no FMA: the same numbers) */
+static void query_four_portable(const int *mi, const double *md, const pair_t *pairs,
+                                const int *group_start, const double *q, double *worlds,
+                                v4d *soa, v4d *gap2, double *est, double *low)
+{
+    query_four_body(mi, md, pairs, group_start, q, worlds, soa, gap2, est, low);
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define HAVE_AVX2_VARIANT 1
+__attribute__((target("avx2")))
+static void query_four_avx2(const int *mi, const double *md, const pair_t *pairs,
+                            const int *group_start, const double *q, double *worlds, v4d *soa,
+                            v4d *gap2, double *est, double *low)
+{
+    query_four_body(mi, md, pairs, group_start, q, worlds, soa, gap2, est, low);
+}
+#endif
+
+/* whether query_four uses the AVX2 variant (set when the module loads, use_simd) */
+static int use_avx2 = 0, cpu_has_avx2 = 0;
+
+static void query_four(const int *mi, const double *md, const pair_t *pairs,
+                       const int *group_start, const double *q, double *worlds, v4d *soa,
+                       v4d *gap2, double *est, double *low)
+{
+#ifdef HAVE_AVX2_VARIANT
+    if (use_avx2) {
+        query_four_avx2(mi, md, pairs, group_start, q, worlds, soa, gap2, est, low);
+        return;
+    }
+#endif
+    query_four_portable(mi, md, pairs, group_start, q, worlds, soa, gap2, est, low);
 }
 
 /* Gradients of the group distances (gradients): status of each group's gradient */
@@ -1327,11 +1571,32 @@ static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t 
     if (result == 0) {
         double world[MAX_BODIES * WORLD_STRIDE];
         tf_t frames[MAX_JOINTS];
+        /* blocks of four (query_four): four world arrays, the capsules' and the broad
+         * phase's vectors, one allocation aligned for the vectors */
+        Py_ssize_t n_four = m / LANES * LANES;
+        size_t n_worlds = ((size_t)LANES * nb * WORLD_STRIDE * sizeof(double) + 31) / 32 * 32;
+        size_t scratch = n_worlds + sizeof(v4d) * ((size_t)S_FIELDS * nb + np);
+        char *block = n_four > 0 ? aligned_alloc(32, scratch) : NULL;
+        if (n_four > 0 && block == NULL) {
+            for (int k = 0; k < N_ARGS; ++k) PyBuffer_Release(&b[k]);
+            return PyErr_NoMemory();
+        }
         PyThreadState *ts = m >= 32 ? PyEval_SaveThread() : NULL;
         fixed_bodies(mi, md, world);
+        if (n_four > 0) {
+            double *worlds = (double *)block;
+            v4d *soa = (v4d *)(block + n_worlds), *gap2 = soa + S_FIELDS * nb;
+            for (int l = 0; l < LANES; ++l)
+                fixed_bodies(mi, md, worlds + (size_t)l * nb * WORLD_STRIDE);
+            for (Py_ssize_t i = 0; i < n_four; i += LANES)
+                query_four(mi, md, pairs, group_start, q + i * nq, worlds, soa, gap2,
+                           est + i * ng, low + i * ng);
+        }
         for (Py_ssize_t i = 0; i < m; ++i) {
             double *e = est + i * ng, *l = low + i * ng, e_min = INFINITY, l_min = INFINITY;
-            query_one(mi, md, pairs, group_start, q + i * nq, world, frames, NULL, e, l, NULL);
+            if (i >= n_four)
+                query_one(mi, md, pairs, group_start, q + i * nq, world, frames, NULL, e, l,
+                          NULL);
             for (int g = 0; g < ng; ++g) {
                 e_min = e[g] < e_min ? e[g] : e_min;
                 l_min = l[g] < l_min ? l[g] : l_min;
@@ -1345,6 +1610,7 @@ static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t 
         }
         if (ts != NULL)
             PyEval_RestoreThread(ts);
+        free(block);
     }
     for (int k = 0; k < N_ARGS; ++k) PyBuffer_Release(&b[k]);
     return PyLong_FromSsize_t(result);
@@ -1461,7 +1727,23 @@ static PyObject *py_pair_table(PyObject *self, PyObject *const *args, Py_ssize_t
     return out;
 }
 
+/* use_simd(flag) -> bool: use the AVX2 variant of the four-configuration blocks if flag and
+ * the CPU has it (the default when the module loads); returns whether it is used now. Both
+ * give the same numbers: the switch is there to check that. */
+static PyObject *py_use_simd(PyObject *self, PyObject *flag)
+{
+    (void)self;
+    int on = PyObject_IsTrue(flag);
+    if (on < 0)
+        return NULL;
+    use_avx2 = on && cpu_has_avx2;
+    return PyBool_FromLong(use_avx2);
+}
+
 static PyMethodDef methods[] = {
+    {"use_simd", py_use_simd, METH_O,
+     "use_simd(flag): use the AVX2 variant when flag and the CPU has it; returns whether it "
+     "is used"},
     {"pair_table", (PyCFunction)(void (*)(void))py_pair_table, METH_FASTCALL,
      "pair_table(mi, md): the model's pairs as distances reads them (bytes)"},
     {"distances", (PyCFunction)(void (*)(void))py_distances, METH_FASTCALL,
@@ -1479,5 +1761,18 @@ static struct PyModuleDef module = {
 
 PyMODINIT_FUNC PyInit__primitives(void)
 {
-    return PyModule_Create(&module);
+    const char *simd = "none";
+#ifdef HAVE_AVX2_VARIANT
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx2")) {
+        use_avx2 = cpu_has_avx2 = 1;
+        simd = "avx2";
+    }
+#endif
+    PyObject *mod = PyModule_Create(&module);
+    if (mod != NULL && PyModule_AddStringConstant(mod, "SIMD", simd) < 0) {
+        Py_DECREF(mod);
+        return NULL;
+    }
+    return mod;
 }

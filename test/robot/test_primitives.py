@@ -98,6 +98,32 @@ def test_query_agrees_with_the_exact_scene(prim, task):
     assert one.valid.shape == (1,) and one.obstacles.shape == (1, 2, 1)
 
 
+def test_batches_equal_one_configuration_at_a_time(prim, task):
+    # blocks of four configurations (vectors; AVX2 or portable) compute the numbers of
+    # one configuration at a time, to the bit
+    from hdrrt_ros.robot import _primitives
+    q = _samples(task, 1003, 12)
+    _, qk = prim._kernel_input(q)
+    ng = prim.model.n_groups
+
+    def run(rows):
+        m = len(rows)
+        out = (np.empty((m, ng)), np.empty((m, ng)), np.empty(m), np.empty(m, dtype=bool))
+        _primitives.distances(prim._mi, prim._md, prim._table, rows, *out)
+        return out
+
+    one = [np.concatenate(x) for x in zip(*(run(qk[i:i + 1]) for i in range(len(qk))))]
+    simd = _primitives.use_simd(True)
+    assert simd == (_primitives.SIMD != 'none')
+    try:
+        for flag in (True, False):
+            _primitives.use_simd(flag)
+            for a, b in zip(run(qk), one):
+                assert a.tobytes() == b.tobytes()
+    finally:
+        _primitives.use_simd(True)
+
+
 def test_undecided_configurations_go_to_the_exact_scene(prim, task, monkeypatch):
     q = _samples(task, 40, 9)
     expected = task.scene.query(q)
