@@ -892,9 +892,8 @@ static void query_one(const int *mi, const double *md, const pair_t *pairs,
 typedef double v4d __attribute__((vector_size(32)));
 typedef long long v4l __attribute__((vector_size(32)));
 
-/* the world bodies' first S_FIELDS numbers (layout above support), lane by lane: the
- * bounding-sphere centres of every body, the capsules' and the boxes' fields */
-#define S_FIELDS 20
+/* the world bodies' numbers (layout above support), lane by lane */
+#define S_FIELDS 25
 enum { S_R = 4, S_AX = 5, S_AY, S_AZ, S_BX, S_BY, S_BZ, S_INV };
 
 /* m ? a : b, lane by lane (macros, as the helpers below are inlined: no vector crosses a
@@ -967,6 +966,288 @@ static inline __attribute__((always_inline)) void capsule_step4(lanes_t *st, con
     st->best_j = (take & jj) | (~take & st->best_j);
 }
 
+/* to_box_frame for four lanes: out = Rᵀ (x − c) of the box body w */
+static inline __attribute__((always_inline)) void to_box_frame4(const v4d *w, const v4d *x,
+                                                                v4d *out)
+{
+    const v4d *c = w + 5, *r = w + 8;
+    v4d d0 = x[0] - c[0], d1 = x[1] - c[1], d2 = x[2] - c[2];
+    out[0] = r[0] * d0 + r[3] * d1 + r[6] * d2;
+    out[1] = r[1] * d0 + r[4] * d1 + r[7] * d2;
+    out[2] = r[2] * d0 + r[5] * d1 + r[8] * d2;
+}
+
+/* point_box_sq_local for four lanes ("if (e > 0) s += e²": adding 0 to the sum, which
+ * starts at +0, leaves it as it is) */
+static inline __attribute__((always_inline)) void point_box_sq4(const v4d *p, const v4d *h,
+                                                                v4d *out)
+{
+    const v4d zero = {0.0, 0.0, 0.0, 0.0};
+    const v4l abs_mask = {~(1LL << 63), ~(1LL << 63), ~(1LL << 63), ~(1LL << 63)};
+    v4d sq = zero;
+    for (int i = 0; i < 3; ++i) {
+        v4d e = (v4d)((v4l)p[i] & abs_mask) - h[i];
+        sq = sq + SEL(e > zero, e * e, zero);
+    }
+    *out = sq;
+}
+
+/* segment_box_sq_local for four lanes, its steps lane by lane: the breakpoints in (0, 1)
+ * (the others +inf), sorted by a sorting network (the same ascending values as the
+ * insertion sort), then the pieces from t = 0, each lane stopping where the scalar loop
+ * breaks; the vector loop ends when every lane has */
+static inline __attribute__((always_inline)) void segment_box_sq4(const v4d *p0, const v4d *d,
+                                                                  const v4d *h, v4d *out)
+{
+    const v4d zero = {0.0, 0.0, 0.0, 0.0}, one = {1.0, 1.0, 1.0, 1.0},
+              half = {0.5, 0.5, 0.5, 0.5}, inf = {INFINITY, INFINITY, INFINITY, INFINITY};
+    v4d ts[6];
+    for (int i = 0; i < 3; ++i) {
+        v4l nz = d[i] != zero;
+        v4d inv = one / d[i];
+        v4d ta = (h[i] - p0[i]) * inv, tb = (-h[i] - p0[i]) * inv;
+        ts[2 * i] = SEL(nz & (ta > zero) & (ta < one), ta, inf);
+        ts[2 * i + 1] = SEL(nz & (tb > zero) & (tb < one), tb, inf);
+    }
+    /* sorting network for six (Knuth's, 12 comparators) */
+    static const int net[12][2] = {{1, 2}, {4, 5}, {0, 2}, {3, 5}, {0, 1}, {3, 4},
+                                   {1, 4}, {0, 3}, {2, 5}, {1, 3}, {2, 4}, {2, 3}};
+    for (int c = 0; c < 12; ++c) {
+        v4d x = ts[net[c][0]], y = ts[net[c][1]];
+        v4l gt = x > y;
+        ts[net[c][0]] = SEL(gt, y, x);
+        ts[net[c][1]] = SEL(gt, x, y);
+    }
+    v4d best = inf;
+    v4l done = {0, 0, 0, 0};
+    for (int k = 0; k < 7; ++k) {
+        /* piece k: [ts[k - 1], ts[k]] (0 before the first, 1 after the last) */
+        v4d lo = k == 0 ? zero : ts[k - 1];
+        v4l exists = lo < inf;
+        v4d hi = k < 6 ? SEL(ts[k] < inf, ts[k], one) : one;
+        v4l live = exists & ~done;
+        if (!(live[0] | live[1] | live[2] | live[3]))
+            break;
+        v4d mid = half * (lo + hi), qa = zero, qb = zero, e[3];
+        v4l act[3];
+        for (int i = 0; i < 3; ++i) {
+            v4d x = p0[i] + mid * d[i];
+            v4l pos = x > h[i], neg = ~pos & (x < -h[i]);
+            act[i] = pos | neg;
+            e[i] = SEL(pos, p0[i] - h[i], SEL(neg, p0[i] - (-h[i]), zero));
+            qa = SEL(act[i], qa + d[i] * d[i], qa);
+            qb = SEL(act[i], qb + d[i] * e[i], qb);
+        }
+        v4d t = SEL(qa > zero, -qb / qa, lo);
+        t = SEL(t < lo, lo, SEL(t > hi, hi, t));
+        v4d f = zero;
+        for (int i = 0; i < 3; ++i) {
+            v4d x = e[i] + t * d[i];
+            f = SEL(act[i], f + x * x, f);
+        }
+        v4l better = live & (f < best);
+        best = SEL(better, f, best);
+        done |= live & ((best == zero) | (t < hi));
+    }
+    *out = best;
+}
+
+/* One sphere/capsule–box pair j for the four lanes (pair_distance's closed form), taken
+ * where query_one's group_pair would take it, as capsule_step4 */
+static inline __attribute__((always_inline)) void box_step4(lanes_t *st, const v4d *soa,
+                                                            const v4d *gap2, const pair_t *p,
+                                                            int j, int ia, int ib)
+{
+    const v4d zero = {0.0, 0.0, 0.0, 0.0};
+    const v4l jj = {j, j, j, j}, none = {-1, -1, -1, -1};
+    const v4l first = {st->first[0], st->first[1], st->first[2], st->first[3]};
+    v4d best = st->best_e, reach = best + p->reach;
+    v4l take = (best > zero) & (first != jj) & (first != none)
+        & ~((reach > zero) & (gap2[j] >= reach * reach));
+    if (!(take[0] | take[1] | take[2] | take[3]))
+        return;
+    const v4d *wa = soa + S_FIELDS * ia, *wb = soa + S_FIELDS * ib;
+    v4d p0[3], sq;
+    to_box_frame4(wb, wa + 5, p0);
+    if (p->ta == T_SPHERE) {
+        point_box_sq4(p0, wb + 17, &sq);
+    } else {
+        v4d p1[3], d[3];
+        to_box_frame4(wb, wa + 8, p1);
+        for (int i = 0; i < 3; ++i) d[i] = p1[i] - p0[i];
+        segment_box_sq4(p0, d, wb + 17, &sq);
+    }
+    v4d root;
+    for (int l = 0; l < LANES; ++l)
+        root[l] = sqrt(sq[l]);
+    v4d e = root - wa[S_R] - wb[S_R];
+    take &= e < best;
+    st->best_e = SEL(take, e, best);
+    st->best_j = (take & jj) | (~take & st->best_j);
+}
+
+/* Forward kinematics for four lanes: place_bodies' steps (fast_sincos, rotate_about,
+ * tf_mul, place_body) with the same operations in the same order */
+typedef struct { v4d r[9], t[3]; } tf4_t;
+
+/* c = a b, b the same for the four lanes (tf_mul) */
+static inline __attribute__((always_inline)) void tf_mul4(const tf4_t *a, const tf_t *b,
+                                                          tf4_t *c)
+{
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j)
+            c->r[3 * i + j] = a->r[3 * i] * b->r[j] + a->r[3 * i + 1] * b->r[3 + j]
+                + a->r[3 * i + 2] * b->r[6 + j];
+        c->t[i] = a->r[3 * i] * b->t[0] + a->r[3 * i + 1] * b->t[1]
+            + a->r[3 * i + 2] * b->t[2] + a->t[i];
+    }
+}
+
+static inline __attribute__((always_inline)) void tf_point4(const tf4_t *a, const double *p,
+                                                            v4d *out)
+{
+    for (int i = 0; i < 3; ++i)
+        out[i] = a->r[3 * i] * p[0] + a->r[3 * i + 1] * p[1] + a->r[3 * i + 2] * p[2] + a->t[i];
+}
+
+static inline __attribute__((always_inline)) void fast_sincos4(const v4d *xp, v4d *s_out,
+                                                               v4d *c_out)
+{
+    v4d x = *xp;
+    const double two_over_pi = 0.63661977236758134308;
+    const double p1 = 1.5707963267341256e+00, p2 = 6.0771005065061922e-11,
+                 p3 = 2.0222662487959506e-21;
+    const double shift = 6755399441055744.0;
+    v4d y = x * two_over_pi + shift;
+    v4d k = y - shift;
+    v4d r = ((x - k * p1) - k * p2) - k * p3;
+    v4d r2 = r * r;
+    v4d s = r * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040
+             + r2 * (1.0 / 362880 + r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800
+             + r2 * (-1.0 / 1307674368000))))))));
+    v4d c = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320
+             + r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200
+             + r2 * (1.0 / 20922789888000))))))));
+    const v4l three = {3, 3, 3, 3}, q1 = {1, 1, 1, 1}, q2 = {2, 2, 2, 2}, q0 = {0, 0, 0, 0};
+    v4l quadrant = __builtin_convertvector(k, v4l) & three;
+    v4l is0 = quadrant == q0, is1 = quadrant == q1, is2 = quadrant == q2;
+    *s_out = SEL(is0, s, SEL(is1, c, SEL(is2, -s, -c)));
+    *c_out = SEL(is0, c, SEL(is1, -s, SEL(is2, -c, s)));
+}
+
+static inline __attribute__((always_inline)) void rotate_about4(tf4_t *f, int axis,
+                                                                const v4d *sp, const v4d *cp)
+{
+    v4d s = *sp, c = *cp;
+    int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    for (int i = 0; i < 3; ++i) {
+        v4d a = f->r[3 * i + u], b = f->r[3 * i + v];
+        f->r[3 * i + u] = c * a + s * b;
+        f->r[3 * i + v] = -s * a + c * b;
+    }
+}
+
+/* place_body for four lanes into w (S_FIELDS vectors); returns how many of the body's
+ * world numbers there are (the scalar code's) */
+static inline __attribute__((always_inline)) int place_body4(int type, const double *p,
+                                                             const tf4_t *f, v4d *w)
+{
+    const v4d zero = {0.0, 0.0, 0.0, 0.0};
+    switch (type) {
+    case T_SPHERE:
+        tf_point4(f, p, w + 5);
+        for (int i = 0; i < 3; ++i) w[i] = w[8 + i] = w[5 + i];
+        w[3] = w[4] = zero + p[3];
+        w[11] = zero;
+        return 12;
+    case T_CAPSULE:
+        tf_point4(f, p, w + 5);
+        tf_point4(f, p + 3, w + 8);
+        for (int i = 0; i < 3; ++i) w[i] = 0.5 * (w[5 + i] + w[8 + i]);
+        w[3] = zero + (p[7] + p[6]);
+        w[4] = zero + p[6];
+        w[11] = zero + (p[7] > 0.0 ? 0.25 / (p[7] * p[7]) : 0.0);
+        return 12;
+    case T_HALFSPACE: {
+        v4d n[3] = {f->r[0] * p[0] + f->r[1] * p[1] + f->r[2] * p[2],
+                    f->r[3] * p[0] + f->r[4] * p[1] + f->r[5] * p[2],
+                    f->r[6] * p[0] + f->r[7] * p[1] + f->r[8] * p[2]};
+        for (int i = 0; i < 3; ++i) w[5 + i] = n[i];
+        w[8] = p[3] + (n[0] * f->t[0] + n[1] * f->t[1] + n[2] * f->t[2]);
+        w[0] = w[1] = w[2] = zero;
+        w[3] = zero + 1e150;
+        w[4] = zero;
+        return 9;
+    }
+    default: {      /* box, cylinder */
+        tf_t local;
+        tf4_t placed;
+        memcpy(local.r, p, 9 * sizeof(double));
+        memcpy(local.t, p + 9, 3 * sizeof(double));
+        tf_mul4(f, &local, &placed);
+        for (int i = 0; i < 3; ++i) w[5 + i] = w[i] = placed.t[i];
+        for (int i = 0; i < 9; ++i) w[8 + i] = placed.r[i];
+        w[4] = zero;
+        if (type == T_BOX) {
+            for (int i = 0; i < 3; ++i) w[17 + i] = zero + p[12 + i];
+            w[3] = zero + p[15];
+            return 20;
+        }
+        w[17] = zero + p[12]; w[18] = zero + p[13]; w[3] = zero + p[14];
+        for (int i = 0; i < 3; ++i) {
+            w[19 + i] = placed.t[i] - p[13] * placed.r[3 * i + 2];
+            w[22 + i] = placed.t[i] + p[13] * placed.r[3 * i + 2];
+        }
+        return 25;
+    }
+    }
+}
+
+/* place_bodies for four lanes: every moving body into soa and into each lane's world
+ * array; the fixed bodies' numbers (in the world arrays already) copied into soa */
+static inline __attribute__((always_inline)) void place_bodies4(const int *mi, const double *md,
+                                                                const double *q, double **world,
+                                                                v4d *soa)
+{
+    int nj = mi[0], nb = mi[1], nq = mi[4];
+    const int *jt = mi + 5, *bt = jt + 3 * nj;
+    const double *jd = md, *bd = md + JOINT_STRIDE * nj;
+    tf4_t frames[MAX_JOINTS];
+    for (int j = 0; j < nj; ++j) {
+        const double *p = jd + JOINT_STRIDE * j;
+        tf_t local;
+        memcpy(local.r, p, 9 * sizeof(double));
+        memcpy(local.t, p + 9, 3 * sizeof(double));
+        int parent = jt[3 * j];
+        if (parent < 0) {
+            const v4d zero = {0.0, 0.0, 0.0, 0.0};
+            for (int i = 0; i < 9; ++i) frames[j].r[i] = zero + local.r[i];
+            for (int i = 0; i < 3; ++i) frames[j].t[i] = zero + local.t[i];
+        } else {
+            tf_mul4(&frames[parent], &local, &frames[j]);
+        }
+        int qi = jt[3 * j + 1];
+        v4d x = {q[qi], q[nq + qi], q[2 * nq + qi], q[3 * nq + qi]}, sj, cj;
+        fast_sincos4(&x, &sj, &cj);
+        rotate_about4(&frames[j], jt[3 * j + 2], &sj, &cj);
+    }
+    for (int b = 0; b < nb; ++b) {
+        int type = bt[2 * b], joint = bt[2 * b + 1];
+        v4d *w = soa + S_FIELDS * b;
+        if (joint < 0) {
+            int n = type <= T_CAPSULE ? 12 : (type == T_BOX ? 20 : (type == T_CYLINDER ? 25 : 9));
+            for (int i = 0; i < n; ++i)
+                w[i] = (v4d){0.0, 0.0, 0.0, 0.0} + world[0][WORLD_STRIDE * b + i];
+            continue;
+        }
+        int n = place_body4(type, bd + BODY_STRIDE * b, &frames[joint], w);
+        for (int l = 0; l < LANES; ++l) {
+            double *o = world[l] + WORLD_STRIDE * b;
+            for (int i = 0; i < n; ++i) o[i] = w[i][l];
+        }
+    }
+}
+
 /* query_one for the four configurations q[0 .. 3 nq]: worlds (four world arrays of nb
  * bodies, fixed bodies placed), soa and gap2 scratch (S_FIELDS nb and np vectors) */
 static inline __attribute__((always_inline))
@@ -974,24 +1255,11 @@ void query_four_body(const int *mi, const double *md, const pair_t *pairs,
                      const int *group_start, const double *q, double *worlds, v4d *soa,
                      v4d *gap2, double *est, double *low)
 {
-    int nj = mi[0], nb = mi[1], ng = mi[3], nq = mi[4];
-    const int *bt = mi + 5 + 3 * nj;
-    tf_t frames[MAX_JOINTS];
+    int nb = mi[1], ng = mi[3];
     double *world[LANES];
-    for (int l = 0; l < LANES; ++l) {
+    for (int l = 0; l < LANES; ++l)
         world[l] = worlds + (size_t)l * nb * WORLD_STRIDE;
-        place_bodies(mi, md, q + l * nq, world[l], frames);
-    }
-    for (int b = 0; b < nb; ++b) {
-        /* the fields read below: centre; a capsule's; a box's (halfspaces, cylinders:
-         * the centre only) */
-        int type = bt[2 * b], n = type <= T_CAPSULE ? 12 : (type == T_BOX ? 20 : 3);
-        v4d *s = soa + S_FIELDS * b;
-        for (int l = 0; l < LANES; ++l) {
-            const double *w = world[l] + WORLD_STRIDE * b;
-            for (int i = 0; i < n; ++i) s[i][l] = w[i];
-        }
-    }
+    place_bodies4(mi, md, q, world, soa);
     for (int g = 0; g < ng; ++g) {
         int k = group_start[g], k1 = group_start[g + 1];
         lanes_t st;
@@ -1049,6 +1317,10 @@ void query_four_body(const int *mi, const double *md, const pair_t *pairs,
             const pair_t *p = &pairs[j];
             if (p->tb <= T_CAPSULE) {
                 capsule_step4(&st, soa, gap2, p, j, p->wa / WORLD_STRIDE, p->wb / WORLD_STRIDE);
+                continue;
+            }
+            if (p->tb == T_BOX && p->ta <= T_CAPSULE) {
+                box_step4(&st, soa, gap2, p, j, p->wa / WORLD_STRIDE, p->wb / WORLD_STRIDE);
                 continue;
             }
             for (int l = 0; l < LANES; ++l) {
