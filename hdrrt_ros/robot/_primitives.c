@@ -17,6 +17,10 @@
  *     low_min float64 (m,) out: min over the groups of the unclamped low, clamped at 0
  *     valid   bool (m,) out: low_min > 0 (free in the exact model)
  *   n_unsure counts the rows whose lower bound says contact and estimate says free.
+ *   Batches go in blocks of four configurations (query_four, vectors), the rest one at a
+ *   time (query_one): the same numbers to the bit.
+ *   use_simd(flag) -> bool: the blocks' AVX2 variant on or off (when the CPU has AVX2);
+ *   SIMD: "avx2" or "none", what the CPU allows
  *   gradients(mi, md, table, q, groups, est, grad, status, pair) -> the number of rows with
  *                         a G_UNRESOLVED group (or -1 - first bad row)
  *     groups bool (n_groups,): the groups to compute (the others: est NaN, status G_SKIPPED)
