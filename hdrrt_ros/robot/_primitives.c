@@ -17,6 +17,10 @@
  *     low_min float64 (m,) out: min over the groups of the unclamped low, clamped at 0
  *     valid   bool (m,) out: low_min > 0 (free in the exact model)
  *   n_unsure counts the rows whose lower bound says contact and estimate says free.
+ *   Batches go in blocks of four configurations (query_four, vectors), the rest one at a
+ *   time (query_one): the same numbers to the bit.
+ *   use_simd(flag) -> bool: the blocks' AVX2 variant on or off (when the CPU has AVX2);
+ *   SIMD: "avx2" or "none", what the CPU allows
  *   gradients(mi, md, table, q, groups, est, grad, status, pair) -> the number of rows with
  *                         a G_UNRESOLVED group (or -1 - first bad row)
  *     groups bool (n_groups,): the groups to compute (the others: est NaN, status G_SKIPPED)
@@ -33,6 +37,7 @@
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 enum { T_SPHERE = 0, T_CAPSULE = 1, T_BOX = 2, T_CYLINDER = 3, T_HALFSPACE = 4 };
@@ -461,6 +466,18 @@ static double segment_segment_closest(const double *p1, const double *q1, const 
     return sq;
 }
 
+/* distance of two sphere/capsule world bodies, or cutoff when they are at least cutoff
+ * apart (squared distance ≥ (cutoff + radii)²: it cannot lower a group's minimum, no
+ * square root) */
+static inline double capsule_pair(const double *wa, const double *wb, double cutoff)
+{
+    double ra = wa[4], rb = wb[4];
+    double sq = capsule_core_sq(wa, wb), reach = cutoff + ra + rb;
+    if (reach > 0.0 && sq >= reach * reach)
+        return cutoff;
+    return sqrt(sq) - ra - rb;
+}
+
 /* Distance of a pair, type(a) <= type(b): closed form for spheres, capsules and
  * capsule/sphere–box; GJK for cylinders, started from the closest points of the
  * cylinder's enclosing capsule (axis segment, its radius), whose distance is a lower
@@ -478,13 +495,7 @@ static int pair_distance(int ta, const double *wa, int tb, const double *wb, dou
         return 0;
     }
     if (tb <= T_CAPSULE) {
-        double sq = capsule_core_sq(wa, wb), reach = cutoff + ra + rb;
-        if (reach > 0.0 && sq >= reach * reach) {
-            /* at least cutoff away: cannot lower a group's minimum, no square root */
-            *est = *low = cutoff;
-            return 0;
-        }
-        *est = *low = sqrt(sq) - ra - rb;
+        *est = *low = capsule_pair(wa, wb, cutoff);
         return 0;
     }
     if (tb == T_BOX && ta <= T_CAPSULE) {
@@ -758,6 +769,33 @@ static void pair_table(const int *mi, const double *md, pair_t *pairs, int *grou
     group_start[ng] = k;
 }
 
+/* One pair of query_one's sequence: skipped when its bounding spheres put it at least the
+ * running minimum best_e away; else its distance lowers best_e (best_j its pair) and best_l,
+ * or it waits in deferred (a cylinder pair that needs GJK: its lower bound in deferred_low,
+ * its upper bound already in best_e). gap2: the pair's broad-phase squared distance */
+static inline void group_pair(const pair_t *pairs, const double *world, double gap2, int j,
+                              double *best_e, double *best_l, int *best_j, int *deferred,
+                              double *deferred_low, int *n_deferred)
+{
+    const pair_t *p = &pairs[j];
+    double r = *best_e + p->reach;      /* skip: centres ≥ best + radii apart */
+    if (r > 0.0 && gap2 >= r * r)
+        return;
+    double e, l;
+    int later = 0;
+    if (p->tb <= T_CAPSULE)             /* most pairs: inline */
+        e = l = capsule_pair(world + p->wa, world + p->wb, *best_e);
+    else
+        later = pair_distance(p->ta, world + p->wa, p->tb, world + p->wb, *best_e,
+                              *n_deferred < MAX_DEFERRED, &e, &l);
+    if (later) {
+        deferred[*n_deferred] = j;
+        deferred_low[(*n_deferred)++] = l;
+    }
+    if (e < *best_e) { *best_e = e; *best_j = j; }
+    if (!later && l < *best_l) *best_l = l;
+}
+
 /* One configuration: every group's minimum distance, est and low.
  *
  * Pairs are pruned exactly: a pair is evaluated only when its bounding spheres (or bounding sphere
@@ -772,6 +810,7 @@ static void query_one(const int *mi, const double *md, const pair_t *pairs,
 {
     int ng = mi[3];
     double gap2[MAX_PAIRS];
+    int cand[MAX_PAIRS];
     place_bodies(mi, md, q, world, frames);
     for (int g = 0; g < ng; ++g) {
         if (mask != NULL && !mask[g]) {
@@ -802,27 +841,24 @@ static void query_one(const int *mi, const double *md, const pair_t *pairs,
         int deferred[MAX_DEFERRED], n_deferred = 0;
         double deferred_low[MAX_DEFERRED];
         int best_j = -1;
-        for (int pass = 0; pass < 2 && first >= 0; ++pass) {
-            int lo = pass ? k : first, hi = pass ? k1 : first + 1;
-            for (int j = lo; j < hi; ++j) {
-                if (best_e <= 0.0)
-                    break;
-                if (pass && j == first)
-                    continue;
-                const pair_t *p = &pairs[j];
-                double r = best_e + p->reach;   /* skip: centres ≥ best + radii apart */
-                if (r > 0.0 && gap2[j] >= r * r)
-                    continue;
-                double e, l;
-                int later = pair_distance(p->ta, world + p->wa, p->tb, world + p->wb, best_e,
-                                          n_deferred < MAX_DEFERRED, &e, &l);
-                if (later) {
-                    deferred[n_deferred] = j;
-                    deferred_low[n_deferred++] = l;
+        if (first >= 0) {
+            group_pair(pairs, world, gap2[first], first, &best_e, &best_l, &best_j, deferred,
+                       deferred_low, &n_deferred);
+            /* the others in table order. Those the estimate after the first pair already
+             * prunes are dropped here without a branch: the estimate only decreases (and
+             * the sequence stops at 0), so they would be pruned when reached too */
+            int n = 0;
+            if (best_e > 0.0) {
+                double b0 = best_e;
+                for (int j = k; j < k1; ++j) {
+                    double r = b0 + pairs[j].reach;
+                    cand[n] = j;
+                    n += (gap2[j] < r * r) & (j != first);
                 }
-                if (e < best_e) { best_e = e; best_j = j; }
-                if (!later && l < best_l) best_l = l;
             }
+            for (int i = 0; i < n && best_e > 0.0; ++i)
+                group_pair(pairs, world, gap2[cand[i]], cand[i], &best_e, &best_l, &best_j,
+                           deferred, deferred_low, &n_deferred);
         }
         for (int j = 0; j < n_deferred; ++j) {
             double l = deferred_low[j];
@@ -840,6 +876,521 @@ static void query_one(const int *mi, const double *md, const pair_t *pairs,
         /* a margin for the rounding of the placements (~1e-15 m) */
         low[g] = (best_l < best_e ? best_l : best_e) - LOW_MARGIN;
     }
+}
+
+/* Four configurations at once (distances, batches of four or more).
+ *
+ * The same sequence as query_one for each of the four (lanes), with the sphere/capsule
+ * pairs, most of the model, taken for the four together in vectors: each lane's step is
+ * query_one's, the same decisions (stopped at contact, the lane's first pair, the bounding
+ * spheres' pruning, capsule_pair's cutoff test) and the same operations in the same order
+ * (no fused multiply-add: the build sets -ffp-contract=off), so every lane's numbers are
+ * query_one's to the bit. A vector step computes the pair for the four lanes whether each
+ * needs it or not (its result is kept only where query_one's would be), branch free; the
+ * other pairs (boxes, cylinders) are query_one's scalar code, lane by lane.
+ *
+ * GCC's vector extensions: four doubles, one AVX register in the AVX2 variant (used when
+ * the CPU has AVX2, see use_simd), two SSE2 registers in the portable one; the same
+ * numbers either way. */
+#define LANES 4
+typedef double v4d __attribute__((vector_size(32)));
+typedef long long v4l __attribute__((vector_size(32)));
+
+/* the world bodies' numbers (layout above support), lane by lane */
+#define S_FIELDS 25
+enum { S_R = 4, S_AX = 5, S_AY, S_AZ, S_BX, S_BY, S_BZ, S_INV };
+
+/* m ? a : b, lane by lane (macros, as the helpers below are inlined: no vector crosses a
+ * call, so no ABI question) */
+#define SEL(m, a, b) ((v4d)(((v4l)(a) & (m)) | ((v4l)(b) & ~(m))))
+/* s < 0 ? 0 : (s > 1 ? 1 : s), as capsule_core_sq */
+#define CLAMP01(s) SEL((s) < zero, zero, SEL((s) > one, one, (s)))
+
+/* capsule_core_sq for four lanes: the same operations in the same order */
+static inline __attribute__((always_inline)) void capsule_core_sq4(const v4d *w1,
+                                                                   const v4d *w2, v4d *out)
+{
+    const v4d one = {1.0, 1.0, 1.0, 1.0};
+    v4d d1x = w1[S_BX] - w1[S_AX], d1y = w1[S_BY] - w1[S_AY], d1z = w1[S_BZ] - w1[S_AZ];
+    v4d d2x = w2[S_BX] - w2[S_AX], d2y = w2[S_BY] - w2[S_AY], d2z = w2[S_BZ] - w2[S_AZ];
+    v4d rx = w1[S_AX] - w2[S_AX], ry = w1[S_AY] - w2[S_AY], rz = w1[S_AZ] - w2[S_AZ];
+    v4d a = d1x * d1x + d1y * d1y + d1z * d1z, e = d2x * d2x + d2y * d2y + d2z * d2z;
+    v4d b = d1x * d2x + d1y * d2y + d1z * d2z;
+    v4d c = d1x * rx + d1y * ry + d1z * rz, f = d2x * rx + d2y * ry + d2z * rz;
+    v4d denom = a * e - b * b;
+    const v4d tiny = {1e-12, 1e-12, 1e-12, 1e-12}, zero = {0.0, 0.0, 0.0, 0.0};
+    v4d s = SEL(denom > tiny * a * e, (b * f - c * e) / denom, zero);
+    s = CLAMP01(s);
+    v4d t = (b * s + f) * w2[S_INV];
+    t = CLAMP01(t);
+    s = (b * t - c) * w1[S_INV];
+    s = CLAMP01(s);
+    v4d x = rx + d1x * s - d2x * t, y = ry + d1y * s - d2y * t, z = rz + d1z * s - d2z * t;
+    *out = x * x + y * y + z * z;
+}
+
+/* Per-lane state of a group's sequence */
+typedef struct {
+    v4d best_e;                  /* the running minimum (est) */
+    v4l best_j;                  /* its pair */
+    double best_l[LANES];
+    int first[LANES];
+    int deferred[LANES][MAX_DEFERRED], n_deferred[LANES];
+    double deferred_low[LANES][MAX_DEFERRED];
+} lanes_t;
+
+/* One sphere/capsule pair j for the four lanes (query_one's group_pair and capsule_pair):
+ * a lane takes it when it has not stopped at contact, j is not its first pair, its bounding
+ * spheres do not prune it, and its squared distance is under (best + radii)²; then its
+ * distance lowers the lane's estimate. (Its lower bound is the same number, never below
+ * the estimate: query_one's best_l does not need it.) */
+static inline __attribute__((always_inline)) void capsule_step4(lanes_t *st, const v4d *soa, const v4d *gap2, const pair_t *p,
+                                 int j, int ia, int ib)
+{
+    const v4d zero = {0.0, 0.0, 0.0, 0.0};
+    const v4l jj = {j, j, j, j};
+    const v4l none = {-1, -1, -1, -1};
+    const v4l first = {st->first[0], st->first[1], st->first[2], st->first[3]};
+    v4d best = st->best_e, reach = best + p->reach;
+    v4l take = (best > zero) & (first != jj) & (first != none)
+        & ~((reach > zero) & (gap2[j] >= reach * reach));
+    if (!(take[0] | take[1] | take[2] | take[3]))
+        return;
+    const v4d *w1 = soa + S_FIELDS * ia, *w2 = soa + S_FIELDS * ib;
+    v4d sq;
+    capsule_core_sq4(w1, w2, &sq);
+    v4d ra = w1[S_R], rb = w2[S_R], cut = best + ra + rb;
+    take &= ~((cut > zero) & (sq >= cut * cut));
+    v4d root;
+    for (int l = 0; l < LANES; ++l)
+        root[l] = sqrt(sq[l]);
+    v4d e = root - ra - rb;
+    take &= e < best;
+    st->best_e = SEL(take, e, best);
+    st->best_j = (take & jj) | (~take & st->best_j);
+}
+
+/* to_box_frame for four lanes: out = Rᵀ (x − c) of the box body w */
+static inline __attribute__((always_inline)) void to_box_frame4(const v4d *w, const v4d *x,
+                                                                v4d *out)
+{
+    const v4d *c = w + 5, *r = w + 8;
+    v4d d0 = x[0] - c[0], d1 = x[1] - c[1], d2 = x[2] - c[2];
+    out[0] = r[0] * d0 + r[3] * d1 + r[6] * d2;
+    out[1] = r[1] * d0 + r[4] * d1 + r[7] * d2;
+    out[2] = r[2] * d0 + r[5] * d1 + r[8] * d2;
+}
+
+/* point_box_sq_local for four lanes ("if (e > 0) s += e²": adding 0 to the sum, which
+ * starts at +0, leaves it as it is) */
+static inline __attribute__((always_inline)) void point_box_sq4(const v4d *p, const v4d *h,
+                                                                v4d *out)
+{
+    const v4d zero = {0.0, 0.0, 0.0, 0.0};
+    const v4l abs_mask = {~(1LL << 63), ~(1LL << 63), ~(1LL << 63), ~(1LL << 63)};
+    v4d sq = zero;
+    for (int i = 0; i < 3; ++i) {
+        v4d e = (v4d)((v4l)p[i] & abs_mask) - h[i];
+        sq = sq + SEL(e > zero, e * e, zero);
+    }
+    *out = sq;
+}
+
+/* segment_box_sq_local for four lanes, its steps lane by lane: the breakpoints in (0, 1)
+ * (the others +inf), sorted by a sorting network (the same ascending values as the
+ * insertion sort), then the pieces from t = 0, each lane stopping where the scalar loop
+ * breaks; the vector loop ends when every lane has */
+static inline __attribute__((always_inline)) void segment_box_sq4(const v4d *p0, const v4d *d,
+                                                                  const v4d *h, v4d *out)
+{
+    const v4d zero = {0.0, 0.0, 0.0, 0.0}, one = {1.0, 1.0, 1.0, 1.0},
+              half = {0.5, 0.5, 0.5, 0.5}, inf = {INFINITY, INFINITY, INFINITY, INFINITY};
+    v4d ts[6];
+    for (int i = 0; i < 3; ++i) {
+        v4l nz = d[i] != zero;
+        v4d inv = one / d[i];
+        v4d ta = (h[i] - p0[i]) * inv, tb = (-h[i] - p0[i]) * inv;
+        ts[2 * i] = SEL(nz & (ta > zero) & (ta < one), ta, inf);
+        ts[2 * i + 1] = SEL(nz & (tb > zero) & (tb < one), tb, inf);
+    }
+    /* sorting network for six (Knuth's, 12 comparators) */
+    static const int net[12][2] = {{1, 2}, {4, 5}, {0, 2}, {3, 5}, {0, 1}, {3, 4},
+                                   {1, 4}, {0, 3}, {2, 5}, {1, 3}, {2, 4}, {2, 3}};
+    for (int c = 0; c < 12; ++c) {
+        v4d x = ts[net[c][0]], y = ts[net[c][1]];
+        v4l gt = x > y;
+        ts[net[c][0]] = SEL(gt, y, x);
+        ts[net[c][1]] = SEL(gt, x, y);
+    }
+    v4d best = inf;
+    v4l done = {0, 0, 0, 0};
+    for (int k = 0; k < 7; ++k) {
+        /* piece k: [ts[k - 1], ts[k]] (0 before the first, 1 after the last) */
+        v4d lo = k == 0 ? zero : ts[k - 1];
+        v4l exists = lo < inf;
+        v4d hi = k < 6 ? SEL(ts[k] < inf, ts[k], one) : one;
+        v4l live = exists & ~done;
+        if (!(live[0] | live[1] | live[2] | live[3]))
+            break;
+        v4d mid = half * (lo + hi), qa = zero, qb = zero, e[3];
+        v4l act[3];
+        for (int i = 0; i < 3; ++i) {
+            v4d x = p0[i] + mid * d[i];
+            v4l pos = x > h[i], neg = ~pos & (x < -h[i]);
+            act[i] = pos | neg;
+            e[i] = SEL(pos, p0[i] - h[i], SEL(neg, p0[i] - (-h[i]), zero));
+            qa = SEL(act[i], qa + d[i] * d[i], qa);
+            qb = SEL(act[i], qb + d[i] * e[i], qb);
+        }
+        v4d t = SEL(qa > zero, -qb / qa, lo);
+        t = SEL(t < lo, lo, SEL(t > hi, hi, t));
+        v4d f = zero;
+        for (int i = 0; i < 3; ++i) {
+            v4d x = e[i] + t * d[i];
+            f = SEL(act[i], f + x * x, f);
+        }
+        v4l better = live & (f < best);
+        best = SEL(better, f, best);
+        done |= live & ((best == zero) | (t < hi));
+    }
+    *out = best;
+}
+
+/* One sphere/capsule–box pair j for the four lanes (pair_distance's closed form), taken
+ * where query_one's group_pair would take it, as capsule_step4 */
+static inline __attribute__((always_inline)) void box_step4(lanes_t *st, const v4d *soa,
+                                                            const v4d *gap2, const pair_t *p,
+                                                            int j, int ia, int ib)
+{
+    const v4d zero = {0.0, 0.0, 0.0, 0.0};
+    const v4l jj = {j, j, j, j}, none = {-1, -1, -1, -1};
+    const v4l first = {st->first[0], st->first[1], st->first[2], st->first[3]};
+    v4d best = st->best_e, reach = best + p->reach;
+    v4l take = (best > zero) & (first != jj) & (first != none)
+        & ~((reach > zero) & (gap2[j] >= reach * reach));
+    if (!(take[0] | take[1] | take[2] | take[3]))
+        return;
+    const v4d *wa = soa + S_FIELDS * ia, *wb = soa + S_FIELDS * ib;
+    v4d p0[3], sq;
+    to_box_frame4(wb, wa + 5, p0);
+    if (p->ta == T_SPHERE) {
+        point_box_sq4(p0, wb + 17, &sq);
+    } else {
+        v4d p1[3], d[3];
+        to_box_frame4(wb, wa + 8, p1);
+        for (int i = 0; i < 3; ++i) d[i] = p1[i] - p0[i];
+        segment_box_sq4(p0, d, wb + 17, &sq);
+    }
+    v4d root;
+    for (int l = 0; l < LANES; ++l)
+        root[l] = sqrt(sq[l]);
+    v4d e = root - wa[S_R] - wb[S_R];
+    take &= e < best;
+    st->best_e = SEL(take, e, best);
+    st->best_j = (take & jj) | (~take & st->best_j);
+}
+
+/* Forward kinematics for four lanes: place_bodies' steps (fast_sincos, rotate_about,
+ * tf_mul, place_body) with the same operations in the same order */
+typedef struct { v4d r[9], t[3]; } tf4_t;
+
+/* c = a b, b the same for the four lanes (tf_mul) */
+static inline __attribute__((always_inline)) void tf_mul4(const tf4_t *a, const tf_t *b,
+                                                          tf4_t *c)
+{
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j)
+            c->r[3 * i + j] = a->r[3 * i] * b->r[j] + a->r[3 * i + 1] * b->r[3 + j]
+                + a->r[3 * i + 2] * b->r[6 + j];
+        c->t[i] = a->r[3 * i] * b->t[0] + a->r[3 * i + 1] * b->t[1]
+            + a->r[3 * i + 2] * b->t[2] + a->t[i];
+    }
+}
+
+static inline __attribute__((always_inline)) void tf_point4(const tf4_t *a, const double *p,
+                                                            v4d *out)
+{
+    for (int i = 0; i < 3; ++i)
+        out[i] = a->r[3 * i] * p[0] + a->r[3 * i + 1] * p[1] + a->r[3 * i + 2] * p[2] + a->t[i];
+}
+
+static inline __attribute__((always_inline)) void fast_sincos4(const v4d *xp, v4d *s_out,
+                                                               v4d *c_out)
+{
+    v4d x = *xp;
+    const double two_over_pi = 0.63661977236758134308;
+    const double p1 = 1.5707963267341256e+00, p2 = 6.0771005065061922e-11,
+                 p3 = 2.0222662487959506e-21;
+    const double shift = 6755399441055744.0;
+    v4d y = x * two_over_pi + shift;
+    v4d k = y - shift;
+    v4d r = ((x - k * p1) - k * p2) - k * p3;
+    v4d r2 = r * r;
+    v4d s = r * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040
+             + r2 * (1.0 / 362880 + r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800
+             + r2 * (-1.0 / 1307674368000))))))));
+    v4d c = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320
+             + r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200
+             + r2 * (1.0 / 20922789888000))))))));
+    const v4l three = {3, 3, 3, 3}, q1 = {1, 1, 1, 1}, q2 = {2, 2, 2, 2}, q0 = {0, 0, 0, 0};
+    v4l quadrant = __builtin_convertvector(k, v4l) & three;
+    v4l is0 = quadrant == q0, is1 = quadrant == q1, is2 = quadrant == q2;
+    *s_out = SEL(is0, s, SEL(is1, c, SEL(is2, -s, -c)));
+    *c_out = SEL(is0, c, SEL(is1, -s, SEL(is2, -c, s)));
+}
+
+static inline __attribute__((always_inline)) void rotate_about4(tf4_t *f, int axis,
+                                                                const v4d *sp, const v4d *cp)
+{
+    v4d s = *sp, c = *cp;
+    int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    for (int i = 0; i < 3; ++i) {
+        v4d a = f->r[3 * i + u], b = f->r[3 * i + v];
+        f->r[3 * i + u] = c * a + s * b;
+        f->r[3 * i + v] = -s * a + c * b;
+    }
+}
+
+/* place_body for four lanes into w (S_FIELDS vectors); returns how many of the body's
+ * world numbers there are (the scalar code's) */
+static inline __attribute__((always_inline)) int place_body4(int type, const double *p,
+                                                             const tf4_t *f, v4d *w)
+{
+    const v4d zero = {0.0, 0.0, 0.0, 0.0};
+    switch (type) {
+    case T_SPHERE:
+        tf_point4(f, p, w + 5);
+        for (int i = 0; i < 3; ++i) w[i] = w[8 + i] = w[5 + i];
+        w[3] = w[4] = zero + p[3];
+        w[11] = zero;
+        return 12;
+    case T_CAPSULE:
+        tf_point4(f, p, w + 5);
+        tf_point4(f, p + 3, w + 8);
+        for (int i = 0; i < 3; ++i) w[i] = 0.5 * (w[5 + i] + w[8 + i]);
+        w[3] = zero + (p[7] + p[6]);
+        w[4] = zero + p[6];
+        w[11] = zero + (p[7] > 0.0 ? 0.25 / (p[7] * p[7]) : 0.0);
+        return 12;
+    case T_HALFSPACE: {
+        v4d n[3] = {f->r[0] * p[0] + f->r[1] * p[1] + f->r[2] * p[2],
+                    f->r[3] * p[0] + f->r[4] * p[1] + f->r[5] * p[2],
+                    f->r[6] * p[0] + f->r[7] * p[1] + f->r[8] * p[2]};
+        for (int i = 0; i < 3; ++i) w[5 + i] = n[i];
+        w[8] = p[3] + (n[0] * f->t[0] + n[1] * f->t[1] + n[2] * f->t[2]);
+        w[0] = w[1] = w[2] = zero;
+        w[3] = zero + 1e150;
+        w[4] = zero;
+        return 9;
+    }
+    default: {      /* box, cylinder */
+        tf_t local;
+        tf4_t placed;
+        memcpy(local.r, p, 9 * sizeof(double));
+        memcpy(local.t, p + 9, 3 * sizeof(double));
+        tf_mul4(f, &local, &placed);
+        for (int i = 0; i < 3; ++i) w[5 + i] = w[i] = placed.t[i];
+        for (int i = 0; i < 9; ++i) w[8 + i] = placed.r[i];
+        w[4] = zero;
+        if (type == T_BOX) {
+            for (int i = 0; i < 3; ++i) w[17 + i] = zero + p[12 + i];
+            w[3] = zero + p[15];
+            return 20;
+        }
+        w[17] = zero + p[12]; w[18] = zero + p[13]; w[3] = zero + p[14];
+        for (int i = 0; i < 3; ++i) {
+            w[19 + i] = placed.t[i] - p[13] * placed.r[3 * i + 2];
+            w[22 + i] = placed.t[i] + p[13] * placed.r[3 * i + 2];
+        }
+        return 25;
+    }
+    }
+}
+
+/* place_bodies for four lanes: every moving body into soa and into each lane's world
+ * array; the fixed bodies' numbers (in the world arrays already) copied into soa */
+static inline __attribute__((always_inline)) void place_bodies4(const int *mi, const double *md,
+                                                                const double *q, double **world,
+                                                                v4d *soa)
+{
+    int nj = mi[0], nb = mi[1], nq = mi[4];
+    const int *jt = mi + 5, *bt = jt + 3 * nj;
+    const double *jd = md, *bd = md + JOINT_STRIDE * nj;
+    tf4_t frames[MAX_JOINTS];
+    for (int j = 0; j < nj; ++j) {
+        const double *p = jd + JOINT_STRIDE * j;
+        tf_t local;
+        memcpy(local.r, p, 9 * sizeof(double));
+        memcpy(local.t, p + 9, 3 * sizeof(double));
+        int parent = jt[3 * j];
+        if (parent < 0) {
+            const v4d zero = {0.0, 0.0, 0.0, 0.0};
+            for (int i = 0; i < 9; ++i) frames[j].r[i] = zero + local.r[i];
+            for (int i = 0; i < 3; ++i) frames[j].t[i] = zero + local.t[i];
+        } else {
+            tf_mul4(&frames[parent], &local, &frames[j]);
+        }
+        int qi = jt[3 * j + 1];
+        v4d x = {q[qi], q[nq + qi], q[2 * nq + qi], q[3 * nq + qi]}, sj, cj;
+        fast_sincos4(&x, &sj, &cj);
+        rotate_about4(&frames[j], jt[3 * j + 2], &sj, &cj);
+    }
+    for (int b = 0; b < nb; ++b) {
+        int type = bt[2 * b], joint = bt[2 * b + 1];
+        v4d *w = soa + S_FIELDS * b;
+        if (joint < 0) {
+            int n = type <= T_CAPSULE ? 12 : (type == T_BOX ? 20 : (type == T_CYLINDER ? 25 : 9));
+            for (int i = 0; i < n; ++i)
+                w[i] = (v4d){0.0, 0.0, 0.0, 0.0} + world[0][WORLD_STRIDE * b + i];
+            continue;
+        }
+        int n = place_body4(type, bd + BODY_STRIDE * b, &frames[joint], w);
+        for (int l = 0; l < LANES; ++l) {
+            double *o = world[l] + WORLD_STRIDE * b;
+            for (int i = 0; i < n; ++i) o[i] = w[i][l];
+        }
+    }
+}
+
+/* query_one for the four configurations q[0 .. 3 nq]: worlds (four world arrays of nb
+ * bodies, fixed bodies placed), soa and gap2 scratch (S_FIELDS nb and np vectors) */
+static inline __attribute__((always_inline))
+void query_four_body(const int *mi, const double *md, const pair_t *pairs,
+                     const int *group_start, const double *q, double *worlds, v4d *soa,
+                     v4d *gap2, double *est, double *low)
+{
+    int nb = mi[1], ng = mi[3];
+    double *world[LANES];
+    for (int l = 0; l < LANES; ++l)
+        world[l] = worlds + (size_t)l * nb * WORLD_STRIDE;
+    place_bodies4(mi, md, q, world, soa);
+    for (int g = 0; g < ng; ++g) {
+        int k = group_start[g], k1 = group_start[g + 1];
+        lanes_t st;
+        /* the broad phase (query_one's, the four lanes in vectors) */
+        const v4d inf = {INFINITY, INFINITY, INFINITY, INFINITY}, zero = {0.0, 0.0, 0.0, 0.0};
+        v4d first_key = inf;
+        v4l first4 = {-1, -1, -1, -1};
+        for (int j = k; j < k1; ++j) {
+            const pair_t *p = &pairs[j];
+            const v4d *wa = soa + S_FIELDS * (p->wa / WORLD_STRIDE);
+            const v4d *wb = soa + S_FIELDS * (p->wb / WORLD_STRIDE);
+            v4d d2;
+            if (p->box) {
+                /* to_box_frame and point_box_sq_local ("if (e > 0) s += e²": adding 0 to
+                 * the sum, which starts at +0, leaves it as it is) */
+                const v4d *c = wb + 5, *r = wb + 8, *h = wb + 17;
+                v4d d0 = wa[0] - c[0], d1 = wa[1] - c[1], d2_ = wa[2] - c[2];
+                v4d x[3] = {r[0] * d0 + r[3] * d1 + r[6] * d2_, r[1] * d0 + r[4] * d1 + r[7] * d2_,
+                            r[2] * d0 + r[5] * d1 + r[8] * d2_};
+                const v4l abs_mask = {~(1LL << 63), ~(1LL << 63), ~(1LL << 63), ~(1LL << 63)};
+                d2 = zero;
+                for (int i = 0; i < 3; ++i) {
+                    v4d e = (v4d)((v4l)x[i] & abs_mask) - h[i];
+                    d2 = d2 + SEL(e > zero, e * e, zero);
+                }
+            } else {
+                v4d dx = wa[0] - wb[0], dy = wa[1] - wb[1], dz = wa[2] - wb[2];
+                d2 = dx * dx + dy * dy + dz * dz;
+            }
+            gap2[j] = d2;
+            v4d key = d2 - p->reach2;
+            v4l less = key < first_key;
+            const v4l jj = {j, j, j, j};
+            first_key = SEL(less, key, first_key);
+            first4 = (less & jj) | (~less & first4);
+        }
+        for (int l = 0; l < LANES; ++l) {
+            int first = (int)first4[l];
+            st.first[l] = first;
+            st.best_e[l] = INFINITY;
+            st.best_j[l] = -1;
+            st.best_l[l] = INFINITY;
+            st.n_deferred[l] = 0;
+            /* the lane's first pair */
+            if (first >= 0) {
+                double be = INFINITY, bl = INFINITY;
+                int bj = -1;
+                group_pair(pairs, world[l], gap2[first][l], first, &be, &bl, &bj,
+                           st.deferred[l], st.deferred_low[l], &st.n_deferred[l]);
+                st.best_e[l] = be; st.best_l[l] = bl; st.best_j[l] = bj;
+            }
+        }
+        /* the others in table order */
+        for (int j = k; j < k1; ++j) {
+            const pair_t *p = &pairs[j];
+            if (p->tb <= T_CAPSULE) {
+                capsule_step4(&st, soa, gap2, p, j, p->wa / WORLD_STRIDE, p->wb / WORLD_STRIDE);
+                continue;
+            }
+            if (p->tb == T_BOX && p->ta <= T_CAPSULE) {
+                box_step4(&st, soa, gap2, p, j, p->wa / WORLD_STRIDE, p->wb / WORLD_STRIDE);
+                continue;
+            }
+            for (int l = 0; l < LANES; ++l) {
+                double be = st.best_e[l];
+                if (!(be > 0.0) || j == st.first[l] || st.first[l] < 0)
+                    continue;
+                int bj = (int)st.best_j[l];
+                group_pair(pairs, world[l], gap2[j][l], j, &be, &st.best_l[l], &bj,
+                           st.deferred[l], st.deferred_low[l], &st.n_deferred[l]);
+                st.best_e[l] = be;
+                st.best_j[l] = bj;
+            }
+        }
+        /* the deferred pairs and the results, lane by lane (query_one's) */
+        for (int l = 0; l < LANES; ++l) {
+            double best_e = st.best_e[l], best_l = st.best_l[l];
+            for (int i = 0; i < st.n_deferred[l]; ++i) {
+                double lo = st.deferred_low[l][i];
+                if (lo < best_e && best_e > 0.0) {
+                    const pair_t *p = &pairs[st.deferred[l][i]];
+                    double e;
+                    pair_distance(p->ta, world[l] + p->wa, p->tb, world[l] + p->wb, best_e, 0,
+                                  &e, &lo);
+                    if (e < best_e) best_e = e;
+                }
+                if (lo < best_l) best_l = lo;
+            }
+            est[l * ng + g] = best_e;
+            low[l * ng + g] = (best_l < best_e ? best_l : best_e) - LOW_MARGIN;
+        }
+    }
+}
+
+/* the portable variant and, on x86-64, the AVX2 one (no FMA: the same numbers) */
+static void query_four_portable(const int *mi, const double *md, const pair_t *pairs,
+                                const int *group_start, const double *q, double *worlds,
+                                v4d *soa, v4d *gap2, double *est, double *low)
+{
+    query_four_body(mi, md, pairs, group_start, q, worlds, soa, gap2, est, low);
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define HAVE_AVX2_VARIANT 1
+__attribute__((target("avx2")))
+static void query_four_avx2(const int *mi, const double *md, const pair_t *pairs,
+                            const int *group_start, const double *q, double *worlds, v4d *soa,
+                            v4d *gap2, double *est, double *low)
+{
+    query_four_body(mi, md, pairs, group_start, q, worlds, soa, gap2, est, low);
+}
+#endif
+
+/* whether query_four uses the AVX2 variant (set when the module loads, use_simd) */
+static int use_avx2 = 0, cpu_has_avx2 = 0;
+
+static void query_four(const int *mi, const double *md, const pair_t *pairs,
+                       const int *group_start, const double *q, double *worlds, v4d *soa,
+                       v4d *gap2, double *est, double *low)
+{
+#ifdef HAVE_AVX2_VARIANT
+    if (use_avx2) {
+        query_four_avx2(mi, md, pairs, group_start, q, worlds, soa, gap2, est, low);
+        return;
+    }
+#endif
+    query_four_portable(mi, md, pairs, group_start, q, worlds, soa, gap2, est, low);
 }
 
 /* Gradients of the group distances (gradients): status of each group's gradient */
@@ -1296,11 +1847,32 @@ static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t 
     if (result == 0) {
         double world[MAX_BODIES * WORLD_STRIDE];
         tf_t frames[MAX_JOINTS];
+        /* blocks of four (query_four): four world arrays, the capsules' and the broad
+         * phase's vectors, one allocation aligned for the vectors */
+        Py_ssize_t n_four = m / LANES * LANES;
+        size_t n_worlds = ((size_t)LANES * nb * WORLD_STRIDE * sizeof(double) + 31) / 32 * 32;
+        size_t scratch = n_worlds + sizeof(v4d) * ((size_t)S_FIELDS * nb + np);
+        char *block = n_four > 0 ? aligned_alloc(32, scratch) : NULL;
+        if (n_four > 0 && block == NULL) {
+            for (int k = 0; k < N_ARGS; ++k) PyBuffer_Release(&b[k]);
+            return PyErr_NoMemory();
+        }
         PyThreadState *ts = m >= 32 ? PyEval_SaveThread() : NULL;
         fixed_bodies(mi, md, world);
+        if (n_four > 0) {
+            double *worlds = (double *)block;
+            v4d *soa = (v4d *)(block + n_worlds), *gap2 = soa + S_FIELDS * nb;
+            for (int l = 0; l < LANES; ++l)
+                fixed_bodies(mi, md, worlds + (size_t)l * nb * WORLD_STRIDE);
+            for (Py_ssize_t i = 0; i < n_four; i += LANES)
+                query_four(mi, md, pairs, group_start, q + i * nq, worlds, soa, gap2,
+                           est + i * ng, low + i * ng);
+        }
         for (Py_ssize_t i = 0; i < m; ++i) {
             double *e = est + i * ng, *l = low + i * ng, e_min = INFINITY, l_min = INFINITY;
-            query_one(mi, md, pairs, group_start, q + i * nq, world, frames, NULL, e, l, NULL);
+            if (i >= n_four)
+                query_one(mi, md, pairs, group_start, q + i * nq, world, frames, NULL, e, l,
+                          NULL);
             for (int g = 0; g < ng; ++g) {
                 e_min = e[g] < e_min ? e[g] : e_min;
                 l_min = l[g] < l_min ? l[g] : l_min;
@@ -1314,6 +1886,7 @@ static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t 
         }
         if (ts != NULL)
             PyEval_RestoreThread(ts);
+        free(block);
     }
     for (int k = 0; k < N_ARGS; ++k) PyBuffer_Release(&b[k]);
     return PyLong_FromSsize_t(result);
@@ -1430,7 +2003,23 @@ static PyObject *py_pair_table(PyObject *self, PyObject *const *args, Py_ssize_t
     return out;
 }
 
+/* use_simd(flag) -> bool: use the AVX2 variant of the four-configuration blocks if flag and
+ * the CPU has it (the default when the module loads); returns whether it is used now. Both
+ * give the same numbers: the switch is there to check that. */
+static PyObject *py_use_simd(PyObject *self, PyObject *flag)
+{
+    (void)self;
+    int on = PyObject_IsTrue(flag);
+    if (on < 0)
+        return NULL;
+    use_avx2 = on && cpu_has_avx2;
+    return PyBool_FromLong(use_avx2);
+}
+
 static PyMethodDef methods[] = {
+    {"use_simd", py_use_simd, METH_O,
+     "use_simd(flag): use the AVX2 variant when flag and the CPU has it; returns whether it "
+     "is used"},
     {"pair_table", (PyCFunction)(void (*)(void))py_pair_table, METH_FASTCALL,
      "pair_table(mi, md): the model's pairs as distances reads them (bytes)"},
     {"distances", (PyCFunction)(void (*)(void))py_distances, METH_FASTCALL,
@@ -1448,5 +2037,18 @@ static struct PyModuleDef module = {
 
 PyMODINIT_FUNC PyInit__primitives(void)
 {
-    return PyModule_Create(&module);
+    const char *simd = "none";
+#ifdef HAVE_AVX2_VARIANT
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx2")) {
+        use_avx2 = cpu_has_avx2 = 1;
+        simd = "avx2";
+    }
+#endif
+    PyObject *mod = PyModule_Create(&module);
+    if (mod != NULL && PyModule_AddStringConstant(mod, "SIMD", simd) < 0) {
+        Py_DECREF(mod);
+        return NULL;
+    }
+    return mod;
 }
