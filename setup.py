@@ -38,6 +38,12 @@ def ros_prefix():
     return None
 
 
+def numpy_include():
+    """Return numpy's C header folder (the motion extension uses numpy's C API)."""
+    import numpy
+    return numpy.get_include()
+
+
 def take_extension():
     """Return the extension of hdrrt_ros.nodes.fast_take, built against rcl's C API.
 
@@ -74,10 +80,17 @@ setup(
     # The field's point–polyline distances (hdrrt_ros.core.field.Polylines): plain C
     # against the Python headers, like the primitives kernel; -ffp-contract=off keeps
     # every multiply and add rounded on its own, as numpy's elementwise operations are.
+    # The motion cost's compiled path (hdrrt_ros.core.cost, _motion.c): against the Python
+    # and numpy headers (numpy's arrays and its own exp loop); it calls the two kernels
+    # above through capsules (hdrrt_ros/core/_kernel_api.h).
     ext_modules=[Extension('hdrrt_ros.robot._primitives', ['hdrrt_ros/robot/_primitives.c'],
                            extra_compile_args=['-O3', '-std=c11', '-fno-math-errno',
                                                '-ffp-contract=off']),
                  Extension('hdrrt_ros.core._polyline', ['hdrrt_ros/core/_polyline.c'],
+                           extra_compile_args=['-O3', '-std=c11', '-fno-math-errno',
+                                               '-ffp-contract=off']),
+                 Extension('hdrrt_ros.core._motion', ['hdrrt_ros/core/_motion.c'],
+                           include_dirs=[numpy_include()],
                            extra_compile_args=['-O3', '-std=c11', '-fno-math-errno',
                                                '-ffp-contract=off'])]
     + take_extension(),

@@ -6,6 +6,8 @@
  *   distances(index, pack, seg, q, d, closest, prune) -> 0, or -1 - row of the first
  *                         configuration with a non-finite value or one above HUGE_Q in
  *                         magnitude (nothing computed then)
+ *   kernel(index, pack, seg, prune) -> PyCapsule: these distances (no closest points) for
+ *                         other extensions (_kernel_api.h, hdrrt_polyline_kernel)
  *     index   int32:   header [n, n_paths, n_chunks, n_segments, LANES],
  *                      per path [first chunk, number of chunks],
  *                      per chunk [first segment, number of segments (1..LANES)]
@@ -35,6 +37,8 @@
 #include <Python.h>
 #include <math.h>
 #include <stdlib.h>
+
+#include "_kernel_api.h"
 
 #define LANES 8
 #define HUGE_Q 1e100
@@ -300,6 +304,28 @@ static void compute_batch(const int *ix, const double *pack, const double *seg,
     }
 }
 
+/* The distances of q (m, n) with a checked layout: 0, or -1 - the first row with a value
+ * that is not finite or above HUGE_Q in magnitude (nothing computed then), or
+ * HDRRT_NO_MEMORY */
+static Py_ssize_t distances_core(const int *ix, const double *pack, const double *seg,
+                                 const double *q, Py_ssize_t m, double *d, double *closest,
+                                 int prune)
+{
+    const int n = ix[0], n_chunks = ix[2];
+    for (Py_ssize_t i = 0; i < m * n; ++i)
+        if (!(fabs(q[i]) <= HUGE_Q))
+            return -1 - i / n;
+    double *work = PyMem_Malloc(sizeof(double) * ((size_t)n_chunks + 2 * (size_t)m));
+    if (work == NULL)
+        return HDRRT_NO_MEMORY;
+    PyThreadState *ts = m >= 32 ? PyEval_SaveThread() : NULL;
+    compute_batch(ix, pack, seg, q, m, d, closest, prune, work);
+    if (ts != NULL)
+        PyEval_RestoreThread(ts);
+    PyMem_Free(work);
+    return 0;
+}
+
 static int get_buffer(PyObject *obj, Py_buffer *view, int writable, char fmt, const char *name)
 {
     if (PyObject_GetBuffer(obj, view, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT
@@ -378,7 +404,7 @@ static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t 
     const int *ix = b[0].buf;
     if (check_layout(ix, b[0].len, b[1].len, b[2].len) < 0)
         goto fail;
-    const int n = ix[0], n_paths = ix[1], n_chunks = ix[2];
+    const int n = ix[0], n_paths = ix[1];
     Py_ssize_t m = b[3].len / (Py_ssize_t)(sizeof(double) * n);
     if (b[3].len != m * n * (Py_ssize_t)sizeof(double)
         || b[4].len != m * n_paths * (Py_ssize_t)sizeof(double)
@@ -389,30 +415,78 @@ static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t 
     }
     const double *pack = b[1].buf, *seg = b[2].buf, *q = b[3].buf;
     double *d = b[4].buf, *closest = with_closest ? b[5].buf : NULL;
-    Py_ssize_t result = 0;
-    for (Py_ssize_t i = 0; i < m * n; ++i) {
-        if (!(fabs(q[i]) <= HUGE_Q)) {
-            result = -1 - i / n;
-            break;
-        }
-    }
-    double *work = result == 0 ? PyMem_Malloc(sizeof(double) * ((size_t)n_chunks + 2 * (size_t)m))
-                               : NULL;
-    if (result == 0 && work == NULL) {
+    Py_ssize_t result = distances_core(ix, pack, seg, q, m, d, closest, prune);
+    if (result == HDRRT_NO_MEMORY) {
         PyErr_NoMemory();
         goto fail;
-    }
-    if (result == 0) {
-        PyThreadState *ts = m >= 32 ? PyEval_SaveThread() : NULL;
-        compute_batch(ix, pack, seg, q, m, d, closest, prune, work);
-        if (ts != NULL)
-            PyEval_RestoreThread(ts);
-        PyMem_Free(work);
     }
     for (int k = 0; k < got; ++k) PyBuffer_Release(&b[k]);
     return PyLong_FromSsize_t(result);
 fail:
     for (int k = 0; k < got; ++k) PyBuffer_Release(&b[k]);
+    return NULL;
+}
+
+/* kernel(index, pack, seg, prune) -> a PyCapsule HDRRT_POLYLINE_KERNEL (_kernel_api.h):
+ * the distances of this layout (checked once here), without the closest points, for
+ * another extension; the capsule keeps the three arrays alive */
+typedef struct {
+    hdrrt_polyline_kernel api;
+    Py_buffer b[3];
+    int prune;
+} polyline_capsule_t;
+
+static Py_ssize_t capsule_distances(const void *self, const double *q, Py_ssize_t m,
+                                    double *d)
+{
+    const polyline_capsule_t *k = self;
+    return distances_core(k->b[0].buf, k->b[1].buf, k->b[2].buf, q, m, d, NULL, k->prune);
+}
+
+static void capsule_free(PyObject *capsule)
+{
+    polyline_capsule_t *k = PyCapsule_GetPointer(capsule, HDRRT_POLYLINE_KERNEL);
+    if (k == NULL)
+        return;
+    for (int j = 0; j < 3; ++j)
+        PyBuffer_Release(&k->b[j]);
+    PyMem_Free(k);
+}
+
+static PyObject *py_kernel(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    (void)self;
+    static const char *names[3] = {"index", "pack", "seg"};
+    static const char fmts[3] = {'i', 'd', 'd'};
+    if (nargs != 4) {
+        PyErr_SetString(PyExc_TypeError, "kernel(index, pack, seg, prune) takes 4 arguments");
+        return NULL;
+    }
+    int prune = PyObject_IsTrue(args[3]);
+    if (prune < 0)
+        return NULL;
+    polyline_capsule_t *k = PyMem_Calloc(1, sizeof(polyline_capsule_t));
+    if (k == NULL)
+        return PyErr_NoMemory();
+    int got = 0;
+    for (; got < 3; ++got)
+        if (get_buffer(args[got], &k->b[got], 0, fmts[got], names[got]) < 0)
+            goto fail;
+    const int *ix = k->b[0].buf;
+    if (check_layout(ix, k->b[0].len, k->b[1].len, k->b[2].len) < 0)
+        goto fail;
+    k->api.distances = capsule_distances;
+    k->api.self = k;
+    k->api.n = ix[0];
+    k->api.n_paths = ix[1];
+    k->prune = prune;
+    PyObject *capsule = PyCapsule_New(k, HDRRT_POLYLINE_KERNEL, capsule_free);
+    if (capsule != NULL)
+        return capsule;
+fail:
+    for (int j = 0; j < got; ++j)
+        PyBuffer_Release(&k->b[j]);
+    PyMem_Free(k);
     return NULL;
 }
 
@@ -438,6 +512,9 @@ static PyMethodDef methods[] = {
     {"distances", (PyCFunction)(void (*)(void))py_distances, METH_FASTCALL,
      "distances(index, pack, seg, q, d, closest, prune): every configuration's distance to "
      "each polyline, and optionally the closest points"},
+    {"kernel", (PyCFunction)(void (*)(void))py_kernel, METH_FASTCALL,
+     "kernel(index, pack, seg, prune): the distances of this layout as a capsule for other "
+     "extensions"},
     {NULL, NULL, 0, NULL}
 };
 

@@ -26,6 +26,20 @@ that cannot be certified are subdivided, in batched scene queries, down to
 δ/64; what is still uncertain then counts as invalid. So a thin C-obstacle
 between two sample points is never skipped, unlike a plain discrete check.
 
+Compiled path: when the scene hands over a compiled kernel
+(``scene.compiled_kernel()``, the primitive backend) and the demonstrations'
+distances are compiled too (or there are none), a batch of motions is
+evaluated in one call of ``hdrrt_ros.core._motion``: subdivision, the scene's
+distances at the points not already known, V of Eqs. (2)–(6), c_P, c_I, c_D,
+validity, the points' group clearances and which motions every piece of which
+is certified by its ends. It is the Python path's arithmetic operation by
+operation (the motion lengths, the bounds L_g and the weighted cost of a batch
+are still computed here, with the BLAS, as before), with numpy's own exp loop;
+the pieces their ends do not certify go through the same subdivision
+(:meth:`MotionCost.certify`). A likeness term, a scene without a compiled
+kernel (the exact backend, the planar scenes), a row the scene's lower bound
+cannot decide or a value the kernels do not take all use the Python path.
+
 References
 ----------
 [1] N. García, R. Suárez, J. Rosell, IEEE T-SMC: Systems, 2019.
@@ -48,6 +62,12 @@ from .space import ConfigurationSpace
 
 if TYPE_CHECKING:
     from .likeness_cost import LikenessTerm, SmoothLikeness
+
+try:
+    from . import _motion
+except ImportError as err:            # pragma: no cover - depends on the build
+    _motion = None
+    _MOTION_IMPORT_ERROR = err
 
 __all__ = ['MotionCost', 'MotionBatch', 'CostWeights', 'PathCost']
 
@@ -159,11 +179,23 @@ class MotionCost:
     likeness : LikenessTerm, optional
         The term ω_L c_L of :mod:`hdrrt_ros.core.likeness_cost`; None: Eq. (1)
         of [1] as it is.
+    compiled : bool
+        Use the compiled path when the scene and the field allow it (see the
+        module's docstring); False: always the Python path (for checks).
+
+    Attributes
+    ----------
+    scene_points : int
+        Configurations sent to the scene so far.
+    compiled_points : int
+        Those of them sent by the compiled path (it does not go through
+        ``scene.query``).
     """
 
     def __init__(self, field: PotentialField, configuration_space: ConfigurationSpace, *,
                  resolution: float = 0.05, weights: CostWeights | None = None,
-                 certify: bool = True, likeness: 'LikenessTerm | None' = None) -> None:
+                 certify: bool = True, likeness: 'LikenessTerm | None' = None,
+                 compiled: bool = True) -> None:
         if not (np.isfinite(resolution) and resolution > 0):
             raise InvalidParameterError(f'resolution={resolution!r}: expected > 0 rad')
         self.field = field
@@ -175,6 +207,10 @@ class MotionCost:
         self.likeness = likeness
         self._fractions: dict[int, np.ndarray] = {}   # p ↦ (j / p), j = 0 … p, as a column
         self.scene_points = 0   # number of configurations sent to the scene
+        self.compiled_points = 0
+        self.compiled = bool(compiled)
+        self._context_key = None          # (scene, likeness) the context was made for
+        self._context_value = None
         scene = field.scene if field is not None else None
         bound = getattr(scene, 'displacement_bound', None)
         self._bound = float(bound) if certify and bound is not None else None
@@ -252,6 +288,12 @@ class MotionCost:
         if type(q_to) is not np.ndarray or q_to.ndim != 2 or q_to.dtype != np.float64:
             q_to = np.atleast_2d(np.asarray(q_to, dtype=float))
         m = q_from.shape[0]
+        context = self._context() if self.compiled else None
+        if context is not None:
+            batch = self._compiled_motions(context, q_from, q_to, certify, known_from,
+                                           known_to)
+            if batch is not None:
+                return batch
         if m == 1:
             return self._one_motion(q_from[0], q_to[0], certify, known_from, known_to)
         delta = q_to - q_from
@@ -324,6 +366,109 @@ class MotionCost:
             return MotionBatch(comp, batch.cost, valid, True, end_values=end_values,
                                likeness=c_l, cost_reverse=cost_rev, likeness_pending=pending,
                                likeness_ends=ends)
+        return batch
+
+    @property
+    def backend(self) -> str:
+        """Return which path evaluates motions: 'compiled' or 'python' (see the module's docstring)."""
+        return 'compiled' if self.compiled and self._context() is not None else 'python'
+
+    def _context(self):
+        """Return the compiled path's context for the field's current scene, or None.
+
+        Made once per scene (a planner or a profiler may wrap the field's
+        scene after this cost is built). None — the Python path — without the
+        extension, with a likeness term, without per-group certification
+        (the scene's group clearances and ``motion_bounds``), for a scene
+        without ``compiled_kernel`` (or one that returns None), or for
+        demonstration distances computed in numpy.
+        """
+        field = self.field
+        scene = field.scene if field is not None else None
+        key = (scene, self.likeness)
+        if self._context_key is not None and key[0] is self._context_key[0] \
+                and key[1] is self._context_key[1]:
+            return self._context_value
+        self._context_key, self._context_value = key, self._make_context(scene)
+        return self._context_value
+
+    def _make_context(self, scene):
+        """Build the compiled path's context (see :meth:`_context`), or None."""
+        if _motion is None or self.likeness is not None or self._motion_bounds is None \
+                or not isinstance(self.field, PotentialField):
+            return None
+        kernel = getattr(scene, 'compiled_kernel', None)
+        kernel = kernel() if callable(kernel) else None
+        if kernel is None:
+            return None
+        capsule, col_arms, col_obstacles = kernel
+        polylines = None
+        if self.field.n_paths:
+            polylines = self.field.polylines.capsule()
+            if polylines is None:
+                return None
+        p, n_obs = self.field.params, int(col_obstacles.size // 2)
+        coef = np.array([
+            p.goal_strength, p.goal_diffusion,
+            p.path_strength / self.field.n_paths if self.field.n_paths else 0.0,
+            p.path_diffusion, p.arms_strength, p.arms_diffusion,
+            p.obstacle_strength / n_obs if n_obs else 0.0, p.obstacle_diffusion,
+            self.resolution, self._w_p, self._w_i, self._w_d], dtype=np.float64)
+        cols = np.concatenate([[col_arms, n_obs], np.asarray(col_obstacles).reshape(-1)])
+        return _motion.context(capsule, polylines, coef, cols.astype(np.int32),
+                               np.ascontiguousarray(self.field.q_goal, dtype=np.float64),
+                               np.ascontiguousarray(self.space.lower, dtype=np.float64),
+                               np.ascontiguousarray(self.space.upper, dtype=np.float64))
+
+    def _compiled_motions(self, context, q_from: np.ndarray, q_to: np.ndarray, certify: bool,
+                          known_from: FieldEvaluation | None,
+                          known_to: FieldEvaluation | None) -> MotionBatch | None:
+        """:meth:`motions` (or :meth:`_one_motion`) in one compiled call; None: declined.
+
+        The motion lengths and the bounds L_g(Δq) are computed here as the
+        Python path computes them (einsum, or one dot product for a single
+        motion; ``scene.motion_bounds``), so are the weighted costs of a batch
+        (``comp @ ω``); the rest is ``_motion.motions``.
+        """
+        if not q_from.flags.c_contiguous:
+            q_from = np.ascontiguousarray(q_from)
+        if not q_to.flags.c_contiguous:
+            q_to = np.ascontiguousarray(q_to)
+        m = q_from.shape[0]
+        delta = q_to - q_from
+        single = m == 1
+        if single:
+            d = delta[0]
+            length = np.array([math.sqrt(float(d @ d))])
+        else:
+            length = np.sqrt(np.einsum('ij,ij->i', delta, delta))
+        bounds = self._motion_bounds(delta)
+        if type(bounds) is not np.ndarray or not bounds.flags.c_contiguous:
+            bounds = np.ascontiguousarray(bounds, dtype=np.float64)
+        out = _motion.motions(context, q_from, q_to, length, bounds, known_from, known_to,
+                              single)
+        if out is None:
+            return None
+        (comp, cost, valid, end_values, easy, points, clearance, offsets, step, pieces,
+         piece_bound, n_fresh) = out
+        self.scene_points += n_fresh
+        self.compiled_points += n_fresh
+        if single:
+            if certify:
+                if valid[0] and not easy[0]:
+                    p = int(pieces[0])
+                    valid[0] = not self._uncertified(
+                        points, clearance, np.arange(p), np.full(p, step[0]),
+                        piece_bound.repeat(p, axis=0)).any()
+                return MotionBatch(comp, cost, valid, True, end_values=end_values)
+            return MotionBatch(comp, cost, valid, False, points, clearance, offsets, step,
+                               pieces, easy, piece_bound, end_values)
+        cost = comp @ self._w
+        batch = MotionBatch(comp, cost, valid, False, points, clearance, offsets, step,
+                            pieces, easy, piece_bound, end_values)
+        if certify:
+            self.certify(batch, np.arange(m))
+            return MotionBatch(comp, cost, valid, True, end_values=end_values)
         return batch
 
     def add_likeness(self, batch: MotionBatch, which: np.ndarray) -> None:
@@ -589,6 +734,17 @@ class MotionCost:
         valid (V is then not computed: one scene query, as ``states_valid``).
         """
         q = np.atleast_2d(np.asarray(q, dtype=float))
+        context = self._context() if self.compiled else None
+        if context is not None:
+            out = _motion.evaluate(context, np.ascontiguousarray(q))
+            if out is not None:
+                value, scene_valid, low_min, low, inside = out
+                self.scene_points += q.shape[0]
+                self.compiled_points += q.shape[0]
+                valid = scene_valid & inside
+                if not valid.any():
+                    return None, valid
+                return FieldEvaluation(value, scene_valid, low_min, low), valid
         self.scene_points += q.shape[0]
         sq = self.field.scene.query(q)
         valid = sq.valid & self.space.contains(q)

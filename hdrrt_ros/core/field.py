@@ -205,6 +205,7 @@ class Polylines:
         self.block = max(8, (1 << 19) // max(1, self.seg_a.shape[0] * self.seg_a.shape[1]))
         self.prune = bool(prune)
         self._layout = None
+        self._capsule = None
         self.backend = 'numpy'
         if kernel or kernel is None:
             reason = self._kernel_refusal()
@@ -260,6 +261,20 @@ class Polylines:
                                  _LANES], np.ravel(path_rows), chunk_rows.ravel()])
         seg = np.ascontiguousarray(np.hstack([self.seg_a, self.d_vec]))
         return index.astype(np.int32), np.ascontiguousarray(pack), seg
+
+    def capsule(self):
+        """The kernel's distances d(q, P_i) as a capsule for compiled callers, or None.
+
+        ``_polyline.kernel`` of this layout (no closest points), for the
+        motion evaluation of :mod:`hdrrt_ros.core.cost`; None when the
+        distances are computed in numpy (:attr:`backend`).
+        """
+        if self._layout is None:
+            return None
+        if self._capsule is None:
+            index, pack, seg = self._layout
+            self._capsule = _polyline.kernel(index, pack, seg, self.prune)
+        return self._capsule
 
     def _kernel(self, q: np.ndarray, closest: bool):
         """Return d (n_paths, m) and the closest points (m, n_paths, n) or None, from the kernel.

@@ -3,6 +3,8 @@
  * See hdrrt_ros/robot/primitives.py for the model layout and the contracts.
  *   pair_table(mi, md) -> bytes: the pairs as query_one reads them (see pair_t), made
  *                         once per model by the caller
+ *   kernel(mi, md, table) -> PyCapsule: distances for other extensions (the motion
+ *                         evaluation of hdrrt_ros/core/_motion.c; core/_kernel_api.h)
  *   distances(mi, md, table, q, est, low, low_min, valid) -> n_unsure (or -1 - first bad row)
  *     mi   int32 model:   header [n_joints, n_bodies, n_pairs, n_groups, nq],
  *                         joints [parent, q_index, axis (0 x, 1 y, 2 z)] per joint,
@@ -39,6 +41,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "../core/_kernel_api.h"
 
 enum { T_SPHERE = 0, T_CAPSULE = 1, T_BOX = 2, T_CYLINDER = 3, T_HALFSPACE = 4 };
 #define JOINT_STRIDE 12
@@ -1796,6 +1800,61 @@ static int get_buffer(PyObject *obj, Py_buffer *view, int writable, char fmt, co
     return 0;
 }
 
+/* Every group's distances of q (m, nq) for a checked model and table: the number of unsure
+ * rows (see distances), or -1 - the first row with a non-finite value (nothing computed
+ * then), or HDRRT_NO_MEMORY */
+static Py_ssize_t distances_core(const int *mi, const double *md, const pair_t *pairs,
+                                 const int *group_start, const double *q, Py_ssize_t m,
+                                 double *est, double *low, double *low_min, char *valid)
+{
+    int nb = mi[1], np = mi[2], ng = mi[3], nq = mi[4];
+    Py_ssize_t result = 0;
+    for (Py_ssize_t i = 0; i < m * nq; ++i)
+        if (!isfinite(q[i]))
+            return -1 - i / nq;
+    double world[MAX_BODIES * WORLD_STRIDE];
+    tf_t frames[MAX_JOINTS];
+    /* blocks of four (query_four): four world arrays, the capsules' and the broad
+     * phase's vectors, one allocation aligned for the vectors */
+    Py_ssize_t n_four = m / LANES * LANES;
+    size_t n_worlds = ((size_t)LANES * nb * WORLD_STRIDE * sizeof(double) + 31) / 32 * 32;
+    size_t scratch = n_worlds + sizeof(v4d) * ((size_t)S_FIELDS * nb + np);
+    char *block = n_four > 0 ? aligned_alloc(32, scratch) : NULL;
+    if (n_four > 0 && block == NULL)
+        return HDRRT_NO_MEMORY;
+    PyThreadState *ts = m >= 32 ? PyEval_SaveThread() : NULL;
+    fixed_bodies(mi, md, world);
+    if (n_four > 0) {
+        double *worlds = (double *)block;
+        v4d *soa = (v4d *)(block + n_worlds), *gap2 = soa + S_FIELDS * nb;
+        for (int l = 0; l < LANES; ++l)
+            fixed_bodies(mi, md, worlds + (size_t)l * nb * WORLD_STRIDE);
+        for (Py_ssize_t i = 0; i < n_four; i += LANES)
+            query_four(mi, md, pairs, group_start, q + i * nq, worlds, soa, gap2,
+                       est + i * ng, low + i * ng);
+    }
+    for (Py_ssize_t i = 0; i < m; ++i) {
+        double *e = est + i * ng, *l = low + i * ng, e_min = INFINITY, l_min = INFINITY;
+        if (i >= n_four)
+            query_one(mi, md, pairs, group_start, q + i * nq, world, frames, NULL, e, l,
+                      NULL);
+        for (int g = 0; g < ng; ++g) {
+            e_min = e[g] < e_min ? e[g] : e_min;
+            l_min = l[g] < l_min ? l[g] : l_min;
+            e[g] = e[g] > 0.0 ? e[g] : 0.0;
+            l[g] = l[g] > 0.0 ? l[g] : 0.0;
+        }
+        valid[i] = l_min > 0.0;
+        low_min[i] = l_min > 0.0 ? l_min : 0.0;
+        /* the lower bound says contact, the estimate free: the caller decides */
+        result += l_min <= 0.0 && e_min > 0.0;
+    }
+    if (ts != NULL)
+        PyEval_RestoreThread(ts);
+    free(block);
+    return result;
+}
+
 #define N_ARGS 8
 
 /* distances(mi, md, table, q, est, low, low_min, valid) -> number of unsure rows, or
@@ -1837,61 +1896,83 @@ static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t 
     const double *md = b[1].buf, *q = b[3].buf;
     double *est = b[4].buf, *low = b[5].buf, *low_min = b[6].buf;
     char *valid = b[7].buf;
-    Py_ssize_t result = 0;
-    for (Py_ssize_t i = 0; i < m * nq; ++i) {
-        if (!isfinite(q[i])) {
-            result = -1 - i / nq;
-            break;
-        }
-    }
-    if (result == 0) {
-        double world[MAX_BODIES * WORLD_STRIDE];
-        tf_t frames[MAX_JOINTS];
-        /* blocks of four (query_four): four world arrays, the capsules' and the broad
-         * phase's vectors, one allocation aligned for the vectors */
-        Py_ssize_t n_four = m / LANES * LANES;
-        size_t n_worlds = ((size_t)LANES * nb * WORLD_STRIDE * sizeof(double) + 31) / 32 * 32;
-        size_t scratch = n_worlds + sizeof(v4d) * ((size_t)S_FIELDS * nb + np);
-        char *block = n_four > 0 ? aligned_alloc(32, scratch) : NULL;
-        if (n_four > 0 && block == NULL) {
-            for (int k = 0; k < N_ARGS; ++k) PyBuffer_Release(&b[k]);
-            return PyErr_NoMemory();
-        }
-        PyThreadState *ts = m >= 32 ? PyEval_SaveThread() : NULL;
-        fixed_bodies(mi, md, world);
-        if (n_four > 0) {
-            double *worlds = (double *)block;
-            v4d *soa = (v4d *)(block + n_worlds), *gap2 = soa + S_FIELDS * nb;
-            for (int l = 0; l < LANES; ++l)
-                fixed_bodies(mi, md, worlds + (size_t)l * nb * WORLD_STRIDE);
-            for (Py_ssize_t i = 0; i < n_four; i += LANES)
-                query_four(mi, md, pairs, group_start, q + i * nq, worlds, soa, gap2,
-                           est + i * ng, low + i * ng);
-        }
-        for (Py_ssize_t i = 0; i < m; ++i) {
-            double *e = est + i * ng, *l = low + i * ng, e_min = INFINITY, l_min = INFINITY;
-            if (i >= n_four)
-                query_one(mi, md, pairs, group_start, q + i * nq, world, frames, NULL, e, l,
-                          NULL);
-            for (int g = 0; g < ng; ++g) {
-                e_min = e[g] < e_min ? e[g] : e_min;
-                l_min = l[g] < l_min ? l[g] : l_min;
-                e[g] = e[g] > 0.0 ? e[g] : 0.0;
-                l[g] = l[g] > 0.0 ? l[g] : 0.0;
-            }
-            valid[i] = l_min > 0.0;
-            low_min[i] = l_min > 0.0 ? l_min : 0.0;
-            /* the lower bound says contact, the estimate free: the caller decides */
-            result += l_min <= 0.0 && e_min > 0.0;
-        }
-        if (ts != NULL)
-            PyEval_RestoreThread(ts);
-        free(block);
+    Py_ssize_t result = distances_core(mi, md, pairs, group_start, q, m, est, low, low_min,
+                                       valid);
+    if (result == HDRRT_NO_MEMORY) {
+        for (int k = 0; k < N_ARGS; ++k) PyBuffer_Release(&b[k]);
+        return PyErr_NoMemory();
     }
     for (int k = 0; k < N_ARGS; ++k) PyBuffer_Release(&b[k]);
     return PyLong_FromSsize_t(result);
 fail:
     for (int k = 0; k < got; ++k) PyBuffer_Release(&b[k]);
+    return NULL;
+}
+
+/* kernel(mi, md, table) -> a PyCapsule HDRRT_SCENE_KERNEL (core/_kernel_api.h): distances
+ * for this model and table (checked once here) for another extension; the capsule keeps
+ * the three arrays alive */
+typedef struct {
+    hdrrt_scene_kernel api;
+    Py_buffer b[3];
+} scene_capsule_t;
+
+static Py_ssize_t capsule_query(const void *self, const double *q, Py_ssize_t m, double *est,
+                                double *low, double *low_min, char *valid)
+{
+    const scene_capsule_t *k = self;
+    const int *mi = k->b[0].buf;
+    const pair_t *pairs = k->b[2].buf;
+    return distances_core(mi, k->b[1].buf, pairs, (const int *)(pairs + mi[2]), q, m, est, low,
+                          low_min, valid);
+}
+
+static void capsule_free(PyObject *capsule)
+{
+    scene_capsule_t *k = PyCapsule_GetPointer(capsule, HDRRT_SCENE_KERNEL);
+    if (k == NULL)
+        return;
+    for (int j = 0; j < 3; ++j)
+        PyBuffer_Release(&k->b[j]);
+    PyMem_Free(k);
+}
+
+static PyObject *py_kernel(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    (void)self;
+    static const char *names[3] = {"mi", "md", "table"};
+    static const char fmts[3] = {'i', 'd', 'B'};
+    if (nargs != 3) {
+        PyErr_SetString(PyExc_TypeError, "kernel(mi, md, table) takes 3 arguments");
+        return NULL;
+    }
+    scene_capsule_t *k = PyMem_Calloc(1, sizeof(scene_capsule_t));
+    if (k == NULL)
+        return PyErr_NoMemory();
+    int got = 0;
+    for (; got < 3; ++got)
+        if (get_buffer(args[got], &k->b[got], 0, fmts[got], names[got]) < 0)
+            goto fail;
+    const int *mi = k->b[0].buf;
+    if (check_model(mi, k->b[0].len, k->b[1].len) < 0)
+        goto fail;
+    const pair_t *pairs = k->b[2].buf;
+    if (k->b[2].len != table_size(mi[2], mi[3])
+        || !table_fits(pairs, (const int *)(pairs + mi[2]), mi[2], mi[1], mi[3])) {
+        PyErr_SetString(PyExc_ValueError, "table: not the pair_table of this model");
+        goto fail;
+    }
+    k->api.query = capsule_query;
+    k->api.self = k;
+    k->api.n_q = mi[4];
+    k->api.n_groups = mi[3];
+    PyObject *capsule = PyCapsule_New(k, HDRRT_SCENE_KERNEL, capsule_free);
+    if (capsule != NULL)
+        return capsule;
+fail:
+    for (int j = 0; j < got; ++j)
+        PyBuffer_Release(&k->b[j]);
+    PyMem_Free(k);
     return NULL;
 }
 
@@ -2022,6 +2103,8 @@ static PyMethodDef methods[] = {
      "is used"},
     {"pair_table", (PyCFunction)(void (*)(void))py_pair_table, METH_FASTCALL,
      "pair_table(mi, md): the model's pairs as distances reads them (bytes)"},
+    {"kernel", (PyCFunction)(void (*)(void))py_kernel, METH_FASTCALL,
+     "kernel(mi, md, table): the distances of this model as a capsule for other extensions"},
     {"distances", (PyCFunction)(void (*)(void))py_distances, METH_FASTCALL,
      "distances(mi, md, table, q, est, low, low_min, valid): every group's minimum distance"},
     {"gradients", (PyCFunction)(void (*)(void))py_gradients, METH_FASTCALL,

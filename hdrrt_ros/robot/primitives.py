@@ -342,6 +342,7 @@ class PrimitiveScene:
         self._mi, self._md = self.model.mi, self.model.md
         # the pairs as the kernel reads them, made once (not on every call)
         self._table = _primitives.pair_table(self._mi, self._md)
+        self._capsule = None          # compiled_kernel(), made on first use
         self._n_groups = self.model.n_groups
         self._identity_order = exact._identity_order
         self.fallbacks = 0
@@ -420,6 +421,25 @@ class PrimitiveScene:
         else:
             obstacles = est[:, self._col_obstacles]
         return SceneQuery(valid, arms, obstacles, low_min, low)
+
+    def compiled_kernel(self) -> tuple | None:
+        """The kernel for compiled callers: (capsule, arms column, obstacle columns), or None.
+
+        The capsule (``_primitives.kernel``) gives other extensions what
+        :meth:`group_bounds` gives (estimates, lower bounds, their minimum and
+        the kernel's verdict, with the count of rows the exact scene must
+        decide), for configurations in the order of the robot's joint names;
+        the columns say where d(L_q, R_q) (−1: none) and d(A_q, O_j) (an int32
+        array (2, n_obstacles), left arm first) are, as :meth:`query` reads
+        them. None when the robot's joint order is not the kernel's: callers
+        then go through :meth:`query`.
+        """
+        if not self._identity_order:
+            return None
+        if self._capsule is None:
+            self._capsule = _primitives.kernel(self._mi, self._md, self._table)
+        return (self._capsule, -1 if self._col_arms is None else int(self._col_arms),
+                self._col_obstacles.astype(np.int32))
 
     def motion_bounds(self, delta: np.ndarray) -> np.ndarray:
         """Per-group bounds L_g(Δq) of the exact scene (see ``DualArmScene.motion_bounds``)."""

@@ -239,7 +239,8 @@ def profile_run(space_name: str, *, iterations: int, step_size: float, resolutio
                 path_tolerance: float, seed: int = 0,
                 scene_backend: str = SCENE_PRIMITIVES,
                 synergy_box_scale: float = 1.0,
-                planner_params: dict | None = None) -> PartTimes:
+                planner_params: dict | None = None,
+                compiled_motions: bool = True) -> PartTimes:
     """Run HD-RRT* for a fixed number of iterations with every part timed.
 
     Exclusive times: ``scene`` = the scene's query/gradient (pinocchio/coal),
@@ -250,7 +251,12 @@ def profile_run(space_name: str, *, iterations: int, step_size: float, resolutio
     the k-nearest neighbourhood, also inside node rejection), ``steering``
     (CSTEER, Alg. 1 of [1]), ``choose_parent`` and ``rewire`` (RRT*
     bookkeeping without their motion costs) and ``other`` (the loop, tree
-    insertion, the first motion's handling, best-path updates).
+    insertion, the first motion's handling, best-path updates). The new
+    node's evaluation (``MotionCost.evaluate_states``) counts as cost, its
+    V as field. ``compiled_motions`` False makes the motion cost take its
+    Python path (``MotionCost.compiled``); with the compiled path, the time
+    its call spends in the scene kernel is counted as scene and the time in
+    the polyline distances and V as field (``_motion.timers``).
     """
     from ..core.planners import hdrrt_star
 
@@ -266,16 +272,38 @@ def profile_run(space_name: str, *, iterations: int, step_size: float, resolutio
                        synergy_box_scale=synergy_box_scale)
     pf, cost, problem = setup.field, setup.cost, setup.problem
     pf.evaluate = timers.wrap('field', pf.evaluate)
+    pf.evaluate_query = timers.wrap('field', pf.evaluate_query)
     pf.gradient = timers.wrap('field', pf.gradient)
     pf.gradients = timers.wrap('field', pf.gradients)
-    for name in ('motions', 'certify', 'states_valid'):
-        setattr(cost, name, timers.wrap('cost', getattr(cost, name)))
+    cost.compiled = compiled_motions
+    from ..core import cost as cost_module
+    motion = cost_module._motion
+
+    def compiled_parts(fn):
+        """Move the compiled path's kernel time out of the cost part (see above)."""
+        if motion is None:
+            return fn
+
+        def timed(*args, **kwargs):
+            scene0, field0 = motion.timers()
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                scene1, field1 = motion.timers()
+                timers.total['scene'] += scene1 - scene0
+                timers.total['field'] += field1 - field0
+                timers.total['cost'] -= (scene1 - scene0) + (field1 - field0)
+        return timed
+
+    for name in ('motions', 'certify', 'states_valid', 'evaluate_states'):
+        setattr(cost, name, timers.wrap('cost', compiled_parts(getattr(cost, name))))
     originals = [(getattr(hdrrt_star, c), m, getattr(getattr(hdrrt_star, c), m))
                  for c, m, _ in _PLANNER_STEPS]
     for (cls, method, fn), (_, _, part) in zip(originals, _PLANNER_STEPS):
         setattr(cls, method, timers.wrap(part, fn))
     try:
         proxy[0].points = 0
+        cost.compiled_points = 0
         for part in timers.total:
             timers.total[part] = 0.0
         planner = HdrrtStar(task_params(step_size, planner_params))
@@ -288,7 +316,8 @@ def profile_run(space_name: str, *, iterations: int, step_size: float, resolutio
     seconds = {p: timers.total.get(p, 0.0) for p in PARTS[:-1]}
     seconds['other'] = max(0.0, wall - sum(seconds.values()))
     attempted = result.extensions_attempted
-    return PartTimes(space_name, result.iterations, wall, seconds, proxy[0].points,
+    return PartTimes(space_name, result.iterations, wall, seconds,
+                     proxy[0].points + cost.compiled_points,
                      result.tree_size,
                      result.extensions_valid / attempted if attempted else math.nan)
 
@@ -628,7 +657,7 @@ def _summary(records: list[dict]) -> dict:
 
 
 _LABELS = (('scene', 'scene queries (pinocchio/coal)'),
-           ('field', 'potential field V, ∇V (numpy)'),
+           ('field', 'potential field V, ∇V'),
            ('cost', 'motion cost & certification bookkeeping'),
            ('sampling', 'planner: sampling, node rejection'),
            ('nearest', 'planner: nearest node, k-nearest neighbours'),
@@ -717,6 +746,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                          'config/planner.yaml, e.g. bidirectional=true); repeatable')
     ap.add_argument('--synergy-box-scale', type=float, default=1.0,
                     help='planning.synergy_box_scale: B_k\'s box half-widths times this')
+    ap.add_argument('--python-motions', action='store_true',
+                    help='the motion cost\'s Python path instead of the compiled one (for '
+                    'A/B runs; MotionCost.compiled)')
     ap.add_argument('--json', default=None, help='write every figure to this JSON file')
     args = ap.parse_args(argv)
     try:
@@ -747,7 +779,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             entry: dict[str, Any] = {'step_size': eps, 'time_limit_s': budget}
             if args.profile_iterations > 0:
                 parts = profile_run(space, iterations=args.profile_iterations,
-                                    planner_params=overrides, **common)
+                                    planner_params=overrides,
+                                    compiled_motions=not args.python_motions, **common)
                 print(format_parts(parts), flush=True)
                 entry['profile'] = {'iterations': parts.iterations, 'wall_s': parts.wall_s,
                                     'us_per_iteration': {k: parts.us_per_iteration(k)
