@@ -35,6 +35,8 @@
  *   evaluate(ctx, q) -> (value, valid, low_min, low, inside) or None (declined, as
  *     motions): V at configurations q (m, n), the scene's verdict, its lower bounds, and
  *     whether each configuration is inside the limits
+ *   uncertified(ctx, points, clearance, a, h, piece_bound) -> (failed, n_points) or None:
+ *     MotionCost._uncertified with per-group bounds (see py_uncertified)
  *   timers() -> (scene, field): seconds spent so far in the scene kernel, and in the
  *     polyline kernel and V (profiling)
  *
@@ -674,6 +676,210 @@ done:
     return result;
 }
 
+/* uncertified(ctx, points, clearance, a, h, piece_bound) -> (failed, n_points) or None:
+ * MotionCost._uncertified with per-group bounds, round by round as there (the same scene
+ * batches in the same order, so the same numbers): the pieces (points[a], points[a + 1])
+ * that their ends' clearances do not certify are split into n = max(2, min(ceil(max_g
+ * 2 L_g / max(c_a,g + c_b,g, 1e-300)), ceil(h / (delta / 64)))) sub-pieces, the inner points
+ * of every piece of a round go to the scene in one batch, a piece with a point in
+ * collision fails, and its sub-pieces still uncertain go to the next round, or fail when
+ * they are no longer than delta / 64. None: the scene kernel declines a batch (the caller
+ * takes the Python path). */
+static PyObject *py_uncertified(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    (void)self;
+    if (nargs != 6) {
+        PyErr_SetString(PyExc_TypeError, "uncertified(ctx, points, clearance, a, h, "
+                        "piece_bound) takes 6 arguments");
+        return NULL;
+    }
+    const context_t *c = PyCapsule_GetPointer(args[0], CONTEXT);
+    if (c == NULL)
+        return NULL;
+    const int n = c->n, ng = c->n_groups;
+    if (!PyArray_Check(args[1]) || !PyArray_Check(args[3])) {
+        PyErr_SetString(PyExc_ValueError, "points, a: expected arrays");
+        return NULL;
+    }
+    const Py_ssize_t n_pts = PyArray_SIZE((PyArrayObject *)args[1]) / n;
+    const Py_ssize_t k = PyArray_SIZE((PyArrayObject *)args[3]);
+    const double *points = array_data(args[1], NPY_DOUBLE, n_pts * n, "points");
+    const double *clear = points ? array_data(args[2], NPY_DOUBLE, n_pts * ng, "clearance")
+                                 : NULL;
+    const npy_intp *a = clear ? array_data(args[3], NPY_INTP, k, "a") : NULL;
+    const double *h = a ? array_data(args[4], NPY_DOUBLE, k, "h") : NULL;
+    const double *bound = h ? array_data(args[5], NPY_DOUBLE, k * ng, "piece_bound") : NULL;
+    if (bound == NULL)
+        return NULL;
+    for (Py_ssize_t j = 0; j < k; ++j) {
+        if (a[j] < 0 || a[j] + 1 >= n_pts) {
+            PyErr_Format(PyExc_IndexError, "a[%zd] = %zd: not a piece of %zd points", j,
+                         (Py_ssize_t)a[j], n_pts);
+            return NULL;
+        }
+    }
+    PyObject *failed_obj = new_array(1, k, 0, NPY_BOOL);
+    if (failed_obj == NULL)
+        return NULL;
+    char *failed = PyArray_DATA((PyArrayObject *)failed_obj);
+    if (k > 0)
+        memset(failed, 0, (size_t)k);
+    /* the open pieces of a round: owner, ends, clearances of the ends, h, bounds */
+    Py_ssize_t n_open = 0, cap = 0, sent = 0;
+    npy_intp *own = NULL;
+    double *qa = NULL, *qb = NULL, *ca = NULL, *cb = NULL, *hh = NULL, *bb = NULL;
+    double *buf = NULL, *est = NULL, *low = NULL, *lmin = NULL;
+    char *ok = NULL;
+    npy_intp *nsub = NULL;
+    PyObject *result = NULL;
+    int declined = 0;
+#define GROW(ptr, count, type) do { type *t_ = PyMem_Realloc(ptr, sizeof(type) * ((size_t)(count) + 1)); \
+        if (t_ == NULL) { PyErr_NoMemory(); goto done; } ptr = t_; } while (0)
+    for (Py_ssize_t j = 0; j < k; ++j) {
+        const double *c0 = clear + a[j] * ng, *c1 = c0 + ng, *b = bound + j * ng;
+        int unsure = 0;
+        for (int g = 0; g < ng; ++g)
+            unsure |= c0[g] + c1[g] <= b[g];
+        if (!unsure)
+            continue;
+        if (n_open == cap) {
+            cap = 2 * cap + 16;
+            GROW(own, cap, npy_intp); GROW(qa, cap * n, double); GROW(qb, cap * n, double);
+            GROW(ca, cap * ng, double); GROW(cb, cap * ng, double); GROW(hh, cap, double);
+            GROW(bb, cap * ng, double);
+        }
+        own[n_open] = j;
+        memcpy(qa + n_open * n, points + a[j] * n, sizeof(double) * n);
+        memcpy(qb + n_open * n, points + (a[j] + 1) * n, sizeof(double) * n);
+        memcpy(ca + n_open * ng, c0, sizeof(double) * ng);
+        memcpy(cb + n_open * ng, c1, sizeof(double) * ng);
+        hh[n_open] = h[j];
+        memcpy(bb + n_open * ng, b, sizeof(double) * ng);
+        ++n_open;
+    }
+    const double min_h = c->coef[8] / 64.0;
+    while (n_open > 0) {
+        /* sub-pieces per open piece, and the round's inner points */
+        GROW(nsub, n_open, npy_intp);
+        Py_ssize_t n_inner = 0;
+        for (Py_ssize_t i = 0; i < n_open; ++i) {
+            double need = -INFINITY;
+            for (int g = 0; g < ng; ++g) {
+                double sum = ca[i * ng + g] + cb[i * ng + g];
+                double r = 2.0 * bb[i * ng + g] / (sum >= 1e-300 || sum != sum ? sum : 1e-300);
+                need = (r > need || r != r) ? r : need;
+            }
+            double x = ceil(need), y = ceil(hh[i] / min_h);
+            double v = (x <= y || x != x) ? x : y;
+            if (!(v < 1e9)) {
+                declined = 1;
+                goto done;
+            }
+            npy_intp p = (npy_intp)v;
+            nsub[i] = p > 2 ? p : 2;
+            n_inner += nsub[i] - 1;
+        }
+        GROW(buf, n_inner * n, double); GROW(est, n_inner * ng, double);
+        GROW(low, n_inner * ng, double); GROW(lmin, n_inner, double);
+        GROW(ok, n_inner, char);
+        Py_ssize_t r = 0;
+        for (Py_ssize_t i = 0; i < n_open; ++i) {
+            const double *x0 = qa + i * n, *x1 = qb + i * n;
+            for (npy_intp s = 1; s < nsub[i]; ++s, ++r) {
+                const double f = (double)s / (double)nsub[i];
+                for (int j = 0; j < n; ++j)
+                    buf[r * n + j] = x0[j] + f * (x1[j] - x0[j]);
+            }
+        }
+        double t0 = now();
+        Py_ssize_t res = n_inner ? c->scene->query(c->scene->self, buf, n_inner, est, low,
+                                                   lmin, ok) : 0;
+        scene_seconds += now() - t0;
+        if (res == HDRRT_NO_MEMORY) {
+            PyErr_NoMemory();
+            goto done;
+        }
+        if (res != 0) {
+            declined = 1;
+            goto done;
+        }
+        sent += n_inner;
+        /* pieces with a point in collision fail; their open sub-pieces go on */
+        Py_ssize_t next = 0;
+        npy_intp *own2 = NULL;
+        double *qa2 = NULL, *qb2 = NULL, *ca2 = NULL, *cb2 = NULL, *hh2 = NULL, *bb2 = NULL;
+        Py_ssize_t cap2 = 0;
+        r = 0;
+        /* first the hits and the too-fine failures of this round (as numpy sets them
+         * before dropping the sub-pieces of failed pieces) */
+        for (int pass = 0; pass < 2; ++pass) {
+            r = 0;
+            for (Py_ssize_t i = 0; i < n_open; ++i) {
+                const npy_intp p = nsub[i];
+                int hit = 0;
+                for (npy_intp s = 1; s < p; ++s)
+                    hit |= !ok[r + s - 1];
+                if (pass == 0 && hit)
+                    failed[own[i]] = 1;
+                const double sub_h = hh[i] / (double)p;
+                for (npy_intp s = 0; s < p && !hit; ++s) {
+                    const double *c0 = s == 0 ? ca + i * ng : low + (r + s - 1) * ng;
+                    const double *c1 = s + 1 == p ? cb + i * ng : low + (r + s) * ng;
+                    int open = 0;
+                    for (int g = 0; g < ng; ++g)
+                        open |= c0[g] + c1[g] <= bb[i * ng + g] / (double)p;
+                    if (!open)
+                        continue;
+                    if (sub_h <= min_h * (1 + 1e-9)) {
+                        if (pass == 0)
+                            failed[own[i]] = 1;
+                        continue;
+                    }
+                    if (pass == 0 || failed[own[i]])
+                        continue;
+                    if (next == cap2) {
+                        cap2 = 2 * cap2 + 16;
+                        GROW(own2, cap2, npy_intp); GROW(qa2, cap2 * n, double);
+                        GROW(qb2, cap2 * n, double); GROW(ca2, cap2 * ng, double);
+                        GROW(cb2, cap2 * ng, double); GROW(hh2, cap2, double);
+                        GROW(bb2, cap2 * ng, double);
+                    }
+                    own2[next] = own[i];
+                    const double *x0 = qa + i * n, *x1 = qb + i * n;
+                    const double f0 = (double)s / (double)p, f1 = (double)(s + 1) / (double)p;
+                    for (int j = 0; j < n; ++j) {
+                        qa2[next * n + j] = x0[j] + f0 * (x1[j] - x0[j]);
+                        qb2[next * n + j] = x0[j] + f1 * (x1[j] - x0[j]);
+                    }
+                    memcpy(ca2 + next * ng, c0, sizeof(double) * ng);
+                    memcpy(cb2 + next * ng, c1, sizeof(double) * ng);
+                    hh2[next] = sub_h;
+                    for (int g = 0; g < ng; ++g)
+                        bb2[next * ng + g] = bb[i * ng + g] / (double)p;
+                    ++next;
+                }
+                r += p - 1;
+            }
+        }
+        PyMem_Free(own); PyMem_Free(qa); PyMem_Free(qb); PyMem_Free(ca); PyMem_Free(cb);
+        PyMem_Free(hh); PyMem_Free(bb);
+        own = own2; qa = qa2; qb = qb2; ca = ca2; cb = cb2; hh = hh2; bb = bb2;
+        n_open = next;
+    }
+#undef GROW
+    result = Py_BuildValue("(On)", failed_obj, sent);
+done:
+    if (declined && !PyErr_Occurred()) {
+        result = Py_None;
+        Py_INCREF(result);
+    }
+    Py_DECREF(failed_obj);
+    PyMem_Free(own); PyMem_Free(qa); PyMem_Free(qb); PyMem_Free(ca); PyMem_Free(cb);
+    PyMem_Free(hh); PyMem_Free(bb); PyMem_Free(buf); PyMem_Free(est); PyMem_Free(low);
+    PyMem_Free(lmin); PyMem_Free(ok); PyMem_Free(nsub);
+    return result;
+}
+
 static PyObject *py_timers(PyObject *self, PyObject *unused)
 {
     (void)self;
@@ -689,6 +895,9 @@ static PyMethodDef methods[] = {
      "validity and clearances of straight motions, or None (declined)"},
     {"evaluate", (PyCFunction)(void (*)(void))py_evaluate, METH_FASTCALL,
      "evaluate(ctx, q): V, validity and lower bounds of configurations, or None (declined)"},
+    {"uncertified", (PyCFunction)(void (*)(void))py_uncertified, METH_FASTCALL,
+     "uncertified(ctx, points, clearance, a, h, piece_bound): the pieces that cannot be "
+     "certified (MotionCost._uncertified), or None (declined)"},
     {"timers", py_timers, METH_NOARGS,
      "timers(): seconds spent so far in the scene kernel, and in the polylines and V"},
     {NULL, NULL, 0, NULL}

@@ -627,7 +627,22 @@ class MotionCost:
         clearances (n ≈ max_g 2 L_g / (c_a,g + c_b,g), sub-pieces of at least
         δ/64), until every sub-piece is certified or found in collision; a
         sub-piece still uncertain at δ/64 is reported as failed (conservative).
+        On the compiled path (per-group bounds) the same rounds run in one
+        call of ``_motion.uncertified``, with the same scene batches.
         """
+        if piece_bound is not None and self.compiled:
+            context = self._context()
+            if context is not None:
+                out = _motion.uncertified(context, np.ascontiguousarray(points),
+                                          np.ascontiguousarray(clearance),
+                                          np.ascontiguousarray(a, dtype=np.intp),
+                                          np.ascontiguousarray(h, dtype=np.float64),
+                                          np.ascontiguousarray(piece_bound))
+                if out is not None:
+                    failed, sent = out
+                    self.scene_points += sent
+                    self.compiled_points += sent
+                    return failed
         if piece_bound is None:
             clearance = clearance[:, None]
             piece_bound = self._bound * h[:, None]

@@ -179,3 +179,35 @@ def test_switching_off_gives_the_python_path(task):
     finally:
         cost.compiled = True
     assert cost.backend == 'compiled'
+
+
+def test_uncertain_pieces_agree(task):
+    """The subdivision of pieces their ends do not certify: same verdicts, same scene work."""
+    name, problem = task
+    cost = problem.cost
+    rng = np.random.default_rng(17 if name == 'C' else 18)
+    failed_total = certified_total = 0
+    for _ in range(40):
+        if failed_total and certified_total:
+            break
+        q_from, q_to = _random_motions(problem, rng, 30)
+        batch = cost.motions(q_from, q_to, certify=False)
+        which = np.flatnonzero(batch.valid & ~batch.easy)
+        if not which.size:
+            continue
+        n_pieces = batch.pieces[which]
+        first = n_pieces.cumsum() - n_pieces
+        motion = np.arange(which.size).repeat(n_pieces)
+        a = batch.offsets[which][motion] + (np.arange(motion.size) - first[motion])
+        h = batch.step[which][motion]
+        bound = batch.piece_bound[which][motion]
+        points_before = cost.scene_points
+        (fa, sa), (fb, sb) = _both(cost, lambda: (
+            cost._uncertified(batch.points, batch.clearance, a, h, bound),
+            cost.scene_points))
+        np.testing.assert_array_equal(fa, fb)
+        assert sa - points_before == sb - sa     # the same points sent to the scene
+        failed_total += int(fa.sum())
+        certified_total += int((~fa).sum())
+    # pieces that the subdivision certified were checked (in B_k, failed ones too)
+    assert certified_total > 0 and (failed_total > 0 or name == 'C')
