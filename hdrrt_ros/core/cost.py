@@ -370,7 +370,7 @@ class MotionCost:
 
     @property
     def backend(self) -> str:
-        """Return which path evaluates motions: 'compiled' or 'python' (see the module's docstring)."""
+        """Return which path evaluates motions: 'compiled' or 'python' (module docstring)."""
         return 'compiled' if self.compiled and self._context() is not None else 'python'
 
     def _context(self):

@@ -263,7 +263,7 @@ class Polylines:
         return index.astype(np.int32), np.ascontiguousarray(pack), seg
 
     def capsule(self):
-        """The kernel's distances d(q, P_i) as a capsule for compiled callers, or None.
+        """Return the kernel's distances d(q, P_i) as a capsule for compiled callers, or None.
 
         ``_polyline.kernel`` of this layout (no closest points), for the
         motion evaluation of :mod:`hdrrt_ros.core.cost`; None when the

@@ -423,7 +423,7 @@ class PrimitiveScene:
         return SceneQuery(valid, arms, obstacles, low_min, low)
 
     def compiled_kernel(self) -> tuple | None:
-        """The kernel for compiled callers: (capsule, arms column, obstacle columns), or None.
+        """Return the kernel for compiled callers: (capsule, arms column, obstacle columns).
 
         The capsule (``_primitives.kernel``) gives other extensions what
         :meth:`group_bounds` gives (estimates, lower bounds, their minimum and

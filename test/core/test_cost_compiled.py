@@ -25,7 +25,7 @@ pytestmark = pytest.mark.skipif(
 
 @pytest.fixture(scope='module', params=['C', 'B_k'])
 def task(request):
-    """The planner's problem of the assembly task in C or B_k (primitive scene)."""
+    """Return the planner's problem of the assembly task in C or B_k (primitive scene)."""
     from hdrrt_ros.tools.profile_planner import load_setup
     setup = load_setup(request.param)
     return request.param, setup.problem
@@ -99,7 +99,7 @@ def test_batches_agree(task, m, certify):
 
 
 def _valid_motions(problem, rng, m: int, shared_end: bool):
-    """m motions whose ends are valid (one end shared by all with ``shared_end``)."""
+    """Return m motions whose ends are valid (one end shared by all with ``shared_end``)."""
     cost = problem.cost
     q_from, q_to = _random_motions(problem, rng, 40 * m)
     ok = cost.states_valid(q_from) & cost.states_valid(q_to)
