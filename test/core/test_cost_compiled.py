@@ -211,3 +211,12 @@ def test_uncertain_pieces_agree(task):
         certified_total += int((~fa).sum())
     # pieces that the subdivision certified were checked (in B_k, failed ones too)
     assert certified_total > 0 and (failed_total > 0 or name == 'C')
+
+
+def test_the_exact_backend_takes_the_python_path():
+    from hdrrt_ros.tools.profile_planner import load_setup
+    problem = load_setup('C', scene_backend='exact').problem
+    assert problem.cost.backend == 'python'
+    q = problem.q_start[None]
+    evaluation, valid = problem.cost.evaluate_states(q)
+    assert valid.all() and evaluation is not None
