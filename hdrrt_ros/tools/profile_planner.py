@@ -61,11 +61,12 @@ from ..core.field import PotentialField
 from ..core.planners.base import PlanningProblem, Termination
 from ..core.planners.hdrrt_star import HdrrtStar, HdrrtStarParams
 from ..core.polyline import piece_counts, subdivide
-from .runs import dense_path_valid
 from ..pipeline.config import (PlanningConfig, PlanningSetupError, SCENE_BACKENDS,
                                SCENE_PRIMITIVES, SPACE_FULL, SPACE_SYNERGY, TASK_FIELD,
                                TASK_HDRRT_STAR)
 from ..pipeline.planning import PlanningPipeline
+from .bench.cases import DENSE_STEP
+from .runs import dense_path_valid
 
 __all__ = ['ProfileError', 'TaskSetup', 'PartTimes', 'IterationWork', 'load_setup',
            'profile_run', 'record_iteration_work', 'iteration_work_ab', 'first_solutions',
@@ -657,8 +658,6 @@ def format_parts(p: PartTimes) -> str:
 
 #: Mean first-solution times of HD-RRT* that [1] reports (Table II) [s].
 PAPER_FIRST_SOLUTION_S = {'C': 1.35, 'B_k': 0.33}
-#: Step of the dense re-check of returned paths [rad].
-DENSE_STEP = 0.01
 
 
 def _parse_params(items: Sequence[str]) -> dict[str, Any]:
@@ -824,7 +823,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                           f'{s["median_iterations"]:.0f} iterations, tree-growing success '
                           f'{100 * s["growing_success"]:.0f} %, dense re-check (exact scene, '
                           f'{DENSE_STEP} rad) {s["dense_valid"]}/{round(s["success"] * s["runs"])}'
-                          f'; the paper: {PAPER_FIRST_SOLUTION_S[space]} s', flush=True)
+                          + (f'; HD-RRT* in [1]: {PAPER_FIRST_SOLUTION_S[space]} s'
+                             if pid == 'HDRRTstar' else ''), flush=True)
                 if len(medians) == 2:
                     entry['median_ratio'] = medians[0] / medians[1]
                     print(f'  median {planners[0]} / {planners[1]} = '

@@ -42,7 +42,8 @@ def test_main_passes_planner_parameters_and_compares_a_planner(tmp_path, capsys)
                                  '--param', 'goal_bias=0.1', '--compare-planner',
                                  'RRTConnect', '--json', str(out)]) == 0
     text = capsys.readouterr().out
-    assert 'HDRRTstar / RRTConnect' in text and 'the paper: 1.35 s' in text
+    assert 'HDRRTstar / RRTConnect' in text and 'HD-RRT* in [1]: 1.35 s' in text
+    assert text.count('HD-RRT* in [1]') == 1          # not on RRTConnect's line
     report = json.loads(out.read_text())
     assert report['planner_params'] == {'bidirectional': True, 'goal_bias': 0.1}
     entry = report['spaces']['C']
