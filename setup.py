@@ -66,6 +66,10 @@ def take_extension():
                       extra_compile_args=['-O2', '-std=c11'])]
 
 
+# the headers the compiled extensions share: a change rebuilds them
+_KERNEL_HEADERS = ['hdrrt_ros/core/_kernel_api.h', 'hdrrt_ros/core/_buffers.h']
+
+
 setup(
     name=package_name,
     version='0.1.0',
@@ -84,12 +88,15 @@ setup(
     # and numpy headers (numpy's arrays and its own exp loop); it calls the two kernels
     # above through capsules (hdrrt_ros/core/_kernel_api.h).
     ext_modules=[Extension('hdrrt_ros.robot._primitives', ['hdrrt_ros/robot/_primitives.c'],
+                           depends=_KERNEL_HEADERS,
                            extra_compile_args=['-O3', '-std=c11', '-fno-math-errno',
                                                '-ffp-contract=off']),
                  Extension('hdrrt_ros.core._polyline', ['hdrrt_ros/core/_polyline.c'],
+                           depends=_KERNEL_HEADERS,
                            extra_compile_args=['-O3', '-std=c11', '-fno-math-errno',
                                                '-ffp-contract=off']),
                  Extension('hdrrt_ros.core._motion', ['hdrrt_ros/core/_motion.c'],
+                           depends=_KERNEL_HEADERS,
                            include_dirs=[numpy_include()],
                            extra_compile_args=['-O3', '-std=c11', '-fno-math-errno',
                                                '-ffp-contract=off'])]

@@ -401,15 +401,24 @@ static PyObject *new_array(int nd, npy_intp d0, npy_intp d1, int type)
 
 #define N_OUT 11
 
+/* The context of a call that takes `expected` arguments, the context capsule first; NULL
+ * with the exception set when the count or the capsule is wrong (usage: the call's
+ * signature, quoted in the message) */
+static const context_t *call_context(PyObject *const *args, Py_ssize_t nargs,
+                                     Py_ssize_t expected, const char *usage)
+{
+    if (nargs != expected) {
+        PyErr_Format(PyExc_TypeError, "%s takes %zd arguments", usage, expected);
+        return NULL;
+    }
+    return PyCapsule_GetPointer(args[0], CONTEXT);
+}
+
 static PyObject *py_motions(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
     (void)self;
-    if (nargs != 8) {
-        PyErr_SetString(PyExc_TypeError, "motions(ctx, q_from, q_to, length, bounds, "
-                        "known_from, known_to, single) takes 8 arguments");
-        return NULL;
-    }
-    const context_t *c = PyCapsule_GetPointer(args[0], CONTEXT);
+    const context_t *c = call_context(args, nargs, 8, "motions(ctx, q_from, q_to, length, "
+                                      "bounds, known_from, known_to, single)");
     if (c == NULL)
         return NULL;
     const int n = c->n, ng = c->n_groups;
@@ -617,11 +626,7 @@ done:
 static PyObject *py_evaluate(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
     (void)self;
-    if (nargs != 2) {
-        PyErr_SetString(PyExc_TypeError, "evaluate(ctx, q) takes 2 arguments");
-        return NULL;
-    }
-    const context_t *c = PyCapsule_GetPointer(args[0], CONTEXT);
+    const context_t *c = call_context(args, nargs, 2, "evaluate(ctx, q)");
     if (c == NULL)
         return NULL;
     if (!PyArray_Check(args[1]) || PyArray_NDIM((PyArrayObject *)args[1]) != 2) {
@@ -688,12 +693,8 @@ done:
 static PyObject *py_uncertified(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
     (void)self;
-    if (nargs != 6) {
-        PyErr_SetString(PyExc_TypeError, "uncertified(ctx, points, clearance, a, h, "
-                        "piece_bound) takes 6 arguments");
-        return NULL;
-    }
-    const context_t *c = PyCapsule_GetPointer(args[0], CONTEXT);
+    const context_t *c = call_context(args, nargs, 6, "uncertified(ctx, points, clearance, a, "
+                                      "h, piece_bound)");
     if (c == NULL)
         return NULL;
     const int n = c->n, ng = c->n_groups;

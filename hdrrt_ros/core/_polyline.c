@@ -39,6 +39,7 @@
 #include <stdlib.h>
 
 #include "_kernel_api.h"
+#include "_buffers.h"
 
 #define LANES 8
 #define HUGE_Q 1e100
@@ -326,22 +327,6 @@ static Py_ssize_t distances_core(const int *ix, const double *pack, const double
     return 0;
 }
 
-static int get_buffer(PyObject *obj, Py_buffer *view, int writable, char fmt, const char *name)
-{
-    if (PyObject_GetBuffer(obj, view, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT
-                           | (writable ? PyBUF_WRITABLE : 0)) < 0)
-        return -1;
-    const char *f = view->format;
-    if (f[0] == '=' || f[0] == '<' || f[0] == '@') ++f;
-    if (f[0] != fmt || f[1] != '\0') {
-        PyErr_Format(PyExc_TypeError, "%s: expected a C-contiguous %s array, got format '%s'",
-                     name, fmt == 'd' ? "float64" : "int32", view->format);
-        PyBuffer_Release(view);
-        return -1;
-    }
-    return 0;
-}
-
 /* index consistent with itself and with the sizes of pack and seg */
 static int check_layout(const int *ix, Py_ssize_t ix_len, Py_ssize_t pack_len,
                         Py_ssize_t seg_len)
@@ -420,10 +405,10 @@ static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t 
         PyErr_NoMemory();
         goto fail;
     }
-    for (int k = 0; k < got; ++k) PyBuffer_Release(&b[k]);
+    release_buffers(b, got);
     return PyLong_FromSsize_t(result);
 fail:
-    for (int k = 0; k < got; ++k) PyBuffer_Release(&b[k]);
+    release_buffers(b, got);
     return NULL;
 }
 
@@ -448,8 +433,7 @@ static void capsule_free(PyObject *capsule)
     polyline_capsule_t *k = PyCapsule_GetPointer(capsule, HDRRT_POLYLINE_KERNEL);
     if (k == NULL)
         return;
-    for (int j = 0; j < 3; ++j)
-        PyBuffer_Release(&k->b[j]);
+    release_buffers(k->b, 3);
     PyMem_Free(k);
 }
 
@@ -484,8 +468,7 @@ static PyObject *py_kernel(PyObject *self, PyObject *const *args, Py_ssize_t nar
     if (capsule != NULL)
         return capsule;
 fail:
-    for (int j = 0; j < got; ++j)
-        PyBuffer_Release(&k->b[j]);
+    release_buffers(k->b, got);
     PyMem_Free(k);
     return NULL;
 }

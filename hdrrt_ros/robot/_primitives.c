@@ -43,6 +43,7 @@
 #include <string.h>
 
 #include "../core/_kernel_api.h"
+#include "../core/_buffers.h"
 
 enum { T_SPHERE = 0, T_CAPSULE = 1, T_BOX = 2, T_CYLINDER = 3, T_HALFSPACE = 4 };
 #define JOINT_STRIDE 12
@@ -1783,23 +1784,6 @@ static int table_fits(const pair_t *pairs, const int *group_start, int np, int n
     return ok;
 }
 
-static int get_buffer(PyObject *obj, Py_buffer *view, int writable, char fmt, const char *name)
-{
-    if (PyObject_GetBuffer(obj, view, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT
-                           | (writable ? PyBUF_WRITABLE : 0)) < 0)
-        return -1;
-    const char *f = view->format;
-    if (f[0] == '=' || f[0] == '<' || f[0] == '@') ++f;
-    if (f[0] != fmt || f[1] != '\0') {
-        PyErr_Format(PyExc_TypeError, "%s: expected a C-contiguous %s array, got format '%s'",
-                     name, fmt == 'd' ? "float64" : (fmt == 'i' ? "int32" : "bool"),
-                     view->format);
-        PyBuffer_Release(view);
-        return -1;
-    }
-    return 0;
-}
-
 /* Every group's distances of q (m, nq) for a checked model and table: the number of unsure
  * rows (see distances), or -1 - the first row with a non-finite value (nothing computed
  * then), or HDRRT_NO_MEMORY */
@@ -1899,13 +1883,13 @@ static PyObject *py_distances(PyObject *self, PyObject *const *args, Py_ssize_t 
     Py_ssize_t result = distances_core(mi, md, pairs, group_start, q, m, est, low, low_min,
                                        valid);
     if (result == HDRRT_NO_MEMORY) {
-        for (int k = 0; k < N_ARGS; ++k) PyBuffer_Release(&b[k]);
+        release_buffers(b, N_ARGS);
         return PyErr_NoMemory();
     }
-    for (int k = 0; k < N_ARGS; ++k) PyBuffer_Release(&b[k]);
+    release_buffers(b, N_ARGS);
     return PyLong_FromSsize_t(result);
 fail:
-    for (int k = 0; k < got; ++k) PyBuffer_Release(&b[k]);
+    release_buffers(b, got);
     return NULL;
 }
 
@@ -1932,8 +1916,7 @@ static void capsule_free(PyObject *capsule)
     scene_capsule_t *k = PyCapsule_GetPointer(capsule, HDRRT_SCENE_KERNEL);
     if (k == NULL)
         return;
-    for (int j = 0; j < 3; ++j)
-        PyBuffer_Release(&k->b[j]);
+    release_buffers(k->b, 3);
     PyMem_Free(k);
 }
 
@@ -1970,8 +1953,7 @@ static PyObject *py_kernel(PyObject *self, PyObject *const *args, Py_ssize_t nar
     if (capsule != NULL)
         return capsule;
 fail:
-    for (int j = 0; j < got; ++j)
-        PyBuffer_Release(&k->b[j]);
+    release_buffers(k->b, got);
     PyMem_Free(k);
     return NULL;
 }
@@ -2048,10 +2030,10 @@ static PyObject *py_gradients(PyObject *self, PyObject *const *args, Py_ssize_t 
         if (ts != NULL)
             PyEval_RestoreThread(ts);
     }
-    for (int k = 0; k < N_GRAD_ARGS; ++k) PyBuffer_Release(&b[k]);
+    release_buffers(b, N_GRAD_ARGS);
     return PyLong_FromSsize_t(result);
 fail:
-    for (int k = 0; k < got; ++k) PyBuffer_Release(&b[k]);
+    release_buffers(b, got);
     return NULL;
 }
 
